@@ -1,0 +1,345 @@
+//! Dormand–Prince 5(4) (DOPRI5) with adaptive step size and no allocation per call.
+//!
+//! The tableau is the one of Dormand & Prince (1980), as in Hairer, Nørsett and Wanner,
+//! *Solving ODEs I*, sect. II.5. The step size control is the PI controller of Hairer's
+//! `dopri5` (beta = 0.04). [`Dopri5::integrate`] always ends exactly on the requested end
+//! time: the last internal step is shortened to hit it, so a co-simulation that calls it
+//! once per communication step never drifts.
+
+/// Why an integration stopped early.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Failure {
+    /// The right-hand side returned a non-finite value or refused the state.
+    RhsFailed { t: f64 },
+    /// The step size fell below what the floating-point resolution of `t` allows.
+    StepTooSmall { t: f64, h: f64 },
+    /// More internal steps than the configured limit within one call.
+    TooManySteps { t: f64 },
+}
+
+impl Failure {
+    /// The last time at which the state is known to be valid.
+    pub fn last_good_time(&self) -> f64 {
+        match *self {
+            Failure::RhsFailed { t } | Failure::StepTooSmall { t, .. } | Failure::TooManySteps { t } => t,
+        }
+    }
+}
+
+impl core::fmt::Display for Failure {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match *self {
+            Failure::RhsFailed { t } => write!(f, "the model's right-hand side is not finite near t = {t}"),
+            Failure::StepTooSmall { t, h } => {
+                write!(f, "step size {h:e} at t = {t} is below the time resolution (stiff or diverging model)")
+            }
+            Failure::TooManySteps { t } => write!(f, "more than the allowed internal steps, stopped at t = {t}"),
+        }
+    }
+}
+
+/// Statistics of the work done, for benchmarks and work–precision studies.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct Stats {
+    pub accepted: u64,
+    pub rejected: u64,
+    pub rhs_evals: u64,
+}
+
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+// Error coefficients: 5th-order weights minus the embedded 4th-order ones.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+/// A DOPRI5 integrator for a system of fixed dimension; all work arrays are allocated
+/// once, in [`Dopri5::new`].
+#[derive(Debug, Clone)]
+pub struct Dopri5 {
+    n: usize,
+    k: [Vec<f64>; 7],
+    y1: Vec<f64>,
+    ytmp: Vec<f64>,
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance.
+    pub atol: f64,
+    /// Maximum internal steps per call of [`Dopri5::integrate`].
+    pub max_steps: u64,
+    /// Step size proposed for the next step (0: estimate one).
+    h_next: f64,
+    err_old: f64,
+    pub stats: Stats,
+}
+
+impl Dopri5 {
+    /// A new integrator for `n` states with the given relative and absolute tolerance.
+    pub fn new(n: usize, rtol: f64, atol: f64) -> Self {
+        Dopri5 {
+            n,
+            k: core::array::from_fn(|_| vec![0.0; n]),
+            y1: vec![0.0; n],
+            ytmp: vec![0.0; n],
+            rtol,
+            atol,
+            max_steps: 1_000_000,
+            h_next: 0.0,
+            err_old: 1e-4,
+            stats: Stats::default(),
+        }
+    }
+
+    /// Forget the step-size history (after a discontinuity or a reset).
+    pub fn restart(&mut self) {
+        self.h_next = 0.0;
+        self.err_old = 1e-4;
+    }
+
+    /// Integrate `y' = f(t, y)` from `t0` to exactly `t1 > t0`, updating `y` in place.
+    ///
+    /// `f(t, y, dy)` writes the derivative and returns false when it cannot be evaluated.
+    /// On failure `y` holds the state at [`Failure::last_good_time`].
+    pub fn integrate<F>(&mut self, mut f: F, t0: f64, t1: f64, y: &mut [f64]) -> Result<(), Failure>
+    where
+        F: FnMut(f64, &[f64], &mut [f64]) -> bool,
+    {
+        let n = self.n.min(y.len());
+        let mut t = t0;
+        if t1 <= t0 || n == 0 {
+            return Ok(());
+        }
+        let [k1, k2, k3, k4, k5, k6, k7] = &mut self.k;
+        let (y1, yt) = (&mut self.y1, &mut self.ytmp);
+        // Inputs may have changed since the last call: the first stage is always fresh.
+        if !eval(&mut f, t, y, k1, &mut self.stats) {
+            return Err(Failure::RhsFailed { t });
+        }
+        let span = t1 - t0;
+        let mut h = if self.h_next > 0.0 {
+            self.h_next
+        } else {
+            initial_step(&mut f, t, y, k1, k2, yt, self.rtol, self.atol, span, &mut self.stats)
+        };
+        let mut steps = 0u64;
+        let mut reject_streak = false;
+        loop {
+            let remaining = t1 - t;
+            // Land exactly on t1: stretch or shorten the last step (by at most 1%).
+            let last = h >= remaining * 0.99;
+            let hs = if last { remaining } else { h };
+            if hs <= f64::EPSILON * t.abs().max(1.0) && !last {
+                return Err(Failure::StepTooSmall { t, h: hs });
+            }
+            steps += 1;
+            if steps > self.max_steps {
+                return Err(Failure::TooManySteps { t });
+            }
+            for i in 0..n {
+                yt[i] = y[i] + hs * A21 * k1[i];
+            }
+            let ok2 = eval(&mut f, t + C2 * hs, yt, k2, &mut self.stats);
+            for i in 0..n {
+                yt[i] = y[i] + hs * (A31 * k1[i] + A32 * k2[i]);
+            }
+            let ok3 = ok2 && eval(&mut f, t + C3 * hs, yt, k3, &mut self.stats);
+            for i in 0..n {
+                yt[i] = y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+            }
+            let ok4 = ok3 && eval(&mut f, t + C4 * hs, yt, k4, &mut self.stats);
+            for i in 0..n {
+                yt[i] = y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+            }
+            let ok5 = ok4 && eval(&mut f, t + C5 * hs, yt, k5, &mut self.stats);
+            for i in 0..n {
+                yt[i] = y[i] + hs * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            }
+            let t_new = if last { t1 } else { t + hs };
+            let ok6 = ok5 && eval(&mut f, t_new, yt, k6, &mut self.stats);
+            for i in 0..n {
+                y1[i] = y[i] + hs * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            }
+            let ok7 = ok6 && eval(&mut f, t_new, y1, k7, &mut self.stats);
+            let err = if ok7 {
+                let mut acc = 0.0;
+                for i in 0..n {
+                    let e = hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                    let sc = self.atol + self.rtol * y[i].abs().max(y1[i].abs());
+                    acc += (e / sc) * (e / sc);
+                }
+                (acc / n as f64).sqrt()
+            } else {
+                f64::INFINITY
+            };
+            if err <= 1.0 {
+                // PI step-size control (Hairer's dopri5: alpha = 0.2 - 0.75 beta, beta = 0.04).
+                let fac = err.max(1e-10).powf(0.17) * self.err_old.powf(-0.04) / 0.9;
+                let fac = fac.clamp(0.1, 5.0);
+                let mut h_new = hs / fac;
+                if reject_streak {
+                    h_new = h_new.min(hs);
+                }
+                self.err_old = err.max(1e-4);
+                self.stats.accepted += 1;
+                y[..n].copy_from_slice(&y1[..n]);
+                core::mem::swap(k1, k7);
+                t = t_new;
+                reject_streak = false;
+                // A shortened last step says nothing about the step the solution allows.
+                h = if last && hs < h { h } else { h_new };
+                if last {
+                    self.h_next = h;
+                    return Ok(());
+                }
+            } else {
+                self.stats.rejected += 1;
+                reject_streak = true;
+                let shrink = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.2, 1.0) } else { 0.1 };
+                h = hs * shrink;
+                if !err.is_finite() && hs < 1e-12 * span.max(t.abs()) {
+                    return Err(Failure::RhsFailed { t });
+                }
+            }
+        }
+    }
+}
+
+fn eval<F>(f: &mut F, t: f64, y: &[f64], dy: &mut [f64], stats: &mut Stats) -> bool
+where
+    F: FnMut(f64, &[f64], &mut [f64]) -> bool,
+{
+    stats.rhs_evals += 1;
+    f(t, y, dy) && dy.iter().all(|v| v.is_finite())
+}
+
+/// Hairer's starting step size guess (Solving ODEs I, sect. II.4).
+#[allow(clippy::too_many_arguments)]
+fn initial_step<F>(
+    f: &mut F,
+    t: f64,
+    y: &[f64],
+    f0: &[f64],
+    f1: &mut [f64],
+    y1: &mut [f64],
+    rtol: f64,
+    atol: f64,
+    span: f64,
+    stats: &mut Stats,
+) -> f64
+where
+    F: FnMut(f64, &[f64], &mut [f64]) -> bool,
+{
+    let n = y.len() as f64;
+    let sc = |yi: f64| atol + rtol * yi.abs();
+    let d0 = (y.iter().map(|&v| (v / sc(v)).powi(2)).sum::<f64>() / n).sqrt();
+    let d1 = (y.iter().zip(f0).map(|(&v, &d)| (d / sc(v)).powi(2)).sum::<f64>() / n).sqrt();
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    let h0 = h0.min(span);
+    for i in 0..y.len() {
+        y1[i] = y[i] + h0 * f0[i];
+    }
+    if !eval(f, t + h0, y1, f1, stats) {
+        return h0 * 1e-3;
+    }
+    let d2 = (y.iter().zip(f1.iter().zip(f0)).map(|(&v, (&a, &b))| ((a - b) / sc(v)).powi(2)).sum::<f64>() / n)
+        .sqrt()
+        / h0;
+    let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+    (100.0 * h0).min(h1).min(span.max(h0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn oscillator(_t: f64, y: &[f64], dy: &mut [f64]) -> bool {
+        dy[0] = y[1];
+        dy[1] = -y[0];
+        true
+    }
+
+    #[test]
+    fn harmonic_oscillator_matches_closed_form() {
+        let mut s = Dopri5::new(2, 1e-10, 1e-12);
+        let mut y = [0.0, 1.0];
+        s.integrate(oscillator, 0.0, 100.0, &mut y).unwrap();
+        assert!((y[0] - 100f64.sin()).abs() < 1e-8, "{}", y[0] - 100f64.sin());
+        assert!((y[1] - 100f64.cos()).abs() < 1e-8);
+    }
+
+    #[test]
+    fn many_small_calls_land_exactly_without_drift() {
+        let mut s = Dopri5::new(2, 1e-8, 1e-10);
+        let mut y = [0.0, 1.0];
+        let h = 1e-3;
+        let mut t = 0.0;
+        for k in 1..=100_000u32 {
+            let t1 = f64::from(k) * h;
+            s.integrate(oscillator, t, t1, &mut y).unwrap();
+            t = t1;
+        }
+        assert_eq!(t, 100.0);
+        assert!((y[0] - 100f64.sin()).abs() < 1e-6);
+    }
+
+    #[test]
+    fn blow_up_is_reported_with_last_good_time() {
+        // y' = y^2, y(0) = 1 blows up at t = 1.
+        let mut s = Dopri5::new(1, 1e-8, 1e-8);
+        let mut y = [1.0];
+        let r = s.integrate(
+            |_, y, dy| {
+                dy[0] = y[0] * y[0];
+                true
+            },
+            0.0,
+            2.0,
+            &mut y,
+        );
+        let fail = r.unwrap_err();
+        let t = fail.last_good_time();
+        assert!((t - 1.0).abs() < 1e-3, "{fail:?}");
+        // The state is left at the last accepted point: finite, and huge as the solution is.
+        assert!(y[0].is_finite() && y[0] > 1e6, "y {} t {}", y[0], t);
+    }
+
+    #[test]
+    fn fifth_order_convergence_on_fixed_grid() {
+        // Error ratio between tolerance settings shows the method works as a 5th order one.
+        let run = |tol: f64| {
+            let mut s = Dopri5::new(2, tol, tol);
+            let mut y = [0.0, 1.0];
+            s.integrate(oscillator, 0.0, 10.0, &mut y).unwrap();
+            ((y[0] - 10f64.sin()).abs(), s.stats.rhs_evals)
+        };
+        let (e1, n1) = run(1e-6);
+        let (e2, n2) = run(1e-9);
+        assert!(e2 < e1 / 100.0, "{e1} {e2}");
+        assert!(n2 > n1);
+    }
+}
