@@ -1,0 +1,32 @@
+//! The disturbance observer of Theorem 1, eq. (observer).
+//!
+//! w_hat lives in the canonical coordinates of NOTES.md item 11: slot i is the pair
+//! (w_hat[2i], w_hat[2i+1]) with dynamics omega_i [[0, 1], [-1, 0]] and C_d picking the
+//! first entry of each pair.
+
+use super::ControllerParams;
+use crate::gamma;
+
+/// F_d hat = l1 C_d^T w_hat, eq. (observer); w_hat tends to w / l1 (NOTES.md item 6).
+#[inline]
+pub fn estimate(l1: f64, n_freq: usize, w_hat: &[f64]) -> f64 {
+    l1 * (0..n_freq).map(|i| w_hat[2 * i]).sum::<f64>()
+}
+
+/// Eq. (observer): w_hat' = S w_hat + l1 gamma C_d (x4_hat - x4),
+/// x4_hat' = -l2 (x4_hat - x4) - l1 gamma C_d^T w_hat + u, with u the full applied control
+/// (NOTES.md item 7). `z` is [w_hat, x4_hat].
+pub fn derivatives(p: &ControllerParams, z: &[f64], x: &[f64; 4], u: f64, dz: &mut [f64]) {
+    let m = 2 * crate::MAX_FREQ;
+    let g = gamma(p.eps, x[2]);
+    let innov = z[m] - x[3];
+    dz[..m].fill(0.0);
+    let mut cdw = 0.0;
+    for i in 0..p.n_freq {
+        let (a, b) = (z[2 * i], z[2 * i + 1]);
+        dz[2 * i] = p.omega[i] * b + p.l1 * g * innov;
+        dz[2 * i + 1] = -p.omega[i] * a;
+        cdw += a;
+    }
+    dz[m] = -p.l2 * innov - p.l1 * g * cdw + u;
+}

@@ -1,0 +1,122 @@
+//! The tracking controller of Theorem 5, eq. (RTACmodelcontroller), assembled from its
+//! four parts, each in its own module named after the paper's part.
+//!
+//! Controller state z (fixed size, unused frequency slots frozen at 0):
+//! `[w_hat (2*MAX_FREQ), x4_hat, xi (1 + 2*MAX_FREQ), x_s_hat (4)]`.
+
+pub mod design;
+pub mod disturbance_observer;
+pub mod primary_controller;
+pub mod secondary_controller;
+pub mod secondary_observer;
+
+use crate::{MAX_FREQ, ParamError, gamma};
+pub use design::{Design, b_bound};
+
+/// Offsets of the parts of the controller state.
+pub const W_HAT: usize = 0;
+pub const X4_HAT: usize = 2 * MAX_FREQ;
+pub const XI: usize = X4_HAT + 1;
+pub const XS_HAT: usize = XI + 1 + 2 * MAX_FREQ;
+pub const N_STATES: usize = XS_HAT + 4;
+
+/// The controller's parameters, with the paper's Section 4 values as defaults.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControllerParams {
+    pub eps: f64,
+    pub a: f64,
+    pub k: [f64; 4],
+    pub l1: f64,
+    pub l2: f64,
+    /// The backstepping gain b; `None` follows the paper's rule 0.75 * 2(1 - 2|r|/pi)
+    /// (NOTES.md item 10), recomputed whenever r changes.
+    pub b: Option<f64>,
+    pub n_freq: usize,
+    pub omega: [f64; MAX_FREQ],
+}
+
+impl Default for ControllerParams {
+    fn default() -> Self {
+        let eps = 0.2;
+        let mut omega = [0.0; MAX_FREQ];
+        omega[0] = 2.0;
+        ControllerParams { eps, a: 1.0, k: [0.0, -eps, -1.0, -2.0], l1: 10.0, l2: 10.0, b: None, n_freq: 1, omega }
+    }
+}
+
+impl ControllerParams {
+    /// The paper's case 2 internal model: omega = (2, 1.5).
+    pub fn paper_case2() -> Self {
+        let mut p = ControllerParams::default();
+        p.n_freq = 2;
+        p.omega[1] = 1.5;
+        p
+    }
+}
+
+/// Everything the control law computes at one instant (for outputs and diagnostics).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Signals {
+    /// The applied control u, eq. (RTACmodelcontroller).
+    pub u: f64,
+    /// F_d hat = l1 C_d^T w_hat (Theorem 1; NOTES.md item 6).
+    pub f_d_hat: f64,
+    /// Filtered tracking error e_p = (C + aB)^T x_p hat - r, eq. (definition).
+    pub e_p: f64,
+    pub v_p: f64,
+    pub v_s: f64,
+    pub b: f64,
+    pub x_p: [f64; 4],
+    pub x_s: [f64; 4],
+}
+
+/// The controller of Theorem 5 with its design (gains of Proposition 1) precomputed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Controller {
+    pub d: Design,
+}
+
+impl Controller {
+    /// Check the design conditions (see [`Design::new`]) and precompute the gains.
+    pub fn new(p: ControllerParams, r: f64) -> Result<(Self, Vec<String>), ParamError> {
+        let (d, warnings) = Design::new(p, r)?;
+        Ok((Controller { d }, warnings))
+    }
+
+    /// NOTES.md item 5: w_hat(0) = 0, x4_hat(0) = 0, xi(0) = 0, x_s_hat(0) = 0.
+    pub fn initial_state(&self, z: &mut [f64]) {
+        z.fill(0.0);
+    }
+
+    /// The backstepping gain in use for reference r.
+    #[inline]
+    pub fn b(&self, r: f64) -> f64 {
+        self.d.p.b.unwrap_or_else(|| 0.75 * b_bound(r))
+    }
+
+    /// Eq. (RTACmodelcontroller): u = K^T x + v_p(xi, x_p hat, r) + v_s(x_p hat, x_s hat, r)
+    /// + gamma(x3) F_d hat, with x_p hat = x - x_s hat (Theorem 4).
+    pub fn signals(&self, z: &[f64], x: &[f64; 4], r: f64) -> Signals {
+        let p = &self.d.p;
+        let f_d_hat = disturbance_observer::estimate(p.l1, p.n_freq, &z[W_HAT..X4_HAT]);
+        let x_s: [f64; 4] = [z[XS_HAT], z[XS_HAT + 1], z[XS_HAT + 2], z[XS_HAT + 3]];
+        let x_p = secondary_observer::primary_estimate(x, &x_s);
+        let e_p = primary_controller::filtered_error(p.a, &x_p, r);
+        let v_p = primary_controller::v_p(&self.d, &z[XI..XS_HAT], &x_p);
+        let b = self.b(r);
+        let v_s = secondary_controller::v_s(p, b, &x_s, x, r);
+        let kx: f64 = p.k.iter().zip(x).map(|(k, x)| k * x).sum();
+        let u = kx + v_p + v_s + gamma(p.eps, x[2]) * f_d_hat;
+        Signals { u, f_d_hat, e_p, v_p, v_s, b, x_p, x_s }
+    }
+
+    /// The controller's state derivative with the plant state x and reference r held.
+    pub fn derivatives(&self, z: &[f64], x: &[f64; 4], r: f64, dz: &mut [f64]) -> Signals {
+        let s = self.signals(z, x, r);
+        let p = &self.d.p;
+        disturbance_observer::derivatives(p, &z[W_HAT..XI], x, s.u, &mut dz[W_HAT..XI]);
+        primary_controller::xi_derivatives(&self.d, &z[XI..XS_HAT], s.e_p, &mut dz[XI..XS_HAT]);
+        secondary_observer::derivatives(&self.d, &s.x_s, s.v_s, x, r, &mut dz[XS_HAT..N_STATES]);
+        s
+    }
+}

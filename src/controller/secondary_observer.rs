@@ -1,0 +1,31 @@
+//! The additive-state-decomposition observer of Theorem 4, eq. (systemobserver).
+
+use super::Design;
+
+/// x_p hat = x - x_s hat, eq. (systemobserver).
+#[inline]
+pub fn primary_estimate(x: &[f64; 4], x_s: &[f64; 4]) -> [f64; 4] {
+    [x[0] - x_s[0], x[1] - x_s[1], x[2] - x_s[2], x[3] - x_s[3]]
+}
+
+/// phi(y, ydot) = [0, eps sin y - eps (y + a ydot), 0, 0]^T, second component only.
+#[inline]
+pub fn phi2(eps: f64, a: f64, y: f64, ydot: f64) -> f64 {
+    eps * y.sin() - eps * (y + a * ydot)
+}
+
+/// Row 2 of eq. (systemobserver): the only row where phi enters; it is s2 dot of NOTES.md
+/// item 3, with y = x3 and ydot = x4 measured (item 8).
+#[inline]
+pub fn s2_dot(eps: f64, a: f64, s: &[f64; 4], x: &[f64; 4], r: f64) -> f64 {
+    -s[0] + eps * (s[2] + a * s[3]) + phi2(eps, a, x[2], x[3]) - phi2(eps, a, r, 0.0)
+}
+
+/// Eq. (systemobserver): x_s hat' = A x_s hat + B v_s + phi(y, ydot) - phi(r, 0).
+pub fn derivatives(d: &Design, s: &[f64; 4], v_s: f64, x: &[f64; 4], r: f64, ds: &mut [f64]) {
+    for (i, row) in d.a_mat.iter().enumerate() {
+        ds[i] = row.iter().zip(s).map(|(a, s)| a * s).sum();
+    }
+    ds[1] += phi2(d.p.eps, d.p.a, x[2], x[3]) - phi2(d.p.eps, d.p.a, r, 0.0);
+    ds[3] += v_s;
+}

@@ -1,0 +1,229 @@
+//! The TORA / RTAC plant, eqs. (RTACmodel1)-(RTACmodel4), driven by the disturbance
+//! exosystem of Assumption 2, eq. (RTACdisturbance), in the canonical form of NOTES.md
+//! item 11.
+
+use crate::{MAX_FREQ, ParamError, check_freqs, gamma};
+
+/// The disturbance exosystem w' = S w, F_d = C_d^T w in canonical coordinates
+/// (NOTES.md item 11): a bias state with zero dynamics, then for each frequency a 2x2
+/// block omega_i [[0, 1], [-1, 0]], C_d = [1, 1, 0, 1, 0, ...].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Exosystem {
+    pub bias: f64,
+    pub n_freq: usize,
+    pub omega: [f64; MAX_FREQ],
+    pub amp: [f64; MAX_FREQ],
+    pub phase: [f64; MAX_FREQ],
+}
+
+impl Default for Exosystem {
+    /// The paper's case 1: S = [[0, 2], [-2, 0]], w(0) = [0, 0.02], i.e. 0.02 sin 2t.
+    fn default() -> Self {
+        let mut omega = [0.0; MAX_FREQ];
+        let mut amp = [0.0; MAX_FREQ];
+        omega[0] = 2.0;
+        amp[0] = 0.02;
+        Exosystem { bias: 0.0, n_freq: 1, omega, amp, phase: [0.0; MAX_FREQ] }
+    }
+}
+
+impl Exosystem {
+    /// Number of exosystem states: the bias and two per frequency slot.
+    pub const N_STATES: usize = 1 + 2 * MAX_FREQ;
+
+    /// The paper's case 2: omega = (2, 1.5), amplitudes 0.02 (NOTES.md item 11).
+    pub fn paper_case2() -> Self {
+        let mut e = Exosystem::default();
+        e.n_freq = 2;
+        e.omega[1] = 1.5;
+        e.amp[1] = 0.02;
+        e
+    }
+
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check_freqs(self.n_freq, &self.omega, "")?;
+        if !self.bias.is_finite() {
+            return Err(ParamError::new("bias", self.bias, "a finite number"));
+        }
+        for i in 0..self.n_freq {
+            if !self.amp[i].is_finite() || self.amp[i] < 0.0 {
+                return Err(ParamError::new(format!("amp[{}]", i + 1), self.amp[i], "a finite amplitude >= 0"));
+            }
+            if !self.phase[i].is_finite() {
+                return Err(ParamError::new(format!("phase[{}]", i + 1), self.phase[i], "a finite phase in rad"));
+            }
+        }
+        Ok(())
+    }
+
+    /// w(0) such that C_d^T w(t) = bias + sum amp_i sin(omega_i t + phase_i).
+    pub fn initial_state(&self, w: &mut [f64]) {
+        w.fill(0.0);
+        w[0] = self.bias;
+        for i in 0..self.n_freq {
+            w[1 + 2 * i] = self.amp[i] * self.phase[i].sin();
+            w[2 + 2 * i] = self.amp[i] * self.phase[i].cos();
+        }
+    }
+
+    /// w' = S w, eq. (RTACdisturbance); unused frequency slots stay frozen.
+    pub fn derivatives(&self, w: &[f64], dw: &mut [f64]) {
+        dw.fill(0.0);
+        for i in 0..self.n_freq {
+            let (s, c) = (w[1 + 2 * i], w[2 + 2 * i]);
+            dw[1 + 2 * i] = self.omega[i] * c;
+            dw[2 + 2 * i] = -self.omega[i] * s;
+        }
+    }
+
+    /// F_d = C_d^T w, eq. (RTACdisturbance).
+    pub fn output(&self, w: &[f64]) -> f64 {
+        let mut f = w[0];
+        for i in 0..self.n_freq {
+            f += w[1 + 2 * i];
+        }
+        f
+    }
+
+    /// The closed form bias + sum amp_i sin(omega_i t + phase_i), for tests.
+    pub fn closed_form(&self, t: f64) -> f64 {
+        (0..self.n_freq).map(|i| self.amp[i] * (self.omega[i] * t + self.phase[i]).sin()).sum::<f64>() + self.bias
+    }
+}
+
+/// The plant's parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlantParams {
+    pub eps: f64,
+    pub x0: [f64; 4],
+    pub exo: Exosystem,
+}
+
+impl Default for PlantParams {
+    /// The paper's Section 4: eps = 0.2, x0 = 0, case 1 disturbance.
+    fn default() -> Self {
+        PlantParams { eps: 0.2, x0: [0.0; 4], exo: Exosystem::default() }
+    }
+}
+
+/// The TORA plant with its exosystem: state [x1, x2, x3, x4, w...].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plant {
+    pub p: PlantParams,
+}
+
+impl Plant {
+    pub const N_STATES: usize = 4 + Exosystem::N_STATES;
+
+    /// Validate the parameters (eps in (0, 1), exosystem as in [`Exosystem::validate`]).
+    pub fn new(p: PlantParams) -> Result<Self, ParamError> {
+        if !(p.eps > 0.0 && p.eps < 1.0) {
+            return Err(ParamError::new("eps", p.eps, "the open interval (0, 1) (paper, after eq. RTACmodel4)"));
+        }
+        for (i, v) in p.x0.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(ParamError::new(format!("x0[{}]", i + 1), v, "a finite number"));
+            }
+        }
+        p.exo.validate()?;
+        Ok(Plant { p })
+    }
+
+    pub fn initial_state(&self, x: &mut [f64]) {
+        x[..4].copy_from_slice(&self.p.x0);
+        self.p.exo.initial_state(&mut x[4..Self::N_STATES]);
+    }
+
+    /// The disturbance actually applied: exosystem output plus the external force.
+    pub fn disturbance(&self, x: &[f64], f_ext: f64) -> f64 {
+        self.p.exo.output(&x[4..Self::N_STATES]) + f_ext
+    }
+
+    /// Eqs. (RTACmodel1)-(RTACmodel4) and (RTACdisturbance): the full state derivative.
+    pub fn derivatives(&self, x: &[f64], u: f64, f_ext: f64, dx: &mut [f64]) {
+        let f_d = self.disturbance(x, f_ext);
+        cart_derivatives(self.p.eps, x, u, f_d, dx);
+        self.p.exo.derivatives(&x[4..Self::N_STATES], &mut dx[4..Self::N_STATES]);
+    }
+}
+
+/// Eqs. (RTACmodel1)-(RTACmodel4): the cart and the rotor under torque u and force F_d.
+#[inline]
+pub fn cart_derivatives(eps: f64, x: &[f64], u: f64, f_d: f64, dx: &mut [f64]) {
+    dx[0] = x[1];
+    dx[1] = -x[0] + eps * x[2].sin() + f_d;
+    dx[2] = x[3];
+    dx[3] = u - gamma(eps, x[2]) * f_d;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ode::Dopri5;
+
+    #[test]
+    fn exosystem_keeps_amplitude_and_phase_over_1000s() {
+        let mut exo = Exosystem::paper_case2();
+        exo.phase[0] = 0.3;
+        exo.n_freq = 3;
+        exo.omega[2] = 0.37;
+        exo.amp[2] = 1.3;
+        exo.phase[2] = -1.0;
+        let mut w = [0.0; Exosystem::N_STATES];
+        exo.initial_state(&mut w);
+        let mut s = Dopri5::new(w.len(), 1e-13, 1e-15);
+        s.integrate(
+            |_, w, dw| {
+                exo.derivatives(w, dw);
+                true
+            },
+            0.0,
+            1000.0,
+            &mut w,
+        )
+        .unwrap();
+        let err = (exo.output(&w) - exo.closed_form(1000.0)).abs();
+        assert!(err < 1e-9, "exosystem error after 1000 s: {err:e}");
+    }
+
+    #[test]
+    fn eps_zero_limit_is_a_forced_harmonic_oscillator() {
+        // With eps = 0 (outside the FMU's range, but the equations allow it), x1'' + x1 = F_d.
+        // F_d = A sin(w t), x(0) = 0: x1 = A/(1-w^2) (sin wt - w sin t).
+        let plant = Plant { p: PlantParams { eps: 0.0, ..Default::default() } };
+        let mut x = [0.0; Plant::N_STATES];
+        plant.initial_state(&mut x);
+        let mut s = Dopri5::new(x.len(), 1e-12, 1e-14);
+        s.integrate(
+            |_, x, dx| {
+                plant.derivatives(x, 0.1, 0.0, dx);
+                true
+            },
+            0.0,
+            50.0,
+            &mut x,
+        )
+        .unwrap();
+        let (a, w, t) = (0.02, 2.0, 50.0f64);
+        let x1 = a / (1.0 - w * w) * ((w * t).sin() - w * t.sin());
+        assert!((x[0] - x1).abs() < 1e-9, "{} vs {x1}", x[0]);
+        // The rotor is a double integrator of u = 0.1.
+        assert!((x[2] - 0.05 * t * t).abs() < 1e-8);
+    }
+
+    #[test]
+    fn parameters_are_checked_with_names() {
+        let e = Plant::new(PlantParams { eps: 1.0, ..Default::default() }).unwrap_err();
+        assert_eq!(e.name, "eps");
+        assert!(e.to_string().contains("(0, 1)"), "{e}");
+        let mut p = PlantParams::default();
+        p.exo.n_freq = 9;
+        assert_eq!(Plant::new(p).unwrap_err().name, "n_freq");
+        let mut p = PlantParams::default();
+        p.exo.omega[0] = f64::NAN;
+        assert_eq!(Plant::new(p).unwrap_err().name, "omega[1]");
+        let mut p = PlantParams::default();
+        p.exo.amp[0] = -1.0;
+        assert_eq!(Plant::new(p).unwrap_err().name, "amp[1]");
+    }
+}
