@@ -25,7 +25,14 @@ impl ClosedLoop {
         let mut state = vec![0.0; N_STATES];
         plant.initial_state(&mut state[..Plant::N_STATES]);
         ctrl.initial_state(&mut state[Plant::N_STATES..]);
-        ClosedLoop { plant, ctrl, r, state, t: 0.0, solver: Dopri5::new(N_STATES, tol, tol) }
+        ClosedLoop {
+            plant,
+            ctrl,
+            r,
+            state,
+            t: 0.0,
+            solver: Dopri5::new(N_STATES, tol, tol),
+        }
     }
 
     /// The right-hand side of the loop; returns the controller's signals.
@@ -71,7 +78,11 @@ mod tests {
     use crate::plant::{Exosystem, PlantParams};
 
     fn run(exo: Exosystem, cp: ControllerParams, t_end: f64) -> (ClosedLoop, f64) {
-        let plant = Plant::new(PlantParams { exo, ..Default::default() }).unwrap();
+        let plant = Plant::new(PlantParams {
+            exo,
+            ..Default::default()
+        })
+        .unwrap();
         let (ctrl, w) = Controller::new(cp, 0.5).unwrap();
         assert!(w.is_empty());
         let mut cl = ClosedLoop::new(plant, ctrl, 0.5, 1e-9);
@@ -95,7 +106,11 @@ mod tests {
 
     #[test]
     fn case2_tracks_reference_by_400s() {
-        let (cl, max_abs) = run(Exosystem::paper_case2(), ControllerParams::paper_case2(), 400.0);
+        let (cl, max_abs) = run(
+            Exosystem::paper_case2(),
+            ControllerParams::paper_case2(),
+            400.0,
+        );
         let e = (cl.x()[2] - 0.5).abs();
         assert!(e < 1e-3, "|y - r| at 400 s = {e:e}");
         assert!(max_abs < 100.0, "a state grew to {max_abs}");

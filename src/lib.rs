@@ -25,14 +25,26 @@ pub struct ParamError {
 }
 
 impl ParamError {
-    pub fn new(name: impl Into<String>, value: impl core::fmt::Display, allowed: impl Into<String>) -> Self {
-        ParamError { name: name.into(), value: value.to_string(), allowed: allowed.into() }
+    pub fn new(
+        name: impl Into<String>,
+        value: impl core::fmt::Display,
+        allowed: impl Into<String>,
+    ) -> Self {
+        ParamError {
+            name: name.into(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
     }
 }
 
 impl core::fmt::Display for ParamError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        write!(f, "{} = {} is not allowed: {}", self.name, self.value, self.allowed)
+        write!(
+            f,
+            "{} = {} is not allowed: {}",
+            self.name, self.value, self.allowed
+        )
     }
 }
 
@@ -46,13 +58,25 @@ pub fn gamma(eps: f64, x3: f64) -> f64 {
 }
 
 /// Check a frequency list: `n_freq` in 0..=MAX_FREQ and every used omega finite and >= 0.
-pub(crate) fn check_freqs(n_freq: usize, omega: &[f64; MAX_FREQ], prefix: &str) -> Result<(), ParamError> {
+pub(crate) fn check_freqs(
+    n_freq: usize,
+    omega: &[f64; MAX_FREQ],
+    prefix: &str,
+) -> Result<(), ParamError> {
     if n_freq > MAX_FREQ {
-        return Err(ParamError::new(format!("{prefix}n_freq"), n_freq, format!("an integer in 0..{MAX_FREQ}")));
+        return Err(ParamError::new(
+            format!("{prefix}n_freq"),
+            n_freq,
+            format!("an integer in 0..{MAX_FREQ}"),
+        ));
     }
     for (i, w) in omega.iter().enumerate().take(n_freq) {
         if !w.is_finite() || *w < 0.0 {
-            return Err(ParamError::new(format!("{prefix}omega[{}]", i + 1), w, "a finite frequency >= 0"));
+            return Err(ParamError::new(
+                format!("{prefix}omega[{}]", i + 1),
+                w,
+                "a finite frequency >= 0",
+            ));
         }
     }
     Ok(())

@@ -23,7 +23,13 @@ impl Default for Exosystem {
         let mut amp = [0.0; MAX_FREQ];
         omega[0] = 2.0;
         amp[0] = 0.02;
-        Exosystem { bias: 0.0, n_freq: 1, omega, amp, phase: [0.0; MAX_FREQ] }
+        Exosystem {
+            bias: 0.0,
+            n_freq: 1,
+            omega,
+            amp,
+            phase: [0.0; MAX_FREQ],
+        }
     }
 }
 
@@ -47,10 +53,18 @@ impl Exosystem {
         }
         for i in 0..self.n_freq {
             if !self.amp[i].is_finite() || self.amp[i] < 0.0 {
-                return Err(ParamError::new(format!("amp[{}]", i + 1), self.amp[i], "a finite amplitude >= 0"));
+                return Err(ParamError::new(
+                    format!("amp[{}]", i + 1),
+                    self.amp[i],
+                    "a finite amplitude >= 0",
+                ));
             }
             if !self.phase[i].is_finite() {
-                return Err(ParamError::new(format!("phase[{}]", i + 1), self.phase[i], "a finite phase in rad"));
+                return Err(ParamError::new(
+                    format!("phase[{}]", i + 1),
+                    self.phase[i],
+                    "a finite phase in rad",
+                ));
             }
         }
         Ok(())
@@ -87,7 +101,10 @@ impl Exosystem {
 
     /// The closed form bias + sum amp_i sin(omega_i t + phase_i), for tests.
     pub fn closed_form(&self, t: f64) -> f64 {
-        (0..self.n_freq).map(|i| self.amp[i] * (self.omega[i] * t + self.phase[i]).sin()).sum::<f64>() + self.bias
+        (0..self.n_freq)
+            .map(|i| self.amp[i] * (self.omega[i] * t + self.phase[i]).sin())
+            .sum::<f64>()
+            + self.bias
     }
 }
 
@@ -102,7 +119,11 @@ pub struct PlantParams {
 impl Default for PlantParams {
     /// The paper's Section 4: eps = 0.2, x0 = 0, case 1 disturbance.
     fn default() -> Self {
-        PlantParams { eps: 0.2, x0: [0.0; 4], exo: Exosystem::default() }
+        PlantParams {
+            eps: 0.2,
+            x0: [0.0; 4],
+            exo: Exosystem::default(),
+        }
     }
 }
 
@@ -118,11 +139,19 @@ impl Plant {
     /// Validate the parameters (eps in (0, 1), exosystem as in [`Exosystem::validate`]).
     pub fn new(p: PlantParams) -> Result<Self, ParamError> {
         if !(p.eps > 0.0 && p.eps < 1.0) {
-            return Err(ParamError::new("eps", p.eps, "the open interval (0, 1) (paper, after eq. RTACmodel4)"));
+            return Err(ParamError::new(
+                "eps",
+                p.eps,
+                "the open interval (0, 1) (paper, after eq. RTACmodel4)",
+            ));
         }
         for (i, v) in p.x0.iter().enumerate() {
             if !v.is_finite() {
-                return Err(ParamError::new(format!("x0[{}]", i + 1), v, "a finite number"));
+                return Err(ParamError::new(
+                    format!("x0[{}]", i + 1),
+                    v,
+                    "a finite number",
+                ));
             }
         }
         p.exo.validate()?;
@@ -143,7 +172,9 @@ impl Plant {
     pub fn derivatives(&self, x: &[f64], u: f64, f_ext: f64, dx: &mut [f64]) {
         let f_d = self.disturbance(x, f_ext);
         cart_derivatives(self.p.eps, x, u, f_d, dx);
-        self.p.exo.derivatives(&x[4..Self::N_STATES], &mut dx[4..Self::N_STATES]);
+        self.p
+            .exo
+            .derivatives(&x[4..Self::N_STATES], &mut dx[4..Self::N_STATES]);
     }
 }
 
@@ -190,7 +221,12 @@ mod tests {
     fn eps_zero_limit_is_a_forced_harmonic_oscillator() {
         // With eps = 0 (outside the FMU's range, but the equations allow it), x1'' + x1 = F_d.
         // F_d = A sin(w t), x(0) = 0: x1 = A/(1-w^2) (sin wt - w sin t).
-        let plant = Plant { p: PlantParams { eps: 0.0, ..Default::default() } };
+        let plant = Plant {
+            p: PlantParams {
+                eps: 0.0,
+                ..Default::default()
+            },
+        };
         let mut x = [0.0; Plant::N_STATES];
         plant.initial_state(&mut x);
         let mut s = Dopri5::new(x.len(), 1e-12, 1e-14);
@@ -213,7 +249,11 @@ mod tests {
 
     #[test]
     fn parameters_are_checked_with_names() {
-        let e = Plant::new(PlantParams { eps: 1.0, ..Default::default() }).unwrap_err();
+        let e = Plant::new(PlantParams {
+            eps: 1.0,
+            ..Default::default()
+        })
+        .unwrap_err();
         assert_eq!(e.name, "eps");
         assert!(e.to_string().contains("(0, 1)"), "{e}");
         let mut p = PlantParams::default();

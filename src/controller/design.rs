@@ -31,7 +31,11 @@ pub struct Design {
 }
 
 fn positive(name: &str, v: f64) -> Result<(), ParamError> {
-    if v.is_finite() && v > 0.0 { Ok(()) } else { Err(ParamError::new(name, v, "a finite number > 0")) }
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(ParamError::new(name, v, "a finite number > 0"))
+    }
 }
 
 impl Design {
@@ -47,19 +51,31 @@ impl Design {
         positive("l2", p.l2)?;
         for (i, k) in p.k.iter().enumerate() {
             if !k.is_finite() {
-                return Err(ParamError::new(format!("K[{}]", i + 1), k, "a finite number"));
+                return Err(ParamError::new(
+                    format!("K[{}]", i + 1),
+                    k,
+                    "a finite number",
+                ));
             }
         }
         let half_pi = core::f64::consts::FRAC_PI_2;
         if !(r.abs() < half_pi) {
-            return Err(ParamError::new("r", r, format!("|r| < pi/2 = {half_pi:.6} (Section 2)")));
+            return Err(ParamError::new(
+                "r",
+                r,
+                format!("|r| < pi/2 = {half_pi:.6} (Section 2)"),
+            ));
         }
         check_freqs(p.n_freq, &p.omega, "")?;
         for i in 0..p.n_freq {
             let w = p.omega[i];
             let name = format!("omega[{}]", i + 1);
             if w <= 0.0 {
-                return Err(ParamError::new(name, w, "> 0 (the 0 eigenvalue is already the integrator of S_a)"));
+                return Err(ParamError::new(
+                    name,
+                    w,
+                    "> 0 (the 0 eigenvalue is already the integrator of S_a)",
+                ));
             }
             if (w - 1.0).abs() < 1e-6 {
                 return Err(ParamError::new(
@@ -70,7 +86,11 @@ impl Design {
             }
             for j in 0..i {
                 if (p.omega[j] - w).abs() < 1e-9 * w.max(1.0) {
-                    return Err(ParamError::new(name, w, format!("distinct from omega[{}] = {}", j + 1, p.omega[j])));
+                    return Err(ParamError::new(
+                        name,
+                        w,
+                        format!("distinct from omega[{}] = {}", j + 1, p.omega[j]),
+                    ));
                 }
             }
         }
@@ -98,17 +118,32 @@ impl Design {
         }
         let l3 = l1.map(|v| -v / a);
         // L2 = -(1/a) C - B - (1/a) H - K with C = e3, B = e4, H = [0, eps, 0, 1].
-        let l2 = [-k[0], -eps / a - k[1], -1.0 / a - k[2], -1.0 - 1.0 / a - k[3]];
+        let l2 = [
+            -k[0],
+            -eps / a - k[1],
+            -1.0 / a - k[2],
+            -1.0 - 1.0 / a - k[3],
+        ];
         let am = DMatrix::from_fn(4, 4, |i, j| a_mat[i][j]);
         let max_re_a = max_real_eig(&am);
         if !(max_re_a < 0.0) {
             return Err(ParamError::new(
                 "K",
                 format!("{k:?}"),
-                format!("gains making A = A0 + B K^T + eps D (C + aB)^T Hurwitz; max Re eig(A) = {max_re_a:.6}"),
+                format!(
+                    "gains making A = A0 + B K^T + eps D (C + aB)^T Hurwitz; max Re eig(A) = {max_re_a:.6}"
+                ),
             ));
         }
-        let d = Design { p, a_mat, l1, l2, l3, max_re_a, max_re_aa: 0.0 };
+        let d = Design {
+            p,
+            a_mat,
+            l1,
+            l2,
+            l3,
+            max_re_a,
+            max_re_aa: 0.0,
+        };
         let max_re_aa = max_real_eig(&d.a_a());
         if !(max_re_aa < 0.0) {
             return Err(ParamError::new(
@@ -147,7 +182,10 @@ impl Design {
     /// The eigenvalues of A, as (re, im) pairs.
     pub fn eig_a(&self) -> Vec<(f64, f64)> {
         let am = DMatrix::from_fn(4, 4, |i, j| self.a_mat[i][j]);
-        am.complex_eigenvalues().iter().map(|c| (c.re, c.im)).collect()
+        am.complex_eigenvalues()
+            .iter()
+            .map(|c| (c.re, c.im))
+            .collect()
     }
 }
 
@@ -155,7 +193,10 @@ fn max_real_eig(m: &DMatrix<f64>) -> f64 {
     if m.iter().any(|v| !v.is_finite()) {
         return f64::NAN;
     }
-    m.complex_eigenvalues().iter().map(|c| c.re).fold(f64::NEG_INFINITY, f64::max)
+    m.complex_eigenvalues()
+        .iter()
+        .map(|c| c.re)
+        .fold(f64::NEG_INFINITY, f64::max)
 }
 
 #[cfg(test)]
@@ -172,9 +213,17 @@ mod tests {
         assert!((d.max_re_a - -0.0099980).abs() < 1e-6, "{}", d.max_re_a);
         let mut e = d.eig_a();
         e.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-        let want = [(-1.0, 0.0), (-0.9800041, 0.0), (-0.0099980, -1.0101010), (-0.0099980, 1.0101010)];
+        let want = [
+            (-1.0, 0.0),
+            (-0.9800041, 0.0),
+            (-0.0099980, -1.0101010),
+            (-0.0099980, 1.0101010),
+        ];
         for (g, w) in e.iter().zip(want) {
-            assert!((g.0 - w.0).abs() < 1e-6 && (g.1 - w.1).abs() < 1e-6, "{e:?}");
+            assert!(
+                (g.0 - w.0).abs() < 1e-6 && (g.1 - w.1).abs() < 1e-6,
+                "{e:?}"
+            );
         }
     }
 
@@ -190,16 +239,27 @@ mod tests {
     #[test]
     fn a_a_max_real_part_matches_notes_item_4() {
         let d1 = design(ControllerParams::default());
-        assert!((d1.max_re_aa - -0.018618).abs() < 1e-6, "case 1: {}", d1.max_re_aa);
+        assert!(
+            (d1.max_re_aa - -0.018618).abs() < 1e-6,
+            "case 1: {}",
+            d1.max_re_aa
+        );
         let d2 = design(ControllerParams::paper_case2());
-        assert!((d2.max_re_aa - -0.008376).abs() < 1e-6, "case 2: {}", d2.max_re_aa);
+        assert!(
+            (d2.max_re_aa - -0.008376).abs() < 1e-6,
+            "case 2: {}",
+            d2.max_re_aa
+        );
     }
 
     #[test]
     fn corrected_l2_keeps_a_a_stable_for_a_below_1() {
         // NOTES.md item 1: only L2 = ... - K (not - K/a) keeps A_a Hurwitz for a = 0.25, 0.5.
         for a in [0.25, 0.5, 2.0] {
-            let p = ControllerParams { a, ..Default::default() };
+            let p = ControllerParams {
+                a,
+                ..Default::default()
+            };
             let (d, _) = Design::new(p, 0.5).unwrap();
             assert!(d.max_re_aa < 0.0, "a = {a}: {}", d.max_re_aa);
         }
@@ -216,7 +276,14 @@ mod tests {
 
     #[test]
     fn bad_parameters_are_named() {
-        let e = Design::new(ControllerParams { a: 0.0, ..Default::default() }, 0.5).unwrap_err();
+        let e = Design::new(
+            ControllerParams {
+                a: 0.0,
+                ..Default::default()
+            },
+            0.5,
+        )
+        .unwrap_err();
         assert_eq!(e.name, "a");
         let e = Design::new(ControllerParams::default(), 1.6).unwrap_err();
         assert_eq!(e.name, "r");
@@ -224,13 +291,23 @@ mod tests {
         p.omega[1] = 2.0;
         let e = Design::new(p, 0.5).unwrap_err();
         assert!(e.allowed.contains("distinct"), "{e}");
-        let e = Design::new(ControllerParams { k: [0.0, 0.0, 1.0, 1.0], ..Default::default() }, 0.5).unwrap_err();
+        let e = Design::new(
+            ControllerParams {
+                k: [0.0, 0.0, 1.0, 1.0],
+                ..Default::default()
+            },
+            0.5,
+        )
+        .unwrap_err();
         assert!(e.allowed.contains("max Re eig(A)"), "{e}");
     }
 
     #[test]
     fn explicit_b_above_bound_warns_with_the_bound() {
-        let p = ControllerParams { b: Some(1.5), ..Default::default() };
+        let p = ControllerParams {
+            b: Some(1.5),
+            ..Default::default()
+        };
         let (_, w) = Design::new(p, 0.5).unwrap();
         assert_eq!(w.len(), 1);
         assert!(w[0].contains("2(1 - 2|r|/pi) = 1"), "{}", w[0]);

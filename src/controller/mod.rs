@@ -40,7 +40,16 @@ impl Default for ControllerParams {
         let eps = 0.2;
         let mut omega = [0.0; MAX_FREQ];
         omega[0] = 2.0;
-        ControllerParams { eps, a: 1.0, k: [0.0, -eps, -1.0, -2.0], l1: 10.0, l2: 10.0, b: None, n_freq: 1, omega }
+        ControllerParams {
+            eps,
+            a: 1.0,
+            k: [0.0, -eps, -1.0, -2.0],
+            l1: 10.0,
+            l2: 10.0,
+            b: None,
+            n_freq: 1,
+            omega,
+        }
     }
 }
 
@@ -107,7 +116,16 @@ impl Controller {
         let v_s = secondary_controller::v_s(p, b, &x_s, x, r);
         let kx: f64 = p.k.iter().zip(x).map(|(k, x)| k * x).sum();
         let u = kx + v_p + v_s + gamma(p.eps, x[2]) * f_d_hat;
-        Signals { u, f_d_hat, e_p, v_p, v_s, b, x_p, x_s }
+        Signals {
+            u,
+            f_d_hat,
+            e_p,
+            v_p,
+            v_s,
+            b,
+            x_p,
+            x_s,
+        }
     }
 
     /// The controller's state derivative with the plant state x and reference r held.

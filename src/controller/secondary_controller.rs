@@ -17,7 +17,8 @@ pub fn v_s(p: &ControllerParams, b: f64, s: &[f64; 4], x: &[f64; 4], r: f64) -> 
     let x3p = s[2] + b * s[1].atan();
     let x4p = x3p + s[3] + psi;
     let s2d = s2_dot(eps, p.a, s, x, r);
-    let psi_dot = -2.0 * b * s[1] * f * s2d / (q * q) + b * (-s[1] + eps * (s[2] + r).cos() * s[3]) / q;
+    let psi_dot =
+        -2.0 * b * s[1] * f * s2d / (q * q) + b * (-s[1] + eps * (s[2] + r).cos() * s[3]) / q;
     let ks: f64 = p.k.iter().zip(s).map(|(k, s)| k * s).sum();
     x3p - 2.0 * x4p - ks - psi_dot
 }

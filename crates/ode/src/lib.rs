@@ -21,7 +21,9 @@ impl Failure {
     /// The last time at which the state is known to be valid.
     pub fn last_good_time(&self) -> f64 {
         match *self {
-            Failure::RhsFailed { t } | Failure::StepTooSmall { t, .. } | Failure::TooManySteps { t } => t,
+            Failure::RhsFailed { t }
+            | Failure::StepTooSmall { t, .. }
+            | Failure::TooManySteps { t } => t,
         }
     }
 }
@@ -29,11 +31,19 @@ impl Failure {
 impl core::fmt::Display for Failure {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match *self {
-            Failure::RhsFailed { t } => write!(f, "the model's right-hand side is not finite near t = {t}"),
-            Failure::StepTooSmall { t, h } => {
-                write!(f, "step size {h:e} at t = {t} is below the time resolution (stiff or diverging model)")
+            Failure::RhsFailed { t } => {
+                write!(f, "the model's right-hand side is not finite near t = {t}")
             }
-            Failure::TooManySteps { t } => write!(f, "more than the allowed internal steps, stopped at t = {t}"),
+            Failure::StepTooSmall { t, h } => {
+                write!(
+                    f,
+                    "step size {h:e} at t = {t} is below the time resolution (stiff or diverging model)"
+                )
+            }
+            Failure::TooManySteps { t } => write!(
+                f,
+                "more than the allowed internal steps, stopped at t = {t}"
+            ),
         }
     }
 }
@@ -144,7 +154,18 @@ impl Dopri5 {
         let mut h = if self.h_next > 0.0 {
             self.h_next
         } else {
-            initial_step(&mut f, t, y, k1, k2, yt, self.rtol, self.atol, span, &mut self.stats)
+            initial_step(
+                &mut f,
+                t,
+                y,
+                k1,
+                k2,
+                yt,
+                self.rtol,
+                self.atol,
+                span,
+                &mut self.stats,
+            )
         };
         let mut steps = 0u64;
         let mut reject_streak = false;
@@ -177,18 +198,26 @@ impl Dopri5 {
             }
             let ok5 = ok4 && eval(&mut f, t + C5 * hs, yt, k5, &mut self.stats);
             for i in 0..n {
-                yt[i] = y[i] + hs * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+                yt[i] = y[i]
+                    + hs * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
             }
             let t_new = if last { t1 } else { t + hs };
             let ok6 = ok5 && eval(&mut f, t_new, yt, k6, &mut self.stats);
             for i in 0..n {
-                y1[i] = y[i] + hs * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+                y1[i] = y[i]
+                    + hs * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
             }
             let ok7 = ok6 && eval(&mut f, t_new, y1, k7, &mut self.stats);
             let err = if ok7 {
                 let mut acc = 0.0;
                 for i in 0..n {
-                    let e = hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                    let e = hs
+                        * (E1 * k1[i]
+                            + E3 * k3[i]
+                            + E4 * k4[i]
+                            + E5 * k5[i]
+                            + E6 * k6[i]
+                            + E7 * k7[i]);
                     let sc = self.atol + self.rtol * y[i].abs().max(y1[i].abs());
                     acc += (e / sc) * (e / sc);
                 }
@@ -219,7 +248,11 @@ impl Dopri5 {
             } else {
                 self.stats.rejected += 1;
                 reject_streak = true;
-                let shrink = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.2, 1.0) } else { 0.1 };
+                let shrink = if err.is_finite() {
+                    (0.9 * err.powf(-0.2)).clamp(0.2, 1.0)
+                } else {
+                    0.1
+                };
                 h = hs * shrink;
                 if !err.is_finite() && hs < 1e-12 * span.max(t.abs()) {
                     return Err(Failure::RhsFailed { t });
@@ -257,8 +290,18 @@ where
     let n = y.len() as f64;
     let sc = |yi: f64| atol + rtol * yi.abs();
     let d0 = (y.iter().map(|&v| (v / sc(v)).powi(2)).sum::<f64>() / n).sqrt();
-    let d1 = (y.iter().zip(f0).map(|(&v, &d)| (d / sc(v)).powi(2)).sum::<f64>() / n).sqrt();
-    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    let d1 = (y
+        .iter()
+        .zip(f0)
+        .map(|(&v, &d)| (d / sc(v)).powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
     let h0 = h0.min(span);
     for i in 0..y.len() {
         y1[i] = y[i] + h0 * f0[i];
@@ -266,10 +309,19 @@ where
     if !eval(f, t + h0, y1, f1, stats) {
         return h0 * 1e-3;
     }
-    let d2 = (y.iter().zip(f1.iter().zip(f0)).map(|(&v, (&a, &b))| ((a - b) / sc(v)).powi(2)).sum::<f64>() / n)
+    let d2 = (y
+        .iter()
+        .zip(f1.iter().zip(f0))
+        .map(|(&v, (&a, &b))| ((a - b) / sc(v)).powi(2))
+        .sum::<f64>()
+        / n)
         .sqrt()
         / h0;
-    let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+    let h1 = if d1.max(d2) <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(0.2)
+    };
     (100.0 * h0).min(h1).min(span.max(h0))
 }
 
@@ -288,7 +340,11 @@ mod tests {
         let mut s = Dopri5::new(2, 1e-10, 1e-12);
         let mut y = [0.0, 1.0];
         s.integrate(oscillator, 0.0, 100.0, &mut y).unwrap();
-        assert!((y[0] - 100f64.sin()).abs() < 1e-8, "{}", y[0] - 100f64.sin());
+        assert!(
+            (y[0] - 100f64.sin()).abs() < 1e-8,
+            "{}",
+            y[0] - 100f64.sin()
+        );
         assert!((y[1] - 100f64.cos()).abs() < 1e-8);
     }
 

@@ -1,0 +1,794 @@
+//! The exported C functions: every fmi2* function of both interfaces with the exact
+//! signature of the standard's headers (checked below against fmi-sys' typedefs). Each
+//! one checks its handle and pointers, asks the state table, catches panics and calls a
+//! safe method of [`Instance`].
+#![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
+
+use crate::instance::{FmuType, Instance, Status, StatusKind};
+use crate::logging::Logger;
+use crate::model::Factory;
+use crate::state_machine::Call;
+use crate::sys::*;
+use core::ffi::{CStr, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+unsafe extern "Rust" {
+    /// Defined by the FMU crate with `fmi2_export::bind_model!`.
+    safe fn bound_model_factory() -> &'static dyn Factory;
+}
+
+const ERROR: fmi2Status = fmi2Status_fmi2Error;
+
+fn panic_text(p: &(dyn core::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        format!("panic: {s}")
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        format!("panic: {s}")
+    } else {
+        "panic".to_string()
+    }
+}
+
+/// The guard every instance function goes through.
+fn guarded(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
+    // SAFETY: from_handle only dereferences handles that carry our magic number.
+    let Some(inst) = (unsafe { Instance::from_handle(c) }) else {
+        return ERROR;
+    };
+    let ptr: *mut Instance = inst;
+    match catch_unwind(AssertUnwindSafe(|| match inst.enter(call) {
+        Ok(()) => f(inst),
+        Err(s) => s,
+    })) {
+        Ok(s) => s.raw(),
+        Err(p) => {
+            // SAFETY: the instance outlives the call; the closure that held the borrow is gone.
+            let inst = unsafe { &mut *ptr };
+            inst.panicked(call, &panic_text(p.as_ref())).raw()
+        }
+    }
+}
+
+/// A slice from a C array; (NULL, 0) is the empty slice, (NULL, n > 0) an error.
+unsafe fn arr<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() || (p as usize) % core::mem::align_of::<T>() != 0 {
+        None
+    } else {
+        // SAFETY: the importer promises n valid elements at p.
+        Some(unsafe { core::slice::from_raw_parts(p, n) })
+    }
+}
+
+unsafe fn arr_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() || (p as usize) % core::mem::align_of::<T>() != 0 {
+        None
+    } else {
+        // SAFETY: the importer promises n writable elements at p.
+        Some(unsafe { core::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+fn null_arg(inst: &mut Instance, call: Call, what: &str, n: usize) -> Status {
+    inst.report(
+        Status::Error,
+        &format!(
+            "{}: argument {what} is NULL (or misaligned) with length {n}",
+            call.name()
+        ),
+    )
+}
+
+unsafe fn opt_str<'a>(p: fmi2String) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: a NUL-terminated string from the importer.
+        unsafe { CStr::from_ptr(p) }.to_str().ok()
+    }
+}
+
+// ---- functions without an instance ------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null()
+            || (functions as usize) % core::mem::align_of::<fmi2CallbackFunctions>() != 0
+        {
+            eprintln!(
+                "fmi2Instantiate: the callback functions pointer is NULL; no instance created"
+            );
+            return core::ptr::null_mut();
+        }
+        // Copied: the struct is only valid during this call (FMI 2.0 section 2.1.5).
+        // SAFETY: checked non-NULL and aligned above.
+        let callbacks = unsafe { *functions };
+        if callbacks.logger.is_none() {
+            eprintln!(
+                "fmi2Instantiate: functions->logger is NULL; no instance created (FMI 2.0 section 2.1.5)"
+            );
+            return core::ptr::null_mut();
+        }
+        // SAFETY: NUL-terminated strings from the importer, or NULL.
+        let name = unsafe { opt_str(instanceName) };
+        let log = Logger::new(callbacks, name.unwrap_or("?"), loggingOn != 0);
+        let fail = |log: Logger, msg: &str| {
+            log.log(
+                fmi2Status_fmi2Error,
+                crate::logging::Category::Error,
+                &format!("fmi2Instantiate: {msg}"),
+            );
+            core::ptr::null_mut()
+        };
+        let Some(name) = name.filter(|n| !n.is_empty()) else {
+            return fail(log, "instanceName is NULL, empty or not UTF-8");
+        };
+        let ty = match fmuType {
+            fmi2Type_fmi2ModelExchange => FmuType::ModelExchange,
+            fmi2Type_fmi2CoSimulation => FmuType::CoSimulation,
+            t => {
+                return fail(
+                    log,
+                    &format!(
+                        "fmuType {t} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                    ),
+                );
+            }
+        };
+        // SAFETY: as above.
+        let Some(guid) = (unsafe { opt_str(fmuGUID) }) else {
+            return fail(log, "fmuGUID is NULL");
+        };
+        // SAFETY: as above.
+        let loc = unsafe { opt_str(fmuResourceLocation) };
+        match Instance::new(
+            bound_model_factory(),
+            name,
+            ty,
+            guid,
+            loc,
+            log,
+            visible != 0,
+        ) {
+            Ok(inst) => Box::into_raw(inst) as fmi2Component,
+            Err((log, msg)) => fail(log, &msg),
+        }
+    }));
+    r.unwrap_or_else(|p| {
+        eprintln!(
+            "fmi2Instantiate: internal error ({}); no instance created",
+            panic_text(p.as_ref())
+        );
+        core::ptr::null_mut()
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    // SAFETY: checked by magic; the instance is ours.
+    let Some(inst) = (unsafe { Instance::from_handle(c) }) else {
+        return;
+    };
+    inst.invalidate();
+    // SAFETY: created by Box::into_raw in fmi2Instantiate and freed only here (the magic
+    // is cleared, so a second free is refused above).
+    let b = unsafe { Box::from_raw(c as *mut Instance) };
+    let _ = catch_unwind(AssertUnwindSafe(move || drop(b)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    guarded(c, Call::SetDebugLogging, |inst| {
+        // SAFETY: importer-provided array of strings.
+        let Some(cats) = (unsafe { arr(categories, nCategories) }) else {
+            return null_arg(inst, Call::SetDebugLogging, "categories", nCategories);
+        };
+        let mut names = Vec::with_capacity(cats.len());
+        for p in cats {
+            // SAFETY: each entry is a NUL-terminated string or NULL.
+            match unsafe { opt_str(*p) } {
+                Some(s) => names.push(s),
+                None => return null_arg(inst, Call::SetDebugLogging, "categories[i]", 1),
+            }
+        }
+        inst.set_debug_logging(loggingOn != 0, &names)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    guarded(c, Call::SetupExperiment, |inst| {
+        inst.setup_experiment(
+            (toleranceDefined != 0).then_some(tolerance),
+            startTime,
+            (stopTimeDefined != 0).then_some(stopTime),
+        )
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    guarded(
+        c,
+        Call::EnterInitializationMode,
+        Instance::enter_initialization_mode,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    guarded(
+        c,
+        Call::ExitInitializationMode,
+        Instance::exit_initialization_mode,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::Terminate, Instance::terminate)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::Reset, Instance::reset)
+}
+
+fn get_values<T>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    f: fn(&mut Instance, &[u32], &mut [T]) -> Status,
+) -> fmi2Status {
+    guarded(c, call, |inst| {
+        // SAFETY: importer-provided arrays of nvr elements.
+        let (Some(vrs), Some(out)) = (unsafe { arr(vr, nvr) }, unsafe { arr_mut(value, nvr) })
+        else {
+            return null_arg(inst, call, "vr or value", nvr);
+        };
+        f(inst, vrs, out)
+    })
+}
+
+fn set_values<T>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    f: fn(&mut Instance, &[u32], &[T]) -> Status,
+) -> fmi2Status {
+    guarded(c, call, |inst| {
+        // SAFETY: importer-provided arrays of nvr elements.
+        let (Some(vrs), Some(vals)) = (unsafe { arr(vr, nvr) }, unsafe { arr(value, nvr) }) else {
+            return null_arg(inst, call, "vr or value", nvr);
+        };
+        f(inst, vrs, vals)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    get_values(c, Call::GetReal, vr, nvr, value, Instance::get_real)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    get_values(c, Call::GetInteger, vr, nvr, value, Instance::get_integer)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    get_values(c, Call::GetBoolean, vr, nvr, value, Instance::get_boolean)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    guarded(c, Call::GetString, |inst| {
+        // SAFETY: importer-provided arrays of nvr elements.
+        let (Some(vrs), Some(_)) = (unsafe { arr(vr, nvr) }, unsafe { arr_mut(value, nvr) }) else {
+            return null_arg(inst, Call::GetString, "vr or value", nvr);
+        };
+        inst.get_string(vrs)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    set_values(c, Call::SetReal, vr, nvr, value, Instance::set_real)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    set_values(c, Call::SetInteger, vr, nvr, value, Instance::set_integer)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    set_values(c, Call::SetBoolean, vr, nvr, value, Instance::set_boolean)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    guarded(c, Call::SetString, |inst| {
+        // SAFETY: importer-provided arrays of nvr elements.
+        let (Some(vrs), Some(_)) = (unsafe { arr(vr, nvr) }, unsafe { arr(value, nvr) }) else {
+            return null_arg(inst, Call::SetString, "vr or value", nvr);
+        };
+        inst.set_string(vrs)
+    })
+}
+
+// ---- optional capabilities this layer does not implement (the XML says false) -------
+
+const NO_STATE: &str = "canGetAndSetFMUstate=\"false\"";
+const NO_SERIAL: &str = "canSerializeFMUstate=\"false\"";
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::GetFMUstate, |i| {
+        i.unsupported(Call::GetFMUstate, NO_STATE)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _s: fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::SetFMUstate, |i| {
+        i.unsupported(Call::SetFMUstate, NO_STATE)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::FreeFMUstate, |i| {
+        i.unsupported(Call::FreeFMUstate, NO_STATE)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    _s: fmi2FMUstate,
+    _n: *mut usize,
+) -> fmi2Status {
+    guarded(c, Call::SerializedFMUstateSize, |i| {
+        i.unsupported(Call::SerializedFMUstateSize, NO_SERIAL)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    _s: fmi2FMUstate,
+    _b: *mut fmi2Byte,
+    _n: usize,
+) -> fmi2Status {
+    guarded(c, Call::SerializeFMUstate, |i| {
+        i.unsupported(Call::SerializeFMUstate, NO_SERIAL)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    _b: *const fmi2Byte,
+    _n: usize,
+    _s: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guarded(c, Call::DeSerializeFMUstate, |i| {
+        i.unsupported(Call::DeSerializeFMUstate, NO_SERIAL)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vu: *const fmi2ValueReference,
+    _nu: usize,
+    _vk: *const fmi2ValueReference,
+    _nk: usize,
+    _dk: *const fmi2Real,
+    _du: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, Call::GetDirectionalDerivative, |i| {
+        i.unsupported(
+            Call::GetDirectionalDerivative,
+            "providesDirectionalDerivative=\"false\"",
+        )
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    guarded(c, Call::SetRealInputDerivatives, |i| {
+        i.unsupported(
+            Call::SetRealInputDerivatives,
+            "canInterpolateInputs=\"false\"",
+        )
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, Call::GetRealOutputDerivatives, |i| {
+        i.unsupported(
+            Call::GetRealOutputDerivatives,
+            "maxOutputDerivativeOrder=\"0\"",
+        )
+    })
+}
+
+// ---- Co-Simulation ------------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, Call::DoStep, |inst| {
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // Only legal while a step is in progress, which never happens: the table refuses it.
+    guarded(c, Call::CancelStep, |_| Status::Ok)
+}
+
+fn status_value<T>(
+    c: fmi2Component,
+    call: Call,
+    s: fmi2StatusKind,
+    value: *mut T,
+    f: impl FnOnce(&mut Instance, StatusKind, &mut T) -> Status,
+) -> fmi2Status {
+    guarded(c, call, |inst| {
+        // SAFETY: importer-provided pointer to one value.
+        let Some(out) = (unsafe { arr_mut(value, 1) }).and_then(|v| v.first_mut()) else {
+            return null_arg(inst, call, "value", 1);
+        };
+        f(inst, StatusKind::from_raw(s), out)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    status_value(c, Call::GetStatus, s, value, |i, k, _| {
+        i.get_other_status(Call::GetStatus, k)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    status_value(c, Call::GetRealStatus, s, value, |i, k, out| {
+        i.get_real_status(k, out)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    status_value(c, Call::GetIntegerStatus, s, value, |i, k, _| {
+        i.get_other_status(Call::GetIntegerStatus, k)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    status_value(c, Call::GetBooleanStatus, s, value, |i, k, out| {
+        i.get_boolean_status(k, out)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    status_value(c, Call::GetStringStatus, s, value, |i, k, _| {
+        i.get_other_status(Call::GetStringStatus, k)
+    })
+}
+
+// ---- Model Exchange -----------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::EnterEventMode, Instance::enter_event_mode)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    fmi2eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    guarded(c, Call::NewDiscreteStates, |inst| {
+        // SAFETY: importer-provided pointer to one struct.
+        let Some(info) = (unsafe { arr_mut(fmi2eventInfo, 1) }).and_then(|v| v.first_mut()) else {
+            return null_arg(inst, Call::NewDiscreteStates, "eventInfo", 1);
+        };
+        // No events: nothing discrete, no time events.
+        *info = fmi2EventInfo::default();
+        Status::Ok
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    guarded(
+        c,
+        Call::EnterContinuousTimeMode,
+        Instance::enter_continuous_time_mode,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, Call::CompletedIntegratorStep, |inst| {
+        // SAFETY: importer-provided pointers to one value each.
+        let e = unsafe { arr_mut(enterEventMode, 1) }.and_then(|v| v.first_mut());
+        let t = unsafe { arr_mut(terminateSimulation, 1) }.and_then(|v| v.first_mut());
+        let (Some(e), Some(t)) = (e, t) else {
+            return null_arg(
+                inst,
+                Call::CompletedIntegratorStep,
+                "enterEventMode or terminateSimulation",
+                1,
+            );
+        };
+        *e = fmi2False as fmi2Boolean;
+        *t = fmi2False as fmi2Boolean;
+        Status::Ok
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    guarded(c, Call::SetTime, |inst| inst.set_time(time))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    guarded(c, Call::SetContinuousStates, |inst| {
+        // SAFETY: importer-provided array of nx elements.
+        let Some(x) = (unsafe { arr(x, nx) }) else {
+            return null_arg(inst, Call::SetContinuousStates, "x", nx);
+        };
+        inst.set_continuous_states(x)
+    })
+}
+
+fn state_array(
+    c: fmi2Component,
+    call: Call,
+    x: *mut fmi2Real,
+    nx: usize,
+    f: fn(&mut Instance, &mut [f64]) -> Status,
+) -> fmi2Status {
+    guarded(c, call, |inst| {
+        // SAFETY: importer-provided array of nx elements.
+        let Some(out) = (unsafe { arr_mut(x, nx) }) else {
+            return null_arg(inst, call, "array", nx);
+        };
+        f(inst, out)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    state_array(
+        c,
+        Call::GetDerivatives,
+        derivatives,
+        nx,
+        Instance::get_derivatives,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    state_array(
+        c,
+        Call::GetContinuousStates,
+        x,
+        nx,
+        Instance::get_continuous_states,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    state_array(
+        c,
+        Call::GetNominalsOfContinuousStates,
+        x,
+        nx,
+        Instance::get_nominals,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    _z: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    guarded(c, Call::GetEventIndicators, |inst| {
+        inst.get_event_indicators(ni)
+    })
+}
+
+// ---- the compiler checks every signature against the standard's typedefs --------------
+
+const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
+const _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+const _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+const _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+const _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+const _: fmi2TerminateTYPE = Some(fmi2Terminate);
+const _: fmi2ResetTYPE = Some(fmi2Reset);
+const _: fmi2GetRealTYPE = Some(fmi2GetReal);
+const _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+const _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+const _: fmi2GetStringTYPE = Some(fmi2GetString);
+const _: fmi2SetRealTYPE = Some(fmi2SetReal);
+const _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+const _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+const _: fmi2SetStringTYPE = Some(fmi2SetString);
+const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+const _: fmi2EnterEventModeTYPE = Some(fmi2EnterEventMode);
+const _: fmi2NewDiscreteStatesTYPE = Some(fmi2NewDiscreteStates);
+const _: fmi2EnterContinuousTimeModeTYPE = Some(fmi2EnterContinuousTimeMode);
+const _: fmi2CompletedIntegratorStepTYPE = Some(fmi2CompletedIntegratorStep);
+const _: fmi2SetTimeTYPE = Some(fmi2SetTime);
+const _: fmi2SetContinuousStatesTYPE = Some(fmi2SetContinuousStates);
+const _: fmi2GetDerivativesTYPE = Some(fmi2GetDerivatives);
+const _: fmi2GetEventIndicatorsTYPE = Some(fmi2GetEventIndicators);
+const _: fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
+const _: fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi2GetNominalsOfContinuousStates);
+const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+const _: fmi2DoStepTYPE = Some(fmi2DoStep);
+const _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
+const _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
+const _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+const _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+const _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);

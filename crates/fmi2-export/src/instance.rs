@@ -1,0 +1,959 @@
+//! One FMU instance: values, state machine, per-variable rules, Co-Simulation stepping
+//! and Model Exchange evaluation. The exported C functions are thin wrappers of these
+//! methods; everything here is safe Rust and callable from tests.
+
+use crate::logging::{Category, Logger};
+use crate::model::{DynModel, Factory, Values};
+use crate::state_machine::{self, Call, State};
+use crate::sys;
+use crate::variables::{Causality, Initial, ModelInfo, VarKind, Variability, Variable};
+use ode::Dopri5;
+
+/// fmi2Status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(u32)]
+pub enum Status {
+    Ok = sys::fmi2Status_fmi2OK,
+    Warning = sys::fmi2Status_fmi2Warning,
+    Discard = sys::fmi2Status_fmi2Discard,
+    Error = sys::fmi2Status_fmi2Error,
+    Fatal = sys::fmi2Status_fmi2Fatal,
+}
+
+impl Status {
+    pub fn raw(self) -> sys::fmi2Status {
+        self as sys::fmi2Status
+    }
+}
+
+/// fmi2Type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmuType {
+    ModelExchange,
+    CoSimulation,
+}
+
+/// Where a Real value lives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Slot {
+    Stored,
+    State(usize),
+    Derivative(usize),
+}
+
+/// "ours": the first word of every instance, checked on every call.
+const MAGIC: u64 = 0x746f_7261_666d_7532;
+
+/// The kinds of status fmi2Get*Status reports.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStep,
+    Pending,
+    LastSuccessfulTime,
+    Terminated,
+    Unknown,
+}
+
+impl StatusKind {
+    pub fn from_raw(k: sys::fmi2StatusKind) -> Self {
+        match k {
+            sys::fmi2StatusKind_fmi2DoStepStatus => StatusKind::DoStep,
+            sys::fmi2StatusKind_fmi2PendingStatus => StatusKind::Pending,
+            sys::fmi2StatusKind_fmi2LastSuccessfulTime => StatusKind::LastSuccessfulTime,
+            sys::fmi2StatusKind_fmi2Terminated => StatusKind::Terminated,
+            _ => StatusKind::Unknown,
+        }
+    }
+}
+
+/// An FMU instance.
+#[repr(C)]
+pub struct Instance {
+    magic: u64,
+    pub log: Logger,
+    pub fmu_type: FmuType,
+    pub state: State,
+    factory: &'static dyn Factory,
+    pub info: ModelInfo,
+    start: Values,
+    pub values: Values,
+    slots: Vec<Slot>,
+    /// Index into info.variables, per Real / Integer / Boolean value reference.
+    real_var: Vec<usize>,
+    int_var: Vec<usize>,
+    bool_var: Vec<usize>,
+    model: Option<Box<dyn DynModel>>,
+    /// Parameters changed since the model was built.
+    model_dirty: bool,
+    x: Vec<f64>,
+    dx: Vec<f64>,
+    nominals: Vec<f64>,
+    pub t: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    tolerance: f64,
+    outputs_valid: bool,
+    derivs_valid: bool,
+    solver: Dopri5,
+    last_successful_time: f64,
+    warnings: Vec<String>,
+}
+
+impl Instance {
+    /// fmi2Instantiate: check the GUID and the resource location and set up an instance.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        factory: &'static dyn Factory,
+        instance_name: &str,
+        fmu_type: FmuType,
+        guid: &str,
+        resource_location: Option<&str>,
+        log: Logger,
+        _visible: bool,
+    ) -> Result<Box<Instance>, (Logger, String)> {
+        let info = factory.info();
+        let xml = match crate::xml::model_description(&info) {
+            Ok(x) => x,
+            Err(e) => return Err((log, format!("the model's variable table is invalid: {e}"))),
+        };
+        let own_guid = crate::xml::guid(&info).unwrap_or_default();
+        if guid != own_guid {
+            return Err((
+                log,
+                format!(
+                    "fmuGUID {guid:?} does not match this binary's {own_guid:?}: modelDescription.xml and \
+                     binaries/ come from different builds (FMI 2.0 section 2.1.6)"
+                ),
+            ));
+        }
+        let Some(loc) = resource_location else {
+            return Err((
+                log,
+                "fmuResourceLocation is NULL; FMI 2.0 section 2.1.6 requires a URI".into(),
+            ));
+        };
+        let dir = match crate::uri::file_uri_to_path(loc) {
+            Ok(d) => d,
+            Err(e) => return Err((log, e)),
+        };
+        // An unpacked FMU keeps modelDescription.xml next to resources/: it must be the one
+        // this binary was built with, byte for byte (FMI 2.0.4 section 2.0.4).
+        if let Some(parent) = dir.parent() {
+            if let Ok(on_disk) = std::fs::read_to_string(parent.join("modelDescription.xml")) {
+                if on_disk != xml {
+                    return Err((
+                        log,
+                        format!(
+                            "{} differs from the modelDescription.xml this binary was built with \
+                             (edited after the build?)",
+                            parent.join("modelDescription.xml").display()
+                        ),
+                    ));
+                }
+            }
+        }
+        let _ = instance_name;
+        let mut real_var = Vec::new();
+        let mut int_var = Vec::new();
+        let mut bool_var = Vec::new();
+        let mut start = Values::default();
+        for (i, v) in info.variables.iter().enumerate() {
+            let at = v.vr as usize;
+            match &v.kind {
+                VarKind::Real { start: s, .. } => {
+                    grow(&mut real_var, at, usize::MAX);
+                    grow(&mut start.real, at, 0.0);
+                    set(&mut real_var, at, i);
+                    set(&mut start.real, at, s.unwrap_or(0.0));
+                }
+                VarKind::Integer { start: s, .. } => {
+                    grow(&mut int_var, at, usize::MAX);
+                    grow(&mut start.integer, at, 0);
+                    set(&mut int_var, at, i);
+                    set(&mut start.integer, at, s.unwrap_or(0));
+                }
+                VarKind::Boolean { start: s, .. } => {
+                    grow(&mut bool_var, at, usize::MAX);
+                    grow(&mut start.boolean, at, false);
+                    set(&mut bool_var, at, i);
+                    set(&mut start.boolean, at, s.unwrap_or(false));
+                }
+            }
+        }
+        let states = info.states();
+        let n = states.len();
+        let mut slots = vec![Slot::Stored; real_var.len()];
+        let mut nominals = vec![1.0; n];
+        for (k, (si, di)) in states.iter().enumerate() {
+            if let Some(v) = info.variables.get(*si) {
+                set(&mut slots, v.vr as usize, Slot::State(k));
+                if let VarKind::Real {
+                    nominal: Some(nom), ..
+                } = v.kind
+                {
+                    set(&mut nominals, k, nom);
+                }
+            }
+            if let Some(v) = info.variables.get(*di) {
+                set(&mut slots, v.vr as usize, Slot::Derivative(k));
+            }
+        }
+        let tolerance = info.experiment.tolerance;
+        let start_time = info.experiment.start;
+        Ok(Box::new(Instance {
+            magic: MAGIC,
+            log,
+            fmu_type,
+            state: State::Instantiated,
+            factory,
+            info,
+            values: start.clone(),
+            start,
+            slots,
+            real_var,
+            int_var,
+            bool_var,
+            model: None,
+            model_dirty: true,
+            x: vec![0.0; n],
+            dx: vec![0.0; n],
+            nominals,
+            t: start_time,
+            start_time,
+            stop_time: None,
+            tolerance,
+            outputs_valid: false,
+            derivs_valid: false,
+            solver: Dopri5::new(n, tolerance, tolerance),
+            last_successful_time: start_time,
+            warnings: Vec::new(),
+        }))
+    }
+
+    /// The instance behind a handle, if it is one of ours.
+    ///
+    /// # Safety
+    /// `c` must be NULL or a pointer that was returned by fmi2Instantiate of this library
+    /// and not yet freed (the magic number catches most other pointers).
+    pub unsafe fn from_handle<'a>(c: *mut core::ffi::c_void) -> Option<&'a mut Instance> {
+        if c.is_null() || (c as usize) % core::mem::align_of::<Instance>() != 0 {
+            return None;
+        }
+        let inst = c as *mut Instance;
+        // SAFETY: per the contract above; the first field is the magic (repr(C)).
+        unsafe {
+            if core::ptr::read(inst as *const u64) != MAGIC {
+                return None;
+            }
+            Some(&mut *inst)
+        }
+    }
+
+    /// Mark the instance as freed, so a later call with the stale handle is refused.
+    pub fn invalidate(&mut self) {
+        self.magic = 0;
+    }
+
+    pub fn is_model_exchange(&self) -> bool {
+        self.fmu_type == FmuType::ModelExchange
+    }
+
+    /// Log `msg` with `status`, and enter the error (or fatal) state when the status says so.
+    pub fn report(&mut self, status: Status, msg: &str) -> Status {
+        let cat = match status {
+            Status::Ok => Category::Events,
+            Status::Warning => Category::Warning,
+            Status::Discard => Category::Discard,
+            Status::Error => Category::Error,
+            Status::Fatal => Category::Fatal,
+        };
+        self.log.log(status.raw(), cat, msg);
+        match status {
+            Status::Error => self.state = State::Error,
+            Status::Fatal => self.state = State::Fatal,
+            _ => {}
+        }
+        status
+    }
+
+    fn event(&self, msg: &str) {
+        if self.log.enabled(Category::Events) {
+            self.log.log(sys::fmi2Status_fmi2OK, Category::Events, msg);
+        }
+    }
+
+    /// The state-machine guard: is `call` legal now? If not, log which rule it breaks.
+    pub fn enter(&mut self, call: Call) -> Result<(), Status> {
+        let me = self.is_model_exchange();
+        if state_machine::allowed(call, self.state, me) {
+            return Ok(());
+        }
+        let section = if me { "3.2.3" } else { "4.2.4" };
+        let iface = if me {
+            "Model Exchange"
+        } else {
+            "Co-Simulation"
+        };
+        let why = if state_machine::RULES
+            .iter()
+            .any(|r| r.call == call && (if me { r.me } else { r.cs }) == 0)
+        {
+            format!(
+                "{} is not part of the {iface} interface this instance was created for",
+                call.name()
+            )
+        } else {
+            format!(
+                "{} is not allowed in state {:?} (FMI 2.0 section {section})",
+                call.name(),
+                self.state
+            )
+        };
+        Err(if self.state == State::Fatal {
+            Status::Fatal
+        } else {
+            self.report(Status::Error, &why)
+        })
+    }
+
+    /// A panic inside the model or the layer, caught at the C boundary.
+    pub fn panicked(&mut self, call: Call, what: &str) -> Status {
+        self.report(
+            Status::Error,
+            &format!(
+                "internal error in {}: {what}; the instance is now in the error state",
+                call.name()
+            ),
+        )
+    }
+
+    // ---- common functions ------------------------------------------------------------
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        if categories.is_empty() {
+            self.log.set_all(on);
+            return Status::Ok;
+        }
+        let mut status = Status::Ok;
+        for c in categories {
+            if !self.log.set(c, on) {
+                status = self.report(
+                    Status::Warning,
+                    &format!(
+                        "fmi2SetDebugLogging: unknown log category {c:?}; see <LogCategories>"
+                    ),
+                );
+            }
+        }
+        status
+    }
+
+    pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        if let Some(tol) = tol {
+            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+                return self.report(
+                    Status::Error,
+                    &format!("fmi2SetupExperiment: tolerance {tol} is not in (0, 1)"),
+                );
+            }
+            self.tolerance = tol;
+        }
+        if !start.is_finite() {
+            return self.report(
+                Status::Error,
+                &format!("fmi2SetupExperiment: startTime {start} is not finite"),
+            );
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return self.report(
+                    Status::Error,
+                    &format!("fmi2SetupExperiment: stopTime {stop} is not a finite time >= startTime {start}"),
+                );
+            }
+        }
+        self.start_time = start;
+        self.t = start;
+        self.stop_time = stop;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        self.state = State::InitializationMode;
+        self.event("entered initialization mode");
+        Status::Ok
+    }
+
+    /// Build the model from the current parameters if they changed; in the instantiated
+    /// and initialization states the states follow the parameters.
+    fn ensure_model(&mut self) -> Result<(), Status> {
+        if self.model.is_some() && !self.model_dirty {
+            return Ok(());
+        }
+        self.warnings.clear();
+        match self.factory.build(&self.values, &mut self.warnings) {
+            Ok(m) => {
+                if matches!(self.state, State::Instantiated | State::InitializationMode) {
+                    m.initial_state(&self.values, &mut self.x);
+                }
+                self.model = Some(m);
+                self.model_dirty = false;
+                self.outputs_valid = false;
+                self.derivs_valid = false;
+                Ok(())
+            }
+            Err(e) => Err(self.report(Status::Error, &e)),
+        }
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        self.model_dirty = true;
+        if let Err(s) = self.ensure_model() {
+            return s;
+        }
+        let mut status = Status::Ok;
+        for w in core::mem::take(&mut self.warnings) {
+            status = self.report(Status::Warning, &w);
+        }
+        if let Some(i) = self.x.iter().position(|v| !v.is_finite()) {
+            return self.report(
+                Status::Error,
+                &format!("initial state {} is not finite", self.state_name(i)),
+            );
+        }
+        self.solver = Dopri5::new(self.x.len(), self.tolerance, self.tolerance);
+        self.last_successful_time = self.t;
+        self.state = if self.is_model_exchange() {
+            State::EventMode
+        } else {
+            State::StepComplete
+        };
+        self.event(&format!("initialization done at t = {}", self.t));
+        status
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        self.state = State::Terminated;
+        self.event(&format!("terminated at t = {}", self.t));
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Status {
+        self.values.clone_from(&self.start);
+        self.model = None;
+        self.model_dirty = true;
+        self.x.fill(0.0);
+        self.start_time = self.info.experiment.start;
+        self.t = self.start_time;
+        self.stop_time = None;
+        self.tolerance = self.info.experiment.tolerance;
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+        self.last_successful_time = self.t;
+        self.state = State::Instantiated;
+        self.event("reset to the start values");
+        Status::Ok
+    }
+
+    fn state_name(&self, k: usize) -> String {
+        self.info
+            .states()
+            .get(k)
+            .and_then(|(s, _)| self.info.variables.get(*s))
+            .map_or(format!("#{k}"), |v| v.name.clone())
+    }
+
+    // ---- getters --------------------------------------------------------------------
+
+    fn refresh_outputs(&mut self) -> Result<(), Status> {
+        self.ensure_model()?;
+        if !self.outputs_valid {
+            if let Some(m) = self.model.as_deref() {
+                m.outputs(self.t, &self.x, &mut self.values);
+            }
+            self.outputs_valid = true;
+        }
+        Ok(())
+    }
+
+    fn refresh_derivatives(&mut self) -> Result<(), Status> {
+        self.ensure_model()?;
+        if !self.derivs_valid {
+            if let Some(m) = self.model.as_deref() {
+                m.derivatives(self.t, &self.x, &self.values, &mut self.dx);
+            }
+            self.derivs_valid = true;
+        }
+        Ok(())
+    }
+
+    fn unknown_vr(&mut self, ty: &str, vr: u32) -> Status {
+        self.report(
+            Status::Error,
+            &format!("unknown value reference {vr} for a variable of type {ty}"),
+        )
+    }
+
+    fn var_name(&self, idx: usize) -> &str {
+        self.info
+            .variables
+            .get(idx)
+            .map_or("?", |v| v.name.as_str())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        if let Err(s) = self.refresh_outputs() {
+            return s;
+        }
+        let mut need_der = false;
+        for vr in vrs {
+            match self.slots.get(*vr as usize) {
+                None => return self.unknown_vr("Real", *vr),
+                Some(Slot::Derivative(_)) => need_der = true,
+                _ => {}
+            }
+        }
+        if need_der {
+            if let Err(s) = self.refresh_derivatives() {
+                return s;
+            }
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = match self.slots.get(*vr as usize) {
+                Some(Slot::State(k)) => self.x.get(*k).copied().unwrap_or(f64::NAN),
+                Some(Slot::Derivative(k)) => self.dx.get(*k).copied().unwrap_or(f64::NAN),
+                _ => self.values.r(*vr),
+            };
+        }
+        Status::Ok
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.values.integer.get(*vr as usize) {
+                Some(v) => *o = *v,
+                None => return self.unknown_vr("Integer", *vr),
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [sys::fmi2Boolean]) -> Status {
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.values.boolean.get(*vr as usize) {
+                Some(v) => *o = sys::fmi2Boolean::from(*v),
+                None => return self.unknown_vr("Boolean", *vr),
+            }
+        }
+        Status::Ok
+    }
+
+    /// This layer's models have no String variables: any value reference is unknown.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Status {
+        match vrs.first() {
+            Some(vr) => self.unknown_vr("String", *vr),
+            None => Status::Ok,
+        }
+    }
+
+    // ---- setters --------------------------------------------------------------------
+
+    /// The per-variable rule of sections 3.2.3 and 4.2.4: may `v` be set now?
+    pub fn settable(&self, v: &Variable) -> Result<(), String> {
+        let name = &v.name;
+        if v.variability == Variability::Constant {
+            return Err(format!("{name} is a constant and cannot be set"));
+        }
+        let is_param = v.causality == Causality::Parameter;
+        let is_input = v.causality == Causality::Input;
+        let has_start = matches!(v.initial, Some(Initial::Exact) | Some(Initial::Approx));
+        if !(is_input || (is_param && has_start)) {
+            return Err(format!(
+                "{name} has causality {:?}: only inputs and parameters can be set",
+                v.causality
+            ));
+        }
+        match self.state {
+            State::Instantiated | State::InitializationMode => Ok(()),
+            State::StepComplete | State::EventMode => {
+                if is_input || v.variability == Variability::Tunable {
+                    Ok(())
+                } else {
+                    Err(format!(
+                        "{name} is a fixed parameter: it can only be set before fmi2ExitInitializationMode \
+                         (FMI 2.0 sections 3.2.3 and 4.2.4); only inputs and tunable parameters can be set now"
+                    ))
+                }
+            }
+            State::ContinuousTimeMode => {
+                if is_input && v.variability == Variability::Continuous {
+                    Ok(())
+                } else {
+                    Err(format!(
+                        "{name}: only continuous inputs can be set in continuous-time mode (FMI 2.0 section 3.2.3)"
+                    ))
+                }
+            }
+            s => Err(format!("no variable can be set in state {s:?}")),
+        }
+    }
+
+    fn after_set(&mut self, param_changed: bool) -> Status {
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+        if param_changed {
+            self.model_dirty = true;
+            if !matches!(self.state, State::Instantiated | State::InitializationMode) {
+                // A tunable parameter changed while simulating: check it now.
+                if let Err(s) = self.ensure_model() {
+                    return s;
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
+        // Check everything first, so that a refused call changes nothing.
+        for (vr, val) in vrs.iter().zip(vals) {
+            let Some(&idx) = self.real_var.get(*vr as usize) else {
+                return self.unknown_vr("Real", *vr);
+            };
+            let Some(var) = self.info.variables.get(idx) else {
+                return self.unknown_vr("Real", *vr);
+            };
+            if let Err(e) = self.settable(var) {
+                return self.report(Status::Error, &format!("fmi2SetReal: {e}"));
+            }
+            if !val.is_finite() {
+                let msg = format!(
+                    "fmi2SetReal: {} = {val} refused: the value must be finite",
+                    self.var_name(idx)
+                );
+                return self.report(Status::Discard, &msg);
+            }
+            if let VarKind::Real { min, max, .. } = var.kind {
+                if min.is_some_and(|m| *val < m) || max.is_some_and(|m| *val > m) {
+                    let msg = format!(
+                        "fmi2SetReal: {} = {val} refused: outside its range [{}, {}]",
+                        var.name,
+                        min.map_or("-inf".to_string(), |m| m.to_string()),
+                        max.map_or("inf".to_string(), |m| m.to_string())
+                    );
+                    return self.report(Status::Discard, &msg);
+                }
+            }
+            if let Err(e) = self.factory.check_real(*vr, *val) {
+                return self.report(Status::Discard, &format!("fmi2SetReal: {e}"));
+            }
+        }
+        let mut param = false;
+        for (vr, val) in vrs.iter().zip(vals) {
+            param |= self
+                .real_var
+                .get(*vr as usize)
+                .and_then(|i| self.info.variables.get(*i))
+                .is_some_and(|v| v.causality == Causality::Parameter);
+            self.values.set_r(*vr, *val);
+        }
+        self.after_set(param)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
+        for (vr, val) in vrs.iter().zip(vals) {
+            let Some(&idx) = self.int_var.get(*vr as usize) else {
+                return self.unknown_vr("Integer", *vr);
+            };
+            let Some(var) = self.info.variables.get(idx) else {
+                return self.unknown_vr("Integer", *vr);
+            };
+            if let Err(e) = self.settable(var) {
+                return self.report(Status::Error, &format!("fmi2SetInteger: {e}"));
+            }
+            if let VarKind::Integer { min, max, .. } = var.kind {
+                if min.is_some_and(|m| *val < m) || max.is_some_and(|m| *val > m) {
+                    let msg = format!(
+                        "fmi2SetInteger: {} = {val} refused: outside its range [{}, {}]",
+                        var.name,
+                        min.unwrap_or(i32::MIN),
+                        max.unwrap_or(i32::MAX)
+                    );
+                    return self.report(Status::Discard, &msg);
+                }
+            }
+        }
+        for (vr, val) in vrs.iter().zip(vals) {
+            if let Some(slot) = self.values.integer.get_mut(*vr as usize) {
+                *slot = *val;
+            }
+        }
+        self.after_set(!vrs.is_empty())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[sys::fmi2Boolean]) -> Status {
+        for vr in vrs {
+            let Some(&idx) = self.bool_var.get(*vr as usize) else {
+                return self.unknown_vr("Boolean", *vr);
+            };
+            let Some(var) = self.info.variables.get(idx) else {
+                return self.unknown_vr("Boolean", *vr);
+            };
+            if let Err(e) = self.settable(var) {
+                return self.report(Status::Error, &format!("fmi2SetBoolean: {e}"));
+            }
+        }
+        for (vr, val) in vrs.iter().zip(vals) {
+            if let Some(slot) = self.values.boolean.get_mut(*vr as usize) {
+                *slot = *val != 0;
+            }
+        }
+        self.after_set(!vrs.is_empty())
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32]) -> Status {
+        match vrs.first() {
+            Some(vr) => self.unknown_vr("String", *vr),
+            None => Status::Ok,
+        }
+    }
+
+    /// An optional capability this layer does not implement (the XML says false).
+    pub fn unsupported(&mut self, call: Call, flag: &str) -> Status {
+        self.report(
+            Status::Error,
+            &format!(
+                "{} is not supported: modelDescription.xml declares {flag}",
+                call.name()
+            ),
+        )
+    }
+
+    // ---- Co-Simulation --------------------------------------------------------------
+
+    /// fmi2DoStep: integrate from the current communication point over `h` with the
+    /// inputs held, landing exactly on `t + h`.
+    pub fn do_step(&mut self, ccp: f64, h: f64) -> Status {
+        if !(h > 0.0 && h.is_finite()) {
+            return self.report(
+                Status::Error,
+                &format!("fmi2DoStep: communicationStepSize = {h} must be a finite number > 0 (FMI 2.0 section 4.2.2)"),
+            );
+        }
+        let scale = self.t.abs().max(ccp.abs()).max(1.0);
+        if !ccp.is_finite() || (ccp - self.t).abs() > 1e-9 * scale {
+            let msg = format!(
+                "fmi2DoStep: currentCommunicationPoint = {ccp} is not the FMU's time {}: steps must follow each other",
+                self.t
+            );
+            return self.report(Status::Error, &msg);
+        }
+        let t_end = ccp + h;
+        if let Some(stop) = self.stop_time {
+            if t_end > stop + 1e-9 * stop.abs().max(1.0) {
+                let msg = format!(
+                    "fmi2DoStep: the step would end at {t_end}, past stopTime = {stop} of fmi2SetupExperiment"
+                );
+                return self.report(Status::Error, &msg);
+            }
+        }
+        if let Err(s) = self.ensure_model() {
+            return s;
+        }
+        let Some(model) = self.model.as_deref() else {
+            return self.report(Status::Error, "no model");
+        };
+        let values = &self.values;
+        if self.solver.rtol != self.tolerance {
+            self.solver.rtol = self.tolerance;
+            self.solver.atol = self.tolerance;
+        }
+        let result = self.solver.integrate(
+            |t, x, dx| {
+                model.derivatives(t, x, values, dx);
+                true
+            },
+            self.t,
+            t_end,
+            &mut self.x,
+        );
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+        match result {
+            Ok(()) => {
+                self.t = t_end;
+                self.last_successful_time = t_end;
+                Status::Ok
+            }
+            Err(f) => {
+                self.t = f.last_good_time();
+                self.last_successful_time = self.t;
+                self.solver.restart();
+                self.state = State::StepFailed;
+                let msg = format!(
+                    "fmi2DoStep from {ccp} over {h} failed: {f}; fmi2LastSuccessfulTime = {}",
+                    self.t
+                );
+                self.report(Status::Discard, &msg)
+            }
+        }
+    }
+
+    pub fn get_real_status(&mut self, kind: StatusKind, out: &mut f64) -> Status {
+        match kind {
+            StatusKind::LastSuccessfulTime => {
+                *out = self.last_successful_time;
+                Status::Ok
+            }
+            k => self.report(
+                Status::Discard,
+                &format!("fmi2GetRealStatus: no Real status of kind {k:?}"),
+            ),
+        }
+    }
+
+    pub fn get_boolean_status(&mut self, kind: StatusKind, out: &mut sys::fmi2Boolean) -> Status {
+        match kind {
+            StatusKind::Terminated => {
+                *out = 0;
+                Status::Ok
+            }
+            k => self.report(
+                Status::Discard,
+                &format!("fmi2GetBooleanStatus: no Boolean status of kind {k:?}"),
+            ),
+        }
+    }
+
+    /// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: steps never pend here.
+    pub fn get_other_status(&mut self, call: Call, kind: StatusKind) -> Status {
+        let msg = format!(
+            "{}: no status of kind {kind:?}: fmi2DoStep never returns fmi2Pending",
+            call.name()
+        );
+        self.report(Status::Discard, &msg)
+    }
+
+    // ---- Model Exchange -------------------------------------------------------------
+
+    pub fn set_time(&mut self, t: f64) -> Status {
+        if !t.is_finite() {
+            return self.report(
+                Status::Error,
+                &format!("fmi2SetTime: time {t} is not finite"),
+            );
+        }
+        self.t = t;
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+        Status::Ok
+    }
+
+    fn check_n(&mut self, call: Call, n: usize) -> Result<(), Status> {
+        if n == self.x.len() {
+            Ok(())
+        } else {
+            Err(self.report(
+                Status::Error,
+                &format!(
+                    "{}: nx = {n}, but the FMU has {} continuous states",
+                    call.name(),
+                    self.x.len()
+                ),
+            ))
+        }
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        if let Err(s) = self.check_n(Call::SetContinuousStates, x.len()) {
+            return s;
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            let msg = format!(
+                "fmi2SetContinuousStates: {} = {} is not finite",
+                self.state_name(i),
+                x.get(i).copied().unwrap_or(0.0)
+            );
+            return self.report(Status::Error, &msg);
+        }
+        self.x.copy_from_slice(x);
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+        Status::Ok
+    }
+
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Status {
+        if let Err(s) = self
+            .check_n(Call::GetContinuousStates, out.len())
+            .and_then(|_| self.ensure_model())
+        {
+            return s;
+        }
+        out.copy_from_slice(&self.x);
+        Status::Ok
+    }
+
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> Status {
+        if let Err(s) = self
+            .check_n(Call::GetDerivatives, out.len())
+            .and_then(|_| self.refresh_derivatives())
+        {
+            return s;
+        }
+        if let Some(i) = self.dx.iter().position(|v| !v.is_finite()) {
+            return self.report(
+                Status::Error,
+                &format!(
+                    "fmi2GetDerivatives: the derivative of {} is not finite",
+                    self.state_name(i)
+                ),
+            );
+        }
+        out.copy_from_slice(&self.dx);
+        Status::Ok
+    }
+
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Status {
+        if let Err(s) = self.check_n(Call::GetNominalsOfContinuousStates, out.len()) {
+            return s;
+        }
+        out.copy_from_slice(&self.nominals);
+        Status::Ok
+    }
+
+    pub fn get_event_indicators(&mut self, n: usize) -> Status {
+        if n != 0 {
+            return self.report(
+                Status::Error,
+                &format!("fmi2GetEventIndicators: ni = {n}, but the FMU has 0 event indicators"),
+            );
+        }
+        Status::Ok
+    }
+
+    pub fn enter_event_mode(&mut self) -> Status {
+        self.state = State::EventMode;
+        Status::Ok
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        self.state = State::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    /// The number of continuous states.
+    pub fn n_states(&self) -> usize {
+        self.x.len()
+    }
+}
+
+fn grow<T: Clone>(v: &mut Vec<T>, at: usize, fill: T) {
+    if v.len() <= at {
+        v.resize(at + 1, fill);
+    }
+}
+
+fn set<T>(v: &mut [T], at: usize, val: T) {
+    if let Some(s) = v.get_mut(at) {
+        *s = val;
+    }
+}

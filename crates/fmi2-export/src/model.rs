@@ -1,0 +1,110 @@
+//! What a model provides, and its type-erased form used behind the C ABI.
+
+use crate::variables::ModelInfo;
+use std::marker::PhantomData;
+
+/// The current values of all variables, indexed by value reference (one array per type;
+/// value references are contiguous from 0 within each type).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Values {
+    pub real: Vec<f64>,
+    pub integer: Vec<i32>,
+    pub boolean: Vec<bool>,
+}
+
+impl Values {
+    /// The Real with value reference `vr` (NaN if there is none).
+    #[inline]
+    pub fn r(&self, vr: u32) -> f64 {
+        self.real.get(vr as usize).copied().unwrap_or(f64::NAN)
+    }
+    /// The Integer with value reference `vr` (0 if there is none).
+    #[inline]
+    pub fn i(&self, vr: u32) -> i32 {
+        self.integer.get(vr as usize).copied().unwrap_or(0)
+    }
+    /// The Boolean with value reference `vr` (false if there is none).
+    #[inline]
+    pub fn b(&self, vr: u32) -> bool {
+        self.boolean.get(vr as usize).copied().unwrap_or(false)
+    }
+    /// Set the Real `vr` (ignored if there is none).
+    #[inline]
+    pub fn set_r(&mut self, vr: u32, v: f64) {
+        if let Some(slot) = self.real.get_mut(vr as usize) {
+            *slot = v;
+        }
+    }
+}
+
+/// A model: its variable table and its equations. Everything FMI is the layer's.
+pub trait Model: Sized + Send + 'static {
+    /// The variable table and the rest of modelDescription.xml: the one source of truth.
+    fn info() -> ModelInfo;
+    /// Validate the parameters in `v` and precompute from them; called when
+    /// initialization ends and when a tunable parameter changes. `Err` names the culprit.
+    fn build(v: &Values, warnings: &mut Vec<String>) -> Result<Self, String>;
+    /// A check beyond min/max on a Real about to be set (for example an open bound).
+    fn check_real(_vr: u32, _value: f64) -> Result<(), String> {
+        Ok(())
+    }
+    /// The continuous states at the start time.
+    fn initial_state(&self, v: &Values, x: &mut [f64]);
+    /// dx/dt = f(t, x, inputs, parameters).
+    fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]);
+    /// Write the outputs and calculated locals into `v`.
+    fn outputs(&self, t: f64, x: &[f64], v: &mut Values);
+}
+
+/// A built model, type-erased.
+pub trait DynModel: Send {
+    fn initial_state(&self, v: &Values, x: &mut [f64]);
+    fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]);
+    fn outputs(&self, t: f64, x: &[f64], v: &mut Values);
+}
+
+impl<M: Model> DynModel for M {
+    fn initial_state(&self, v: &Values, x: &mut [f64]) {
+        Model::initial_state(self, v, x)
+    }
+    fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]) {
+        Model::derivatives(self, t, x, v, dx)
+    }
+    fn outputs(&self, t: f64, x: &[f64], v: &mut Values) {
+        Model::outputs(self, t, x, v)
+    }
+}
+
+/// A model type, type-erased: what the exported functions are bound to.
+pub trait Factory: Sync {
+    fn info(&self) -> ModelInfo;
+    fn build(&self, v: &Values, warnings: &mut Vec<String>) -> Result<Box<dyn DynModel>, String>;
+    fn check_real(&self, vr: u32, value: f64) -> Result<(), String>;
+}
+
+/// The [`Factory`] of model type `M`.
+pub struct Bind<M>(PhantomData<fn() -> M>);
+
+impl<M> Bind<M> {
+    pub const fn new() -> Self {
+        Bind(PhantomData)
+    }
+}
+
+impl<M> Default for Bind<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<M: Model> Factory for Bind<M> {
+    fn info(&self) -> ModelInfo {
+        M::info()
+    }
+    fn build(&self, v: &Values, warnings: &mut Vec<String>) -> Result<Box<dyn DynModel>, String> {
+        M::build(v, warnings).map(|m| Box::new(m) as Box<dyn DynModel>)
+    }
+    fn check_real(&self, vr: u32, value: f64) -> Result<(), String> {
+        M::check_real(vr, value)
+    }
+}

@@ -1,0 +1,324 @@
+//! The calling sequences of FMI 2.0 (section 3.2.3 for Model Exchange, section 4.2.4 for
+//! Co-Simulation) as one table: which function may be called in which state. The runtime
+//! guard of every exported function and the conformance tests read this table.
+
+/// The states of an FMU instance. `StepInProgress` and `StepCanceled` exist in the
+/// standard but are never entered: fmi2DoStep here always completes synchronously.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    // Model Exchange
+    EventMode,
+    ContinuousTimeMode,
+    // Co-Simulation
+    StepComplete,
+    StepInProgress,
+    StepFailed,
+    StepCanceled,
+    // Both
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl State {
+    pub const ALL: [State; 11] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::EventMode,
+        State::ContinuousTimeMode,
+        State::StepComplete,
+        State::StepInProgress,
+        State::StepFailed,
+        State::StepCanceled,
+        State::Terminated,
+        State::Error,
+        State::Fatal,
+    ];
+    const fn bit(self) -> u16 {
+        1 << self as u16
+    }
+}
+
+/// Every function that takes an instance (fmi2GetTypesPlatform, fmi2GetVersion and
+/// fmi2Instantiate take none).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Call {
+    SetDebugLogging,
+    FreeInstance,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFMUstate,
+    SetFMUstate,
+    FreeFMUstate,
+    SerializedFMUstateSize,
+    SerializeFMUstate,
+    DeSerializeFMUstate,
+    GetDirectionalDerivative,
+    // Model Exchange
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
+    // Co-Simulation
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+impl Call {
+    /// The C function name.
+    pub fn name(self) -> &'static str {
+        match RULES.iter().find(|r| r.call == self) {
+            Some(r) => r.name,
+            None => "fmi2?",
+        }
+    }
+}
+
+/// One row of the table.
+#[derive(Debug, Clone, Copy)]
+pub struct Rule {
+    pub call: Call,
+    pub name: &'static str,
+    /// States in which the call is allowed for a Model Exchange instance (0: not part of
+    /// the Model Exchange interface).
+    pub me: u16,
+    /// Same for a Co-Simulation instance.
+    pub cs: u16,
+}
+
+const fn mask(states: &[State]) -> u16 {
+    let mut m = 0;
+    let mut i = 0;
+    while i < states.len() {
+        m |= states[i].bit();
+        i += 1;
+    }
+    m
+}
+
+use State::*;
+
+const ALL_BUT_FATAL: u16 = mask(&[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    StepComplete,
+    StepInProgress,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+]);
+const FREE_RESET: u16 = ALL_BUT_FATAL & !StepInProgress.bit();
+const ME_GET: u16 = mask(&[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+const CS_GET: u16 = mask(&[
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+]);
+const ME_SET: u16 = mask(&[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+]);
+const CS_SET: u16 = mask(&[Instantiated, InitializationMode, StepComplete]);
+const FMU_STATE: u16 = mask(&[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    StepComplete,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+]);
+const INST: u16 = mask(&[Instantiated]);
+const INIT: u16 = mask(&[InitializationMode]);
+const EV: u16 = mask(&[EventMode]);
+const EV_CT: u16 = mask(&[EventMode, ContinuousTimeMode]);
+const CT: u16 = mask(&[ContinuousTimeMode]);
+const CS_STATUS: u16 = mask(&[StepComplete, StepInProgress, StepFailed, Terminated]);
+
+macro_rules! rule {
+    ($call:ident, $me:expr, $cs:expr) => {
+        Rule {
+            call: Call::$call,
+            name: concat!("fmi2", stringify!($call)),
+            me: $me,
+            cs: $cs,
+        }
+    };
+}
+
+/// The table. Sources: FMI 2.0.4, section 3.2.3 (Model Exchange state machine) and the
+/// table of section 4.2.4 (Co-Simulation). Set calls are further restricted per variable
+/// (see `Instance::settable`).
+pub const RULES: &[Rule] = &[
+    rule!(SetDebugLogging, ALL_BUT_FATAL, ALL_BUT_FATAL),
+    rule!(FreeInstance, FREE_RESET, FREE_RESET),
+    rule!(SetupExperiment, INST, INST),
+    rule!(EnterInitializationMode, INST, INST),
+    rule!(ExitInitializationMode, INIT, INIT),
+    rule!(Terminate, EV_CT, mask(&[StepComplete, StepFailed])),
+    rule!(Reset, FREE_RESET, FREE_RESET),
+    rule!(GetReal, ME_GET, CS_GET),
+    rule!(GetInteger, ME_GET, CS_GET),
+    rule!(GetBoolean, ME_GET, CS_GET),
+    rule!(GetString, ME_GET, CS_GET),
+    rule!(SetReal, ME_SET, CS_SET),
+    rule!(SetInteger, ME_SET & !CT, CS_SET),
+    rule!(SetBoolean, ME_SET & !CT, CS_SET),
+    rule!(SetString, ME_SET & !CT, CS_SET),
+    rule!(GetFMUstate, FMU_STATE, FMU_STATE),
+    rule!(SetFMUstate, FMU_STATE, FMU_STATE),
+    rule!(FreeFMUstate, FMU_STATE, FMU_STATE),
+    rule!(SerializedFMUstateSize, FMU_STATE, FMU_STATE),
+    rule!(SerializeFMUstate, FMU_STATE, FMU_STATE),
+    rule!(DeSerializeFMUstate, FMU_STATE, FMU_STATE),
+    rule!(GetDirectionalDerivative, ME_GET, CS_GET),
+    rule!(EnterEventMode, EV_CT, 0),
+    rule!(NewDiscreteStates, EV, 0),
+    rule!(EnterContinuousTimeMode, EV, 0),
+    rule!(CompletedIntegratorStep, CT, 0),
+    rule!(SetTime, EV_CT, 0),
+    rule!(SetContinuousStates, CT, 0),
+    rule!(GetDerivatives, ME_GET, 0),
+    rule!(GetEventIndicators, ME_GET, 0),
+    rule!(GetContinuousStates, ME_GET, 0),
+    rule!(
+        GetNominalsOfContinuousStates,
+        mask(&[
+            Instantiated,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+            Error
+        ]),
+        0
+    ),
+    rule!(SetRealInputDerivatives, 0, CS_SET),
+    rule!(
+        GetRealOutputDerivatives,
+        0,
+        mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error])
+    ),
+    rule!(DoStep, 0, mask(&[StepComplete])),
+    rule!(CancelStep, 0, mask(&[StepInProgress])),
+    rule!(GetStatus, 0, CS_STATUS),
+    rule!(GetRealStatus, 0, CS_STATUS),
+    rule!(GetIntegerStatus, 0, CS_STATUS),
+    rule!(GetBooleanStatus, 0, CS_STATUS),
+    rule!(GetStringStatus, 0, CS_STATUS),
+];
+
+/// Is `call` allowed in `state` for an instance of this interface?
+pub fn allowed(call: Call, state: State, model_exchange: bool) -> bool {
+    RULES
+        .iter()
+        .find(|r| r.call == call)
+        .is_some_and(|r| (if model_exchange { r.me } else { r.cs }) & state.bit() != 0)
+}
+
+/// The states the instance can be in for its interface.
+pub fn states_of(model_exchange: bool) -> &'static [State] {
+    if model_exchange {
+        &[
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+    } else {
+        &[
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_call_has_exactly_one_row() {
+        for (i, r) in RULES.iter().enumerate() {
+            assert_eq!(
+                RULES.iter().filter(|q| q.call == r.call).count(),
+                1,
+                "{}",
+                r.name
+            );
+            assert!(RULES.iter().skip(i + 1).all(|q| q.name != r.name));
+        }
+        assert_eq!(RULES.len(), 41);
+    }
+
+    #[test]
+    fn nothing_is_allowed_after_fatal_and_little_after_error() {
+        for r in RULES {
+            assert!(
+                !allowed(r.call, Fatal, true) && !allowed(r.call, Fatal, false),
+                "{}",
+                r.name
+            );
+        }
+        assert!(allowed(Call::Reset, Error, false));
+        assert!(allowed(Call::GetReal, Error, false));
+        assert!(!allowed(Call::DoStep, Error, false));
+        assert!(!allowed(Call::SetReal, Error, true));
+    }
+
+    #[test]
+    fn interface_specific_calls_are_refused_by_the_other_interface() {
+        assert!(!allowed(Call::DoStep, StepComplete, true));
+        assert!(!allowed(Call::GetDerivatives, StepComplete, false));
+        assert!(allowed(Call::GetDerivatives, ContinuousTimeMode, true));
+    }
+}

@@ -1,0 +1,374 @@
+//! The variable table: every variable declared once, with everything modelDescription.xml
+//! and the per-variable set rules need.
+
+/// FMI 2.0 causality (section 2.2.7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 variability (section 2.2.7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 initial (section 2.2.7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// The type of a variable with its type-specific attributes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum VarKind {
+    Real {
+        start: Option<f64>,
+        min: Option<f64>,
+        max: Option<f64>,
+        unit: Option<&'static str>,
+        nominal: Option<f64>,
+        /// For a derivative: the value reference of its state.
+        derivative_of: Option<u32>,
+    },
+    Integer {
+        start: Option<i32>,
+        min: Option<i32>,
+        max: Option<i32>,
+    },
+    Boolean {
+        start: Option<bool>,
+    },
+}
+
+/// One scalar variable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub kind: VarKind,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub description: String,
+    /// For an output: the value references of the inputs it depends on directly.
+    pub depends_on_inputs: Vec<u32>,
+    /// For an output: whether it depends on the continuous states.
+    pub depends_on_states: bool,
+}
+
+impl Variable {
+    fn new(
+        name: impl Into<String>,
+        vr: u32,
+        kind: VarKind,
+        c: Causality,
+        v: Variability,
+        d: &str,
+    ) -> Self {
+        Variable {
+            name: name.into(),
+            vr,
+            kind,
+            causality: c,
+            variability: v,
+            initial: None,
+            description: d.to_string(),
+            depends_on_inputs: Vec::new(),
+            depends_on_states: false,
+        }
+    }
+    fn real_kind(start: Option<f64>) -> VarKind {
+        VarKind::Real {
+            start,
+            min: None,
+            max: None,
+            unit: None,
+            nominal: None,
+            derivative_of: None,
+        }
+    }
+    /// A fixed Real parameter with a start value.
+    pub fn parameter(name: impl Into<String>, vr: u32, start: f64, d: &str) -> Self {
+        let mut v = Self::new(
+            name,
+            vr,
+            Self::real_kind(Some(start)),
+            Causality::Parameter,
+            Variability::Fixed,
+            d,
+        );
+        v.initial = Some(Initial::Exact);
+        v
+    }
+    /// A fixed Integer parameter with a start value and a range.
+    pub fn int_parameter(
+        name: impl Into<String>,
+        vr: u32,
+        start: i32,
+        min: i32,
+        max: i32,
+        d: &str,
+    ) -> Self {
+        let kind = VarKind::Integer {
+            start: Some(start),
+            min: Some(min),
+            max: Some(max),
+        };
+        let mut v = Self::new(name, vr, kind, Causality::Parameter, Variability::Fixed, d);
+        v.initial = Some(Initial::Exact);
+        v
+    }
+    /// A fixed Boolean parameter.
+    pub fn bool_parameter(name: impl Into<String>, vr: u32, start: bool, d: &str) -> Self {
+        let mut v = Self::new(
+            name,
+            vr,
+            VarKind::Boolean { start: Some(start) },
+            Causality::Parameter,
+            Variability::Fixed,
+            d,
+        );
+        v.initial = Some(Initial::Exact);
+        v
+    }
+    /// A continuous Real input.
+    pub fn input(name: impl Into<String>, vr: u32, start: f64, d: &str) -> Self {
+        Self::new(
+            name,
+            vr,
+            Self::real_kind(Some(start)),
+            Causality::Input,
+            Variability::Continuous,
+            d,
+        )
+    }
+    /// A continuous Real output, calculated from the states and the inputs it depends on.
+    pub fn output(name: impl Into<String>, vr: u32, d: &str) -> Self {
+        let mut v = Self::new(
+            name,
+            vr,
+            Self::real_kind(None),
+            Causality::Output,
+            Variability::Continuous,
+            d,
+        );
+        v.initial = Some(Initial::Calculated);
+        v.depends_on_states = true;
+        v
+    }
+    /// A continuous state that is not an output, calculated at initialization.
+    pub fn state(name: impl Into<String>, vr: u32, d: &str) -> Self {
+        let mut v = Self::new(
+            name,
+            vr,
+            Self::real_kind(None),
+            Causality::Local,
+            Variability::Continuous,
+            d,
+        );
+        v.initial = Some(Initial::Calculated);
+        v
+    }
+    /// The derivative of the state with value reference `state`.
+    pub fn derivative(name: impl Into<String>, vr: u32, state: u32, d: &str) -> Self {
+        let mut v = Self::state(name, vr, d);
+        if let VarKind::Real { derivative_of, .. } = &mut v.kind {
+            *derivative_of = Some(state);
+        }
+        v
+    }
+    /// Set min and max (Real).
+    pub fn range(mut self, lo: f64, hi: f64) -> Self {
+        if let VarKind::Real { min, max, .. } = &mut self.kind {
+            *min = Some(lo);
+            *max = Some(hi);
+        }
+        self
+    }
+    /// Set min (Real).
+    pub fn min(mut self, lo: f64) -> Self {
+        if let VarKind::Real { min, .. } = &mut self.kind {
+            *min = Some(lo);
+        }
+        self
+    }
+    /// Set the unit (Real); it must be declared in [`ModelInfo::units`].
+    pub fn unit(mut self, u: &'static str) -> Self {
+        if let VarKind::Real { unit, .. } = &mut self.kind {
+            *unit = Some(u);
+        }
+        self
+    }
+    /// Declare the direct feedthrough of an output: the inputs it depends on.
+    pub fn depends_on(mut self, inputs: &[u32]) -> Self {
+        self.depends_on_inputs = inputs.to_vec();
+        self
+    }
+    /// For an output that does not depend on the states.
+    pub fn without_states(mut self) -> Self {
+        self.depends_on_states = false;
+        self
+    }
+    /// Make a parameter tunable.
+    pub fn tunable(mut self) -> Self {
+        self.variability = Variability::Tunable;
+        self
+    }
+    pub fn is_real(&self) -> bool {
+        matches!(self.kind, VarKind::Real { .. })
+    }
+    pub fn derivative_of(&self) -> Option<u32> {
+        match self.kind {
+            VarKind::Real { derivative_of, .. } => derivative_of,
+            _ => None,
+        }
+    }
+    /// The type name used in messages.
+    pub fn type_name(&self) -> &'static str {
+        match self.kind {
+            VarKind::Real { .. } => "Real",
+            VarKind::Integer { .. } => "Integer",
+            VarKind::Boolean { .. } => "Boolean",
+        }
+    }
+}
+
+/// A unit with its SI base-unit exponents (only those used here).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unit {
+    pub name: &'static str,
+    /// Exponent of rad in the base unit (0: none).
+    pub rad: i32,
+    /// Exponent of s in the base unit (0: none).
+    pub s: i32,
+}
+
+/// `<DefaultExperiment>`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DefaultExperiment {
+    pub start: f64,
+    pub stop: f64,
+    pub tolerance: f64,
+    pub step: f64,
+}
+
+/// Everything about a model that goes into modelDescription.xml and the documentation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub version: &'static str,
+    pub units: Vec<Unit>,
+    pub experiment: DefaultExperiment,
+    pub variables: Vec<Variable>,
+    /// The model's equations as an HTML fragment, for documentation/index.html.
+    pub equations_html: &'static str,
+}
+
+impl ModelInfo {
+    /// The continuous states as (state variable index, derivative variable index) pairs,
+    /// in the order of the derivatives in the table (the order of the state vector).
+    pub fn states(&self) -> Vec<(usize, usize)> {
+        let mut out = Vec::new();
+        for (di, d) in self.variables.iter().enumerate() {
+            if let Some(svr) = d.derivative_of() {
+                if let Some(si) = self
+                    .variables
+                    .iter()
+                    .position(|v| v.is_real() && v.vr == svr)
+                {
+                    out.push((si, di));
+                }
+            }
+        }
+        out
+    }
+
+    /// The index of the Real with value reference `vr`.
+    pub fn real_index(&self, vr: u32) -> Option<usize> {
+        self.variables
+            .iter()
+            .position(|v| v.is_real() && v.vr == vr)
+    }
+
+    /// Check the table's consistency: unique names, value references contiguous from 0
+    /// per type, derivatives that point to Reals, dependencies that point to inputs,
+    /// units declared, start values within min/max.
+    pub fn validate(&self) -> Result<(), String> {
+        let mut names = std::collections::HashSet::new();
+        for v in &self.variables {
+            if !names.insert(v.name.as_str()) {
+                return Err(format!("variable name {:?} is used twice", v.name));
+            }
+        }
+        for ty in ["Real", "Integer", "Boolean"] {
+            let mut vrs: Vec<u32> = self
+                .variables
+                .iter()
+                .filter(|v| v.type_name() == ty)
+                .map(|v| v.vr)
+                .collect();
+            vrs.sort_unstable();
+            for (i, vr) in vrs.iter().enumerate() {
+                if *vr as usize != i {
+                    return Err(format!(
+                        "{ty} value references are not 0..{}: found {vr} at {i}",
+                        vrs.len()
+                    ));
+                }
+            }
+        }
+        for v in &self.variables {
+            if let Some(s) = v.derivative_of() {
+                if self.real_index(s).is_none() {
+                    return Err(format!("{} is the derivative of unknown Real {s}", v.name));
+                }
+            }
+            for d in &v.depends_on_inputs {
+                let ok = self
+                    .variables
+                    .iter()
+                    .any(|i| i.vr == *d && i.is_real() && i.causality == Causality::Input);
+                if !ok {
+                    return Err(format!(
+                        "output {} depends on {d}, which is not a Real input",
+                        v.name
+                    ));
+                }
+            }
+            if let VarKind::Real {
+                start,
+                min,
+                max,
+                unit,
+                ..
+            } = &v.kind
+            {
+                if let Some(u) = unit {
+                    if !self.units.iter().any(|x| x.name == *u) {
+                        return Err(format!("{} uses the undeclared unit {u}", v.name));
+                    }
+                }
+                if let Some(s) = start {
+                    if min.is_some_and(|m| *s < m) || max.is_some_and(|m| *s > m) {
+                        return Err(format!("start {s} of {} is outside [min, max]", v.name));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}

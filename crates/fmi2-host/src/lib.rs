@@ -1,0 +1,439 @@
+//! A minimal FMI 2.0 importer: unpack an FMU, read what it needs of modelDescription.xml,
+//! check the GUID, dlopen the binary and call it the way C importers do, with a logger
+//! that records every message per instance.
+#![allow(clippy::missing_safety_doc)]
+
+use fmi_sys::fmi2 as sys;
+use std::ffi::{CStr, CString, c_char, c_void};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+pub use sys::Fmi2Binding;
+
+/// One message the FMU logged.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Message {
+    pub status: u32,
+    pub category: String,
+    pub text: String,
+}
+
+/// Where an instance's messages go; its address is the componentEnvironment.
+#[derive(Debug, Default)]
+pub struct LogSink {
+    pub messages: Mutex<Vec<Message>>,
+    /// Echo messages to stderr.
+    pub echo: bool,
+}
+
+impl LogSink {
+    pub fn take(&self) -> Vec<Message> {
+        self.messages
+            .lock()
+            .map(|mut m| std::mem::take(&mut *m))
+            .unwrap_or_default()
+    }
+    pub fn len(&self) -> usize {
+        self.messages.lock().map(|m| m.len()).unwrap_or(0)
+    }
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+unsafe extern "C" {
+    fn fmi2_host_logger(
+        env: sys::fmi2ComponentEnvironment,
+        instance: sys::fmi2String,
+        status: sys::fmi2Status,
+        category: sys::fmi2String,
+        fmt: sys::fmi2String,
+        ...
+    );
+}
+
+fn cstr(p: *const c_char) -> String {
+    if p.is_null() {
+        "(NULL)".into()
+    } else {
+        // SAFETY: the FMU passes NUL-terminated strings.
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    }
+}
+
+/// Called by logger.c with the formatted message.
+#[unsafe(no_mangle)]
+extern "C" fn fmi2_host_log(
+    env: *mut c_void,
+    instance: *const c_char,
+    status: i32,
+    cat: *const c_char,
+    msg: *const c_char,
+) {
+    let _ = std::panic::catch_unwind(|| {
+        if env.is_null() {
+            eprintln!(
+                "[{}] logger called with a NULL componentEnvironment: {}",
+                cstr(instance),
+                cstr(msg)
+            );
+            return;
+        }
+        // SAFETY: env is the LogSink we passed at fmi2Instantiate.
+        let sink = unsafe { &*(env as *const LogSink) };
+        let m = Message {
+            status: status as u32,
+            category: cstr(cat),
+            text: cstr(msg),
+        };
+        if sink.echo {
+            eprintln!(
+                "[{}] {} {}: {}",
+                cstr(instance),
+                m.status,
+                m.category,
+                m.text
+            );
+        }
+        if let Ok(mut v) = sink.messages.lock() {
+            v.push(m);
+        }
+    });
+}
+
+/// The callback struct for an instance whose messages go to `sink`.
+pub fn callbacks(sink: &LogSink) -> sys::fmi2CallbackFunctions {
+    sys::fmi2CallbackFunctions {
+        logger: Some(fmi2_host_logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: sink as *const LogSink as *mut c_void,
+    }
+}
+
+/// What the importer reads from modelDescription.xml.
+#[derive(Debug, Clone, Default)]
+pub struct Description {
+    pub guid: String,
+    pub model_name: String,
+    pub cs_identifier: Option<String>,
+    pub me_identifier: Option<String>,
+    /// (name, valueReference, type, causality)
+    pub variables: Vec<(String, u32, String, String)>,
+    pub n_states: usize,
+}
+
+impl Description {
+    #[allow(deprecated)]
+    pub fn parse(xml: &str) -> Result<Self, String> {
+        use quick_xml::events::Event;
+        let mut r = quick_xml::Reader::from_str(xml);
+        let mut d = Description::default();
+        let mut current: Option<(String, u32, String)> = None;
+        loop {
+            match r
+                .read_event()
+                .map_err(|e| format!("modelDescription.xml: {e}"))?
+            {
+                Event::Eof => break,
+                Event::Start(e) | Event::Empty(e) => {
+                    let attr = |k: &str| -> Option<String> {
+                        e.attributes()
+                            .flatten()
+                            .find(|a| a.key.0 == k)
+                            .and_then(|a| a.unescape_value().ok().map(|v| v.into_owned()))
+                    };
+                    match e.name().0 {
+                        "fmiModelDescription" => {
+                            d.guid = attr("guid").unwrap_or_default();
+                            d.model_name = attr("modelName").unwrap_or_default();
+                        }
+                        "CoSimulation" => d.cs_identifier = attr("modelIdentifier"),
+                        "ModelExchange" => d.me_identifier = attr("modelIdentifier"),
+                        "ScalarVariable" => {
+                            let vr = attr("valueReference")
+                                .and_then(|v| v.parse().ok())
+                                .unwrap_or(u32::MAX);
+                            current = Some((
+                                attr("name").unwrap_or_default(),
+                                vr,
+                                attr("causality").unwrap_or("local".into()),
+                            ));
+                        }
+                        t @ ("Real" | "Integer" | "Boolean" | "String" | "Enumeration") => {
+                            if let Some((n, vr, c)) = current.take() {
+                                d.variables.push((n, vr, t.to_string(), c));
+                            }
+                            if attr("derivative").is_some() {
+                                d.n_states += 1;
+                            }
+                        }
+                        _ => {}
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(d)
+    }
+
+    /// The value reference of the variable called `name`.
+    pub fn vr(&self, name: &str) -> Option<u32> {
+        self.variables.iter().find(|v| v.0 == name).map(|v| v.1)
+    }
+}
+
+/// A loaded FMU binary with its description.
+pub struct Fmu {
+    pub lib: Fmi2Binding,
+    pub desc: Description,
+    /// The directory the FMU is unpacked in (holds modelDescription.xml and resources/).
+    pub dir: PathBuf,
+}
+
+/// Interface to instantiate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    ModelExchange,
+    CoSimulation,
+}
+
+/// Percent-encode a path into a file:/// URI.
+pub fn path_to_uri(p: &Path) -> String {
+    let mut s = String::from("file://");
+    for b in p.to_string_lossy().as_bytes() {
+        if b.is_ascii_alphanumeric() || b"/-_.~".contains(b) {
+            s.push(*b as char);
+        } else {
+            s.push_str(&format!("%{b:02X}"));
+        }
+    }
+    s
+}
+
+impl Fmu {
+    /// Load an unpacked FMU directory.
+    pub fn from_dir(dir: &Path) -> Result<Self, String> {
+        let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
+            .map_err(|e| format!("{}: {e}", dir.join("modelDescription.xml").display()))?;
+        let desc = Description::parse(&xml)?;
+        let id = desc
+            .cs_identifier
+            .clone()
+            .or(desc.me_identifier.clone())
+            .ok_or("no modelIdentifier")?;
+        let so = dir
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{id}.so"));
+        Self::load(&so, desc, dir)
+    }
+
+    /// Load a binary with a given description, `dir` standing for the unpacked FMU.
+    pub fn load(so: &Path, desc: Description, dir: &Path) -> Result<Self, String> {
+        // SAFETY: loading a shared library runs its initialisers; FMUs are trusted here.
+        let lib = unsafe { Fmi2Binding::new(so) }
+            .map_err(|e| format!("cannot load {}: {e}", so.display()))?;
+        Ok(Fmu {
+            lib,
+            desc,
+            dir: dir.to_path_buf(),
+        })
+    }
+
+    /// Unpack `fmu` (a zip) into `into` and load it.
+    pub fn unpack(fmu: &Path, into: &Path) -> Result<Self, String> {
+        let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+        let mut z = zip::ZipArchive::new(f).map_err(|e| format!("{}: {e}", fmu.display()))?;
+        z.extract(into)
+            .map_err(|e| format!("unpacking {}: {e}", fmu.display()))?;
+        std::fs::create_dir_all(into.join("resources")).map_err(|e| e.to_string())?;
+        Self::from_dir(into)
+    }
+
+    pub fn resource_uri(&self) -> String {
+        path_to_uri(&self.dir.join("resources"))
+    }
+
+    /// fmi2Instantiate with the description's GUID; messages go to a fresh sink.
+    pub fn instantiate(
+        &self,
+        name: &str,
+        kind: Kind,
+        logging_on: bool,
+    ) -> Result<Instance<'_>, (String, Vec<Message>)> {
+        self.instantiate_with(
+            name,
+            kind,
+            &self.desc.guid,
+            Some(&self.resource_uri()),
+            logging_on,
+        )
+    }
+
+    /// fmi2Instantiate with explicit GUID and resource location.
+    pub fn instantiate_with(
+        &self,
+        name: &str,
+        kind: Kind,
+        guid: &str,
+        resources: Option<&str>,
+        logging_on: bool,
+    ) -> Result<Instance<'_>, (String, Vec<Message>)> {
+        let sink = Box::new(LogSink {
+            echo: std::env::var_os("FMI2_HOST_ECHO").is_some(),
+            ..Default::default()
+        });
+        let cb = callbacks(&sink);
+        let (n, g) = (
+            CString::new(name).unwrap_or_default(),
+            CString::new(guid).unwrap_or_default(),
+        );
+        let loc = resources.map(|r| CString::new(r).unwrap_or_default());
+        let ty = match kind {
+            Kind::ModelExchange => sys::fmi2Type_fmi2ModelExchange,
+            Kind::CoSimulation => sys::fmi2Type_fmi2CoSimulation,
+        };
+        // SAFETY: valid C strings and callback struct for the duration of the call.
+        let c = unsafe {
+            self.lib.fmi2Instantiate(
+                n.as_ptr(),
+                ty,
+                g.as_ptr(),
+                loc.as_ref().map_or(std::ptr::null(), |l| l.as_ptr()),
+                &cb,
+                0,
+                sys::fmi2Boolean::from(logging_on),
+            )
+        };
+        if c.is_null() {
+            let msgs = sink.take();
+            return Err((format!("fmi2Instantiate returned NULL: {msgs:?}"), msgs));
+        }
+        Ok(Instance {
+            fmu: self,
+            c,
+            log: sink,
+        })
+    }
+}
+
+/// An instance; freed on drop.
+pub struct Instance<'a> {
+    pub fmu: &'a Fmu,
+    pub c: sys::fmi2Component,
+    pub log: Box<LogSink>,
+}
+
+// The standard allows an instance to be used from one thread at a time, any thread.
+unsafe impl Send for Instance<'_> {}
+
+pub const OK: u32 = sys::fmi2Status_fmi2OK;
+pub const WARNING: u32 = sys::fmi2Status_fmi2Warning;
+pub const DISCARD: u32 = sys::fmi2Status_fmi2Discard;
+pub const ERROR: u32 = sys::fmi2Status_fmi2Error;
+pub const FATAL: u32 = sys::fmi2Status_fmi2Fatal;
+
+impl Instance<'_> {
+    fn l(&self) -> &Fmi2Binding {
+        &self.fmu.lib
+    }
+    pub fn setup(&self, tol: Option<f64>, start: f64, stop: Option<f64>) -> u32 {
+        // SAFETY: valid handle.
+        unsafe {
+            self.l().fmi2SetupExperiment(
+                self.c,
+                i32::from(tol.is_some()),
+                tol.unwrap_or(0.0),
+                start,
+                i32::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        }
+    }
+    pub fn enter_init(&self) -> u32 {
+        // SAFETY: valid handle.
+        unsafe { self.l().fmi2EnterInitializationMode(self.c) }
+    }
+    pub fn exit_init(&self) -> u32 {
+        // SAFETY: valid handle.
+        unsafe { self.l().fmi2ExitInitializationMode(self.c) }
+    }
+    /// setup + enter + exit initialization with the given tolerance, start 0.
+    pub fn init(&self, tol: Option<f64>, stop: Option<f64>) -> u32 {
+        self.setup(tol, 0.0, stop)
+            .max(self.enter_init())
+            .max(self.exit_init())
+    }
+    pub fn set_real(&self, vr: &[u32], v: &[f64]) -> u32 {
+        assert_eq!(vr.len(), v.len());
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.l()
+                .fmi2SetReal(self.c, vr.as_ptr(), vr.len(), v.as_ptr())
+        }
+    }
+    pub fn set_integer(&self, vr: &[u32], v: &[i32]) -> u32 {
+        assert_eq!(vr.len(), v.len());
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.l()
+                .fmi2SetInteger(self.c, vr.as_ptr(), vr.len(), v.as_ptr())
+        }
+    }
+    pub fn set_boolean(&self, vr: &[u32], v: &[bool]) -> u32 {
+        let b: Vec<i32> = v.iter().map(|&x| i32::from(x)).collect();
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.l()
+                .fmi2SetBoolean(self.c, vr.as_ptr(), vr.len(), b.as_ptr())
+        }
+    }
+    pub fn get_real(&self, vr: &[u32], out: &mut [f64]) -> u32 {
+        assert_eq!(vr.len(), out.len());
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.l()
+                .fmi2GetReal(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        }
+    }
+    /// One Real by name (panics in tests if unknown).
+    pub fn real(&self, name: &str) -> f64 {
+        let vr = self.fmu.desc.vr(name).unwrap_or(u32::MAX);
+        let mut v = [f64::NAN];
+        let s = self.get_real(&[vr], &mut v);
+        if s > WARNING {
+            return f64::NAN;
+        }
+        v[0]
+    }
+    pub fn do_step(&self, t: f64, h: f64) -> u32 {
+        // SAFETY: valid handle.
+        unsafe { self.l().fmi2DoStep(self.c, t, h, 1) }
+    }
+    pub fn last_successful_time(&self) -> (u32, f64) {
+        let mut t = f64::NAN;
+        // SAFETY: valid handle and out pointer.
+        let s = unsafe {
+            self.l()
+                .fmi2GetRealStatus(self.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t)
+        };
+        (s, t)
+    }
+    pub fn terminate(&self) -> u32 {
+        // SAFETY: valid handle.
+        unsafe { self.l().fmi2Terminate(self.c) }
+    }
+    pub fn reset(&self) -> u32 {
+        // SAFETY: valid handle.
+        unsafe { self.l().fmi2Reset(self.c) }
+    }
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        // SAFETY: the handle came from fmi2Instantiate and is freed once.
+        unsafe { self.fmu.lib.fmi2FreeInstance(self.c) }
+    }
+}
