@@ -315,6 +315,48 @@ mod tests {
         assert!(!allowed(Call::SetReal, Error, true));
     }
 
+    /// Spot checks written out from the standard's tables (not derived from RULES), so a
+    /// wrong row is caught even though guard and conformance test share the table.
+    #[test]
+    fn rows_match_the_standard() {
+        let cs = |c, s| allowed(c, s, false);
+        let me = |c, s| allowed(c, s, true);
+        for s in State::ALL {
+            assert_eq!(cs(Call::DoStep, s), s == StepComplete, "DoStep {s:?}");
+            assert_eq!(
+                cs(Call::Terminate, s),
+                matches!(s, StepComplete | StepFailed),
+                "Terminate {s:?}"
+            );
+            assert_eq!(cs(Call::ExitInitializationMode, s), s == InitializationMode);
+            assert_eq!(cs(Call::SetupExperiment, s), s == Instantiated);
+            assert_eq!(me(Call::NewDiscreteStates, s), s == EventMode);
+            assert_eq!(me(Call::SetContinuousStates, s), s == ContinuousTimeMode);
+            assert_eq!(
+                me(Call::Terminate, s),
+                matches!(s, EventMode | ContinuousTimeMode)
+            );
+            assert_eq!(cs(Call::CancelStep, s), s == StepInProgress);
+            assert_eq!(
+                cs(Call::GetReal, s),
+                matches!(
+                    s,
+                    InitializationMode
+                        | StepComplete
+                        | StepFailed
+                        | StepCanceled
+                        | Terminated
+                        | Error
+                )
+            );
+            assert_eq!(
+                cs(Call::SetReal, s),
+                matches!(s, Instantiated | InitializationMode | StepComplete)
+            );
+            assert_eq!(cs(Call::Reset, s), !matches!(s, Fatal | StepInProgress));
+        }
+    }
+
     #[test]
     fn interface_specific_calls_are_refused_by_the_other_interface() {
         assert!(!allowed(Call::DoStep, StepComplete, true));
