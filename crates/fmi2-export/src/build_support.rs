@@ -8,3 +8,33 @@ pub fn export_only_fmi2_symbols() {
         println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={map}");
     }
 }
+
+/// The body of an FMU crate's `describe` binary: write `modelDescription.xml` and
+/// `documentation/index.html` of model `M` into the directory given as first argument.
+/// The packager runs it; it exits with status 1 and a message when the table is invalid.
+pub fn describe_main<M: crate::Model>() {
+    let info = M::info();
+    let Some(dir) = std::env::args_os().nth(1).map(std::path::PathBuf::from) else {
+        eprintln!("usage: describe <output directory>");
+        std::process::exit(2);
+    };
+    let xml = match crate::xml::model_description(&info) {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("{}: invalid model description: {e}", info.model_identifier);
+            std::process::exit(1);
+        }
+    };
+    let doc = crate::doc::index_html(&info);
+    let written = std::fs::create_dir_all(dir.join("documentation"))
+        .and_then(|_| std::fs::write(dir.join("modelDescription.xml"), xml))
+        .and_then(|_| std::fs::write(dir.join("documentation").join("index.html"), doc));
+    if let Err(e) = written {
+        eprintln!(
+            "{}: cannot write into {}: {e}",
+            info.model_identifier,
+            dir.display()
+        );
+        std::process::exit(1);
+    }
+}

@@ -1,0 +1,4 @@
+//! Writes this FMU's modelDescription.xml and documentation/index.html (used by `cargo xtask dist`).
+fn main() {
+    fmi2_export::build_support::describe_main::<tora_plant::PlantFmu>();
+}
