@@ -1,0 +1,254 @@
+"""A small co-simulation master for the TORA plant and controller FMUs, on fmpy's FMU2Slave.
+
+Per communication step (Gauss-Seidel, the default): read the plant's outputs, set the
+controller's inputs, read u, set the plant's input u, step both. With order="jacobi" every
+output is read before any input is set, as parallel masters do (u then lags one step).
+
+Used by scripts/demo.sh and the pytest suite; also a command-line tool:
+
+    python python/tora_cosim.py --case 1 --stop 300 --step 0.01 --out results/case1.csv
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import shutil
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from fmpy import extract, read_model_description
+from ctypes import byref
+
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+
+PLANT_OUT = ["x1", "x2", "x3", "x4", "y", "F_d"]
+CTRL_OUT = ["u", "F_d_hat", "e_p", "y_p", "x_s[1]", "x_s[2]", "x_s[3]", "x_s[4]", "v_p", "v_s"]
+CONNECT = ["x1", "x2", "x3", "x4"]
+STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+
+def paper_case(n: int) -> tuple[dict, dict]:
+    """Parameters (plant, controller) of the paper's simulation case 1 or 2 (Section 4)."""
+    if n == 1:
+        return {}, {}
+    if n == 2:
+        # NOTES.md item 11: omega = (2, 1.5), w(0) = [0, 0.02, 0, 0.02].
+        return (
+            {"n_freq": 2, "omega[2]": 1.5, "amp[2]": 0.02},
+            {"n_freq": 2, "omega[2]": 1.5},
+        )
+    raise ValueError(f"the paper has cases 1 and 2, not {n}")
+
+
+_LOGS: dict[str, list] = {}
+_CB = None
+
+
+def _log(_env, name, status, category, message):
+    entry = (STATUS[status] if status < len(STATUS) else str(status), category.decode(), message.decode(errors="replace"))
+    _LOGS.setdefault(name.decode(errors="replace"), []).append(entry)
+
+
+def _callbacks():
+    global _CB
+    if _CB is None:
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(_log)
+        try:
+            from fmpy.logging import addLoggerProxy  # formats the printf-style message in C
+
+            addLoggerProxy(byref(cb))
+        except Exception:  # pragma: no cover - fmpy without its logging library
+            pass
+        _CB = cb
+    return _CB
+
+
+class CosimError(RuntimeError):
+    """A call returned a status worse than fmi2Warning; carries the FMU's log."""
+
+
+@dataclass
+class Slave:
+    """One FMU instance with its variables and the messages it logged."""
+
+    label: str
+    path: str
+    md: object = None
+    fmu: FMU2Slave = None
+    vr: dict = field(default_factory=dict)
+    types: dict = field(default_factory=dict)
+    log: list = field(default_factory=list)
+    tmpdir: str = ""
+
+    def open(self, logging_on: bool = False):
+        self.md = read_model_description(self.path)
+        self.tmpdir = tempfile.mkdtemp(prefix=f"tora-{self.label}-")
+        unzipdir = extract(self.path, self.tmpdir)
+        for v in self.md.modelVariables:
+            self.vr[v.name] = v.valueReference
+            self.types[v.name] = v.type
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=unzipdir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=self.label,
+        )
+
+        # fmpy's printf proxy keeps one logger per process, so all instances share one
+        # callback that files messages by instance name.
+        _LOGS[self.label] = self.log
+        self.call("fmi2Instantiate", self.fmu.instantiate, callbacks=_callbacks(), loggingOn=logging_on)
+        return self
+
+    def call(self, what, fn, *args, **kw):
+        try:
+            return fn(*args, **kw)
+        except Exception as e:  # fmpy raises on a status worse than fmi2Warning
+            msgs = "\n  ".join(f"[{s}] {m}" for s, _, m in self.log[-5:]) or "(no message logged)"
+            raise CosimError(f"{self.label}: {what} failed: {e}\n  {msgs}") from None
+
+    def set(self, name: str, value):
+        if name not in self.vr:
+            raise CosimError(f"{self.label}: no variable named {name!r}")
+        vr = [self.vr[name]]
+        t = self.types[name]
+        if t == "Real":
+            self.call(f"fmi2SetReal({name} = {value})", self.fmu.setReal, vr, [float(value)])
+        elif t == "Integer":
+            self.call(f"fmi2SetInteger({name} = {value})", self.fmu.setInteger, vr, [int(value)])
+        elif t == "Boolean":
+            self.call(f"fmi2SetBoolean({name} = {value})", self.fmu.setBoolean, vr, [bool(value)])
+        else:
+            raise CosimError(f"{self.label}: {name} has unsupported type {t}")
+
+    def refs(self, names):
+        return [self.vr[n] for n in names]
+
+    def close(self):
+        if self.fmu is not None:
+            try:
+                self.fmu.terminate()
+            except Exception:
+                pass
+            try:
+                self.fmu.freeInstance()
+            except Exception:
+                pass
+        shutil.rmtree(self.tmpdir, ignore_errors=True)
+
+
+def run_loop(
+    plant_fmu: str,
+    ctrl_fmu: str,
+    stop: float,
+    step: float,
+    plant_params: dict | None = None,
+    ctrl_params: dict | None = None,
+    r_steps: list[tuple[float, float]] | None = None,
+    order: str = "gauss-seidel",
+    tolerance: float | None = None,
+    out_csv: str | None = None,
+    progress: bool = False,
+    record_every: int = 1,
+) -> dict:
+    """Co-simulate plant and controller; returns {name: numpy array} of every signal.
+
+    r_steps: [(t, r), ...] reference changes applied at the first communication point >= t.
+    """
+    if order not in ("gauss-seidel", "jacobi"):
+        raise ValueError(f"order must be 'gauss-seidel' or 'jacobi', not {order!r}")
+    plant = Slave("plant", plant_fmu).open()
+    ctrl = Slave("ctrl", ctrl_fmu).open()
+    try:
+        for s, params in ((plant, plant_params or {}), (ctrl, ctrl_params or {})):
+            s.call("fmi2SetupExperiment", s.fmu.setupExperiment, tolerance=tolerance, startTime=0.0, stopTime=stop)
+            for k, v in params.items():
+                s.set(k, v)
+            s.call("fmi2EnterInitializationMode", s.fmu.enterInitializationMode)
+        # Initial exchange, so that the controller's design sees the first reference.
+        pending = sorted(r_steps or [])
+        if pending and pending[0][0] <= 0.0:
+            ctrl.set("r", pending.pop(0)[1])
+        for s in (plant, ctrl):
+            s.call("fmi2ExitInitializationMode", s.fmu.exitInitializationMode)
+
+        p_out, c_out = plant.refs(PLANT_OUT), ctrl.refs(CTRL_OUT)
+        c_in, p_u, c_r = ctrl.refs(CONNECT), plant.refs(["u"]), ctrl.refs(["r"])
+        n = int(round(stop / step))
+        if abs(n * step - stop) > 1e-9 * max(1.0, stop):
+            raise ValueError(f"stop {stop} is not a multiple of step {step}")
+        rows = []
+        r = ctrl.call("get r", ctrl.fmu.getReal, c_r)[0]
+        t0 = time.time()
+        last_report = t0
+        for k in range(n + 1):
+            t = k * step
+            while pending and pending[0][0] <= t + 1e-12:
+                r = pending.pop(0)[1]
+                ctrl.call(f"fmi2SetReal(r = {r})", ctrl.fmu.setReal, c_r, [r])
+            if order == "gauss-seidel":
+                y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
+                ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, y[:4])
+                c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
+            else:
+                y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
+                c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
+                ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, y[:4])
+            plant.call("fmi2SetReal", plant.fmu.setReal, p_u, [c[0]])
+            if k % record_every == 0:
+                rows.append([t, r, *y, *c])
+            if k == n:
+                break
+            plant.call(f"fmi2DoStep(t = {t})", plant.fmu.doStep, t, step)
+            ctrl.call(f"fmi2DoStep(t = {t})", ctrl.fmu.doStep, t, step)
+            if progress and time.time() - last_report > 2.0:
+                last_report = time.time()
+                print(f"  t = {t:8.2f} / {stop} ({100 * k / n:5.1f} %), |y - r| = {abs(y[4] - r):.2e}", file=sys.stderr)
+        names = ["time", "r", *PLANT_OUT, *CTRL_OUT]
+        data = np.array(rows)
+        if out_csv:
+            with open(out_csv, "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(names)
+                w.writerows(data.tolist())
+        res = {nm: data[:, i] for i, nm in enumerate(names)}
+        res["wall_time"] = time.time() - t0
+        res["warnings"] = [m for s in (plant, ctrl) for m in s.log if m[0] != "OK"]
+        return res
+    finally:
+        plant.close()
+        ctrl.close()
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--plant", default="dist/tora_plant.fmu")
+    ap.add_argument("--ctrl", default="dist/tora_ctrl.fmu")
+    ap.add_argument("--case", type=int, default=1, help="paper case 1 or 2")
+    ap.add_argument("--stop", type=float, default=300.0)
+    ap.add_argument("--step", type=float, default=0.01)
+    ap.add_argument("--order", default="gauss-seidel", choices=["gauss-seidel", "jacobi"])
+    ap.add_argument("--tolerance", type=float, default=None)
+    ap.add_argument("--r", type=float, default=None, help="reference (default 0.5)")
+    ap.add_argument("--out", default=None, help="CSV of every input and output")
+    a = ap.parse_args(argv)
+    pp, cp = paper_case(a.case)
+    r_steps = [(0.0, a.r)] if a.r is not None else None
+    try:
+        res = run_loop(a.plant, a.ctrl, a.stop, a.step, pp, cp, r_steps, a.order, a.tolerance, a.out, progress=True)
+    except CosimError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    err = abs(res["y"][-1] - res["r"][-1])
+    print(f"case {a.case}: |y - r| at t = {a.stop:g} is {err:.3e} ({len(res['time'])} points, {res['wall_time']:.1f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

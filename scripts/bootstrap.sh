@@ -1,0 +1,32 @@
+# Sourced by the other scripts: make sure the tools exist, and the Python venv too.
+# Installs what is missing (Debian packages need root; the venv comes from PyPI, pinned).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+die() { echo "error: $*" >&2; exit 1; }
+
+command -v cargo >/dev/null || die "cargo is missing: install Rust (https://rustup.rs)"
+command -v cc >/dev/null || command -v gcc >/dev/null || die "a C compiler (gcc) is missing"
+
+# fmi-sys generates its bindings with bindgen, which needs libclang.
+if ! ls /usr/lib/llvm-*/lib/libclang*.so* /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1; then
+  echo "libclang not found: installing libclang-dev" >&2
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null \
+      || die "apt-get install libclang-dev failed"
+  else
+    die "libclang is missing: install libclang-dev (needs root)"
+  fi
+fi
+
+PY="${PYTHON:-python3}"
+command -v "$PY" >/dev/null || die "python3 is missing"
+VENV="$ROOT/.venv"
+if [ ! -x "$VENV/bin/python" ] || ! cmp -s python/requirements.txt "$VENV/.requirements"; then
+  echo "setting up the Python venv in .venv (pinned: python/requirements.txt)" >&2
+  "$PY" -m venv "$VENV" || die "cannot create a venv (Debian: apt-get install python3-venv)"
+  "$VENV/bin/pip" install -q --disable-pip-version-check -r python/requirements.txt || die "pip install failed"
+  cp python/requirements.txt "$VENV/.requirements"
+fi
+VPY="$VENV/bin/python"

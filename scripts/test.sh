@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Every test: formatting, clippy, the Rust tests, the FMUs through fmpy (pytest).
+source "$(dirname "$0")/bootstrap.sh"
+step() { echo; echo "== $*"; }
+step "cargo fmt --check";   cargo fmt --all -- --check
+step "cargo clippy";        cargo clippy --workspace --all-targets --quiet -- -D warnings
+step "cargo test";          cargo test --workspace --quiet
+step "cargo xtask dist";    cargo xtask dist
+step "monolithic loop";     cargo build --release --quiet --bin tora-closed-loop
+step "pytest";              "$VPY" -m pytest -q tests
+echo; echo "all tests passed"

@@ -1,0 +1,68 @@
+"""The paper's closed loop, co-simulated through fmpy on the built FMUs."""
+
+import numpy as np
+import pytest
+
+import tora_cosim as tc
+
+STATES = ["x1", "x2", "x3", "x4"]
+
+
+def check_run(res, t_check, tol=1e-3, bound=5.0):
+    i = int(np.searchsorted(res["time"], t_check - 1e-9))
+    err = abs(res["y"][i] - res["r"][i])
+    assert err < tol, f"|y - r| at t = {res['time'][i]} is {err:.3e}"
+    peak = max(np.max(np.abs(res[s])) for s in STATES + ["u"])
+    assert np.isfinite(peak) and peak < bound, f"a signal reached {peak}"
+    bad = [m for m in res["warnings"] if m[0] not in ("OK", "Warning")]
+    assert bad == [], bad
+
+
+@pytest.mark.parametrize("order", ["gauss-seidel", "jacobi"])
+def test_case1_tracks_by_300s(fmus, order):
+    res = tc.run_loop(fmus["plant"], fmus["ctrl"], 300.0, 0.01, *tc.paper_case(1), order=order)
+    check_run(res, 300.0, bound=60.0)
+
+
+@pytest.mark.parametrize("order", ["gauss-seidel", "jacobi"])
+def test_case2_tracks_by_400s(fmus, order):
+    res = tc.run_loop(fmus["plant"], fmus["ctrl"], 400.0, 0.01, *tc.paper_case(2), order=order)
+    check_run(res, 400.0, bound=60.0)
+
+
+def test_cosim_agrees_with_the_monolithic_loop_and_error_is_linear_in_h(fmus, mono):
+    res = tc.run_loop(fmus["plant"], fmus["ctrl"], 300.0, 0.01)
+    m = mono(1, 300.0, 0.01)
+    e01 = np.max(np.abs(res["y"] - m["x3"]))
+    assert e01 < 5e-3, e01
+    errs = {}
+    for h in (0.004, 0.002, 0.001):
+        r = tc.run_loop(fmus["plant"], fmus["ctrl"], 20.0, h)
+        errs[h] = np.max(np.abs(r["y"] - mono(1, 20.0, h)["x3"]))
+    assert errs[0.001] < 5e-4, errs
+    # First order in h (the input is held over each step): halving h halves the error.
+    for a, b in ((0.004, 0.002), (0.002, 0.001)):
+        ratio = errs[a] / errs[b]
+        assert 1.6 < ratio < 2.5, (errs, ratio)
+
+
+def test_reference_step_converges_again(fmus):
+    res = tc.run_loop(fmus["plant"], fmus["ctrl"], 500.0, 0.01, r_steps=[(100.0, -0.3)])
+    i = int(np.searchsorted(res["time"], 100.0))
+    assert res["r"][i - 1] == 0.5 and res["r"][i] == -0.3
+    check_run(res, 500.0, bound=60.0)
+
+
+def test_a_bad_controller_parameter_stops_the_master_with_its_message(fmus):
+    with pytest.raises(tc.CosimError, match=r"omega\[1\] = 1 is not allowed.*Remark 5"):
+        tc.run_loop(fmus["plant"], fmus["ctrl"], 1.0, 0.01, ctrl_params={"omega[1]": 1.0})
+    with pytest.raises(tc.CosimError, match=r"eps = 1.5 refused"):
+        tc.run_loop(fmus["plant"], fmus["ctrl"], 1.0, 0.01, plant_params={"eps": 1.5})
+
+
+def test_master_writes_a_csv_of_every_signal(fmus, tmp_path):
+    out = tmp_path / "loop.csv"
+    tc.run_loop(fmus["plant"], fmus["ctrl"], 1.0, 0.1, out_csv=str(out))
+    lines = out.read_text().splitlines()
+    assert lines[0].split(",") == ["time", "r", *tc.PLANT_OUT, *tc.CTRL_OUT]
+    assert len(lines) == 12

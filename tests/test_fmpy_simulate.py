@@ -1,0 +1,37 @@
+"""Each FMU alone through fmpy.simulate_fmu, Co-Simulation and Model Exchange."""
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+
+@pytest.mark.parametrize("name", ["plant", "ctrl", "testmodel"])
+def test_simulate_with_defaults(fmus, name):
+    res = simulate_fmu(fmus[name])
+    assert res["time"][-1] > 0
+    for n in res.dtype.names:
+        assert np.all(np.isfinite(res[n])), n
+
+
+def test_plant_cart_oscillates_under_the_default_disturbance(fmus):
+    res = simulate_fmu(fmus["plant"], output=["x1", "F_d"], output_interval=0.01)
+    x1 = res["x1"]
+    # Case 1 disturbance 0.02 sin 2t drives the cart: it moves, both ways, and stays small.
+    assert 0.005 < np.max(x1) < 0.5 and np.min(x1) < -0.005
+    assert np.max(np.abs(res["F_d"] - 0.02 * np.sin(2 * res["time"]))) < 1e-9
+
+
+def test_model_exchange_agrees_with_co_simulation(fmus):
+    kw = dict(output=["x1", "x2", "x3", "x4"], stop_time=50.0, output_interval=0.1, relative_tolerance=1e-10)
+    cs = simulate_fmu(fmus["plant"], fmi_type="CoSimulation", **kw)
+    me = simulate_fmu(fmus["plant"], fmi_type="ModelExchange", **kw)
+    assert len(cs) == len(me)
+    for n in kw["output"]:
+        assert np.max(np.abs(cs[n] - me[n])) < 1e-6, n
+
+
+def test_controller_alone_with_held_inputs(fmus):
+    res = simulate_fmu(fmus["ctrl"], output=["u", "e_p", "F_d_hat"], stop_time=10.0)
+    # Plant at rest, r = 0.5: e_p = -r at t = 0 and the controller pushes u positive.
+    assert abs(res["e_p"][0] + 0.5) < 1e-12
+    assert res["u"][len(res) // 2] > 0

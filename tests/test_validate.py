@@ -1,0 +1,42 @@
+"""Every FMU the packager produces passes fmpy's validator, and the packages are sound."""
+
+import zipfile
+
+import pytest
+from fmpy.validation import validate_fmu
+
+
+@pytest.mark.parametrize("name", ["plant", "ctrl", "testmodel"])
+def test_fmpy_validate_reports_no_problems(fmus, name):
+    problems = validate_fmu(fmus[name])
+    assert problems == [], problems
+
+
+@pytest.mark.parametrize("name", ["plant", "ctrl", "testmodel"])
+def test_zip_is_deterministic_and_clean(fmus, name):
+    with zipfile.ZipFile(fmus[name]) as z:
+        names = z.namelist()
+        assert names == sorted(names)
+        assert "modelDescription.xml" in names and "documentation/index.html" in names
+        assert any(n.startswith("binaries/linux64/") and n.endswith(".so") for n in names)
+        for i in z.infolist():
+            assert i.date_time == (1980, 1, 1, 0, 0, 0), i
+            assert not i.filename.startswith(("/", ".")) and "\\" not in i.filename
+            assert (i.external_attr >> 16) & 0o170000 != 0o120000, f"symlink {i.filename}"
+
+
+def test_ssp_connects_the_fmus_by_name(fmus):
+    import xml.etree.ElementTree as ET
+
+    with zipfile.ZipFile(fmus["plant"].replace("tora_plant.fmu", "tora_loop.ssp")) as z:
+        assert sorted(z.namelist()) == ["SystemStructure.ssd", "resources/tora_ctrl.fmu", "resources/tora_plant.fmu"]
+        ssd = ET.fromstring(z.read("SystemStructure.ssd"))
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
+    conns = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+             for c in ssd.iterfind(".//ssd:Connection", ns)}
+    want = {("plant", x, "ctrl", x) for x in ("x1", "x2", "x3", "x4")} | {("ctrl", "u", "plant", "u")}
+    assert conns == want
+    comps = {c.get("name"): c for c in ssd.iterfind(".//ssd:Component", ns)}
+    assert set(comps) == {"plant", "ctrl"}
+    plant_conn = {c.get("name"): c.get("kind") for c in comps["plant"].iterfind(".//ssd:Connector", ns)}
+    assert plant_conn["u"] == "input" and plant_conn["x3"] == "output"
