@@ -6,6 +6,9 @@
 //! item it applies. The FMI layer (`crates/fmi2-export`) and the FMU crates bind these
 //! models; nothing here knows about FMI.
 
+// `!(x < bound)` on purpose: a NaN parameter must fail every check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod closed_loop;
 pub mod controller;
 pub mod plant;

@@ -53,7 +53,7 @@ fn guarded(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -> Status
 unsafe fn arr<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
-    } else if p.is_null() || (p as usize) % core::mem::align_of::<T>() != 0 {
+    } else if p.is_null() || !(p as usize).is_multiple_of(core::mem::align_of::<T>()) {
         None
     } else {
         // SAFETY: the importer promises n valid elements at p.
@@ -64,7 +64,7 @@ unsafe fn arr<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 unsafe fn arr_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
-    } else if p.is_null() || (p as usize) % core::mem::align_of::<T>() != 0 {
+    } else if p.is_null() || !(p as usize).is_multiple_of(core::mem::align_of::<T>()) {
         None
     } else {
         // SAFETY: the importer promises n writable elements at p.
@@ -115,7 +115,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 ) -> fmi2Component {
     let r = catch_unwind(AssertUnwindSafe(|| {
         if functions.is_null()
-            || (functions as usize) % core::mem::align_of::<fmi2CallbackFunctions>() != 0
+            || !(functions as usize).is_multiple_of(core::mem::align_of::<fmi2CallbackFunctions>())
         {
             eprintln!(
                 "fmi2Instantiate: the callback functions pointer is NULL; no instance created"
@@ -173,7 +173,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             visible != 0,
         ) {
             Ok(inst) => Box::into_raw(inst) as fmi2Component,
-            Err((log, msg)) => fail(log, &msg),
+            Err(r) => {
+                let (log, msg) = *r;
+                fail(log, &msg)
+            }
         }
     }));
     r.unwrap_or_else(|p| {

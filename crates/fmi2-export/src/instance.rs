@@ -110,47 +110,46 @@ impl Instance {
         resource_location: Option<&str>,
         log: Logger,
         _visible: bool,
-    ) -> Result<Box<Instance>, (Logger, String)> {
+    ) -> Result<Box<Instance>, Refusal> {
         let info = factory.info();
         let xml = match crate::xml::model_description(&info) {
             Ok(x) => x,
-            Err(e) => return Err((log, format!("the model's variable table is invalid: {e}"))),
+            Err(e) => return refuse(log, format!("the model's variable table is invalid: {e}")),
         };
         let own_guid = crate::xml::guid(&info).unwrap_or_default();
         if guid != own_guid {
-            return Err((
+            return refuse(
                 log,
                 format!(
                     "fmuGUID {guid:?} does not match this binary's {own_guid:?}: modelDescription.xml and \
                      binaries/ come from different builds (FMI 2.0 section 2.1.6)"
                 ),
-            ));
+            );
         }
         let Some(loc) = resource_location else {
-            return Err((
+            return refuse(
                 log,
                 "fmuResourceLocation is NULL; FMI 2.0 section 2.1.6 requires a URI".into(),
-            ));
+            );
         };
         let dir = match crate::uri::file_uri_to_path(loc) {
             Ok(d) => d,
-            Err(e) => return Err((log, e)),
+            Err(e) => return refuse(log, e),
         };
         // An unpacked FMU keeps modelDescription.xml next to resources/: it must be the one
         // this binary was built with, byte for byte (FMI 2.0.4 section 2.0.4).
-        if let Some(parent) = dir.parent() {
-            if let Ok(on_disk) = std::fs::read_to_string(parent.join("modelDescription.xml")) {
-                if on_disk != xml {
-                    return Err((
-                        log,
-                        format!(
-                            "{} differs from the modelDescription.xml this binary was built with \
+        if let Some(parent) = dir.parent()
+            && let Ok(on_disk) = std::fs::read_to_string(parent.join("modelDescription.xml"))
+            && on_disk != xml
+        {
+            return refuse(
+                log,
+                format!(
+                    "{} differs from the modelDescription.xml this binary was built with \
                              (edited after the build?)",
-                            parent.join("modelDescription.xml").display()
-                        ),
-                    ));
-                }
-            }
+                    parent.join("modelDescription.xml").display()
+                ),
+            );
         }
         let _ = instance_name;
         let mut real_var = Vec::new();
@@ -236,7 +235,7 @@ impl Instance {
     /// `c` must be NULL or a pointer that was returned by fmi2Instantiate of this library
     /// and not yet freed (the magic number catches most other pointers).
     pub unsafe fn from_handle<'a>(c: *mut core::ffi::c_void) -> Option<&'a mut Instance> {
-        if c.is_null() || (c as usize) % core::mem::align_of::<Instance>() != 0 {
+        if c.is_null() || !(c as usize).is_multiple_of(core::mem::align_of::<Instance>()) {
             return None;
         }
         let inst = c as *mut Instance;
@@ -364,13 +363,15 @@ impl Instance {
                 &format!("fmi2SetupExperiment: startTime {start} is not finite"),
             );
         }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return self.report(
-                    Status::Error,
-                    &format!("fmi2SetupExperiment: stopTime {stop} is not a finite time >= startTime {start}"),
-                );
-            }
+        if let Some(stop) = stop
+            && !(stop.is_finite() && stop >= start)
+        {
+            return self.report(
+                Status::Error,
+                &format!(
+                    "fmi2SetupExperiment: stopTime {stop} is not a finite time >= startTime {start}"
+                ),
+            );
         }
         self.start_time = start;
         self.t = start;
@@ -513,10 +514,8 @@ impl Instance {
                 _ => {}
             }
         }
-        if need_der {
-            if let Err(s) = self.refresh_derivatives() {
-                return s;
-            }
+        if need_der && let Err(s) = self.refresh_derivatives() {
+            return s;
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             *o = match self.slots.get(*vr as usize) {
@@ -632,16 +631,16 @@ impl Instance {
                 );
                 return self.report(Status::Discard, &msg);
             }
-            if let VarKind::Real { min, max, .. } = var.kind {
-                if min.is_some_and(|m| *val < m) || max.is_some_and(|m| *val > m) {
-                    let msg = format!(
-                        "fmi2SetReal: {} = {val} refused: outside its range [{}, {}]",
-                        var.name,
-                        min.map_or("-inf".to_string(), |m| m.to_string()),
-                        max.map_or("inf".to_string(), |m| m.to_string())
-                    );
-                    return self.report(Status::Discard, &msg);
-                }
+            if let VarKind::Real { min, max, .. } = var.kind
+                && (min.is_some_and(|m| *val < m) || max.is_some_and(|m| *val > m))
+            {
+                let msg = format!(
+                    "fmi2SetReal: {} = {val} refused: outside its range [{}, {}]",
+                    var.name,
+                    min.map_or("-inf".to_string(), |m| m.to_string()),
+                    max.map_or("inf".to_string(), |m| m.to_string())
+                );
+                return self.report(Status::Discard, &msg);
             }
             if let Err(e) = self.factory.check_real(*vr, *val) {
                 return self.report(Status::Discard, &format!("fmi2SetReal: {e}"));
@@ -670,16 +669,16 @@ impl Instance {
             if let Err(e) = self.settable(var) {
                 return self.report(Status::Error, &format!("fmi2SetInteger: {e}"));
             }
-            if let VarKind::Integer { min, max, .. } = var.kind {
-                if min.is_some_and(|m| *val < m) || max.is_some_and(|m| *val > m) {
-                    let msg = format!(
-                        "fmi2SetInteger: {} = {val} refused: outside its range [{}, {}]",
-                        var.name,
-                        min.unwrap_or(i32::MIN),
-                        max.unwrap_or(i32::MAX)
-                    );
-                    return self.report(Status::Discard, &msg);
-                }
+            if let VarKind::Integer { min, max, .. } = var.kind
+                && (min.is_some_and(|m| *val < m) || max.is_some_and(|m| *val > m))
+            {
+                let msg = format!(
+                    "fmi2SetInteger: {} = {val} refused: outside its range [{}, {}]",
+                    var.name,
+                    min.unwrap_or(i32::MIN),
+                    max.unwrap_or(i32::MAX)
+                );
+                return self.report(Status::Discard, &msg);
             }
         }
         for (vr, val) in vrs.iter().zip(vals) {
@@ -748,13 +747,13 @@ impl Instance {
             return self.report(Status::Error, &msg);
         }
         let t_end = ccp + h;
-        if let Some(stop) = self.stop_time {
-            if t_end > stop + 1e-9 * stop.abs().max(1.0) {
-                let msg = format!(
-                    "fmi2DoStep: the step would end at {t_end}, past stopTime = {stop} of fmi2SetupExperiment"
-                );
-                return self.report(Status::Error, &msg);
-            }
+        if let Some(stop) = self.stop_time
+            && t_end > stop + 1e-9 * stop.abs().max(1.0)
+        {
+            let msg = format!(
+                "fmi2DoStep: the step would end at {t_end}, past stopTime = {stop} of fmi2SetupExperiment"
+            );
+            return self.report(Status::Error, &msg);
         }
         if let Err(s) = self.ensure_model() {
             return s;
@@ -944,6 +943,13 @@ impl Instance {
     pub fn n_states(&self) -> usize {
         self.x.len()
     }
+}
+
+/// The error of [`Instance::new`]: the logger (to report with) and the reason.
+pub type Refusal = Box<(Logger, String)>;
+
+fn refuse(log: Logger, msg: String) -> Result<Box<Instance>, Refusal> {
+    Err(Box::new((log, msg)))
 }
 
 fn grow<T: Clone>(v: &mut Vec<T>, at: usize, fill: T) {

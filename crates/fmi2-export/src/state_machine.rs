@@ -112,6 +112,8 @@ pub struct Rule {
     pub cs: u16,
 }
 
+// Evaluated at compile time only, where an out-of-bounds index is a build error.
+#[allow(clippy::indexing_slicing)]
 const fn mask(states: &[State]) -> u16 {
     let mut m = 0;
     let mut i = 0;

@@ -284,14 +284,13 @@ impl ModelInfo {
     pub fn states(&self) -> Vec<(usize, usize)> {
         let mut out = Vec::new();
         for (di, d) in self.variables.iter().enumerate() {
-            if let Some(svr) = d.derivative_of() {
-                if let Some(si) = self
+            if let Some(svr) = d.derivative_of()
+                && let Some(si) = self
                     .variables
                     .iter()
                     .position(|v| v.is_real() && v.vr == svr)
-                {
-                    out.push((si, di));
-                }
+            {
+                out.push((si, di));
             }
         }
         out
@@ -332,10 +331,10 @@ impl ModelInfo {
             }
         }
         for v in &self.variables {
-            if let Some(s) = v.derivative_of() {
-                if self.real_index(s).is_none() {
-                    return Err(format!("{} is the derivative of unknown Real {s}", v.name));
-                }
+            if let Some(s) = v.derivative_of()
+                && self.real_index(s).is_none()
+            {
+                return Err(format!("{} is the derivative of unknown Real {s}", v.name));
             }
             for d in &v.depends_on_inputs {
                 let ok = self
@@ -357,15 +356,15 @@ impl ModelInfo {
                 ..
             } = &v.kind
             {
-                if let Some(u) = unit {
-                    if !self.units.iter().any(|x| x.name == *u) {
-                        return Err(format!("{} uses the undeclared unit {u}", v.name));
-                    }
+                if let Some(u) = unit
+                    && !self.units.iter().any(|x| x.name == *u)
+                {
+                    return Err(format!("{} uses the undeclared unit {u}", v.name));
                 }
-                if let Some(s) = start {
-                    if min.is_some_and(|m| *s < m) || max.is_some_and(|m| *s > m) {
-                        return Err(format!("start {s} of {} is outside [min, max]", v.name));
-                    }
+                if let Some(s) = start
+                    && (min.is_some_and(|m| *s < m) || max.is_some_and(|m| *s > m))
+                {
+                    return Err(format!("start {s} of {} is outside [min, max]", v.name));
                 }
             }
         }

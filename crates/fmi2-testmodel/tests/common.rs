@@ -1,6 +1,6 @@
 //! Loads the test model's cdylib as an importer would, from a directory laid out like an
 //! unpacked FMU (modelDescription.xml generated from the same table).
-#![allow(dead_code)]
+#![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
 use fmi2_export::Model;
 use fmi2_host::{Description, Fmu};

@@ -90,14 +90,14 @@ impl Model for PlantFmu {
             )
             .range(0.0, 1.0),
         );
-        for i in 0..4 {
+        for (i, unit) in units.iter().enumerate() {
             let mut p = Variable::parameter(
                 format!("x0[{}]", i + 1),
                 X0 + i as u32,
                 0.0,
                 &format!("initial x{}", i + 1),
             );
-            if let Some(u) = units[i] {
+            if let Some(u) = unit {
                 p = p.unit(u);
             }
             v.push(p);
