@@ -39,7 +39,10 @@ impl Exosystem {
 
     /// The paper's case 2: omega = (2, 1.5), amplitudes 0.02 (NOTES.md item 11).
     pub fn paper_case2() -> Self {
-        let mut e = Exosystem { n_freq: 2, ..Default::default() };
+        let mut e = Exosystem {
+            n_freq: 2,
+            ..Default::default()
+        };
         e.omega[1] = 1.5;
         e.amp[1] = 0.02;
         e

@@ -56,7 +56,10 @@ impl Default for ControllerParams {
 impl ControllerParams {
     /// The paper's case 2 internal model: omega = (2, 1.5).
     pub fn paper_case2() -> Self {
-        let mut p = ControllerParams { n_freq: 2, ..Default::default() };
+        let mut p = ControllerParams {
+            n_freq: 2,
+            ..Default::default()
+        };
         p.omega[1] = 1.5;
         p
     }

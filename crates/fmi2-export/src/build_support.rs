@@ -38,3 +38,47 @@ pub fn describe_main<M: crate::Model>() {
         std::process::exit(1);
     }
 }
+
+/// For a drift test: `committed` (a path relative to the workspace root) must hold exactly
+/// `generated`. With `UPDATE_GENERATED=1` in the environment the committed copy is
+/// rewritten instead (then review and commit it).
+pub fn check_committed(committed: &str, generated: &str) -> Result<(), String> {
+    let root = workspace_root();
+    let path = root.join(committed);
+    if std::env::var_os("UPDATE_GENERATED").is_some() {
+        return std::fs::write(&path, generated).map_err(|e| format!("{}: {e}", path.display()));
+    }
+    let on_disk = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if on_disk == generated {
+        Ok(())
+    } else {
+        let line = on_disk
+            .lines()
+            .zip(generated.lines())
+            .position(|(a, b)| a != b)
+            .map_or(0, |i| i + 1);
+        Err(format!(
+            "{committed} is stale (first difference near line {line}): regenerate it with \
+             `UPDATE_GENERATED=1 cargo test --workspace generated` and commit the result"
+        ))
+    }
+}
+
+/// The model description of `M`, checked against its committed copy
+/// `modelDescription/<modelIdentifier>.xml`.
+pub fn check_committed_description<M: crate::Model>() -> Result<(), String> {
+    let info = M::info();
+    let xml = crate::xml::model_description(&info)?;
+    check_committed(
+        &format!("modelDescription/{}.xml", info.model_identifier),
+        &xml,
+    )
+}
+
+fn workspace_root() -> std::path::PathBuf {
+    // This crate lives in <root>/crates/fmi2-export.
+    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    here.parent()
+        .and_then(|p| p.parent())
+        .map_or_else(|| here.to_path_buf(), |p| p.to_path_buf())
+}

@@ -1,0 +1,6 @@
+//! The committed modelDescription/tora_plant.xml is exactly what the variable table generates.
+
+#[test]
+fn generated_model_description_matches_the_committed_copy() {
+    fmi2_export::build_support::check_committed_description::<tora_plant::PlantFmu>().unwrap();
+}
