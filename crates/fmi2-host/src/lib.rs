@@ -437,3 +437,20 @@ impl Drop for Instance<'_> {
         unsafe { self.fmu.lib.fmi2FreeInstance(self.c) }
     }
 }
+
+/// For `cargo test` of an FMU crate: load the crate's own cdylib (built next to the test
+/// binary, in target/<profile>/deps) as an unpacked FMU whose modelDescription.xml is
+/// `xml`, in a fresh temporary directory named after `tag`.
+pub fn load_test_build(lib_name: &str, xml: &str, tag: &str) -> Result<Fmu, String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let so = exe
+        .parent()
+        .ok_or("no parent of the test binary")?
+        .join(format!("lib{lib_name}.so"));
+    let dir =
+        std::env::temp_dir().join(format!("fmi2-host-{lib_name}-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("resources")).map_err(|e| e.to_string())?;
+    std::fs::write(dir.join("modelDescription.xml"), xml).map_err(|e| e.to_string())?;
+    Fmu::load(&so, Description::parse(xml)?, &dir)
+}
