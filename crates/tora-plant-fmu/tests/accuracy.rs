@@ -3,6 +3,8 @@
 //! solution (classical RK4 on a fine grid, not the FMU's Dormand-Prince) to 1e-8 over
 //! 100 s, for communication steps 1e-3, 1e-2, 0.1 and an irregular sequence.
 
+#![allow(clippy::unwrap_used)]
+
 use fmi2_export::Model;
 use fmi2_host::{Kind, OK};
 use tora_fmu::plant::{Plant, PlantParams};
