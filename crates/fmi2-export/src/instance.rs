@@ -151,34 +151,19 @@ impl Instance {
                 ),
             );
         }
-        let _ = instance_name;
-        let mut real_var = Vec::new();
-        let mut int_var = Vec::new();
-        let mut bool_var = Vec::new();
-        let mut start = Values::default();
-        for (i, v) in info.variables.iter().enumerate() {
-            let at = v.vr as usize;
-            match &v.kind {
-                VarKind::Real { start: s, .. } => {
-                    grow(&mut real_var, at, usize::MAX);
-                    grow(&mut start.real, at, 0.0);
-                    set(&mut real_var, at, i);
-                    set(&mut start.real, at, s.unwrap_or(0.0));
-                }
-                VarKind::Integer { start: s, .. } => {
-                    grow(&mut int_var, at, usize::MAX);
-                    grow(&mut start.integer, at, 0);
-                    set(&mut int_var, at, i);
-                    set(&mut start.integer, at, s.unwrap_or(0));
-                }
-                VarKind::Boolean { start: s, .. } => {
-                    grow(&mut bool_var, at, usize::MAX);
-                    grow(&mut start.boolean, at, false);
-                    set(&mut bool_var, at, i);
-                    set(&mut start.boolean, at, s.unwrap_or(false));
+        // Value reference -> index into the table, per type.
+        let index = |ty: &str| {
+            let mut m = Vec::new();
+            for (i, v) in info.variables.iter().enumerate() {
+                if v.type_name() == ty {
+                    grow(&mut m, v.vr as usize, usize::MAX);
+                    set(&mut m, v.vr as usize, i);
                 }
             }
-        }
+            m
+        };
+        let (real_var, int_var, bool_var) = (index("Real"), index("Integer"), index("Boolean"));
+        let start = Values::start(&info);
         let states = info.states();
         let n = states.len();
         let mut slots = vec![Slot::Stored; real_var.len()];

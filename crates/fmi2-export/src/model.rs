@@ -37,6 +37,35 @@ impl Values {
     }
 }
 
+impl Values {
+    /// The start values of every variable of a table (0 / false where none is given).
+    pub fn start(info: &ModelInfo) -> Values {
+        let mut v = Values::default();
+        for var in &info.variables {
+            let at = var.vr as usize;
+            match var.kind {
+                crate::VarKind::Real { start, .. } => put(&mut v.real, at, start.unwrap_or(0.0)),
+                crate::VarKind::Integer { start, .. } => {
+                    put(&mut v.integer, at, start.unwrap_or(0))
+                }
+                crate::VarKind::Boolean { start } => {
+                    put(&mut v.boolean, at, start.unwrap_or(false))
+                }
+            }
+        }
+        v
+    }
+}
+
+fn put<T: Clone + Default>(v: &mut Vec<T>, at: usize, val: T) {
+    if v.len() <= at {
+        v.resize(at + 1, T::default());
+    }
+    if let Some(slot) = v.get_mut(at) {
+        *slot = val;
+    }
+}
+
 /// A model: its variable table and its equations. Everything FMI is the layer's.
 pub trait Model: Sized + Send + 'static {
     /// The variable table and the rest of modelDescription.xml: the one source of truth.

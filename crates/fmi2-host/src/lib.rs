@@ -454,3 +454,40 @@ pub fn load_test_build(lib_name: &str, xml: &str, tag: &str) -> Result<Fmu, Stri
     std::fs::write(dir.join("modelDescription.xml"), xml).map_err(|e| e.to_string())?;
     Fmu::load(&so, Description::parse(xml)?, &dir)
 }
+
+/// Helpers for criterion benches that compare two ways of doing the same work.
+pub mod bench {
+    use std::path::PathBuf;
+
+    fn criterion_dir() -> PathBuf {
+        // target/<profile>/deps/<bench> -> target/criterion
+        let exe = std::env::current_exe().unwrap_or_default();
+        exe.ancestors()
+            .nth(3)
+            .map(|t| t.join("criterion"))
+            .unwrap_or_default()
+    }
+
+    /// The time (ns) per iteration criterion reports for `group/id` in this run: its slope
+    /// estimate (the figure it prints), or the mean where there is no slope.
+    pub fn mean_ns(group: &str, id: &str) -> Option<f64> {
+        let dir = criterion_dir().join(group.replace('/', "_")).join(id);
+        let s = std::fs::read_to_string(dir.join("new").join("estimates.json")).ok()?;
+        estimate(&s, "\"slope\":{").or_else(|| estimate(&s, "\"mean\":{"))
+    }
+
+    fn estimate(s: &str, key: &str) -> Option<f64> {
+        let rest = s.get(s.find(key)?..)?;
+        let pe = rest.find("\"point_estimate\":")? + "\"point_estimate\":".len();
+        let tail = rest.get(pe..)?;
+        tail.get(..tail.find([',', '}'])?)?.trim().parse().ok()
+    }
+
+    /// Print `group: id_a / id_b = ratio` from this run's estimates and return it.
+    pub fn report_ratio(group: &str, a: &str, b: &str) -> Option<f64> {
+        let (ta, tb) = (mean_ns(group, a)?, mean_ns(group, b)?);
+        let r = ta / tb;
+        println!("RATIO {group}: {a} / {b} = {r:.3}  ({ta:.1} ns vs {tb:.1} ns per iteration)");
+        Some(r)
+    }
+}
