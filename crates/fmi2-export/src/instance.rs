@@ -70,6 +70,8 @@ impl StatusKind {
 #[repr(C)]
 pub struct Instance {
     magic: u64,
+    /// The instanceName given to fmi2Instantiate.
+    pub name: String,
     pub log: Logger,
     pub fmu_type: FmuType,
     pub state: State,
@@ -186,6 +188,7 @@ impl Instance {
         let start_time = info.experiment.start;
         Ok(Box::new(Instance {
             magic: MAGIC,
+            name: instance_name.to_string(),
             log,
             fmu_type,
             state: State::Instantiated,
