@@ -3,10 +3,11 @@
 //! same integrator and tolerance. Prints the ratio measured in this run.
 #![allow(clippy::unwrap_used)]
 
-use criterion::{Criterion, black_box};
+use criterion::Criterion;
 use fmi2_export::{Model, Values};
 use fmi2_host::{Kind, OK};
 use fmi2_testmodel::Oscillator;
+use std::hint::black_box;
 
 const H: f64 = 0.01;
 

@@ -3,9 +3,10 @@
 //! same integrator and tolerance. Prints the ratio measured in this run.
 #![allow(clippy::unwrap_used)]
 
-use criterion::{Criterion, black_box};
+use criterion::Criterion;
 use fmi2_export::{Model, Values};
 use fmi2_host::{Kind, OK};
+use std::hint::black_box;
 use tora_plant::PlantFmu;
 
 const H: f64 = 0.01;
