@@ -1,223 +1,37 @@
-//! Generated from the layer's state table: every function in every reachable state, for
-//! both interfaces. Legal calls succeed (or, for a capability the XML declares false,
-//! fail with a message that says so); illegal calls return fmi2Error and log why.
+//! Every function in every state, for both interfaces, generated from the state table.
 
 mod common;
 
-use fmi_sys::fmi2 as sys;
-use fmi2_export::state_machine::{Call, RULES, State, allowed, states_of};
-use fmi2_host::Fmi2Binding;
-use fmi2_host::{DISCARD, ERROR, Fmu, Instance, Kind, OK, WARNING};
+use fmi2_export::state_machine::RULES;
+use fmi2_host::{Instance, Kind, OK};
+use fmi2_testkit::Spec;
 use fmi2_testmodel::{PANIC, U, X};
 
-/// Drive a fresh instance into `state`; None if the state cannot be reached.
-fn reach<'a>(fmu: &'a Fmu, kind: Kind, state: State) -> Option<Instance<'a>> {
-    let i = fmu.instantiate("t", kind, true).ok()?;
-    let l = &fmu.lib;
-    // SAFETY: valid handle.
-    unsafe {
-        match state {
-            State::Instantiated => {}
-            State::InitializationMode => assert_eq!(i.enter_init(), OK),
-            State::EventMode | State::StepComplete => assert_eq!(i.init(None, None), OK),
-            State::ContinuousTimeMode => {
-                assert_eq!(i.init(None, None), OK);
-                assert_eq!(l.fmi2EnterContinuousTimeMode(i.c), OK);
-            }
-            State::StepFailed => {
-                assert_eq!(i.init(None, None), OK);
-                assert_eq!(i.set_real(&[U], &[1e308]), OK);
-                assert_eq!(i.do_step(0.0, 1e6), DISCARD);
-            }
-            State::Terminated => {
-                assert_eq!(i.init(None, None), OK);
-                assert_eq!(i.terminate(), OK);
-            }
-            State::Error => {
-                assert_eq!(i.init(None, None), OK);
-                assert_eq!(l.fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0), ERROR);
-            }
-            _ => return None,
-        }
-    }
-    i.log.take();
-    Some(i)
+fn fail_step(i: &Instance) -> u32 {
+    assert_eq!(i.set_real(&[U], &[1e308]), OK);
+    i.do_step(0.0, 1e6)
 }
 
-/// Call `call` with well-formed arguments.
-unsafe fn invoke(l: &Fmi2Binding, c: sys::fmi2Component, call: Call) -> u32 {
-    let vr = [X];
-    let mut r = [0.0f64; 2];
-    let mut n = [0i32; 1];
-    let mut b = [0i32; 1];
-    let mut s: [sys::fmi2String; 1] = [std::ptr::null()];
-    let mut st: sys::fmi2FMUstate = std::ptr::null_mut();
-    let mut sz = 0usize;
-    let mut ev = sys::fmi2EventInfo::default();
-    let mut status: sys::fmi2Status = 0;
-    let x = [1.0, 0.0];
-    // SAFETY: every pointer is valid for the length given.
-    unsafe {
-        match call {
-            Call::SetDebugLogging => l.fmi2SetDebugLogging(c, 1, 0, std::ptr::null()),
-            Call::FreeInstance => {
-                l.fmi2FreeInstance(c);
-                OK
-            }
-            Call::SetupExperiment => l.fmi2SetupExperiment(c, 1, 1e-6, 0.0, 0, 0.0),
-            Call::EnterInitializationMode => l.fmi2EnterInitializationMode(c),
-            Call::ExitInitializationMode => l.fmi2ExitInitializationMode(c),
-            Call::Terminate => l.fmi2Terminate(c),
-            Call::Reset => l.fmi2Reset(c),
-            Call::GetReal => l.fmi2GetReal(c, vr.as_ptr(), 1, r.as_mut_ptr()),
-            Call::GetInteger => l.fmi2GetInteger(c, vr.as_ptr(), 0, n.as_mut_ptr()),
-            Call::GetBoolean => l.fmi2GetBoolean(c, [PANIC].as_ptr(), 1, b.as_mut_ptr()),
-            Call::GetString => l.fmi2GetString(c, vr.as_ptr(), 0, s.as_mut_ptr()),
-            Call::SetReal => l.fmi2SetReal(c, [U].as_ptr(), 1, [0.0].as_ptr()),
-            Call::SetInteger => l.fmi2SetInteger(c, vr.as_ptr(), 0, n.as_ptr()),
-            Call::SetBoolean => l.fmi2SetBoolean(c, [PANIC].as_ptr(), 1, [0].as_ptr()),
-            Call::SetString => l.fmi2SetString(c, vr.as_ptr(), 0, s.as_ptr()),
-            Call::GetFMUstate => l.fmi2GetFMUstate(c, &mut st),
-            Call::SetFMUstate => l.fmi2SetFMUstate(c, st),
-            Call::FreeFMUstate => l.fmi2FreeFMUstate(c, &mut st),
-            Call::SerializedFMUstateSize => l.fmi2SerializedFMUstateSize(c, st, &mut sz),
-            Call::SerializeFMUstate => l.fmi2SerializeFMUstate(c, st, std::ptr::null_mut(), 0),
-            Call::DeSerializeFMUstate => l.fmi2DeSerializeFMUstate(c, std::ptr::null(), 0, &mut st),
-            Call::GetDirectionalDerivative => l.fmi2GetDirectionalDerivative(
-                c,
-                vr.as_ptr(),
-                1,
-                [U].as_ptr(),
-                1,
-                [1.0].as_ptr(),
-                r.as_mut_ptr(),
-            ),
-            Call::EnterEventMode => l.fmi2EnterEventMode(c),
-            Call::NewDiscreteStates => l.fmi2NewDiscreteStates(c, &mut ev),
-            Call::EnterContinuousTimeMode => l.fmi2EnterContinuousTimeMode(c),
-            Call::CompletedIntegratorStep => {
-                l.fmi2CompletedIntegratorStep(c, 1, &mut b[0], &mut n[0])
-            }
-            Call::SetTime => l.fmi2SetTime(c, 0.0),
-            Call::SetContinuousStates => l.fmi2SetContinuousStates(c, x.as_ptr(), 2),
-            Call::GetDerivatives => l.fmi2GetDerivatives(c, r.as_mut_ptr(), 2),
-            Call::GetEventIndicators => l.fmi2GetEventIndicators(c, std::ptr::null_mut(), 0),
-            Call::GetContinuousStates => l.fmi2GetContinuousStates(c, r.as_mut_ptr(), 2),
-            Call::GetNominalsOfContinuousStates => {
-                l.fmi2GetNominalsOfContinuousStates(c, r.as_mut_ptr(), 2)
-            }
-            Call::SetRealInputDerivatives => {
-                l.fmi2SetRealInputDerivatives(c, [U].as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr())
-            }
-            Call::GetRealOutputDerivatives => {
-                l.fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 1, [1].as_ptr(), r.as_mut_ptr())
-            }
-            Call::DoStep => l.fmi2DoStep(c, 0.0, 0.01, 1),
-            Call::CancelStep => l.fmi2CancelStep(c),
-            Call::GetStatus => {
-                l.fmi2GetStatus(c, sys::fmi2StatusKind_fmi2DoStepStatus, &mut status)
-            }
-            Call::GetRealStatus => {
-                l.fmi2GetRealStatus(c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut r[0])
-            }
-            Call::GetIntegerStatus => {
-                l.fmi2GetIntegerStatus(c, sys::fmi2StatusKind_fmi2PendingStatus, &mut n[0])
-            }
-            Call::GetBooleanStatus => {
-                l.fmi2GetBooleanStatus(c, sys::fmi2StatusKind_fmi2Terminated, &mut b[0])
-            }
-            Call::GetStringStatus => {
-                l.fmi2GetStringStatus(c, sys::fmi2StatusKind_fmi2PendingStatus, &mut s[0])
-            }
-        }
-    }
-}
-
-/// Legal calls whose answer is not fmi2OK by design.
-fn expected_legal(call: Call) -> &'static [u32] {
-    match call {
-        Call::GetFMUstate
-        | Call::SetFMUstate
-        | Call::FreeFMUstate
-        | Call::SerializedFMUstateSize
-        | Call::SerializeFMUstate
-        | Call::DeSerializeFMUstate
-        | Call::GetDirectionalDerivative
-        | Call::SetRealInputDerivatives
-        | Call::GetRealOutputDerivatives => &[ERROR],
-        // Steps never pend, so there is no such status to report.
-        Call::GetStatus | Call::GetIntegerStatus | Call::GetStringStatus => &[DISCARD],
-        _ => &[OK, WARNING],
-    }
-}
-
-fn run(kind: Kind) -> usize {
-    let fmu = common::load(&format!("table-{kind:?}"));
-    let me = kind == Kind::ModelExchange;
-    let mut checked = 0;
-    for &state in states_of(me) {
-        for rule in RULES {
-            let Some(inst) = reach(&fmu, kind, state) else {
-                continue;
-            };
-            // SAFETY: valid handle and arguments.
-            let status = unsafe { invoke(&fmu.lib, inst.c, rule.call) };
-            let msgs = if rule.call == Call::FreeInstance {
-                Vec::new()
-            } else {
-                inst.log.take()
-            };
-            let legal = allowed(rule.call, state, me);
-            let ctx = format!(
-                "{} in {state:?} ({kind:?}): status {status}, log {msgs:?}",
-                rule.name
-            );
-            if rule.call == Call::FreeInstance {
-                // void: must not crash; the handle is gone, do not free it again.
-                std::mem::forget(inst);
-            } else if legal {
-                assert!(
-                    expected_legal(rule.call).contains(&status),
-                    "legal call failed: {ctx}"
-                );
-                if status >= DISCARD {
-                    assert!(!msgs.is_empty(), "no message: {ctx}");
-                }
-            } else {
-                assert_eq!(status, ERROR, "illegal call not refused: {ctx}");
-                assert!(
-                    msgs.iter().any(|m| m.status == ERROR
-                        && (m.text.contains("not allowed in state")
-                            || m.text.contains("not part of"))),
-                    "illegal call without its message: {ctx}"
-                );
-                // After fmi2Error: getters and reset still work.
-                let mut v = [0.0];
-                // SAFETY: valid handle.
-                unsafe {
-                    assert_eq!(
-                        fmu.lib.fmi2GetReal(inst.c, [X].as_ptr(), 1, v.as_mut_ptr()),
-                        OK,
-                        "{ctx}"
-                    );
-                    assert_eq!(fmu.lib.fmi2Reset(inst.c), OK, "{ctx}");
-                }
-            }
-            checked += 1;
-        }
-    }
-    checked
-}
+const SPEC: Spec = Spec {
+    input: U,
+    input_value: 0.0,
+    output: X,
+    n_states: 2,
+    boolean: Some(PANIC),
+    fail_step,
+};
 
 #[test]
 fn co_simulation_every_call_in_every_state() {
-    let n = run(Kind::CoSimulation);
+    let fmu = common::load("table-cs");
+    let n = fmi2_testkit::conformance::every_call_in_every_state(&fmu, Kind::CoSimulation, &SPEC);
     // 6 reachable states (all but fatal) x 41 functions with an instance.
-    assert_eq!(n, 6 * RULES.len(), "{n}");
+    assert_eq!(n, 6 * RULES.len());
 }
 
 #[test]
 fn model_exchange_every_call_in_every_state() {
-    let n = run(Kind::ModelExchange);
-    assert_eq!(n, 6 * RULES.len(), "{n}");
+    let fmu = common::load("table-me");
+    let n = fmi2_testkit::conformance::every_call_in_every_state(&fmu, Kind::ModelExchange, &SPEC);
+    assert_eq!(n, 6 * RULES.len());
 }

@@ -1,5 +1,5 @@
-//! Helpers for criterion benches that compare two ways of doing the same work, with the
-//! ratio of the same run printed.
+//! criterion helpers: compare two ways of doing the same work and print the ratio of the
+//! same run.
 use std::path::PathBuf;
 
 fn criterion_dir() -> PathBuf {

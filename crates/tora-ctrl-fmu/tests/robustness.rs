@@ -1,0 +1,121 @@
+//! The controller FMU under misuse, through its C ABI: every call in every state, random
+//! call sequences, design checks with their messages, threads.
+#![allow(clippy::unwrap_used)]
+
+use fmi2_export::Model;
+use fmi2_export::state_machine::RULES;
+use fmi2_host::{DISCARD, ERROR, Fmu, Instance, Kind, OK, WARNING};
+use fmi2_testkit::Spec;
+use tora_ctrl::{A, B, CtrlFmu, K, OMEGA, R, U, X};
+
+fn load(tag: &str) -> Fmu {
+    let xml = fmi2_export::xml::model_description(&CtrlFmu::info()).unwrap();
+    fmi2_host::load_test_build("tora_ctrl", &xml, tag).unwrap()
+}
+
+fn fail_step(i: &Instance) -> u32 {
+    assert_eq!(i.set_real(&[X[3]], &[1e308]), OK);
+    i.do_step(0.0, 1e6)
+}
+
+const SPEC: Spec = Spec {
+    input: X[0],
+    input_value: 0.01,
+    output: U,
+    n_states: 38,
+    boolean: None,
+    fail_step,
+};
+
+#[test]
+fn every_call_in_every_state_both_interfaces() {
+    let fmu = load("table");
+    for kind in [Kind::CoSimulation, Kind::ModelExchange] {
+        let n = fmi2_testkit::conformance::every_call_in_every_state(&fmu, kind, &SPEC);
+        assert_eq!(n, 6 * RULES.len());
+    }
+}
+
+#[test]
+fn random_call_sequences_never_crash_or_give_nan() {
+    let fmu = load("random");
+    let vrs: Vec<u32> = (0..104).collect();
+    let c = fmi2_testkit::random::run(&fmu, &SPEC, &vrs, 150, 60, 0x6374_726c);
+    eprintln!("controller random sequences: {c:?}");
+    assert!(c.ok_steps > 100, "{c:?}");
+}
+
+fn messages(i: &Instance) -> String {
+    i.log
+        .take()
+        .iter()
+        .map(|m| m.text.clone())
+        .collect::<Vec<_>>()
+        .join(" | ")
+}
+
+/// Set Reals before initialization and return the status of initialization and its log.
+fn init_with(fmu: &Fmu, set: &[(u32, f64)]) -> (u32, String) {
+    let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
+    for (vr, v) in set {
+        assert_eq!(i.set_real(&[*vr], &[*v]), OK, "{}", messages(&i));
+    }
+    let s = i.init(None, None);
+    let m = messages(&i);
+    // The instance is reusable after reset.
+    assert_eq!(i.reset(), OK);
+    assert_eq!(i.init(None, None), OK);
+    (s, m)
+}
+
+#[test]
+fn design_checks_fail_initialization_with_their_reason() {
+    let fmu = load("design");
+    let cases: [(&[(u32, f64)], &str); 5] = [
+        (
+            &[(OMEGA, 1.0)],
+            "omega[1] = 1 is not allowed: any frequency but 1",
+        ),
+        (&[(OMEGA, 0.0)], "omega[1] = 0 is not allowed: > 0"),
+        (&[(A, 0.0)], "a = 0 is not allowed: a finite number > 0"),
+        (&[(K + 2, 1.0)], "max Re eig(A) ="),
+        (&[(K + 3, 0.5), (K + 2, 0.3)], "Hurwitz"),
+    ];
+    for (set, want) in cases {
+        let (s, m) = init_with(&fmu, set);
+        assert_eq!(s, ERROR, "{want}: {m}");
+        assert!(m.contains(want), "{want}: {m}");
+    }
+}
+
+#[test]
+fn an_explicit_b_above_the_bound_warns_with_the_bound() {
+    let fmu = load("b");
+    let (s, m) = init_with(&fmu, &[(B, 1.5)]);
+    assert_eq!(s, WARNING, "{m}");
+    assert!(m.contains("bound 2(1 - 2|r|/pi) = 1"), "{m}");
+}
+
+#[test]
+fn reference_and_inputs_are_checked_when_set() {
+    let fmu = load("inputs");
+    let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.set_real(&[R], &[1.5707963267948966]), DISCARD);
+    assert!(messages(&i).contains("|r| < pi/2"));
+    assert_eq!(i.set_real(&[X[2]], &[f64::NAN]), DISCARD);
+    assert!(messages(&i).contains("x3 = NaN refused"));
+    assert_eq!(i.set_real(&[R], &[-0.3]), OK);
+    assert_eq!(i.do_step(0.0, 0.1), OK);
+    assert!(i.real("u").is_finite());
+}
+
+#[test]
+fn sixteen_threads_match_sequential_runs_bitwise() {
+    let fmu = load("threads");
+    fn setup(i: &Instance, k: usize) {
+        assert_eq!(i.set_real(&[X[2]], &[0.02 * k as f64]), OK);
+    }
+    let n = fmi2_testkit::threads::parallel_equals_sequential(&fmu, 16, setup, &[U], 500, 0.01);
+    assert_eq!(n, 16 * 500);
+}

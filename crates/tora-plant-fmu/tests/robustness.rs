@@ -1,0 +1,180 @@
+//! The plant FMU under misuse, through its C ABI: every call in every state, random call
+//! sequences, bad parameters and inputs (messages asserted), threads, divergence.
+#![allow(clippy::unwrap_used)]
+
+use fmi2_export::Model;
+use fmi2_export::state_machine::RULES;
+use fmi2_host::{DISCARD, ERROR, Fmu, Instance, Kind, OK};
+use fmi2_testkit::Spec;
+use tora_plant::{AMP, EPS, F_EXT, N_FREQ, OMEGA, PlantFmu, U, X};
+
+fn load(tag: &str) -> Fmu {
+    let xml = fmi2_export::xml::model_description(&PlantFmu::info()).unwrap();
+    fmi2_host::load_test_build("tora_plant", &xml, tag).unwrap()
+}
+
+fn fail_step(i: &Instance) -> u32 {
+    assert_eq!(i.set_real(&[U], &[1e308]), OK);
+    i.do_step(0.0, 1e6)
+}
+
+const SPEC: Spec = Spec {
+    input: U,
+    input_value: 0.1,
+    output: X[0],
+    n_states: 21,
+    boolean: None,
+    fail_step,
+};
+
+#[test]
+fn every_call_in_every_state_both_interfaces() {
+    let fmu = load("table");
+    for kind in [Kind::CoSimulation, Kind::ModelExchange] {
+        let n = fmi2_testkit::conformance::every_call_in_every_state(&fmu, kind, &SPEC);
+        assert_eq!(n, 6 * RULES.len());
+    }
+}
+
+#[test]
+fn random_call_sequences_never_crash_or_give_nan() {
+    let fmu = load("random");
+    let vrs: Vec<u32> = (0..76).collect();
+    let c = fmi2_testkit::random::run(&fmu, &SPEC, &vrs, 150, 60, 0x7072_616e_74);
+    eprintln!("plant random sequences: {c:?}");
+    assert!(c.ok_steps > 100, "{c:?}");
+}
+
+fn message(i: &Instance) -> String {
+    i.log
+        .take()
+        .iter()
+        .map(|m| m.text.clone())
+        .collect::<Vec<_>>()
+        .join(" | ")
+}
+
+#[test]
+fn bad_parameters_and_inputs_are_named_and_the_instance_reusable() {
+    let fmu = load("params");
+    let i = fmu.instantiate("p", Kind::CoSimulation, false).unwrap();
+    for (vr, v, want) in [
+        (EPS, 1.0, "eps = 1 is not allowed: the open interval (0, 1)"),
+        (EPS, 0.0, "eps = 0 is not allowed: the open interval (0, 1)"),
+        (EPS, 1.5, "eps = 1.5 refused: outside its range [0, 1]"),
+        (
+            OMEGA,
+            -2.0,
+            "omega[1] = -2 refused: outside its range [0, inf]",
+        ),
+        (
+            AMP + 1,
+            f64::INFINITY,
+            "amp[2] = inf refused: the value must be finite",
+        ),
+        (U, f64::NAN, "u = NaN refused: the value must be finite"),
+        (F_EXT, f64::NEG_INFINITY, "F_ext = -inf refused"),
+    ] {
+        assert_eq!(i.set_real(&[vr], &[v]), DISCARD, "{want}");
+        let m = message(&i);
+        assert!(m.contains(want), "{m}");
+    }
+    assert_eq!(i.set_integer(&[N_FREQ], &[9]), DISCARD);
+    assert!(message(&i).contains("n_freq = 9 refused: outside its range [0, 8]"));
+    // A NaN start never got in: the instance initializes with the defaults.
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.do_step(0.0, 0.1), OK);
+    assert!(i.real("x1").is_finite());
+    // A non-finite input while stepping is refused; the state stays finite.
+    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    assert_eq!(i.do_step(0.1, 0.1), OK);
+    assert!(i.real("x4").is_finite());
+    assert_eq!(i.reset(), OK);
+    assert_eq!(i.init(None, None), OK);
+}
+
+#[test]
+fn sixteen_threads_match_sequential_runs_bitwise() {
+    let fmu = load("threads");
+    fn setup(i: &Instance, k: usize) {
+        assert_eq!(i.set_real(&[U], &[0.01 * k as f64]), OK);
+    }
+    let n = fmi2_testkit::threads::parallel_equals_sequential(&fmu, 16, setup, &X, 500, 0.01);
+    assert_eq!(n, 16 * 500 * 4);
+}
+
+#[test]
+fn a_diverging_plant_reports_discard_and_the_last_successful_time() {
+    let fmu = load("diverge");
+    let i = fmu.instantiate("p", Kind::CoSimulation, false).unwrap();
+    // A huge disturbance and no controller.
+    assert_eq!(i.set_real(&[AMP], &[1e300]), OK);
+    assert_eq!(i.init(None, None), OK);
+    let mut t = 0.0;
+    let mut status = OK;
+    while status == OK && t < 1e4 {
+        status = i.do_step(t, 10.0);
+        t += 10.0;
+    }
+    assert_eq!(status, DISCARD);
+    let (s, lst) = i.last_successful_time();
+    assert_eq!(s, OK);
+    assert!(lst < t && lst >= t - 10.0, "{lst} {t}");
+    assert!(message(&i).contains("fmi2LastSuccessfulTime"));
+    let mut x = [0.0; 4];
+    assert_eq!(i.get_real(&X, &mut x), OK);
+    assert!(x.iter().all(|v| v.is_finite()), "{x:?}");
+    assert_eq!(i.do_step(lst, 1.0), ERROR);
+}
+
+#[test]
+fn instantiation_with_null_callbacks_or_logger_fails_cleanly() {
+    let fmu = load("null");
+    let name = c"p";
+    let guid = std::ffi::CString::new(fmu.desc.guid.clone()).unwrap();
+    let uri = std::ffi::CString::new(fmu.resource_uri()).unwrap();
+    // SAFETY: deliberately NULL callbacks / logger; the FMU must refuse them.
+    unsafe {
+        let c = fmu.lib.fmi2Instantiate(
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+        );
+        assert!(c.is_null());
+        let cb = fmi_sys::fmi2::fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        let c = fmu
+            .lib
+            .fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), &cb, 0, 0);
+        assert!(c.is_null());
+    }
+    let (_, m) = fmu
+        .instantiate_with(
+            "p",
+            Kind::CoSimulation,
+            &fmu.desc.guid,
+            Some(&fmu.resource_uri()),
+            false,
+        )
+        .map(|_| ())
+        .map_or_else(|e| e, |_| (String::new(), vec![]));
+    assert!(m.is_empty());
+    let sink = fmi2_host::LogSink::default();
+    let cb = fmi2_host::callbacks(&sink);
+    // SAFETY: valid callbacks; fmuType 7 does not exist.
+    let c = unsafe {
+        fmu.lib
+            .fmi2Instantiate(name.as_ptr(), 7, guid.as_ptr(), uri.as_ptr(), &cb, 0, 0)
+    };
+    assert!(c.is_null());
+    assert!(sink.take().iter().any(|m| m.text.contains("fmuType 7")));
+}
