@@ -101,7 +101,7 @@ fn reference_and_inputs_are_checked_when_set() {
     let fmu = load("inputs");
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(None, None), OK);
-    assert_eq!(i.set_real(&[R], &[1.5707963267948966]), DISCARD);
+    assert_eq!(i.set_real(&[R], &[core::f64::consts::FRAC_PI_2]), DISCARD);
     assert!(messages(&i).contains("|r| < pi/2"));
     assert_eq!(i.set_real(&[X[2]], &[f64::NAN]), DISCARD);
     assert!(messages(&i).contains("x3 = NaN refused"));
