@@ -6,4 +6,5 @@ pub mod conformance;
 pub mod random;
 
 pub use conformance::Spec;
+pub mod alloc;
 pub mod threads;
