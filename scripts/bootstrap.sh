@@ -20,6 +20,17 @@ if ! ls /usr/lib/llvm-*/lib/libclang*.so* /usr/lib/x86_64-linux-gnu/libclang*.so
   fi
 fi
 
+# valgrind runs the leak check of the FMUs (tests/test_memory.py).
+if ! command -v valgrind >/dev/null; then
+  echo "valgrind not found: installing it" >&2
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq valgrind >/dev/null \
+      || die "apt-get install valgrind failed"
+  else
+    die "valgrind is missing: install it (needs root)"
+  fi
+fi
+
 PY="${PYTHON:-python3}"
 command -v "$PY" >/dev/null || die "python3 is missing"
 VENV="$ROOT/.venv"
