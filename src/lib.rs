@@ -56,7 +56,12 @@ impl std::error::Error for ParamError {}
 /// gamma(x3) = eps cos x3 / (1 - eps^2 cos^2 x3), the coupling of F_d into x4 (eq. RTACmodel4).
 #[inline]
 pub fn gamma(eps: f64, x3: f64) -> f64 {
-    let c = x3.cos();
+    gamma_of_cos(eps, x3.cos())
+}
+
+/// gamma from c = cos x3.
+#[inline]
+pub fn gamma_of_cos(eps: f64, c: f64) -> f64 {
     eps * c / (1.0 - eps * eps * c * c)
 }
 

@@ -2,7 +2,7 @@
 //! exosystem of Assumption 2, eq. (RTACdisturbance), in the canonical form of NOTES.md
 //! item 11.
 
-use crate::{MAX_FREQ, ParamError, check_freqs, gamma};
+use crate::{MAX_FREQ, ParamError, check_freqs, gamma_of_cos};
 
 /// The disturbance exosystem w' = S w, F_d = C_d^T w in canonical coordinates
 /// (NOTES.md item 11): a bias state with zero dynamics, then for each frequency a 2x2
@@ -183,10 +183,11 @@ impl Plant {
 /// Eqs. (RTACmodel1)-(RTACmodel4): the cart and the rotor under torque u and force F_d.
 #[inline]
 pub fn cart_derivatives(eps: f64, x: &[f64], u: f64, f_d: f64, dx: &mut [f64]) {
+    let (s3, c3) = x[2].sin_cos();
     dx[0] = x[1];
-    dx[1] = -x[0] + eps * x[2].sin() + f_d;
+    dx[1] = -x[0] + eps * s3 + f_d;
     dx[2] = x[3];
-    dx[3] = u - gamma(eps, x[2]) * f_d;
+    dx[3] = u - gamma_of_cos(eps, c3) * f_d;
 }
 
 #[cfg(test)]

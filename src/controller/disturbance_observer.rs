@@ -5,7 +5,6 @@
 //! first entry of each pair.
 
 use super::ControllerParams;
-use crate::gamma;
 
 /// F_d hat = l1 C_d^T w_hat, eq. (observer); w_hat tends to w / l1 (NOTES.md item 6).
 #[inline]
@@ -15,11 +14,10 @@ pub fn estimate(l1: f64, n_freq: usize, w_hat: &[f64]) -> f64 {
 
 /// Eq. (observer): w_hat' = S w_hat + l1 gamma C_d (x4_hat - x4),
 /// x4_hat' = -l2 (x4_hat - x4) - l1 gamma C_d^T w_hat + u, with u the full applied control
-/// (NOTES.md item 7). `z` is [w_hat, x4_hat].
-pub fn derivatives(p: &ControllerParams, z: &[f64], x: &[f64; 4], u: f64, dz: &mut [f64]) {
+/// (NOTES.md item 7). `z` is [w_hat, x4_hat]; `g` is gamma(x3).
+pub fn derivatives(p: &ControllerParams, z: &[f64], x4: f64, g: f64, u: f64, dz: &mut [f64]) {
     let m = 2 * crate::MAX_FREQ;
-    let g = gamma(p.eps, x[2]);
-    let innov = z[m] - x[3];
+    let innov = z[m] - x4;
     dz[..m].fill(0.0);
     let mut cdw = 0.0;
     for i in 0..p.n_freq {

@@ -11,6 +11,7 @@ pub mod secondary_controller;
 pub mod secondary_observer;
 
 use crate::{MAX_FREQ, ParamError, gamma};
+use core::cell::Cell;
 pub use design::{Design, b_bound};
 
 /// Offsets of the parts of the controller state.
@@ -81,17 +82,43 @@ pub struct Signals {
     pub x_s: [f64; 4],
 }
 
+/// The terms of the control law that depend only on the measurement x and the reference
+/// r. A co-simulation holds both over a communication step, so they are computed once per
+/// (x, r) instead of once per evaluation: most of the transcendental functions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measured {
+    key: [f64; 5],
+    /// gamma(x3).
+    pub gamma: f64,
+    /// phi(y, ydot) - phi(r, 0), second component (the only nonzero one), y = x3, ydot = x4.
+    pub phi_diff: f64,
+    pub sin_r: f64,
+    /// The backstepping gain for r.
+    pub b: f64,
+    /// K^T x.
+    pub kx: f64,
+}
+
 /// The controller of Theorem 5 with its design (gains of Proposition 1) precomputed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Controller {
     pub d: Design,
+    cache: Cell<Measured>,
 }
 
 impl Controller {
     /// Check the design conditions (see [`Design::new`]) and precompute the gains.
     pub fn new(p: ControllerParams, r: f64) -> Result<(Self, Vec<String>), ParamError> {
         let (d, warnings) = Design::new(p, r)?;
-        Ok((Controller { d }, warnings))
+        let cache = Cell::new(Measured {
+            key: [f64::NAN; 5],
+            gamma: 0.0,
+            phi_diff: 0.0,
+            sin_r: 0.0,
+            b: 0.0,
+            kx: 0.0,
+        });
+        Ok((Controller { d, cache }, warnings))
     }
 
     /// NOTES.md item 5: w_hat(0) = 0, x4_hat(0) = 0, xi(0) = 0, x_s_hat(0) = 0.
@@ -105,26 +132,50 @@ impl Controller {
         self.d.p.b.unwrap_or_else(|| 0.75 * b_bound(r))
     }
 
+    /// The (x, r)-only terms, from the cache when x and r are those of the last call.
+    #[inline]
+    pub fn measured(&self, x: &[f64; 4], r: f64) -> Measured {
+        let key = [x[0], x[1], x[2], x[3], r];
+        let c = self.cache.get();
+        if c.key == key {
+            return c;
+        }
+        let p = &self.d.p;
+        let m = Measured {
+            key,
+            gamma: gamma(p.eps, x[2]),
+            phi_diff: secondary_observer::phi2(p.eps, p.a, x[2], x[3])
+                - secondary_observer::phi2(p.eps, p.a, r, 0.0),
+            sin_r: r.sin(),
+            b: self.b(r),
+            kx: p.k.iter().zip(x).map(|(k, x)| k * x).sum(),
+        };
+        self.cache.set(m);
+        m
+    }
+
     /// Eq. (RTACmodelcontroller): u = K^T x + v_p(xi, x_p hat, r) + v_s(x_p hat, x_s hat, r)
     /// + gamma(x3) F_d hat, with x_p hat = x - x_s hat (Theorem 4).
     pub fn signals(&self, z: &[f64], x: &[f64; 4], r: f64) -> Signals {
+        self.signals_with(z, x, r, &self.measured(x, r))
+    }
+
+    fn signals_with(&self, z: &[f64], x: &[f64; 4], r: f64, m: &Measured) -> Signals {
         let p = &self.d.p;
         let f_d_hat = disturbance_observer::estimate(p.l1, p.n_freq, &z[W_HAT..X4_HAT]);
         let x_s: [f64; 4] = [z[XS_HAT], z[XS_HAT + 1], z[XS_HAT + 2], z[XS_HAT + 3]];
         let x_p = secondary_observer::primary_estimate(x, &x_s);
         let e_p = primary_controller::filtered_error(p.a, &x_p, r);
         let v_p = primary_controller::v_p(&self.d, &z[XI..XS_HAT], &x_p);
-        let b = self.b(r);
-        let v_s = secondary_controller::v_s(p, b, &x_s, x, r);
-        let kx: f64 = p.k.iter().zip(x).map(|(k, x)| k * x).sum();
-        let u = kx + v_p + v_s + gamma(p.eps, x[2]) * f_d_hat;
+        let v_s = secondary_controller::v_s(p, m.b, &x_s, r, m.sin_r, m.phi_diff);
+        let u = m.kx + v_p + v_s + m.gamma * f_d_hat;
         Signals {
             u,
             f_d_hat,
             e_p,
             v_p,
             v_s,
-            b,
+            b: m.b,
             x_p,
             x_s,
         }
@@ -132,11 +183,18 @@ impl Controller {
 
     /// The controller's state derivative with the plant state x and reference r held.
     pub fn derivatives(&self, z: &[f64], x: &[f64; 4], r: f64, dz: &mut [f64]) -> Signals {
-        let s = self.signals(z, x, r);
+        let m = self.measured(x, r);
+        let s = self.signals_with(z, x, r, &m);
         let p = &self.d.p;
-        disturbance_observer::derivatives(p, &z[W_HAT..XI], x, s.u, &mut dz[W_HAT..XI]);
+        disturbance_observer::derivatives(p, &z[W_HAT..XI], x[3], m.gamma, s.u, &mut dz[W_HAT..XI]);
         primary_controller::xi_derivatives(&self.d, &z[XI..XS_HAT], s.e_p, &mut dz[XI..XS_HAT]);
-        secondary_observer::derivatives(&self.d, &s.x_s, s.v_s, x, r, &mut dz[XS_HAT..N_STATES]);
+        secondary_observer::derivatives(
+            &self.d,
+            &s.x_s,
+            s.v_s,
+            m.phi_diff,
+            &mut dz[XS_HAT..N_STATES],
+        );
         s
     }
 }

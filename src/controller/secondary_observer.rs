@@ -15,17 +15,17 @@ pub fn phi2(eps: f64, a: f64, y: f64, ydot: f64) -> f64 {
 }
 
 /// Row 2 of eq. (systemobserver): the only row where phi enters; it is s2 dot of NOTES.md
-/// item 3, with y = x3 and ydot = x4 measured (item 8).
+/// item 3. `phi_diff` = phi2(y, ydot) - phi2(r, 0) with y = x3, ydot = x4 measured (item 8).
 #[inline]
-pub fn s2_dot(eps: f64, a: f64, s: &[f64; 4], x: &[f64; 4], r: f64) -> f64 {
-    -s[0] + eps * (s[2] + a * s[3]) + phi2(eps, a, x[2], x[3]) - phi2(eps, a, r, 0.0)
+pub fn s2_dot(eps: f64, a: f64, s: &[f64; 4], phi_diff: f64) -> f64 {
+    -s[0] + eps * (s[2] + a * s[3]) + phi_diff
 }
 
 /// Eq. (systemobserver): x_s hat' = A x_s hat + B v_s + phi(y, ydot) - phi(r, 0).
-pub fn derivatives(d: &Design, s: &[f64; 4], v_s: f64, x: &[f64; 4], r: f64, ds: &mut [f64]) {
+pub fn derivatives(d: &Design, s: &[f64; 4], v_s: f64, phi_diff: f64, ds: &mut [f64]) {
     for (i, row) in d.a_mat.iter().enumerate() {
         ds[i] = row.iter().zip(s).map(|(a, s)| a * s).sum();
     }
-    ds[1] += phi2(d.p.eps, d.p.a, x[2], x[3]) - phi2(d.p.eps, d.p.a, r, 0.0);
+    ds[1] += phi_diff;
     ds[3] += v_s;
 }

@@ -411,6 +411,9 @@ impl Instance {
             );
         }
         self.solver = Dopri5::new(self.x.len(), self.tolerance, self.tolerance);
+        if let Err(s) = self.freeze_inactive_states() {
+            return s;
+        }
         self.last_successful_time = self.t;
         self.state = if self.is_model_exchange() {
             State::EventMode
@@ -419,6 +422,34 @@ impl Instance {
         };
         self.event(&format!("initialization done at t = {}", self.t));
         status
+    }
+
+    /// Let the integrator skip the states the model declares inactive, after checking that
+    /// their derivatives are indeed zero at the initial state.
+    fn freeze_inactive_states(&mut self) -> Result<(), Status> {
+        let Some(m) = self.model.as_deref() else {
+            return Ok(());
+        };
+        let mut active = vec![true; self.x.len()];
+        m.active_states(&mut active);
+        if active.iter().all(|a| *a) {
+            return Ok(());
+        }
+        m.derivatives(self.t, &self.x, &self.values, &mut self.dx);
+        self.derivs_valid = false;
+        if let Some(k) = active
+            .iter()
+            .zip(&self.dx)
+            .position(|(a, d)| !*a && *d != 0.0)
+        {
+            let msg = format!(
+                "internal error: state {} is declared inactive but changes",
+                self.state_name(k)
+            );
+            return Err(self.report(Status::Error, &msg));
+        }
+        self.solver.set_active(&active);
+        Ok(())
     }
 
     pub fn terminate(&mut self) -> Status {

@@ -83,6 +83,10 @@ pub trait Model: Sized + Send + 'static {
     fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]);
     /// Write the outputs and calculated locals into `v`.
     fn outputs(&self, t: f64, x: &[f64], v: &mut Values);
+    /// Mark the states this build never changes (derivative identically zero, for example
+    /// unused slots of a fixed-size state vector) by setting `active[i] = false`; the
+    /// Co-Simulation integrator then skips them. Default: all states active.
+    fn active_states(&self, _active: &mut [bool]) {}
 }
 
 /// A built model, type-erased.
@@ -90,6 +94,7 @@ pub trait DynModel: Send {
     fn initial_state(&self, v: &Values, x: &mut [f64]);
     fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]);
     fn outputs(&self, t: f64, x: &[f64], v: &mut Values);
+    fn active_states(&self, active: &mut [bool]);
 }
 
 impl<M: Model> DynModel for M {
@@ -101,6 +106,9 @@ impl<M: Model> DynModel for M {
     }
     fn outputs(&self, t: f64, x: &[f64], v: &mut Values) {
         Model::outputs(self, t, x, v)
+    }
+    fn active_states(&self, active: &mut [bool]) {
+        Model::active_states(self, active)
     }
 }
 

@@ -93,6 +93,8 @@ const E7: f64 = -1.0 / 40.0;
 #[derive(Debug, Clone)]
 pub struct Dopri5 {
     n: usize,
+    /// The components integrated; the others are frozen (their derivative is zero).
+    active: Vec<usize>,
     k: [Vec<f64>; 7],
     y1: Vec<f64>,
     ytmp: Vec<f64>,
@@ -113,6 +115,7 @@ impl Dopri5 {
     pub fn new(n: usize, rtol: f64, atol: f64) -> Self {
         Dopri5 {
             n,
+            active: (0..n).collect(),
             k: core::array::from_fn(|_| vec![0.0; n]),
             y1: vec![0.0; n],
             ytmp: vec![0.0; n],
@@ -123,6 +126,20 @@ impl Dopri5 {
             err_old: 1e-4,
             stats: Stats::default(),
         }
+    }
+
+    /// Integrate only the components for which `active` is true; the others must have a
+    /// zero derivative and keep their value. Cuts the arithmetic when a model of fixed
+    /// dimension uses only part of its state (unused frequency slots, say).
+    pub fn set_active(&mut self, active: &[bool]) {
+        self.active = (0..self.n)
+            .filter(|&i| active.get(i).copied().unwrap_or(true))
+            .collect();
+    }
+
+    /// The number of integrated components.
+    pub fn n_active(&self) -> usize {
+        self.active.len()
     }
 
     /// Forget the step-size history (after a discontinuity or a reset).
@@ -144,10 +161,12 @@ impl Dopri5 {
         if t1 <= t0 || n == 0 {
             return Ok(());
         }
+        let idx = &self.active[..];
+        let n_act = idx.len().max(1);
         let [k1, k2, k3, k4, k5, k6, k7] = &mut self.k;
         let (y1, yt) = (&mut self.y1, &mut self.ytmp);
         // Inputs may have changed since the last call: the first stage is always fresh.
-        if !eval(&mut f, t, y, k1, &mut self.stats) {
+        if !eval(&mut f, t, y, k1, &mut self.stats) || idx.iter().any(|&i| !k1[i].is_finite()) {
             return Err(Failure::RhsFailed { t });
         }
         let span = t1 - t0;
@@ -181,36 +200,36 @@ impl Dopri5 {
             if steps > self.max_steps {
                 return Err(Failure::TooManySteps { t });
             }
-            for i in 0..n {
+            for &i in idx {
                 yt[i] = y[i] + hs * A21 * k1[i];
             }
             let ok2 = eval(&mut f, t + C2 * hs, yt, k2, &mut self.stats);
-            for i in 0..n {
+            for &i in idx {
                 yt[i] = y[i] + hs * (A31 * k1[i] + A32 * k2[i]);
             }
             let ok3 = ok2 && eval(&mut f, t + C3 * hs, yt, k3, &mut self.stats);
-            for i in 0..n {
+            for &i in idx {
                 yt[i] = y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
             }
             let ok4 = ok3 && eval(&mut f, t + C4 * hs, yt, k4, &mut self.stats);
-            for i in 0..n {
+            for &i in idx {
                 yt[i] = y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
             }
             let ok5 = ok4 && eval(&mut f, t + C5 * hs, yt, k5, &mut self.stats);
-            for i in 0..n {
+            for &i in idx {
                 yt[i] = y[i]
                     + hs * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
             }
             let t_new = if last { t1 } else { t + hs };
             let ok6 = ok5 && eval(&mut f, t_new, yt, k6, &mut self.stats);
-            for i in 0..n {
+            for &i in idx {
                 y1[i] = y[i]
                     + hs * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
             }
             let ok7 = ok6 && eval(&mut f, t_new, y1, k7, &mut self.stats);
             let err = if ok7 {
                 let mut acc = 0.0;
-                for i in 0..n {
+                for &i in idx {
                     let e = hs
                         * (E1 * k1[i]
                             + E3 * k3[i]
@@ -221,26 +240,36 @@ impl Dopri5 {
                     let sc = self.atol + self.rtol * y[i].abs().max(y1[i].abs());
                     acc += (e / sc) * (e / sc);
                 }
-                (acc / n as f64).sqrt()
+                let err = (acc / n_act as f64).sqrt();
+                // An overflowing solution is never accepted, whatever the estimate says.
+                if idx.iter().any(|&i| !y1[i].is_finite()) {
+                    f64::INFINITY
+                } else {
+                    err
+                }
             } else {
                 f64::INFINITY
             };
             if err <= 1.0 {
-                // PI step-size control (Hairer's dopri5: alpha = 0.2 - 0.75 beta, beta = 0.04).
-                let fac = err.max(1e-10).powf(0.17) * self.err_old.powf(-0.04) / 0.9;
-                let fac = fac.clamp(0.1, 5.0);
-                let mut h_new = hs / fac;
-                if reject_streak {
-                    h_new = h_new.min(hs);
-                }
-                self.err_old = err.max(1e-4);
                 self.stats.accepted += 1;
-                y[..n].copy_from_slice(&y1[..n]);
+                for &i in idx {
+                    y[i] = y1[i];
+                }
                 core::mem::swap(k1, k7);
                 t = t_new;
+                // A last step shortened to land on t1 says nothing about the step size the
+                // solution allows: keep the proposal (and skip the controller's two powf).
+                if !(last && hs < h) {
+                    // PI step-size control (Hairer's dopri5: alpha = 0.2 - 0.75 beta, beta = 0.04).
+                    let fac = err.max(1e-10).powf(0.17) * self.err_old.powf(-0.04) / 0.9;
+                    let fac = fac.clamp(0.1, 5.0);
+                    h = hs / fac;
+                    if reject_streak {
+                        h = h.min(hs);
+                    }
+                    self.err_old = err.max(1e-4);
+                }
                 reject_streak = false;
-                // A shortened last step says nothing about the step the solution allows.
-                h = if last && hs < h { h } else { h_new };
                 if last {
                     self.h_next = h;
                     return Ok(());
@@ -267,7 +296,9 @@ where
     F: FnMut(f64, &[f64], &mut [f64]) -> bool,
 {
     stats.rhs_evals += 1;
-    f(t, y, dy) && dy.iter().all(|v| v.is_finite())
+    // Non-finite stage values need no check here: they make the error estimate non-finite,
+    // which rejects the step (see `integrate`).
+    f(t, y, dy)
 }
 
 /// Hairer's starting step size guess (Solving ODEs I, sect. II.4).
@@ -397,5 +428,34 @@ mod tests {
         let (e2, n2) = run(1e-9);
         assert!(e2 < e1 / 100.0, "{e1} {e2}");
         assert!(n2 > n1);
+    }
+}
+
+#[cfg(test)]
+mod active_tests {
+    use super::*;
+
+    #[test]
+    fn frozen_components_keep_their_value_and_the_rest_is_unchanged() {
+        // Component 2 is a frozen slot (zero derivative): it keeps its value, and the
+        // others follow the same solution as when everything is integrated.
+        let f = |_t: f64, y: &[f64], dy: &mut [f64]| {
+            dy[0] = y[1];
+            dy[1] = -y[0];
+            dy[2] = 0.0;
+            true
+        };
+        let mut full = Dopri5::new(3, 1e-9, 1e-9);
+        let mut part = Dopri5::new(3, 1e-9, 1e-9);
+        part.set_active(&[true, true, false]);
+        assert_eq!(part.n_active(), 2);
+        let (mut a, mut b) = ([0.0, 1.0, 7.0], [0.0, 1.0, 7.0]);
+        full.integrate(f, 0.0, 10.0, &mut a).unwrap();
+        part.integrate(f, 0.0, 10.0, &mut b).unwrap();
+        assert_eq!(b[2], 7.0);
+        assert!(
+            (a[0] - b[0]).abs() < 1e-8 && (b[0] - 10f64.sin()).abs() < 1e-7,
+            "{a:?} {b:?}"
+        );
     }
 }

@@ -290,6 +290,20 @@ impl Model for CtrlFmu {
         self.ctrl.derivatives(z, &x, v.r(R), dz);
     }
 
+    fn active_states(&self, active: &mut [bool]) {
+        // Unused frequency slots of w_hat and xi never change.
+        let m = 2 * self.ctrl.d.p.n_freq;
+        for (i, a) in active.iter_mut().enumerate() {
+            *a = if i < controller::X4_HAT {
+                i < m
+            } else if (controller::XI + 1..controller::XS_HAT).contains(&i) {
+                i < controller::XI + 1 + m
+            } else {
+                true
+            };
+        }
+    }
+
     fn outputs(&self, _t: f64, z: &[f64], v: &mut Values) {
         let x = [v.r(X[0]), v.r(X[1]), v.r(X[2]), v.r(X[3])];
         let s = self.ctrl.signals(z, &x, v.r(R));

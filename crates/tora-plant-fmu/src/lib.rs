@@ -244,6 +244,14 @@ impl Model for PlantFmu {
         self.plant.derivatives(x, v.r(U), v.r(F_EXT), dx);
     }
 
+    fn active_states(&self, active: &mut [bool]) {
+        // The bias state and the unused frequency slots never change.
+        let used = 4 + 1 + 2 * self.plant.p.exo.n_freq;
+        for (i, a) in active.iter_mut().enumerate() {
+            *a = i < 4 || (i >= 5 && i < used);
+        }
+    }
+
     fn outputs(&self, _t: f64, x: &[f64], v: &mut Values) {
         v.set_r(Y, x[2]);
         let f = self.plant.disturbance(x, v.r(F_EXT));

@@ -14,7 +14,8 @@ fn main() {
 
 fn run() -> Result<(), String> {
     let a: Vec<String> = std::env::args().collect();
-    let (Some(fmu), Some(cycles)) = (a.get(1), a.get(2).and_then(|s| s.parse::<usize>().ok())) else {
+    let (Some(fmu), Some(cycles)) = (a.get(1), a.get(2).and_then(|s| s.parse::<usize>().ok()))
+    else {
         return Err("usage: fmi2-cycles <file.fmu> <cycles> [steps] [h]".into());
     };
     let steps: usize = a.get(3).and_then(|s| s.parse().ok()).unwrap_or(10);
@@ -22,10 +23,19 @@ fn run() -> Result<(), String> {
     let dir = std::env::temp_dir().join(format!("fmi2-cycles-{}", std::process::id()));
     let fmu = Fmu::unpack(std::path::Path::new(fmu), &dir)?;
     for k in 0..cycles {
-        let kind = if k % 2 == 0 { Kind::CoSimulation } else { Kind::ModelExchange };
-        let i = fmu.instantiate("cycle", kind, k % 3 == 0).map_err(|e| e.0)?;
+        let kind = if k % 2 == 0 {
+            Kind::CoSimulation
+        } else {
+            Kind::ModelExchange
+        };
+        let i = fmu
+            .instantiate("cycle", kind, k % 3 == 0)
+            .map_err(|e| e.0)?;
         if i.init(None, None) != OK {
-            return Err(format!("cycle {k}: initialization failed: {:?}", i.log.take()));
+            return Err(format!(
+                "cycle {k}: initialization failed: {:?}",
+                i.log.take()
+            ));
         }
         if kind == Kind::CoSimulation {
             let mut t = 0.0;
