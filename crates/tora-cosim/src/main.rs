@@ -10,11 +10,10 @@
 //!        [--step 0.01] [--tol T] [--order gauss-seidel|jacobi] [--out loop.csv]
 //!        [--set plant.NAME=V]... [--set ctrl.NAME=V]... [--case 1|2] [--workdir DIR]
 
-use fmi2_host::{Fmu, Instance, Kind, WARNING};
+use fmi2_host::Fmu;
 use std::io::Write;
 use std::time::Instant;
-
-const CONNECT: [&str; 4] = ["x1", "x2", "x3", "x4"];
+use tora_cosim::Loop;
 
 struct Args {
     plant: String,
@@ -112,53 +111,6 @@ fn parse() -> Result<Args, String> {
     Ok(a)
 }
 
-fn check(i: &Instance, what: &str, s: u32) -> Result<(), String> {
-    if s <= WARNING {
-        return Ok(());
-    }
-    let msgs: Vec<String> = i.log.take().into_iter().map(|m| m.text).collect();
-    Err(format!(
-        "{what} returned status {s}: {}",
-        if msgs.is_empty() {
-            "(no message)".into()
-        } else {
-            msgs.join("; ")
-        }
-    ))
-}
-
-fn vr(fmu: &Fmu, name: &str) -> Result<u32, String> {
-    fmu.desc
-        .vr(name)
-        .ok_or(format!("{} has no variable {name:?}", fmu.desc.model_name))
-}
-
-fn set_by_name(fmu: &Fmu, i: &Instance, name: &str, val: &str) -> Result<(), String> {
-    let v = fmu
-        .desc
-        .variables
-        .iter()
-        .find(|v| v.0 == name)
-        .ok_or(format!("{} has no variable {name:?}", fmu.desc.model_name))?;
-    let s = match v.2.as_str() {
-        "Real" => i.set_real(
-            &[v.1],
-            &[val
-                .parse()
-                .map_err(|_| format!("{name} = {val}: not a number"))?],
-        ),
-        "Integer" => i.set_integer(
-            &[v.1],
-            &[val
-                .parse()
-                .map_err(|_| format!("{name} = {val}: not an integer"))?],
-        ),
-        "Boolean" => i.set_boolean(&[v.1], &[matches!(val, "1" | "true")]),
-        t => return Err(format!("{name} has type {t}, which --set does not handle")),
-    };
-    check(i, &format!("fmi2Set{}({name} = {val})", v.2), s)
-}
-
 fn main() {
     if let Err(e) = run() {
         eprintln!("tora-cosim: {e}");
@@ -174,36 +126,7 @@ fn run() -> Result<(), String> {
     };
     let plant = Fmu::unpack(a.plant.as_ref(), &tmp.join("plant"))?;
     let ctrl = Fmu::unpack(a.ctrl.as_ref(), &tmp.join("ctrl"))?;
-    let p = plant
-        .instantiate("plant", Kind::CoSimulation, false)
-        .map_err(|e| e.0)?;
-    let c = ctrl
-        .instantiate("ctrl", Kind::CoSimulation, false)
-        .map_err(|e| e.0)?;
-    for i in [&p, &c] {
-        check(i, "fmi2SetupExperiment", i.setup(a.tol, 0.0, Some(a.stop)))?;
-    }
-    for (which, name, val) in &a.sets {
-        let (fmu, i) = if which == "plant" {
-            (&plant, &p)
-        } else {
-            (&ctrl, &c)
-        };
-        set_by_name(fmu, i, name, val)?;
-    }
-    for i in [&p, &c] {
-        check(i, "fmi2EnterInitializationMode", i.enter_init())?;
-        check(i, "fmi2ExitInitializationMode", i.exit_init())?;
-    }
-    let p_out: Vec<u32> = CONNECT
-        .iter()
-        .map(|n| vr(&plant, n))
-        .collect::<Result<_, _>>()?;
-    let c_in: Vec<u32> = CONNECT
-        .iter()
-        .map(|n| vr(&ctrl, n))
-        .collect::<Result<_, _>>()?;
-    let (c_u, p_u) = ([vr(&ctrl, "u")?], [vr(&plant, "u")?]);
+    let mut lp = Loop::new(&plant, &ctrl, &a.sets, a.tol, Some(a.stop), a.jacobi)?;
     let mut out = match &a.out {
         Some(path) => {
             let mut f = std::io::BufWriter::new(
@@ -215,49 +138,36 @@ fn run() -> Result<(), String> {
         None => None,
     };
     let n = (a.stop / a.step).round() as u64;
-    let (mut x, mut u) = ([0.0; 4], [0.0]);
     let started = Instant::now();
     for k in 0..=n {
-        let t = k as f64 * a.step;
-        check(&p, "fmi2GetReal", p.get_real(&p_out, &mut x))?;
-        if a.jacobi {
-            check(&c, "fmi2GetReal", c.get_real(&c_u, &mut u))?;
-            check(&c, "fmi2SetReal", c.set_real(&c_in, &x))?;
-        } else {
-            check(&c, "fmi2SetReal", c.set_real(&c_in, &x))?;
-            check(&c, "fmi2GetReal", c.get_real(&c_u, &mut u))?;
-        }
-        check(&p, "fmi2SetReal", p.set_real(&p_u, &u))?;
+        // The communication point as k h, as masters do, not a running sum.
+        lp.t = k as f64 * a.step;
+        lp.exchange()?;
         if let Some(f) = out.as_mut() {
-            writeln!(f, "{t},{},{},{},{},{}", x[0], x[1], x[2], x[3], u[0])
+            let (x, u) = (lp.x, lp.u[0]);
+            writeln!(f, "{},{},{},{},{},{u}", lp.t, x[0], x[1], x[2], x[3])
                 .map_err(|e| e.to_string())?;
         }
         if k == n {
             break;
         }
-        let (sp, sc) = (p.do_step(t, a.step), c.do_step(t, a.step));
-        if sp > WARNING || sc > WARNING {
-            check(&p, &format!("plant fmi2DoStep at t = {t}"), sp)?;
-            check(&c, &format!("ctrl fmi2DoStep at t = {t}"), sc)?;
-        }
+        lp.step(a.step)?;
     }
     let secs = started.elapsed().as_secs_f64();
     if let Some(mut f) = out {
         f.flush().map_err(|e| e.to_string())?;
     }
-    let r = c.real("r");
+    let r = lp.ctrl.real("r");
     println!(
         "{n} communication steps of {} in {secs:.3} s: {:.0} steps/s; at t = {}: y = {:.6}, |y - r| = {:.3e}",
         a.step,
         n as f64 / secs,
         a.stop,
-        x[2],
-        (x[2] - r).abs()
+        lp.x[2],
+        (lp.x[2] - r).abs()
     );
-    for i in [&p, &c] {
-        let _ = i.terminate();
-    }
-    drop((p, c));
+    let _ = (lp.plant.terminate(), lp.ctrl.terminate());
+    drop(lp);
     if a.workdir.is_none() {
         let _ = std::fs::remove_dir_all(&tmp);
     }

@@ -1,0 +1,160 @@
+//! The closed loop of the plant and controller FMUs, as an importer runs it: the library
+//! behind the `tora-cosim` runner and its benchmarks.
+
+use fmi2_host::{Fmu, Instance, Kind, WARNING};
+
+/// Plant outputs connected to the controller inputs of the same names.
+pub const CONNECT: [&str; 4] = ["x1", "x2", "x3", "x4"];
+
+pub fn check(i: &Instance, what: &str, s: u32) -> Result<(), String> {
+    if s <= WARNING {
+        return Ok(());
+    }
+    let msgs: Vec<String> = i.log.take().into_iter().map(|m| m.text).collect();
+    Err(format!(
+        "{what} returned status {s}: {}",
+        if msgs.is_empty() {
+            "(no message)".into()
+        } else {
+            msgs.join("; ")
+        }
+    ))
+}
+
+pub fn vr(fmu: &Fmu, name: &str) -> Result<u32, String> {
+    fmu.desc
+        .vr(name)
+        .ok_or(format!("{} has no variable {name:?}", fmu.desc.model_name))
+}
+
+pub fn set_by_name(fmu: &Fmu, i: &Instance, name: &str, val: &str) -> Result<(), String> {
+    let v = fmu
+        .desc
+        .variables
+        .iter()
+        .find(|v| v.0 == name)
+        .ok_or(format!("{} has no variable {name:?}", fmu.desc.model_name))?;
+    let s = match v.2.as_str() {
+        "Real" => i.set_real(
+            &[v.1],
+            &[val
+                .parse()
+                .map_err(|_| format!("{name} = {val}: not a number"))?],
+        ),
+        "Integer" => i.set_integer(
+            &[v.1],
+            &[val
+                .parse()
+                .map_err(|_| format!("{name} = {val}: not an integer"))?],
+        ),
+        "Boolean" => i.set_boolean(&[v.1], &[matches!(val, "1" | "true")]),
+        t => return Err(format!("{name} has type {t}, which --set does not handle")),
+    };
+    check(i, &format!("fmi2Set{}({name} = {val})", v.2), s)
+}
+
+/// Plant and controller instances, initialized and connected by name.
+pub struct Loop<'a> {
+    pub plant: Instance<'a>,
+    pub ctrl: Instance<'a>,
+    p_out: Vec<u32>,
+    c_in: Vec<u32>,
+    c_u: [u32; 1],
+    p_u: [u32; 1],
+    jacobi: bool,
+    /// The current communication point.
+    pub t: f64,
+    /// The last exchanged plant outputs x1..x4 and control u.
+    pub x: [f64; 4],
+    pub u: [f64; 1],
+}
+
+impl<'a> Loop<'a> {
+    /// Instantiate both FMUs (Co-Simulation), set up the experiment, apply `sets`
+    /// ((fmu, name, value) with fmu "plant" or "ctrl"), and initialize.
+    pub fn new(
+        plant: &'a Fmu,
+        ctrl: &'a Fmu,
+        sets: &[(String, String, String)],
+        tol: Option<f64>,
+        stop: Option<f64>,
+        jacobi: bool,
+    ) -> Result<Self, String> {
+        let p = plant
+            .instantiate("plant", Kind::CoSimulation, false)
+            .map_err(|e| e.0)?;
+        let c = ctrl
+            .instantiate("ctrl", Kind::CoSimulation, false)
+            .map_err(|e| e.0)?;
+        for i in [&p, &c] {
+            check(i, "fmi2SetupExperiment", i.setup(tol, 0.0, stop))?;
+        }
+        for (which, name, val) in sets {
+            let (fmu, i) = if which == "plant" {
+                (plant, &p)
+            } else {
+                (ctrl, &c)
+            };
+            set_by_name(fmu, i, name, val)?;
+        }
+        for i in [&p, &c] {
+            check(i, "fmi2EnterInitializationMode", i.enter_init())?;
+            check(i, "fmi2ExitInitializationMode", i.exit_init())?;
+        }
+        let p_out = CONNECT
+            .iter()
+            .map(|n| vr(plant, n))
+            .collect::<Result<_, _>>()?;
+        let c_in = CONNECT
+            .iter()
+            .map(|n| vr(ctrl, n))
+            .collect::<Result<_, _>>()?;
+        let (c_u, p_u) = ([vr(ctrl, "u")?], [vr(plant, "u")?]);
+        Ok(Loop {
+            plant: p,
+            ctrl: c,
+            p_out,
+            c_in,
+            c_u,
+            p_u,
+            jacobi,
+            t: 0.0,
+            x: [0.0; 4],
+            u: [0.0],
+        })
+    }
+
+    /// Exchange the signals at the current communication point (Gauss-Seidel: plant
+    /// outputs, then the controller's u from them; Jacobi: every output read first).
+    pub fn exchange(&mut self) -> Result<(), String> {
+        let (p, c) = (&self.plant, &self.ctrl);
+        check(p, "fmi2GetReal", p.get_real(&self.p_out, &mut self.x))?;
+        if self.jacobi {
+            check(c, "fmi2GetReal", c.get_real(&self.c_u, &mut self.u))?;
+            check(c, "fmi2SetReal", c.set_real(&self.c_in, &self.x))?;
+        } else {
+            check(c, "fmi2SetReal", c.set_real(&self.c_in, &self.x))?;
+            check(c, "fmi2GetReal", c.get_real(&self.c_u, &mut self.u))?;
+        }
+        check(p, "fmi2SetReal", p.set_real(&self.p_u, &self.u))
+    }
+
+    /// Step both FMUs from the current communication point over `h`.
+    pub fn step(&mut self, h: f64) -> Result<(), String> {
+        let (sp, sc) = (self.plant.do_step(self.t, h), self.ctrl.do_step(self.t, h));
+        if sp > WARNING || sc > WARNING {
+            check(
+                &self.plant,
+                &format!("plant fmi2DoStep at t = {}", self.t),
+                sp,
+            )?;
+            check(
+                &self.ctrl,
+                &format!("ctrl fmi2DoStep at t = {}", self.t),
+                sc,
+            )?;
+        }
+        self.t += h;
+        Ok(())
+    }
+}
