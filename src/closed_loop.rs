@@ -25,13 +25,19 @@ impl ClosedLoop {
         let mut state = vec![0.0; N_STATES];
         plant.initial_state(&mut state[..Plant::N_STATES]);
         ctrl.initial_state(&mut state[Plant::N_STATES..]);
+        // Skip the states that never change (unused frequency slots), as the FMUs do.
+        let mut solver = Dopri5::new(N_STATES, tol, tol);
+        let mut active = vec![true; N_STATES];
+        plant.active_states(&mut active[..Plant::N_STATES]);
+        ctrl.active_states(&mut active[Plant::N_STATES..]);
+        solver.set_active(&active);
         ClosedLoop {
             plant,
             ctrl,
             r,
             state,
             t: 0.0,
-            solver: Dopri5::new(N_STATES, tol, tol),
+            solver,
         }
     }
 

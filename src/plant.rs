@@ -160,6 +160,15 @@ impl Plant {
         Ok(Plant { p })
     }
 
+    /// Clear `active[i]` for the states that never change: the bias state and the unused
+    /// frequency slots of the exosystem.
+    pub fn active_states(&self, active: &mut [bool]) {
+        let used = 4 + 1 + 2 * self.p.exo.n_freq;
+        for (i, a) in active.iter_mut().enumerate().take(Self::N_STATES) {
+            *a = i < 4 || (5..used).contains(&i);
+        }
+    }
+
     pub fn initial_state(&self, x: &mut [f64]) {
         x[..4].copy_from_slice(&self.p.x0);
         self.p.exo.initial_state(&mut x[4..Self::N_STATES]);

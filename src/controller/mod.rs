@@ -126,6 +126,21 @@ impl Controller {
         z.fill(0.0);
     }
 
+    /// Clear `active[i]` for the states that never change: the unused frequency slots of
+    /// w_hat and xi.
+    pub fn active_states(&self, active: &mut [bool]) {
+        let m = 2 * self.d.p.n_freq;
+        for (i, a) in active.iter_mut().enumerate().take(N_STATES) {
+            *a = if i < X4_HAT {
+                i < m
+            } else if (XI + 1..XS_HAT).contains(&i) {
+                i < XI + 1 + m
+            } else {
+                true
+            };
+        }
+    }
+
     /// The backstepping gain in use for reference r.
     #[inline]
     pub fn b(&self, r: f64) -> f64 {

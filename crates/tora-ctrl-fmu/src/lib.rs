@@ -291,17 +291,7 @@ impl Model for CtrlFmu {
     }
 
     fn active_states(&self, active: &mut [bool]) {
-        // Unused frequency slots of w_hat and xi never change.
-        let m = 2 * self.ctrl.d.p.n_freq;
-        for (i, a) in active.iter_mut().enumerate() {
-            *a = if i < controller::X4_HAT {
-                i < m
-            } else if (controller::XI + 1..controller::XS_HAT).contains(&i) {
-                i < controller::XI + 1 + m
-            } else {
-                true
-            };
-        }
+        self.ctrl.active_states(active);
     }
 
     fn outputs(&self, _t: f64, z: &[f64], v: &mut Values) {

@@ -245,11 +245,7 @@ impl Model for PlantFmu {
     }
 
     fn active_states(&self, active: &mut [bool]) {
-        // The bias state and the unused frequency slots never change.
-        let used = 4 + 1 + 2 * self.plant.p.exo.n_freq;
-        for (i, a) in active.iter_mut().enumerate() {
-            *a = i < 4 || (i >= 5 && i < used);
-        }
+        self.plant.active_states(active);
     }
 
     fn outputs(&self, _t: f64, x: &[f64], v: &mut Values) {

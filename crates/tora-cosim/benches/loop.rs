@@ -1,0 +1,96 @@
+//! What co-simulation costs, measured side by side in one run on the packaged FMUs
+//! (dist/, from `cargo xtask dist`):
+//! - the co-simulated loop of the two FMUs (h = 0.01, default tolerance 1e-8) against the
+//!   monolithic Rust closed loop (one ODE, same tolerance, stopping at the same 0.01 grid)
+//!   over the same 10 time units (set-up excluded from both);
+//! - fmi2SetReal of the controller's inputs plus fmi2GetReal of u: ns per step.
+#![allow(clippy::unwrap_used)]
+
+use criterion::{BatchSize, Criterion};
+use fmi2_host::{Fmu, OK};
+use std::path::Path;
+use tora_cosim::Loop;
+use tora_fmu::closed_loop::ClosedLoop;
+use tora_fmu::controller::{Controller, ControllerParams};
+use tora_fmu::plant::{Plant, PlantParams};
+
+const H: f64 = 0.01;
+const HORIZON: f64 = 10.0;
+
+fn main() {
+    let dist = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../dist");
+    let tmp = std::env::temp_dir().join(format!("tora-bench-{}", std::process::id()));
+    let (Ok(plant), Ok(ctrl)) = (
+        Fmu::unpack(&dist.join("tora_plant.fmu"), &tmp.join("p")),
+        Fmu::unpack(&dist.join("tora_ctrl.fmu"), &tmp.join("c")),
+    ) else {
+        eprintln!("dist/*.fmu missing: run `cargo xtask dist` first (scripts/bench.sh does)");
+        std::process::exit(1);
+    };
+    let mut c = Criterion::default().configure_from_args();
+    let n = (HORIZON / H).round() as u64;
+    {
+        let mut g = c.benchmark_group("closed_loop_10s");
+        g.sample_size(20);
+        g.bench_function("cosim_fmus", |b| {
+            b.iter_batched(
+                || Loop::new(&plant, &ctrl, &[], None, None, false).unwrap(),
+                |mut lp| {
+                    for k in 0..n {
+                        lp.t = k as f64 * H;
+                        lp.exchange().unwrap();
+                        lp.step(H).unwrap();
+                    }
+                    lp.x[2]
+                },
+                BatchSize::LargeInput,
+            )
+        });
+        g.bench_function("monolithic", |b| {
+            b.iter_batched(
+                || {
+                    let p = Plant::new(PlantParams::default()).unwrap();
+                    let (ctrl, _) = Controller::new(ControllerParams::default(), 0.5).unwrap();
+                    ClosedLoop::new(p, ctrl, 0.5, 1e-8)
+                },
+                |mut cl| {
+                    for k in 1..=n {
+                        cl.advance(k as f64 * H).unwrap();
+                    }
+                    cl.x()[2]
+                },
+                BatchSize::LargeInput,
+            )
+        });
+        g.finish();
+    }
+    {
+        let mut g = c.benchmark_group("set_get_per_step");
+        let lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
+        let (vin, vu) = ([0u32, 1, 2, 3, 4], [fmi2_host_vr(&ctrl, "u")]);
+        let mut u = [0.0];
+        let mut k = 0.0f64;
+        g.bench_function("ctrl_set5_get1", |b| {
+            b.iter(|| {
+                k += 1e-6;
+                let x = [k, 0.0, 0.5, 0.0, 0.5];
+                assert_eq!(lp.ctrl.set_real(&vin, &x), OK);
+                assert_eq!(lp.ctrl.get_real(&vu, &mut u), OK);
+                u[0]
+            })
+        });
+        g.finish();
+    }
+    c.final_summary();
+    fmi2_testkit::bench::report_ratio("closed_loop_10s", "cosim_fmus", "monolithic");
+    if let Some(ns) = fmi2_testkit::bench::mean_ns("set_get_per_step", "ctrl_set5_get1") {
+        println!(
+            "RATIO set_get_per_step: fmi2SetReal(x1..x4, r) + fmi2GetReal(u) = {ns:.1} ns per step"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
+fn fmi2_host_vr(f: &Fmu, name: &str) -> u32 {
+    f.desc.vr(name).unwrap()
+}
