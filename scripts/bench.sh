@@ -8,3 +8,13 @@ echo
 echo "== ratios (same run, $(nproc) cores, $(uname -m))"
 grep "^RATIO" "$log" | sed 's/^RATIO /  /'
 rm -f "$log"
+
+echo
+echo "== work-precision (results/work_precision.csv, results/work_precision.png)"
+cargo build --release --quiet -p tora-cosim --bin work-precision
+"$VPY" python/work_precision.py
+
+echo
+echo "== native runner: 10^6 closed-loop steps of paper case 1, h = 0.01, one core"
+cargo build --release --quiet -p tora-cosim --bin tora-cosim
+taskset -c 0 ./target/release/tora-cosim --stop 10000 --step 0.01 2>/dev/null || ./target/release/tora-cosim --stop 10000 --step 0.01
