@@ -176,8 +176,10 @@ fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// One ssd:Component for an FMU, with connectors for its inputs and outputs.
-fn component(name: &str, fmu: &Path) -> Result<String> {
+/// One ssd:Component for an FMU, with connectors for the variables in `connected`
+/// (declared with the causality of the FMU). Only connected ones are listed: an unconnected
+/// input connector invites a master to drive it (fmpy's SSP master does).
+fn component(name: &str, fmu: &Path, connected: &[&str]) -> Result<String> {
     let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let mut z = zip::ZipArchive::new(f).map_err(|e| e.to_string())?;
     let mut xml = String::new();
@@ -196,7 +198,7 @@ fn component(name: &str, fmu: &Path) -> Result<String> {
             .unwrap_or_default()
     );
     for (n, _, ty, causality) in &d.variables {
-        if causality == "input" || causality == "output" {
+        if (causality == "input" || causality == "output") && connected.contains(&n.as_str()) {
             c.push_str(&format!(
                 "        <ssd:Connector name=\"{}\" kind=\"{causality}\"><ssc:{ty}/></ssd:Connector>\n",
                 esc(n)
@@ -206,6 +208,9 @@ fn component(name: &str, fmu: &Path) -> Result<String> {
     c.push_str("      </ssd:Connectors>\n    </ssd:Component>\n");
     Ok(c)
 }
+
+/// The signals of the loop: plant x1..x4 to the controller, its u back.
+const LOOP_SIGNALS: [&str; 5] = ["x1", "x2", "x3", "x4", "u"];
 
 /// dist/tora_loop.ssp: SystemStructure.ssd with both FMUs, connected by name (SSP 1.0).
 fn write_ssp(dist: &Path, out: &Path) -> Result<()> {
@@ -227,8 +232,8 @@ fn write_ssp(dist: &Path, out: &Path) -> Result<()> {
     <ssd:Elements>\n{}{}    </ssd:Elements>\n    <ssd:Connections>\n{conns}    </ssd:Connections>\n  </ssd:System>\n\
   <ssd:DefaultExperiment startTime=\"0\" stopTime=\"300\"/>\n\
 </ssd:SystemStructureDescription>\n",
-        component("plant", &plant)?,
-        component("ctrl", &ctrl)?
+        component("plant", &plant, &LOOP_SIGNALS)?,
+        component("ctrl", &ctrl, &LOOP_SIGNALS)?
     );
     let tmp = out.with_extension("part");
     let f = std::fs::File::create(&tmp).map_err(|e| e.to_string())?;

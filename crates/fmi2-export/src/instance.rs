@@ -3,7 +3,7 @@
 //! methods; everything here is safe Rust and callable from tests.
 
 use crate::logging::{Category, Logger};
-use crate::model::{DynModel, Factory, Values};
+use crate::model::{Check, DynModel, Factory, Values};
 use crate::state_machine::{self, Call, State};
 use crate::sys;
 use crate::variables::{Causality, Initial, ModelInfo, VarKind, Variability, Variable};
@@ -632,6 +632,7 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
+        let mut warning = None;
         // Check everything first, so that a refused call changes nothing.
         for (vr, val) in vrs.iter().zip(vals) {
             let Some(&idx) = self.real_var.get(*vr as usize) else {
@@ -661,8 +662,12 @@ impl Instance {
                 );
                 return self.report(Status::Discard, &msg);
             }
-            if let Err(e) = self.factory.check_real(*vr, *val) {
-                return self.report(Status::Discard, &format!("fmi2SetReal: {e}"));
+            match self.factory.check_real(*vr, *val, &self.values) {
+                Check::Ok => {}
+                Check::Warn(w) => warning = Some(w),
+                Check::Refuse(e) => {
+                    return self.report(Status::Discard, &format!("fmi2SetReal: {e}"));
+                }
             }
         }
         let mut param = false;
@@ -674,7 +679,10 @@ impl Instance {
                 .is_some_and(|v| v.causality == Causality::Parameter);
             self.values.set_r(*vr, *val);
         }
-        self.after_set(param)
+        match (self.after_set(param), warning) {
+            (Status::Ok, Some(w)) => self.report(Status::Warning, &format!("fmi2SetReal: {w}")),
+            (s, _) => s,
+        }
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Status {

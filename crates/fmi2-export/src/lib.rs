@@ -22,7 +22,7 @@ pub mod xml;
 
 pub use fmi_sys::fmi2 as sys;
 pub use instance::{FmuType, Instance, Status};
-pub use model::{Bind, DynModel, Factory, Model, Values};
+pub use model::{Bind, Check, DynModel, Factory, Model, Values};
 pub use variables::{
     Causality, DefaultExperiment, Initial, ModelInfo, Unit, VarKind, Variability, Variable,
 };

@@ -73,9 +73,10 @@ pub trait Model: Sized + Send + 'static {
     /// Validate the parameters in `v` and precompute from them; called when
     /// initialization ends and when a tunable parameter changes. `Err` names the culprit.
     fn build(v: &Values, warnings: &mut Vec<String>) -> Result<Self, String>;
-    /// A check beyond min/max on a Real about to be set (for example an open bound).
-    fn check_real(_vr: u32, _value: f64) -> Result<(), String> {
-        Ok(())
+    /// A check beyond min/max of a Real about to be set to `value` (an open bound, or a
+    /// condition that involves other variables, read from `current`). Runs on every set.
+    fn check_real(_vr: u32, _value: f64, _current: &Values) -> Check {
+        Check::Ok
     }
     /// The continuous states at the start time.
     fn initial_state(&self, v: &Values, x: &mut [f64]);
@@ -87,6 +88,16 @@ pub trait Model: Sized + Send + 'static {
     /// unused slots of a fixed-size state vector) by setting `active[i] = false`; the
     /// Co-Simulation integrator then skips them. Default: all states active.
     fn active_states(&self, _active: &mut [bool]) {}
+}
+
+/// The verdict of [`Model::check_real`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Check {
+    Ok,
+    /// Accept the value, but return fmi2Warning with this message.
+    Warn(String),
+    /// Refuse the value: fmi2Discard with this message.
+    Refuse(String),
 }
 
 /// A built model, type-erased.
@@ -116,7 +127,7 @@ impl<M: Model> DynModel for M {
 pub trait Factory: Sync {
     fn info(&self) -> ModelInfo;
     fn build(&self, v: &Values, warnings: &mut Vec<String>) -> Result<Box<dyn DynModel>, String>;
-    fn check_real(&self, vr: u32, value: f64) -> Result<(), String>;
+    fn check_real(&self, vr: u32, value: f64, current: &Values) -> Check;
 }
 
 /// The [`Factory`] of model type `M`.
@@ -141,7 +152,7 @@ impl<M: Model> Factory for Bind<M> {
     fn build(&self, v: &Values, warnings: &mut Vec<String>) -> Result<Box<dyn DynModel>, String> {
         M::build(v, warnings).map(|m| Box::new(m) as Box<dyn DynModel>)
     }
-    fn check_real(&self, vr: u32, value: f64) -> Result<(), String> {
-        M::check_real(vr, value)
+    fn check_real(&self, vr: u32, value: f64, current: &Values) -> Check {
+        M::check_real(vr, value, current)
     }
 }

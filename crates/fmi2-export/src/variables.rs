@@ -371,3 +371,107 @@ impl ModelInfo {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn info(vars: Vec<Variable>) -> ModelInfo {
+        ModelInfo {
+            model_name: "m",
+            model_identifier: "m",
+            description: "",
+            version: "0",
+            units: vec![Unit {
+                name: "rad",
+                rad: 1,
+                s: 0,
+            }],
+            experiment: DefaultExperiment {
+                start: 0.0,
+                stop: 1.0,
+                tolerance: 1e-6,
+                step: 0.1,
+            },
+            variables: vars,
+            equations_html: "",
+        }
+    }
+
+    /// The packager writes no FMU whose table is inconsistent: model_description refuses.
+    #[test]
+    fn inconsistent_tables_are_refused_with_the_reason() {
+        let ok = || {
+            vec![
+                Variable::output("x", 0, ""),
+                Variable::derivative("der(x)", 1, 0, ""),
+            ]
+        };
+        assert!(crate::xml::model_description(&info(ok())).is_ok());
+        let cases: Vec<(Vec<Variable>, &str)> = vec![
+            (
+                {
+                    let mut v = ok();
+                    v.push(Variable::input("x", 2, 0.0, ""));
+                    v
+                },
+                "used twice",
+            ),
+            (
+                {
+                    let mut v = ok();
+                    v.push(Variable::input("u", 5, 0.0, ""));
+                    v
+                },
+                "not 0..3",
+            ),
+            (
+                {
+                    let mut v = ok();
+                    v.push(Variable::parameter("p", 2, 5.0, "").range(0.0, 1.0));
+                    v
+                },
+                "outside [min, max]",
+            ),
+            (
+                {
+                    let mut v = ok();
+                    v.push(Variable::parameter("p", 2, 0.0, "").unit("m/s"));
+                    v
+                },
+                "undeclared unit",
+            ),
+            (
+                {
+                    let mut v = ok();
+                    v.push(Variable::derivative("der(q)", 2, 9, ""));
+                    v
+                },
+                "unknown Real 9",
+            ),
+            (
+                {
+                    let mut v = ok();
+                    v.push(Variable::output("y", 2, "").depends_on(&[0]));
+                    v
+                },
+                "not a Real input",
+            ),
+        ];
+        for (vars, want) in cases {
+            let e = crate::xml::model_description(&info(vars)).unwrap_err();
+            assert!(e.contains(want), "{e}");
+        }
+    }
+
+    #[test]
+    fn the_guid_changes_with_the_table() {
+        let a = info(vec![Variable::input("u", 0, 0.0, "one")]);
+        let b = info(vec![Variable::input("u", 0, 0.0, "two")]);
+        assert_ne!(crate::xml::guid(&a).unwrap(), crate::xml::guid(&b).unwrap());
+        assert_eq!(
+            crate::xml::guid(&a).unwrap(),
+            crate::xml::guid(&a.clone()).unwrap()
+        );
+    }
+}

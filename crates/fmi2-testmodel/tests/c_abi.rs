@@ -274,3 +274,65 @@ fn null_handles_and_null_arrays_are_refused_without_a_crash() {
         assert!(i.log.take().iter().any(|m| m.text.contains("NULL")));
     }
 }
+
+#[test]
+fn the_logger_is_called_only_for_enabled_categories() {
+    let fmu = common::load("logcat");
+    // loggingOn = false: no event messages, but the status categories stay enabled.
+    let i = fmu
+        .instantiate("osc%s%n", Kind::CoSimulation, false)
+        .unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert!(i.log.take().is_empty());
+    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    let m = i.log.take();
+    assert_eq!(m.len(), 1);
+    assert_eq!(m[0].category, "logStatusDiscard");
+    // Switch the discard category off: the same refusal is silent.
+    let cat = [c"logStatusDiscard".as_ptr()];
+    // SAFETY: valid handle and category array.
+    unsafe { assert_eq!(fmu.lib.fmi2SetDebugLogging(i.c, 0, 1, cat.as_ptr()), OK) };
+    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    assert!(i.log.take().is_empty());
+    // logAll on: events are logged too.
+    let all = [c"logAll".as_ptr()];
+    // SAFETY: as above.
+    unsafe { assert_eq!(fmu.lib.fmi2SetDebugLogging(i.c, 1, 1, all.as_ptr()), OK) };
+    assert_eq!(i.terminate(), OK);
+    assert!(
+        i.log
+            .take()
+            .iter()
+            .any(|m| m.category == "logEvents" && m.text.contains("terminated"))
+    );
+    // An unknown category is a warning that names it.
+    let bad = [c"logNonsense".as_ptr()];
+    // SAFETY: as above.
+    unsafe {
+        assert_eq!(
+            fmu.lib.fmi2SetDebugLogging(i.c, 1, 1, bad.as_ptr()),
+            WARNING
+        )
+    };
+    assert!(i.log.take().iter().any(|m| m.text.contains("logNonsense")));
+}
+
+#[test]
+fn a_million_steps_land_on_the_master_s_grid_without_drift() {
+    let fmu = common::load("drift");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(Some(1e-6), None), OK);
+    let h = 1e-4;
+    for k in 0..1_000_000u32 {
+        // The master's communication points are k h: the FMU must accept each one.
+        assert_eq!(i.do_step(f64::from(k) * h, h), OK, "step {k}");
+    }
+    let (_, t) = i.last_successful_time();
+    assert_eq!(t, 999_999.0 * h + h);
+    assert!(
+        (i.real("x") - t.cos()).abs() < 1e-5,
+        "{} vs {}",
+        i.real("x"),
+        t.cos()
+    );
+}

@@ -2,7 +2,7 @@
 //! layer. Inputs are the measured plant state and the reference; the output u has direct
 //! feedthrough from them and is computed from the current inputs when read.
 
-use fmi2_export::{DefaultExperiment, Model, ModelInfo, Unit, Values, Variable};
+use fmi2_export::{Check, DefaultExperiment, Model, ModelInfo, Unit, Values, Variable};
 use tora_fmu::MAX_FREQ;
 use tora_fmu::controller::{self, Controller, ControllerParams, b_bound};
 
@@ -266,19 +266,27 @@ impl Model for CtrlFmu {
         Ok(CtrlFmu { ctrl })
     }
 
-    fn check_real(vr: u32, value: f64) -> Result<(), String> {
+    fn check_real(vr: u32, value: f64, current: &Values) -> Check {
         if vr == R && value.abs() >= HALF_PI {
-            return Err(format!(
-                "r = {value} is not allowed: |r| < pi/2 (Section 2; b bound {})",
-                b_bound(value)
+            return Check::Refuse(format!(
+                "r = {value} is not allowed: |r| < pi/2 (Section 2)"
             ));
         }
         if vr == EPS && !(value > 0.0 && value < 1.0) {
-            return Err(format!(
+            return Check::Refuse(format!(
                 "eps = {value} is not allowed: the open interval (0, 1)"
             ));
         }
-        Ok(())
+        // A new reference may leave an explicitly set b above the bound of Theorem 3.
+        let b = current.r(B);
+        if vr == R && value != current.r(R) && b != 0.0 && b >= b_bound(value) {
+            return Check::Warn(format!(
+                "b = {b} is not below the bound 2(1 - 2|r|/pi) = {} for the new r = {value} (Theorem 3): \
+                 convergence is not guaranteed",
+                b_bound(value)
+            ));
+        }
+        Check::Ok
     }
 
     fn initial_state(&self, _v: &Values, z: &mut [f64]) {

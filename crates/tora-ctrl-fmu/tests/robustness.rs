@@ -97,6 +97,21 @@ fn an_explicit_b_above_the_bound_warns_with_the_bound() {
 }
 
 #[test]
+fn a_new_reference_that_breaks_the_bound_of_an_explicit_b_warns() {
+    let fmu = load("b-r");
+    let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.set_real(&[B], &[0.9]), OK);
+    assert_eq!(i.init(None, None), OK);
+    // The bound at r = 0.5 is 1; at r = 0.8 it is 2(1 - 1.6/pi) = 0.98..., at r = 1.0 0.727.
+    assert_eq!(i.set_real(&[R], &[0.8]), OK);
+    assert_eq!(i.set_real(&[R], &[1.0]), WARNING);
+    assert!(messages(&i).contains("bound 2(1 - 2|r|/pi) = 0.72"));
+    // Setting the same r again does not repeat the warning.
+    assert_eq!(i.set_real(&[R], &[1.0]), OK);
+    assert_eq!(i.do_step(0.0, 0.1), OK);
+}
+
+#[test]
 fn reference_and_inputs_are_checked_when_set() {
     let fmu = load("inputs");
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();

@@ -1,7 +1,7 @@
 //! The TORA plant (eqs. RTACmodel1-4 with the exosystem of Assumption 2) bound to the
 //! FMI 2.0 layer. Third-party masters connect by name: the names below are the interface.
 
-use fmi2_export::{DefaultExperiment, Model, ModelInfo, Unit, Values, Variable};
+use fmi2_export::{Check, DefaultExperiment, Model, ModelInfo, Unit, Values, Variable};
 use tora_fmu::MAX_FREQ;
 use tora_fmu::plant::{Exosystem, Plant, PlantParams};
 
@@ -227,13 +227,13 @@ impl Model for PlantFmu {
         Ok(PlantFmu { plant })
     }
 
-    fn check_real(vr: u32, value: f64) -> Result<(), String> {
+    fn check_real(vr: u32, value: f64, _current: &Values) -> Check {
         if vr == EPS && !(value > 0.0 && value < 1.0) {
-            return Err(format!(
+            return Check::Refuse(format!(
                 "eps = {value} is not allowed: the open interval (0, 1)"
             ));
         }
-        Ok(())
+        Check::Ok
     }
 
     fn initial_state(&self, _v: &Values, x: &mut [f64]) {
