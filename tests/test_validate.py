@@ -40,3 +40,30 @@ def test_ssp_connects_the_fmus_by_name(fmus):
     assert set(comps) == {"plant", "ctrl"}
     plant_conn = {c.get("name"): c.get("kind") for c in comps["plant"].iterfind(".//ssd:Connector", ns)}
     assert plant_conn["u"] == "input" and plant_conn["x3"] == "output"
+
+
+def test_ssp_loads_in_fmpy_and_the_closed_loop_runs_from_it(fmus):
+    """An SSP-capable master (fmpy's) loads the closed loop from dist/tora_loop.ssp alone."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import read_ssd
+
+    ssp = fmus["plant"].replace("tora_plant.fmu", "tora_loop.ssp")
+    ssd = read_ssd(ssp)  # validates against the SSP 1.0 schema
+    assert [e.name for e in ssd.system.elements] == ["plant", "ctrl"]
+    res = simulate_ssp(ssp, stop_time=300.0, step_size=0.01)
+    y = res["plant.x3"] if "plant.x3" in res.dtype.names else res["x3"]
+    assert abs(y[-1] - 0.5) < 1e-3, y[-1]
+
+
+def test_packaging_is_deterministic(fmus):
+    """Packaging again gives byte-identical FMUs (sorted entries, fixed timestamps)."""
+    import hashlib
+    import subprocess
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    digest = lambda p: hashlib.sha256(Path(p).read_bytes()).hexdigest()  # noqa: E731
+    before = {n: digest(fmus[n]) for n in ("plant", "ctrl")}
+    subprocess.run(["cargo", "xtask", "dist"], cwd=root, check=True, capture_output=True)
+    after = {n: digest(fmus[n]) for n in ("plant", "ctrl")}
+    assert before == after
