@@ -793,15 +793,7 @@ impl Instance {
             self.solver.rtol = self.tolerance;
             self.solver.atol = self.tolerance;
         }
-        let result = self.solver.integrate(
-            |t, x, dx| {
-                model.derivatives(t, x, values, dx);
-                true
-            },
-            self.t,
-            t_end,
-            &mut self.x,
-        );
+        let result = model.integrate(&mut self.solver, self.t, t_end, &mut self.x, values);
         self.outputs_valid = false;
         self.derivs_valid = false;
         match result {

@@ -106,6 +106,17 @@ pub trait DynModel: Send {
     fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]);
     fn outputs(&self, t: f64, x: &[f64], v: &mut Values);
     fn active_states(&self, active: &mut [bool]);
+    /// Integrate from t0 to t1 with the inputs in `v` held. Here, not in the caller, so that
+    /// the right-hand side is called statically (and inlined) by the integrator: one
+    /// dynamic call per step instead of one per evaluation.
+    fn integrate(
+        &self,
+        solver: &mut ode::Dopri5,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        v: &Values,
+    ) -> Result<(), ode::Failure>;
 }
 
 impl<M: Model> DynModel for M {
@@ -120,6 +131,20 @@ impl<M: Model> DynModel for M {
     }
     fn active_states(&self, active: &mut [bool]) {
         Model::active_states(self, active)
+    }
+    fn integrate(
+        &self,
+        solver: &mut ode::Dopri5,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        v: &Values,
+    ) -> Result<(), ode::Failure> {
+        let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
+            Model::derivatives(self, t, x, v, dx);
+            true
+        };
+        solver.integrate(rhs, t0, t1, x)
     }
 }
 

@@ -57,6 +57,10 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(
     let mut x = vec![0.0; n];
     model.initial_state(&values, &mut x);
     let mut solver = ode::Dopri5::new(n, tol, tol);
+    // The same integrator set-up as the layer's: skip the states the model declares frozen.
+    let mut active = vec![true; n];
+    model.active_states(&mut active);
+    solver.set_active(&active);
     let mut t = 0.0;
     g.bench_function("direct", |b| {
         b.iter(|| {
