@@ -236,3 +236,12 @@ pub fn run(
     }
     counts
 }
+
+/// The number of random cases to run: `FMI2_RANDOM_CASES` from the environment (for long
+/// runs), else `default` (the CI-sized run).
+pub fn cases(default: usize) -> usize {
+    std::env::var("FMI2_RANDOM_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}

@@ -40,7 +40,14 @@ fn every_call_in_every_state_both_interfaces() {
 fn random_call_sequences_never_crash_or_give_nan() {
     let fmu = load("random");
     let vrs: Vec<u32> = (0..76).collect();
-    let c = fmi2_testkit::random::run(&fmu, &SPEC, &vrs, 150, 60, 0x0070_7261_6e74);
+    let c = fmi2_testkit::random::run(
+        &fmu,
+        &SPEC,
+        &vrs,
+        fmi2_testkit::random::cases(150),
+        60,
+        0x0070_7261_6e74,
+    );
     eprintln!("plant random sequences: {c:?}");
     assert!(c.ok_steps > 100, "{c:?}");
 }
