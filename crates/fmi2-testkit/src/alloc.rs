@@ -38,3 +38,118 @@ pub fn count<R>(f: impl FnOnce() -> R) -> (u64, u64, R) {
     let r = f();
     (ALLOCS.with(Cell::get) - a0, FREES.with(Cell::get) - f0, r)
 }
+
+/// The exported functions of the FMU under test, as linked into the test binary.
+pub struct Exports {
+    pub instantiate: fmi_sys::fmi2::fmi2InstantiateTYPE,
+    pub setup: fmi_sys::fmi2::fmi2SetupExperimentTYPE,
+    pub enter: fmi_sys::fmi2::fmi2EnterInitializationModeTYPE,
+    pub exit: fmi_sys::fmi2::fmi2ExitInitializationModeTYPE,
+    pub set_real: fmi_sys::fmi2::fmi2SetRealTYPE,
+    pub get_real: fmi_sys::fmi2::fmi2GetRealTYPE,
+    pub do_step: fmi_sys::fmi2::fmi2DoStepTYPE,
+    pub free: fmi_sys::fmi2::fmi2FreeInstanceTYPE,
+}
+
+/// Drive an FMU through its exported functions: initialize, 100 warm-up steps, then count
+/// the allocations and frees of `steps` steps of (set `inputs` to `input(t)`, fmi2DoStep
+/// with h, get `outputs`). Requires [`Counting`] as the test binary's global allocator.
+#[allow(clippy::unwrap_used, clippy::panic)]
+pub fn per_step_allocations(
+    f: &Exports,
+    guid: &str,
+    inputs: &[u32],
+    input: fn(f64, &mut [f64]),
+    outputs: &[u32],
+    h: f64,
+    steps: u32,
+) -> (u64, u64) {
+    let (
+        Some(instantiate),
+        Some(setup),
+        Some(enter),
+        Some(exit),
+        Some(set_real),
+        Some(get_real),
+        Some(do_step),
+        Some(free),
+    ) = (
+        f.instantiate,
+        f.setup,
+        f.enter,
+        f.exit,
+        f.set_real,
+        f.get_real,
+        f.do_step,
+        f.free,
+    )
+    else {
+        panic!("an exported function is missing")
+    };
+    let guid = std::ffi::CString::new(guid).unwrap();
+    let sink = fmi2_host::LogSink::default();
+    let cb = fmi2_host::callbacks(&sink);
+    let dir = std::env::temp_dir().join(format!("per-step-alloc-{}", std::process::id()));
+    let uri = std::ffi::CString::new(fmi2_host::path_to_uri(&dir.join("resources"))).unwrap();
+    let mut u = vec![0.0; inputs.len()];
+    let mut y = vec![0.0; outputs.len()];
+    // SAFETY: valid arguments throughout; the instance is freed at the end.
+    unsafe {
+        let c = instantiate(
+            c"alloc".as_ptr(),
+            fmi_sys::fmi2::fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            &cb,
+            0,
+            0,
+        );
+        assert!(!c.is_null(), "{:?}", sink.take());
+        assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(enter(c), 0);
+        assert_eq!(exit(c), 0);
+        let mut t = 0.0;
+        let mut step = |k: u32| {
+            input(t, &mut u);
+            assert_eq!(
+                set_real(c, inputs.as_ptr(), inputs.len(), u.as_ptr()),
+                0,
+                "step {k}"
+            );
+            assert_eq!(do_step(c, t, h, 1), 0, "step {k}");
+            t += h;
+            assert_eq!(
+                get_real(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()),
+                0,
+                "step {k}"
+            );
+            assert!(y.iter().all(|v| v.is_finite()), "step {k}");
+        };
+        for k in 0..100 {
+            step(k);
+        }
+        let (allocs, frees, ()) = count(|| (0..steps).for_each(&mut step));
+        // The counter does count: one Vec is one allocation and one free.
+        let (a, fr, ()) = count(|| drop(std::hint::black_box(vec![1u8; 8])));
+        assert_eq!((a, fr), (1, 1), "the counting allocator is not installed");
+        free(c);
+        (allocs, frees)
+    }
+}
+
+/// An [`Exports`] of the fmi2* functions linked into this binary.
+#[macro_export]
+macro_rules! linked_exports {
+    () => {
+        $crate::alloc::Exports {
+            instantiate: Some(fmi2_export::exports::fmi2Instantiate),
+            setup: Some(fmi2_export::exports::fmi2SetupExperiment),
+            enter: Some(fmi2_export::exports::fmi2EnterInitializationMode),
+            exit: Some(fmi2_export::exports::fmi2ExitInitializationMode),
+            set_real: Some(fmi2_export::exports::fmi2SetReal),
+            get_real: Some(fmi2_export::exports::fmi2GetReal),
+            do_step: Some(fmi2_export::exports::fmi2DoStep),
+            free: Some(fmi2_export::exports::fmi2FreeInstance),
+        }
+    };
+}

@@ -237,3 +237,11 @@ pub fn every_call_in_every_state(fmu: &Fmu, kind: Kind, spec: &Spec) -> usize {
     }
     checked
 }
+
+/// [`every_call_in_every_state`] for Co-Simulation and Model Exchange; the pairs checked.
+pub fn both_interfaces(fmu: &Fmu, spec: &Spec) -> usize {
+    [Kind::CoSimulation, Kind::ModelExchange]
+        .iter()
+        .map(|k| every_call_in_every_state(fmu, *k, spec))
+        .sum()
+}

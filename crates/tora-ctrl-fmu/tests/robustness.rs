@@ -29,11 +29,8 @@ const SPEC: Spec = Spec {
 
 #[test]
 fn every_call_in_every_state_both_interfaces() {
-    let fmu = load("table");
-    for kind in [Kind::CoSimulation, Kind::ModelExchange] {
-        let n = fmi2_testkit::conformance::every_call_in_every_state(&fmu, kind, &SPEC);
-        assert_eq!(n, 6 * RULES.len());
-    }
+    let n = fmi2_testkit::conformance::both_interfaces(&load("table"), &SPEC);
+    assert_eq!(n, 2 * 6 * RULES.len());
 }
 
 #[test]
