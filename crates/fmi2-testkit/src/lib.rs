@@ -8,3 +8,4 @@ pub mod random;
 pub use conformance::Spec;
 pub mod alloc;
 pub mod threads;
+pub mod values;

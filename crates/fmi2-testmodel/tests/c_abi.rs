@@ -336,3 +336,20 @@ fn a_million_steps_land_on_the_master_s_grid_without_drift() {
         t.cos()
     );
 }
+
+#[test]
+fn the_tolerance_of_fmi2setupexperiment_is_honoured() {
+    let fmu = common::load("tol");
+    let err = |tol: Option<f64>| {
+        let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+        assert_eq!(i.init(tol, None), OK);
+        for k in 0..20 {
+            assert_eq!(i.do_step(f64::from(k), 1.0), OK);
+        }
+        (i.real("x") - 20f64.cos()).abs()
+    };
+    let (loose, tight, default) = (err(Some(1e-3)), err(Some(1e-11)), err(None));
+    assert!(tight < loose / 1e4, "loose {loose:e} tight {tight:e}");
+    // Without a tolerance, DefaultExperiment's (1e-8) applies: between the two.
+    assert!(tight < default && default < loose, "{loose:e} {default:e} {tight:e}");
+}

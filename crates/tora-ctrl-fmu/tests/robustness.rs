@@ -138,3 +138,12 @@ fn sixteen_threads_match_sequential_runs_bitwise() {
     let n = fmi2_testkit::threads::parallel_equals_sequential(&fmu, 16, setup, &[U], 500, 0.01);
     assert_eq!(n, 16 * 500);
 }
+
+#[test]
+fn every_parameter_and_input_refuses_non_finite_and_out_of_range_values_by_name() {
+    let n = fmi2_testkit::values::every_real_refuses_bad_values(
+        &load("values"),
+        &tora_ctrl::CtrlFmu::info(),
+    );
+    assert!(n > 30, "{n}");
+}

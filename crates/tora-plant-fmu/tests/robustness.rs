@@ -182,3 +182,12 @@ fn instantiation_with_null_callbacks_or_logger_fails_cleanly() {
     assert!(c.is_null());
     assert!(sink.take().iter().any(|m| m.text.contains("fmuType 7")));
 }
+
+#[test]
+fn every_parameter_and_input_refuses_non_finite_and_out_of_range_values_by_name() {
+    let n = fmi2_testkit::values::every_real_refuses_bad_values(
+        &load("values"),
+        &tora_plant::PlantFmu::info(),
+    );
+    assert!(n > 30, "{n}");
+}
