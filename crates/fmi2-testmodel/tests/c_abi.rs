@@ -351,5 +351,8 @@ fn the_tolerance_of_fmi2setupexperiment_is_honoured() {
     let (loose, tight, default) = (err(Some(1e-3)), err(Some(1e-11)), err(None));
     assert!(tight < loose / 1e4, "loose {loose:e} tight {tight:e}");
     // Without a tolerance, DefaultExperiment's (1e-8) applies: between the two.
-    assert!(tight < default && default < loose, "{loose:e} {default:e} {tight:e}");
+    assert!(
+        tight < default && default < loose,
+        "{loose:e} {default:e} {tight:e}"
+    );
 }
