@@ -124,11 +124,6 @@ impl Logger {
             );
         }
     }
-
-    /// The importer's stepFinished callback, if any (unused: steps are synchronous).
-    pub fn component_environment(&self) -> sys::fmi2ComponentEnvironment {
-        self.callbacks.componentEnvironment
-    }
 }
 
 /// A C string from `s`, with interior NULs replaced so that nothing is lost silently.

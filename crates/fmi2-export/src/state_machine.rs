@@ -93,7 +93,7 @@ pub enum Call {
 impl Call {
     /// The C function name.
     pub fn name(self) -> &'static str {
-        match RULES.iter().find(|r| r.call == self) {
+        match rule(self) {
             Some(r) => r.name,
             None => "fmi2?",
         }
@@ -253,10 +253,17 @@ pub const RULES: &[Rule] = &[
 
 /// Is `call` allowed in `state` for an instance of this interface?
 pub fn allowed(call: Call, state: State, model_exchange: bool) -> bool {
+    // RULES is in the order of `Call` (a test checks it): a direct index, not a search.
+    rule(call).is_some_and(|r| (if model_exchange { r.me } else { r.cs }) & state.bit() != 0)
+}
+
+/// The row of `call`.
+#[inline]
+pub fn rule(call: Call) -> Option<&'static Rule> {
     RULES
-        .iter()
-        .find(|r| r.call == call)
-        .is_some_and(|r| (if model_exchange { r.me } else { r.cs }) & state.bit() != 0)
+        .get(call as usize)
+        .filter(|r| r.call == call)
+        .or_else(|| RULES.iter().find(|r| r.call == call))
 }
 
 /// The states the instance can be in for its interface.
@@ -300,6 +307,9 @@ mod tests {
             assert!(RULES.iter().skip(i + 1).all(|q| q.name != r.name));
         }
         assert_eq!(RULES.len(), 41);
+        for (i, r) in RULES.iter().enumerate() {
+            assert_eq!(r.call as usize, i, "{} is out of the order of Call", r.name);
+        }
     }
 
     #[test]
