@@ -35,3 +35,11 @@ def test_controller_alone_with_held_inputs(fmus):
     # Plant at rest, r = 0.5: e_p = -r at t = 0 and the controller pushes u positive.
     assert abs(res["e_p"][0] + 0.5) < 1e-12
     assert res["u"][len(res) // 2] > 0
+
+
+def test_controller_model_exchange_agrees_with_co_simulation(fmus):
+    kw = dict(output=["u", "e_p"], stop_time=10.0, output_interval=0.1, relative_tolerance=1e-10)
+    cs = simulate_fmu(fmus["ctrl"], fmi_type="CoSimulation", **kw)
+    me = simulate_fmu(fmus["ctrl"], fmi_type="ModelExchange", **kw)
+    for n in kw["output"]:
+        assert np.max(np.abs(cs[n] - me[n])) < 1e-5, n

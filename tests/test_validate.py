@@ -67,3 +67,18 @@ def test_packaging_is_deterministic(fmus):
     subprocess.run(["cargo", "xtask", "dist"], cwd=root, check=True, capture_output=True)
     after = {n: digest(fmus[n]) for n in ("plant", "ctrl")}
     assert before == after
+
+
+@pytest.mark.parametrize("name", ["plant", "ctrl", "testmodel"])
+def test_the_binary_exports_only_fmi2_functions(fmus, name, tmp_path):
+    """Only fmi2* symbols leave the .so (no clashes between FMUs in one process)."""
+    import shutil
+    import subprocess
+
+    assert shutil.which("nm"), "nm (binutils) is needed"
+    with zipfile.ZipFile(fmus[name]) as z:
+        so = next(n for n in z.namelist() if n.endswith(".so"))
+        z.extract(so, tmp_path)
+    out = subprocess.run(["nm", "-D", "--defined-only", str(tmp_path / so)], capture_output=True, text=True, check=True)
+    symbols = [line.split()[-1] for line in out.stdout.splitlines() if line.strip()]
+    assert len(symbols) == 44 and all(s.startswith("fmi2") for s in symbols), symbols
