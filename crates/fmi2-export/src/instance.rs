@@ -616,6 +616,16 @@ impl Instance {
         }
     }
 
+    /// Does `vrs` (of the type whose table is `table`) name a parameter?
+    fn any_parameter(&self, table: &[usize], vrs: &[u32]) -> bool {
+        vrs.iter().any(|vr| {
+            table
+                .get(*vr as usize)
+                .and_then(|i| self.info.variables.get(*i))
+                .is_some_and(|v| v.causality == Causality::Parameter)
+        })
+    }
+
     fn after_set(&mut self, param_changed: bool) -> Status {
         self.outputs_valid = false;
         self.derivs_valid = false;
@@ -670,13 +680,8 @@ impl Instance {
                 }
             }
         }
-        let mut param = false;
+        let param = self.any_parameter(&self.real_var, vrs);
         for (vr, val) in vrs.iter().zip(vals) {
-            param |= self
-                .real_var
-                .get(*vr as usize)
-                .and_then(|i| self.info.variables.get(*i))
-                .is_some_and(|v| v.causality == Causality::Parameter);
             self.values.set_r(*vr, *val);
         }
         match (self.after_set(param), warning) {
@@ -713,7 +718,7 @@ impl Instance {
                 *slot = *val;
             }
         }
-        self.after_set(!vrs.is_empty())
+        self.after_set(self.any_parameter(&self.int_var, vrs))
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], vals: &[sys::fmi2Boolean]) -> Status {
@@ -733,7 +738,7 @@ impl Instance {
                 *slot = *val != 0;
             }
         }
-        self.after_set(!vrs.is_empty())
+        self.after_set(self.any_parameter(&self.bool_var, vrs))
     }
 
     pub fn set_string(&mut self, vrs: &[u32]) -> Status {
