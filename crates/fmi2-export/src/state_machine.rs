@@ -126,18 +126,7 @@ const fn mask(states: &[State]) -> u16 {
 
 use State::*;
 
-const ALL_BUT_FATAL: u16 = mask(&[
-    Instantiated,
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    StepComplete,
-    StepInProgress,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
+const ALL_BUT_FATAL: u16 = mask(&State::ALL) & !Fatal.bit();
 const FREE_RESET: u16 = ALL_BUT_FATAL & !StepInProgress.bit();
 const ME_GET: u16 = mask(&[
     InitializationMode,

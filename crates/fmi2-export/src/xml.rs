@@ -47,10 +47,9 @@ struct Doc<'a> {
     structure: ModelStructure,
 }
 
-#[derive(Serialize)]
-struct Me<'a> {
-    #[serde(rename = "@modelIdentifier")]
-    id: &'a str,
+/// The capability flags both interfaces declare, once: what the layer implements.
+#[derive(Serialize, Clone, Copy)]
+struct Capabilities {
     #[serde(rename = "@canNotUseMemoryManagementFunctions")]
     no_mem: bool,
     #[serde(rename = "@canGetAndSetFMUstate")]
@@ -59,6 +58,23 @@ struct Me<'a> {
     serialize: bool,
     #[serde(rename = "@providesDirectionalDerivative")]
     directional: bool,
+}
+
+/// The layer never calls the memory callbacks and implements neither FMU states nor
+/// directional derivatives (those calls return fmi2Error with a message).
+const CAPABILITIES: Capabilities = Capabilities {
+    no_mem: true,
+    get_set_state: false,
+    serialize: false,
+    directional: false,
+};
+
+#[derive(Serialize)]
+struct Me<'a> {
+    #[serde(rename = "@modelIdentifier")]
+    id: &'a str,
+    #[serde(flatten)]
+    caps: Capabilities,
 }
 
 #[derive(Serialize)]
@@ -75,14 +91,8 @@ struct Cs<'a> {
     asynchronous: bool,
     #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
     once: bool,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
-    no_mem: bool,
-    #[serde(rename = "@canGetAndSetFMUstate")]
-    get_set_state: bool,
-    #[serde(rename = "@canSerializeFMUstate")]
-    serialize: bool,
-    #[serde(rename = "@providesDirectionalDerivative")]
-    directional: bool,
+    #[serde(flatten)]
+    caps: Capabilities,
 }
 
 #[derive(Serialize)]
@@ -394,10 +404,7 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
         n_event_indicators: 0,
         me: Me {
             id: info.model_identifier,
-            no_mem: true,
-            get_set_state: false,
-            serialize: false,
-            directional: false,
+            caps: CAPABILITIES,
         },
         cs: Cs {
             id: info.model_identifier,
@@ -406,10 +413,7 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
             max_der: 0,
             asynchronous: false,
             once: false,
-            no_mem: true,
-            get_set_state: false,
-            serialize: false,
-            directional: false,
+            caps: CAPABILITIES,
         },
         units: if info.units.is_empty() {
             None
