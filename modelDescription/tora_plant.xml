@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tora_plant" guid="{bf4492f1-e9be-c617-f930-3710fc8bf784}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="tora-fmu fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tora_plant" guid="{c29e7afb-dbfb-9695-944d-0bd6b2eb741e}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="tora_plant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="tora_plant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -150,10 +150,10 @@
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="w[2]" valueReference="43" description="exosystem state 1 of frequency 1" causality="local" variability="continuous" initial="calculated">
-      <Real/>
+      <Real nominal="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="w[3]" valueReference="44" description="exosystem state 2 of frequency 1" causality="local" variability="continuous" initial="calculated">
-      <Real/>
+      <Real nominal="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="w[4]" valueReference="45" description="exosystem state 1 of frequency 2" causality="local" variability="continuous" initial="calculated">
       <Real/>

@@ -10,7 +10,9 @@ command -v cargo >/dev/null || die "cargo is missing: install Rust (https://rust
 command -v cc >/dev/null || command -v gcc >/dev/null || die "a C compiler (gcc) is missing"
 
 # fmi-sys generates its bindings with bindgen, which needs libclang.
-if ! ls /usr/lib/llvm-*/lib/libclang*.so* /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1; then
+# (libclang-cpp, which some packages pull in, is not libclang: match libclang.so / libclang-N.so.)
+if ! ls /usr/lib/llvm-*/lib/libclang.so* /usr/lib/llvm-*/lib/libclang-[0-9]*.so* \
+        /usr/lib/x86_64-linux-gnu/libclang-[0-9]*.so* >/dev/null 2>&1; then
   echo "libclang not found: installing libclang-dev" >&2
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null \

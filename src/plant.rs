@@ -74,11 +74,30 @@ impl Exosystem {
 
     /// w(0) such that C_d^T w(t) = bias + sum amp_i sin(omega_i t + phase_i).
     pub fn initial_state(&self, w: &mut [f64]) {
+        self.state_at(0.0, w);
+    }
+
+    /// The exact flow of w' = S w in absolute time: w[2i] = amp_i sin(omega_i t + phase_i),
+    /// w[2i+1] = amp_i cos(omega_i t + phase_i), w[1] = bias (1-based as in the FMU).
+    pub fn state_at(&self, t: f64, w: &mut [f64]) {
         w.fill(0.0);
         w[0] = self.bias;
         for i in 0..self.n_freq {
-            w[1 + 2 * i] = self.amp[i] * self.phase[i].sin();
-            w[2 + 2 * i] = self.amp[i] * self.phase[i].cos();
+            let (s, c) = (self.omega[i] * t + self.phase[i]).sin_cos();
+            w[1 + 2 * i] = self.amp[i] * s;
+            w[2 + 2 * i] = self.amp[i] * c;
+        }
+    }
+
+    /// The natural scale of each state: |bias| for the bias state, amp_i for the pair of
+    /// frequency i, 1 where that is 0 (a state identically 0 needs no scale).
+    pub fn nominals(&self, nominal: &mut [f64]) {
+        let scale = |v: f64| if v.abs() > 0.0 { v.abs() } else { 1.0 };
+        nominal.fill(1.0);
+        nominal[0] = scale(self.bias);
+        for i in 0..self.n_freq {
+            nominal[1 + 2 * i] = scale(self.amp[i]);
+            nominal[2 + 2 * i] = scale(self.amp[i]);
         }
     }
 
@@ -170,8 +189,20 @@ impl Plant {
     }
 
     pub fn initial_state(&self, x: &mut [f64]) {
+        self.initial_state_at(0.0, x);
+    }
+
+    /// The state at start time `t0`: x0 for the cart and rotor, and the exosystem at its
+    /// value in absolute time, so that F_d(t) = bias + sum amp_i sin(omega_i t + phase_i)
+    /// from any start time.
+    pub fn initial_state_at(&self, t0: f64, x: &mut [f64]) {
         x[..4].copy_from_slice(&self.p.x0);
-        self.p.exo.initial_state(&mut x[4..Self::N_STATES]);
+        self.p.exo.state_at(t0, &mut x[4..Self::N_STATES]);
+    }
+
+    /// The exosystem states (all but x1..x4): their flow is known exactly.
+    pub fn exosystem_states(&self) -> core::ops::Range<usize> {
+        4..Self::N_STATES
     }
 
     /// The disturbance actually applied: exosystem output plus the external force.

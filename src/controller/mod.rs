@@ -77,7 +77,6 @@ pub struct Signals {
     pub e_p: f64,
     pub v_p: f64,
     pub v_s: f64,
-    pub b: f64,
     pub x_p: [f64; 4],
     pub x_s: [f64; 4],
 }
@@ -190,7 +189,6 @@ impl Controller {
             e_p,
             v_p,
             v_s,
-            b: m.b,
             x_p,
             x_s,
         }

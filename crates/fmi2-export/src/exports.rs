@@ -10,6 +10,7 @@ use crate::model::Factory;
 use crate::state_machine::Call;
 use crate::sys::*;
 use core::ffi::{CStr, c_char};
+use std::cell::{Cell, RefCell};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 unsafe extern "Rust" {
@@ -19,13 +20,53 @@ unsafe extern "Rust" {
 
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
+thread_local! {
+    /// How many fmi2* calls are running on this thread (a logger callback may re-enter).
+    static IN_CALL: Cell<u32> = const { Cell::new(0) };
+    /// Where the last panic inside a call happened, for its log message.
+    static PANIC_AT: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// A panic inside an fmi2* call is caught and reported through the importer's logger
+/// only: this hook keeps it off the host's stderr (and keeps its location for the
+/// message). Panics outside our calls go to the hook that was there before. The hook is
+/// this library's own (a cdylib carries its own std), installed once.
+fn install_quiet_panic_hook() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_CALL.with(Cell::get) > 0 {
+                let at = info
+                    .location()
+                    .map(|l| format!("{}:{}", l.file(), l.line()));
+                PANIC_AT.with(|p| *p.borrow_mut() = at);
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// Run `f` as the body of an fmi2* call: panics caught, and kept off stderr.
+fn contained<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
+    IN_CALL.with(|d| d.set(d.get() + 1));
+    let r = catch_unwind(AssertUnwindSafe(f));
+    IN_CALL.with(|d| d.set(d.get().saturating_sub(1)));
+    r
+}
+
 fn panic_text(p: &(dyn core::any::Any + Send)) -> String {
-    if let Some(s) = p.downcast_ref::<&str>() {
+    let what = if let Some(s) = p.downcast_ref::<&str>() {
         format!("panic: {s}")
     } else if let Some(s) = p.downcast_ref::<String>() {
         format!("panic: {s}")
     } else {
         "panic".to_string()
+    };
+    match PANIC_AT.with(|p| p.borrow_mut().take()) {
+        Some(at) => format!("{what} (at {at})"),
+        None => what,
     }
 }
 
@@ -36,10 +77,10 @@ fn guarded(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -> Status
         return ERROR;
     };
     let ptr: *mut Instance = inst;
-    match catch_unwind(AssertUnwindSafe(|| match inst.enter(call) {
+    match contained(|| match inst.enter(call) {
         Ok(()) => f(inst),
         Err(s) => s,
-    })) {
+    }) {
         Ok(s) => s.raw(),
         Err(p) => {
             // SAFETY: the instance outlives the call; the closure that held the borrow is gone.
@@ -113,22 +154,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
     visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    let r = catch_unwind(AssertUnwindSafe(|| {
+    install_quiet_panic_hook();
+    let r = contained(|| {
+        // Without callbacks there is no channel to report on (FMI 2.0 section 2.1.5
+        // requires a logger): NULL, and nothing written to the host's stderr.
         if functions.is_null()
             || !(functions as usize).is_multiple_of(core::mem::align_of::<fmi2CallbackFunctions>())
         {
-            eprintln!(
-                "fmi2Instantiate: the callback functions pointer is NULL; no instance created"
-            );
             return core::ptr::null_mut();
         }
         // Copied: the struct is only valid during this call (FMI 2.0 section 2.1.5).
         // SAFETY: checked non-NULL and aligned above.
         let callbacks = unsafe { *functions };
         if callbacks.logger.is_none() {
-            eprintln!(
-                "fmi2Instantiate: functions->logger is NULL; no instance created (FMI 2.0 section 2.1.5)"
-            );
             return core::ptr::null_mut();
         }
         // SAFETY: NUL-terminated strings from the importer, or NULL.
@@ -178,14 +216,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 fail(log, &msg)
             }
         }
-    }));
-    r.unwrap_or_else(|p| {
-        eprintln!(
-            "fmi2Instantiate: internal error ({}); no instance created",
-            panic_text(p.as_ref())
-        );
-        core::ptr::null_mut()
-    })
+    });
+    // A panic before a logger exists has no channel to report on.
+    r.unwrap_or(core::ptr::null_mut())
 }
 
 #[unsafe(no_mangle)]
@@ -198,7 +231,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     // SAFETY: created by Box::into_raw in fmi2Instantiate and freed only here (the magic
     // is cleared, so a second free is refused above).
     let b = unsafe { Box::from_raw(c as *mut Instance) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(b)));
+    let _ = contained(move || drop(b));
 }
 
 #[unsafe(no_mangle)]

@@ -41,8 +41,8 @@ enum Slot {
     Derivative(usize),
 }
 
-/// "ours": the first word of every instance, checked on every call.
-const MAGIC: u64 = 0x746f_7261_666d_7532;
+/// "fmi2inst": the first word of every instance of this layer, checked on every call.
+const MAGIC: u64 = u64::from_be_bytes(*b"fmi2inst");
 
 /// The kinds of status fmi2Get*Status reports.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -90,6 +90,14 @@ pub struct Instance {
     x: Vec<f64>,
     dx: Vec<f64>,
     nominals: Vec<f64>,
+    /// The nominals of the table, before the model refines them.
+    table_nominals: Vec<f64>,
+    /// The states the model advances by their exact flow in Co-Simulation.
+    exact: Vec<bool>,
+    /// Work array for the exact flow (None when the model has no exact states).
+    exact_scratch: Option<Vec<f64>>,
+    /// fmuResourceLocation as given (parsed only when a resource is needed).
+    resource_location: Option<String>,
     pub t: f64,
     start_time: f64,
     stop_time: Option<f64>,
@@ -102,7 +110,8 @@ pub struct Instance {
 }
 
 impl Instance {
-    /// fmi2Instantiate: check the GUID and the resource location and set up an instance.
+    /// fmi2Instantiate: check the GUID (the standard's consistency check between
+    /// modelDescription.xml and the binary, section 2.1.6) and set up an instance.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         factory: &'static dyn Factory,
@@ -113,12 +122,10 @@ impl Instance {
         log: Logger,
         _visible: bool,
     ) -> Result<Box<Instance>, Refusal> {
-        let info = factory.info();
-        let xml = match crate::xml::model_description(&info) {
-            Ok(x) => x,
+        let own_guid = match factory.guid() {
+            Ok(g) => g,
             Err(e) => return refuse(log, format!("the model's variable table is invalid: {e}")),
         };
-        let own_guid = crate::xml::guid(&info).unwrap_or_default();
         if guid != own_guid {
             return refuse(
                 log,
@@ -128,31 +135,11 @@ impl Instance {
                 ),
             );
         }
-        let Some(loc) = resource_location else {
-            return refuse(
-                log,
-                "fmuResourceLocation is NULL; FMI 2.0 section 2.1.6 requires a URI".into(),
-            );
-        };
-        let dir = match crate::uri::file_uri_to_path(loc) {
-            Ok(d) => d,
-            Err(e) => return refuse(log, e),
-        };
-        // An unpacked FMU keeps modelDescription.xml next to resources/: it must be the one
-        // this binary was built with, byte for byte (FMI 2.0.4 section 2.0.4).
-        if let Some(parent) = dir.parent()
-            && let Ok(on_disk) = std::fs::read_to_string(parent.join("modelDescription.xml"))
-            && on_disk != xml
-        {
-            return refuse(
-                log,
-                format!(
-                    "{} differs from the modelDescription.xml this binary was built with \
-                             (edited after the build?)",
-                    parent.join("modelDescription.xml").display()
-                ),
-            );
-        }
+        // The GUID is the whole consistency check: tools edit modelDescription.xml
+        // (line ends, descriptions, start values, renamed variables) and must still load.
+        // fmuResourceLocation is kept as given: importers pass NULL, "", plain paths or
+        // other schemes, and only a model that reads a resource needs it to be a file URI.
+        let info = factory.info();
         // Value reference -> index into the table, per type.
         let index = |ty: &str| {
             let mut m = Vec::new();
@@ -204,7 +191,11 @@ impl Instance {
             model_dirty: true,
             x: vec![0.0; n],
             dx: vec![0.0; n],
+            table_nominals: nominals.clone(),
             nominals,
+            exact: vec![false; n],
+            exact_scratch: None,
+            resource_location: resource_location.map(str::to_string),
             t: start_time,
             start_time,
             stop_time: None,
@@ -316,23 +307,28 @@ impl Instance {
 
     // ---- common functions ------------------------------------------------------------
 
+    /// Section 2.1.5: with no categories, `on` applies to all of them; with a list and
+    /// `on`, exactly the listed ones are logged; with a list and not `on`, the listed ones
+    /// are switched off. An unknown name changes nothing and is reported.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
         if categories.is_empty() {
             self.log.set_all(on);
             return Status::Ok;
         }
-        let mut status = Status::Ok;
-        for c in categories {
-            if !self.log.set(c, on) {
-                status = self.report(
-                    Status::Warning,
-                    &format!(
-                        "fmi2SetDebugLogging: unknown log category {c:?}; see <LogCategories>"
-                    ),
-                );
-            }
+        if let Some(c) = categories.iter().find(|c| !crate::logging::is_category(c)) {
+            let msg = format!(
+                "fmi2SetDebugLogging: unknown log category {c:?}; the categories are those of <LogCategories>: {}",
+                crate::logging::CATEGORIES.map(|(n, _)| n).join(", ")
+            );
+            return self.report(Status::Warning, &msg);
         }
-        status
+        if on {
+            self.log.set_none();
+        }
+        for c in categories {
+            self.log.set(c, on);
+        }
+        Status::Ok
     }
 
     pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Status {
@@ -374,31 +370,47 @@ impl Instance {
     }
 
     /// Build the model from the current parameters if they changed; in the instantiated
-    /// and initialization states the states follow the parameters.
+    /// and initialization states the states follow the parameters. Before initialization
+    /// ends a refused design is fmi2Discard and changes no state, so that the importer can
+    /// still correct the parameter (fmi2ExitInitializationMode then refuses it for good).
     fn ensure_model(&mut self) -> Result<(), Status> {
         if self.model.is_some() && !self.model_dirty {
             return Ok(());
         }
-        self.warnings.clear();
-        match self.factory.build(&self.values, &mut self.warnings) {
-            Ok(m) => {
-                if matches!(self.state, State::Instantiated | State::InitializationMode) {
-                    m.initial_state(&self.values, &mut self.x);
-                }
-                self.model = Some(m);
-                self.model_dirty = false;
-                self.outputs_valid = false;
-                self.derivs_valid = false;
-                Ok(())
-            }
+        match self.build_model() {
+            Ok(()) => Ok(()),
+            Err(e) if self.initializing() => Err(self.report(
+                Status::Discard,
+                &format!(
+                    "{e} (not computed; fmi2ExitInitializationMode refuses it unless corrected)"
+                ),
+            )),
             Err(e) => Err(self.report(Status::Error, &e)),
         }
     }
 
+    fn initializing(&self) -> bool {
+        matches!(self.state, State::Instantiated | State::InitializationMode)
+    }
+
+    fn build_model(&mut self) -> Result<(), String> {
+        self.warnings.clear();
+        let m = self.factory.build(&self.values, &mut self.warnings)?;
+        if self.initializing() {
+            m.initial_state(self.t, &self.values, &mut self.x);
+        }
+        self.nominals.clone_from(&self.table_nominals);
+        m.nominals(&mut self.nominals);
+        self.model = Some(m);
+        self.model_dirty = false;
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+        Ok(())
+    }
+
     pub fn exit_initialization_mode(&mut self) -> Status {
-        self.model_dirty = true;
-        if let Err(s) = self.ensure_model() {
-            return s;
+        if let Err(e) = self.build_model() {
+            return self.report(Status::Error, &e);
         }
         let mut status = Status::Ok;
         for w in core::mem::take(&mut self.warnings) {
@@ -425,14 +437,24 @@ impl Instance {
     }
 
     /// Let the integrator skip the states the model declares inactive, after checking that
-    /// their derivatives are indeed zero at the initial state.
+    /// their derivatives are indeed zero at the initial state, and those it advances by
+    /// their exact flow (Co-Simulation only).
     fn freeze_inactive_states(&mut self) -> Result<(), Status> {
         let Some(m) = self.model.as_deref() else {
             return Ok(());
         };
         let mut active = vec![true; self.x.len()];
         m.active_states(&mut active);
-        if active.iter().all(|a| *a) {
+        self.exact.fill(false);
+        if !self.is_model_exchange() {
+            m.exact_states(&mut self.exact);
+        }
+        self.exact_scratch = self
+            .exact
+            .iter()
+            .any(|e| *e)
+            .then(|| vec![0.0; self.x.len()]);
+        if active.iter().all(|a| *a) && self.exact_scratch.is_none() {
             return Ok(());
         }
         m.derivatives(self.t, &self.x, &self.values, &mut self.dx);
@@ -447,6 +469,9 @@ impl Instance {
                 self.state_name(k)
             );
             return Err(self.report(Status::Error, &msg));
+        }
+        for (a, e) in active.iter_mut().zip(&self.exact) {
+            *a = *a && !*e;
         }
         self.solver.set_active(&active);
         Ok(())
@@ -463,6 +488,9 @@ impl Instance {
         self.model = None;
         self.model_dirty = true;
         self.x.fill(0.0);
+        self.nominals.clone_from(&self.table_nominals);
+        self.exact.fill(false);
+        self.exact_scratch = None;
         self.start_time = self.info.experiment.start;
         self.t = self.start_time;
         self.stop_time = None;
@@ -778,7 +806,16 @@ impl Instance {
             );
             return self.report(Status::Error, &msg);
         }
+        // The master's clock ends the step; the FMU's own (a rounding away) starts it, and
+        // time never runs backwards.
         let t_end = ccp + h;
+        if t_end <= self.t {
+            let msg = format!(
+                "fmi2DoStep: the step from {ccp} over {h} would end at {t_end}, not after the FMU's time {}: time cannot run backwards",
+                self.t
+            );
+            return self.report(Status::Error, &msg);
+        }
         if let Some(stop) = self.stop_time
             && t_end > stop + 1e-9 * stop.abs().max(1.0)
         {
@@ -798,7 +835,14 @@ impl Instance {
             self.solver.rtol = self.tolerance;
             self.solver.atol = self.tolerance;
         }
-        let result = model.integrate(&mut self.solver, self.t, t_end, &mut self.x, values);
+        let result = model.integrate(
+            &mut self.solver,
+            self.t,
+            t_end,
+            &mut self.x,
+            values,
+            self.exact_scratch.as_deref_mut(),
+        );
         self.outputs_valid = false;
         self.derivs_valid = false;
         match result {
@@ -923,13 +967,13 @@ impl Instance {
             return s;
         }
         if let Some(i) = self.dx.iter().position(|v| !v.is_finite()) {
-            return self.report(
-                Status::Error,
-                &format!(
-                    "fmi2GetDerivatives: the derivative of {} is not finite",
-                    self.state_name(i)
-                ),
+            // Discard, not Error: a variable-step solver retries with a smaller step.
+            let msg = format!(
+                "fmi2GetDerivatives: the derivative of {} is not finite at t = {}",
+                self.state_name(i),
+                self.t
             );
+            return self.report(Status::Discard, &msg);
         }
         out.copy_from_slice(&self.dx);
         Status::Ok
@@ -939,6 +983,8 @@ impl Instance {
         if let Err(s) = self.check_n(Call::GetNominalsOfContinuousStates, out.len()) {
             return s;
         }
+        // The model's own scales once it is built (at the latest when initialization
+        // ends), the table's before.
         out.copy_from_slice(&self.nominals);
         Status::Ok
     }
@@ -963,9 +1009,14 @@ impl Instance {
         Status::Ok
     }
 
-    /// The number of continuous states.
-    pub fn n_states(&self) -> usize {
-        self.x.len()
+    /// The directory fmuResourceLocation names, for a model that reads resources. The
+    /// location is parsed here, not at fmi2Instantiate, so importers that pass NULL or a
+    /// plain path can still load a model that needs none.
+    pub fn resource_dir(&self) -> Result<std::path::PathBuf, String> {
+        match self.resource_location.as_deref() {
+            None => Err("fmuResourceLocation was NULL at fmi2Instantiate".into()),
+            Some(loc) => crate::uri::file_uri_to_path(loc),
+        }
     }
 }
 

@@ -80,6 +80,11 @@ impl Logger {
         }
     }
 
+    /// Switch every category off (before enabling a listed few).
+    pub fn set_none(&mut self) {
+        self.enabled = [false; CATEGORIES.len()];
+    }
+
     /// fmi2SetDebugLogging for one named category; false if the name is unknown.
     pub fn set(&mut self, name: &str, on: bool) -> bool {
         match CATEGORIES.iter().position(|(n, _)| *n == name) {
@@ -124,6 +129,11 @@ impl Logger {
             );
         }
     }
+}
+
+/// Is `name` one of [`CATEGORIES`]?
+pub fn is_category(name: &str) -> bool {
+    CATEGORIES.iter().any(|(n, _)| *n == name)
 }
 
 /// A C string from `s`, with interior NULs replaced so that nothing is lost silently.

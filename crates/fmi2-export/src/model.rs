@@ -2,6 +2,7 @@
 
 use crate::variables::ModelInfo;
 use std::marker::PhantomData;
+use std::sync::OnceLock;
 
 /// The current values of all variables, indexed by value reference (one array per type;
 /// value references are contiguous from 0 within each type).
@@ -78,8 +79,8 @@ pub trait Model: Sized + Send + 'static {
     fn check_real(_vr: u32, _value: f64, _current: &Values) -> Check {
         Check::Ok
     }
-    /// The continuous states at the start time.
-    fn initial_state(&self, v: &Values, x: &mut [f64]);
+    /// The continuous states at the start time `t` (fmi2SetupExperiment's startTime).
+    fn initial_state(&self, t: f64, v: &Values, x: &mut [f64]);
     /// dx/dt = f(t, x, inputs, parameters).
     fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]);
     /// Write the outputs and calculated locals into `v`.
@@ -88,6 +89,18 @@ pub trait Model: Sized + Send + 'static {
     /// unused slots of a fixed-size state vector) by setting `active[i] = false`; the
     /// Co-Simulation integrator then skips them. Default: all states active.
     fn active_states(&self, _active: &mut [bool]) {}
+    /// Mark the states whose exact flow the model knows (an autonomous linear exosystem,
+    /// say) with `exact[i] = true`. In Co-Simulation the layer never integrates them: it
+    /// sets them with [`Model::exact_flow`] in every stage and at every communication
+    /// point, so they carry no integration error at any step size, tolerance or horizon.
+    /// Model Exchange keeps them as ordinary states. Default: none.
+    fn exact_states(&self, _exact: &mut [bool]) {}
+    /// Write the exact value at time `t` of the states marked by [`Model::exact_states`].
+    fn exact_flow(&self, _t: f64, _x: &mut [f64]) {}
+    /// The natural scale of each state for this build, as
+    /// fmi2GetNominalsOfContinuousStates reports it (importers scale their absolute
+    /// tolerances by it). `nominal` arrives holding the table's values.
+    fn nominals(&self, _nominal: &mut [f64]) {}
 }
 
 /// The verdict of [`Model::check_real`].
@@ -102,13 +115,18 @@ pub enum Check {
 
 /// A built model, type-erased.
 pub trait DynModel: Send {
-    fn initial_state(&self, v: &Values, x: &mut [f64]);
+    fn initial_state(&self, t: f64, v: &Values, x: &mut [f64]);
     fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]);
     fn outputs(&self, t: f64, x: &[f64], v: &mut Values);
     fn active_states(&self, active: &mut [bool]);
+    fn exact_states(&self, exact: &mut [bool]);
+    fn exact_flow(&self, t: f64, x: &mut [f64]);
+    fn nominals(&self, nominal: &mut [f64]);
     /// Integrate from t0 to t1 with the inputs in `v` held. Here, not in the caller, so that
     /// the right-hand side is called statically (and inlined) by the integrator: one
-    /// dynamic call per step instead of one per evaluation.
+    /// dynamic call per step instead of one per evaluation. With `exact`, the states of
+    /// [`Model::exact_states`] are set from their flow in every stage (through `scratch`,
+    /// of the state's length) and at the end.
     fn integrate(
         &self,
         solver: &mut ode::Dopri5,
@@ -116,12 +134,13 @@ pub trait DynModel: Send {
         t1: f64,
         x: &mut [f64],
         v: &Values,
+        exact: Option<&mut [f64]>,
     ) -> Result<(), ode::Failure>;
 }
 
 impl<M: Model> DynModel for M {
-    fn initial_state(&self, v: &Values, x: &mut [f64]) {
-        Model::initial_state(self, v, x)
+    fn initial_state(&self, t: f64, v: &Values, x: &mut [f64]) {
+        Model::initial_state(self, t, v, x)
     }
     fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]) {
         Model::derivatives(self, t, x, v, dx)
@@ -132,6 +151,15 @@ impl<M: Model> DynModel for M {
     fn active_states(&self, active: &mut [bool]) {
         Model::active_states(self, active)
     }
+    fn exact_states(&self, exact: &mut [bool]) {
+        Model::exact_states(self, exact)
+    }
+    fn exact_flow(&self, t: f64, x: &mut [f64]) {
+        Model::exact_flow(self, t, x)
+    }
+    fn nominals(&self, nominal: &mut [f64]) {
+        Model::nominals(self, nominal)
+    }
     fn integrate(
         &self,
         solver: &mut ode::Dopri5,
@@ -139,28 +167,56 @@ impl<M: Model> DynModel for M {
         t1: f64,
         x: &mut [f64],
         v: &Values,
+        exact: Option<&mut [f64]>,
     ) -> Result<(), ode::Failure> {
+        let Some(scratch) = exact else {
+            let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
+                Model::derivatives(self, t, x, v, dx);
+                true
+            };
+            return solver.integrate(rhs, t0, t1, x);
+        };
         let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-            Model::derivatives(self, t, x, v, dx);
+            // The solver holds the exact states frozen at their value at t0: correct them.
+            let n = scratch.len().min(x.len());
+            scratch[..n].copy_from_slice(&x[..n]);
+            Model::exact_flow(self, t, scratch);
+            Model::derivatives(self, t, scratch, v, dx);
             true
         };
-        solver.integrate(rhs, t0, t1, x)
+        let r = solver.integrate(rhs, t0, t1, x);
+        let t_end = match &r {
+            Ok(()) => t1,
+            Err(f) => f.last_good_time(),
+        };
+        Model::exact_flow(self, t_end, x);
+        r
     }
 }
 
 /// A model type, type-erased: what the exported functions are bound to.
 pub trait Factory: Sync {
     fn info(&self) -> ModelInfo;
+    /// The GUID of modelDescription.xml (computed once per process and kept), or why the
+    /// variable table is invalid.
+    fn guid(&self) -> Result<&str, &str>;
     fn build(&self, v: &Values, warnings: &mut Vec<String>) -> Result<Box<dyn DynModel>, String>;
     fn check_real(&self, vr: u32, value: f64, current: &Values) -> Check;
 }
 
 /// The [`Factory`] of model type `M`.
-pub struct Bind<M>(PhantomData<fn() -> M>);
+pub struct Bind<M> {
+    model: PhantomData<fn() -> M>,
+    /// The GUID, or why the table cannot be written; filled at the first fmi2Instantiate.
+    guid: OnceLock<Result<String, String>>,
+}
 
 impl<M> Bind<M> {
     pub const fn new() -> Self {
-        Bind(PhantomData)
+        Bind {
+            model: PhantomData,
+            guid: OnceLock::new(),
+        }
     }
 }
 
@@ -173,6 +229,16 @@ impl<M> Default for Bind<M> {
 impl<M: Model> Factory for Bind<M> {
     fn info(&self) -> ModelInfo {
         M::info()
+    }
+    fn guid(&self) -> Result<&str, &str> {
+        self.guid
+            .get_or_init(|| {
+                let info = M::info();
+                info.validate()?;
+                crate::xml::guid(&info)
+            })
+            .as_deref()
+            .map_err(String::as_str)
     }
     fn build(&self, v: &Values, warnings: &mut Vec<String>) -> Result<Box<dyn DynModel>, String> {
         M::build(v, warnings).map(|m| Box::new(m) as Box<dyn DynModel>)

@@ -197,6 +197,13 @@ impl Variable {
         }
         self
     }
+    /// Set the nominal value (Real): the natural scale importers use for tolerances.
+    pub fn nominal(mut self, n: f64) -> Self {
+        if let VarKind::Real { nominal, .. } = &mut self.kind {
+            *nominal = Some(n);
+        }
+        self
+    }
     /// Set min (Real).
     pub fn min(mut self, lo: f64) -> Self {
         if let VarKind::Real { min, .. } = &mut self.kind {

@@ -9,8 +9,8 @@ use crate::variables::{Causality, Initial, ModelInfo, VarKind, Variability};
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-/// What the layer implements, so the capability flags say exactly that.
-pub const GENERATION_TOOL: &str = concat!("tora-fmu fmi2-export ", env!("CARGO_PKG_VERSION"));
+/// The generationTool attribute: this layer and its version.
+pub const GENERATION_TOOL: &str = concat!("fmi2-export ", env!("CARGO_PKG_VERSION"));
 
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]

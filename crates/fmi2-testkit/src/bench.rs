@@ -55,20 +55,32 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(
     let group = format!("do_step_{tag}");
     let mut g = c.benchmark_group(&group);
     let mut x = vec![0.0; n];
-    model.initial_state(&values, &mut x);
+    model.initial_state(0.0, &values, &mut x);
     let mut solver = ode::Dopri5::new(n, tol, tol);
-    // The same integrator set-up as the layer's: skip the states the model declares frozen.
+    // The same integrator set-up as the layer's: skip the states the model declares frozen
+    // and those it advances by their exact flow.
     let mut active = vec![true; n];
     model.active_states(&mut active);
+    let mut exact = vec![false; n];
+    model.exact_states(&mut exact);
+    for (a, e) in active.iter_mut().zip(&exact) {
+        *a = *a && !*e;
+    }
     solver.set_active(&active);
+    let mut scratch = exact.iter().any(|e| *e).then(|| vec![0.0; n]);
     let mut t = 0.0;
     g.bench_function("direct", |b| {
         b.iter(|| {
-            let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-                model.derivatives(t, x, &values, dx);
-                true
-            };
-            if solver.integrate(rhs, t, t + h, &mut x).is_err() {
+            let r = fmi2_export::DynModel::integrate(
+                &model,
+                &mut solver,
+                t,
+                t + h,
+                &mut x,
+                &values,
+                scratch.as_deref_mut(),
+            );
+            if r.is_err() {
                 std::process::abort();
             }
             t += h;

@@ -74,7 +74,7 @@ impl Model for Oscillator {
         })
     }
 
-    fn initial_state(&self, v: &Values, x: &mut [f64]) {
+    fn initial_state(&self, _t: f64, v: &Values, x: &mut [f64]) {
         x[0] = v.r(X0);
         x[1] = 0.0;
     }

@@ -41,7 +41,7 @@ fn feedthrough_output_sees_the_input_at_once() {
 }
 
 #[test]
-fn wrong_guid_type_and_resource_location_are_refused_with_a_message() {
+fn a_wrong_guid_and_an_empty_instance_name_are_refused_with_a_message() {
     let fmu = common::load("inst");
     let uri = fmu.resource_uri();
     let (e, m) = fmu
@@ -54,53 +54,10 @@ fn wrong_guid_type_and_resource_location_are_refused_with_a_message() {
         "{e}"
     );
     let (_, m) = fmu
-        .instantiate_with("a", Kind::CoSimulation, &fmu.desc.guid, None, false)
-        .err()
-        .unwrap();
-    assert!(
-        m.iter()
-            .any(|m| m.text.contains("fmuResourceLocation is NULL")),
-        "{m:?}"
-    );
-    let (_, m) = fmu
-        .instantiate_with(
-            "a",
-            Kind::CoSimulation,
-            &fmu.desc.guid,
-            Some("C:\\x"),
-            false,
-        )
-        .err()
-        .unwrap();
-    assert!(
-        m.iter().any(|m| m.text.contains("not a file: URI")),
-        "{m:?}"
-    );
-    let (_, m) = fmu
         .instantiate_with("", Kind::CoSimulation, &fmu.desc.guid, Some(&uri), false)
         .err()
         .unwrap();
     assert!(m.iter().any(|m| m.text.contains("instanceName")), "{m:?}");
-}
-
-#[test]
-fn an_edited_model_description_is_caught_at_instantiate() {
-    let fmu = common::load("edited");
-    let xml = std::fs::read_to_string(fmu.dir.join("modelDescription.xml")).unwrap();
-    std::fs::write(
-        fmu.dir.join("modelDescription.xml"),
-        xml.replace("angular frequency", "edited"),
-    )
-    .unwrap();
-    let (_, m) = fmu
-        .instantiate("a", Kind::CoSimulation, false)
-        .err()
-        .unwrap();
-    assert!(
-        m.iter()
-            .any(|m| m.text.contains("differs from the modelDescription.xml")),
-        "{m:?}"
-    );
 }
 
 #[test]

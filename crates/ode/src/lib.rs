@@ -162,9 +162,15 @@ impl Dopri5 {
             return Ok(());
         }
         let idx = &self.active[..];
-        let n_act = idx.len().max(1);
+        // The error norm is over all n components (the frozen ones add exactly 0), so that
+        // skipping them gives bitwise the same steps as integrating them.
+        let n_norm = n as f64;
         let [k1, k2, k3, k4, k5, k6, k7] = &mut self.k;
         let (y1, yt) = (&mut self.y1, &mut self.ytmp);
+        // The stage loops write only the active components; the frozen ones must still
+        // carry y's values into every stage, or the right-hand side reads stale numbers.
+        yt[..n].copy_from_slice(&y[..n]);
+        y1[..n].copy_from_slice(&y[..n]);
         // Inputs may have changed since the last call: the first stage is always fresh.
         if !eval(&mut f, t, y, k1, &mut self.stats) || idx.iter().any(|&i| !k1[i].is_finite()) {
             return Err(Failure::RhsFailed { t });
@@ -240,7 +246,7 @@ impl Dopri5 {
                     let sc = self.atol + self.rtol * y[i].abs().max(y1[i].abs());
                     acc += (e / sc) * (e / sc);
                 }
-                let err = (acc / n_act as f64).sqrt();
+                let err = (acc / n_norm).sqrt();
                 // An overflowing solution is never accepted, whatever the estimate says.
                 if idx.iter().any(|&i| !y1[i].is_finite()) {
                     f64::INFINITY
@@ -434,6 +440,52 @@ mod tests {
 #[cfg(test)]
 mod active_tests {
     use super::*;
+
+    #[test]
+    fn a_frozen_nonzero_component_acts_at_its_full_value_in_every_stage() {
+        // x' = c with c = 0.05 frozen: x(t) = 0.05 t exactly, with the first steps'
+        // proposal growing freely (the error estimate of a linear solution is 0).
+        let f = |_t: f64, y: &[f64], dy: &mut [f64]| {
+            dy[0] = y[1];
+            dy[1] = 0.0;
+            true
+        };
+        let mut full = Dopri5::new(2, 1e-10, 1e-10);
+        let mut part = Dopri5::new(2, 1e-10, 1e-10);
+        part.set_active(&[true, false]);
+        let (mut a, mut b) = ([0.0, 0.05], [0.0, 0.05]);
+        full.integrate(f, 0.0, 20.0, &mut a).unwrap();
+        part.integrate(f, 0.0, 20.0, &mut b).unwrap();
+        assert!((b[0] - 1.0).abs() < 1e-12, "x(20) = {}", b[0]);
+        assert_eq!(a[0], b[0]);
+        assert_eq!(b[1], 0.05);
+        assert!(part.stats.accepted < 30, "{:?}", part.stats);
+        assert_eq!(part.stats.rejected, 0, "{:?}", part.stats);
+    }
+
+    #[test]
+    fn skipping_frozen_components_never_changes_a_result() {
+        // An oscillator driven by a frozen bias c = 1: bitwise the same as integrating all.
+        let f = |_t: f64, y: &[f64], dy: &mut [f64]| {
+            dy[0] = y[1];
+            dy[1] = -y[0] + y[2];
+            dy[2] = 0.0;
+            true
+        };
+        let mut full = Dopri5::new(3, 1e-10, 1e-10);
+        let mut part = Dopri5::new(3, 1e-10, 1e-10);
+        part.set_active(&[true, true, false]);
+        let (mut a, mut b) = ([0.0, 0.0, 1.0], [0.0, 0.0, 1.0]);
+        for k in 0..100 {
+            let (t0, t1) = (f64::from(k) * 0.1, f64::from(k + 1) * 0.1);
+            full.integrate(f, t0, t1, &mut a).unwrap();
+            part.integrate(f, t0, t1, &mut b).unwrap();
+        }
+        assert_eq!(a, b);
+        assert_eq!(full.stats.accepted, part.stats.accepted);
+        // x = 1 - cos t
+        assert!((b[0] - (1.0 - 10f64.cos())).abs() < 1e-9, "{b:?}");
+    }
 
     #[test]
     fn frozen_components_keep_their_value_and_the_rest_is_unchanged() {

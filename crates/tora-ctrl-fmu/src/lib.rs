@@ -289,7 +289,7 @@ impl Model for CtrlFmu {
         Check::Ok
     }
 
-    fn initial_state(&self, _v: &Values, z: &mut [f64]) {
+    fn initial_state(&self, _t: f64, _v: &Values, z: &mut [f64]) {
         self.ctrl.initial_state(z);
     }
 

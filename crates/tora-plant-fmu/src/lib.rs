@@ -146,17 +146,25 @@ impl Model for PlantFmu {
                 .unit("rad"),
             );
         }
-        for k in 0..Exosystem::N_STATES {
+        // Nominals at the default parameters (fmi2GetNominalsOfContinuousStates gives the
+        // built model's: |bias| and amp_i, NOTES.md item 11's scales).
+        let mut nominal = [1.0; Exosystem::N_STATES];
+        d.nominals(&mut nominal);
+        for (k, nom) in nominal.iter().enumerate() {
             let what = if k == 0 {
                 "bias state".to_string()
             } else {
                 format!("state {} of frequency {}", 2 - k % 2, k.div_ceil(2))
             };
-            v.push(Variable::state(
+            let mut s = Variable::state(
                 format!("w[{}]", k + 1),
                 W + k as u32,
                 &format!("exosystem {what}"),
-            ));
+            );
+            if *nom != 1.0 {
+                s = s.nominal(*nom);
+            }
+            v.push(s);
         }
         for k in 0..Exosystem::N_STATES {
             let n = k + 1;
@@ -236,8 +244,32 @@ impl Model for PlantFmu {
         Check::Ok
     }
 
-    fn initial_state(&self, _v: &Values, x: &mut [f64]) {
-        self.plant.initial_state(x);
+    fn initial_state(&self, t: f64, _v: &Values, x: &mut [f64]) {
+        self.plant.initial_state_at(t, x);
+    }
+
+    /// The exosystem is linear with a known flow: exact in Co-Simulation (no drift of
+    /// F_d's amplitude or phase at any step or tolerance).
+    fn exact_states(&self, exact: &mut [bool]) {
+        for i in self.plant.exosystem_states() {
+            if let Some(e) = exact.get_mut(i) {
+                *e = true;
+            }
+        }
+    }
+
+    fn exact_flow(&self, t: f64, x: &mut [f64]) {
+        self.plant
+            .p
+            .exo
+            .state_at(t, &mut x[self.plant.exosystem_states()]);
+    }
+
+    fn nominals(&self, nominal: &mut [f64]) {
+        self.plant
+            .p
+            .exo
+            .nominals(&mut nominal[self.plant.exosystem_states()]);
     }
 
     fn derivatives(&self, _t: f64, x: &[f64], v: &Values, dx: &mut [f64]) {
