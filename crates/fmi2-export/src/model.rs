@@ -178,8 +178,9 @@ impl<M: Model> DynModel for M {
         };
         let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
             // The solver holds the exact states frozen at their value at t0: correct them.
-            let n = scratch.len().min(x.len());
-            scratch[..n].copy_from_slice(&x[..n]);
+            for (s, xi) in scratch.iter_mut().zip(x) {
+                *s = *xi;
+            }
             Model::exact_flow(self, t, scratch);
             Model::derivatives(self, t, scratch, v, dx);
             true

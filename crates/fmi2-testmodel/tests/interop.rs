@@ -10,7 +10,8 @@ use fmi2_testmodel::{OMEGA, PANIC, U};
 /// Item 7: the GUID is the consistency check; tools edit the XML and must still load it.
 #[test]
 fn an_edited_model_description_with_the_same_guid_is_accepted() {
-    let edits: [(&str, fn(&str) -> String); 4] = [
+    type Edit = fn(&str) -> String;
+    let edits: [(&str, Edit); 4] = [
         ("crlf", |x| x.replace('\n', "\r\n")),
         ("description", |x| {
             x.replace("angular frequency", "edited by a tool")
