@@ -12,6 +12,15 @@ pub fn b_bound(r: f64) -> f64 {
     2.0 * (1.0 - 2.0 * r.abs() / core::f64::consts::PI)
 }
 
+/// A design is refused when max Re eig(A_a) > -MARGIN_RTOL ||A_a||_F: below that the sign
+/// of the computed eigenvalue is rounding (with room for the sensitivity of the nearly
+/// defective eigenvalues near +-j), and settling would take over 10^9 time units anyway.
+pub const MARGIN_RTOL: f64 = 1e-10;
+/// The 2 % settling time of the slowest mode is about 4 / |max Re eig(A_a)|.
+pub const SETTLING_FACTOR: f64 = 4.0;
+/// A design whose settling time exceeds this many time units gets a warning.
+pub const SETTLING_WARN: f64 = 1e4;
+
 /// A checked controller design.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Design {
@@ -152,6 +161,27 @@ impl Design {
                 format!("an internal model making A_a Hurwitz; max Re eig(A_a) = {max_re_aa:.6}"),
             ));
         }
+        // A margin at rounding level is no margin: the computed sign means nothing and the
+        // loop would not settle in any useful time.
+        let margin_floor = MARGIN_RTOL * d.a_a().norm().max(1.0);
+        if max_re_aa > -margin_floor {
+            return Err(ParamError::new(
+                "omega",
+                format!("{:?}", &d.p.omega[..d.p.n_freq]),
+                format!(
+                    "an internal model making A_a Hurwitz by more than rounding: max Re eig(A_a) = \
+                     {max_re_aa:.3e} is within {margin_floor:.1e} of the imaginary axis \
+                     (a frequency too close to 1? Remark 5)"
+                ),
+            ));
+        }
+        let t_settle = SETTLING_FACTOR / -max_re_aa;
+        if t_settle > SETTLING_WARN {
+            warnings.push(format!(
+                "the slowest designed mode decays like exp({max_re_aa:.3e} t): settling takes about \
+                 4/|max Re eig(A_a)| = {t_settle:.3e} time units (more than {SETTLING_WARN:e})"
+            ));
+        }
         Ok((Design { max_re_aa, ..d }, warnings))
     }
 
@@ -272,6 +302,31 @@ mod tests {
         let e = Design::new(p, 0.5).unwrap_err();
         assert_eq!(e.name, "omega[1]");
         assert!(e.allowed.contains("Remark 5"), "{e}");
+    }
+
+    #[test]
+    fn a_margin_at_rounding_level_is_refused_and_a_slow_design_warned() {
+        // omega = 1.000002 passes Remark 5's 1e-6 band, but max Re eig(A_a) = -2.8e-13.
+        let mut p = ControllerParams::default();
+        p.omega[0] = 1.000002;
+        let e = Design::new(p.clone(), 0.5).unwrap_err();
+        assert_eq!(e.name, "omega");
+        assert!(e.allowed.contains("max Re eig(A_a) = -2.8"), "{e}");
+        // omega = 1.01: margin -7.2e-6, a settling time of about 5.6e5: accepted, warned.
+        p.omega[0] = 1.01;
+        let (d, w) = Design::new(p, 0.5).unwrap();
+        assert!((d.max_re_aa - -7.175e-6).abs() < 1e-8, "{}", d.max_re_aa);
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert!(
+            w[0].contains("settling takes about") && w[0].contains("5.575e5"),
+            "{}",
+            w[0]
+        );
+        // The paper's cases are neither refused nor warned.
+        for p in [ControllerParams::default(), ControllerParams::paper_case2()] {
+            let (_, w) = Design::new(p, 0.5).unwrap();
+            assert!(w.is_empty(), "{w:?}");
+        }
     }
 
     #[test]

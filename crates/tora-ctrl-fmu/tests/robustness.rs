@@ -147,3 +147,35 @@ fn every_parameter_and_input_refuses_non_finite_and_out_of_range_values_by_name(
     );
     assert!(n > 30, "{n}");
 }
+
+/// Issue 10, item 5: a design whose margin is at rounding level is refused with the
+/// margin; a design that settles only after 10^4 time units is a warning.
+#[test]
+fn a_marginal_design_is_refused_and_a_slow_one_warned() {
+    let fmu = load("margin");
+    let (s, m) = init_with(&fmu, &[(OMEGA, 1.000002)]);
+    assert_eq!(s, ERROR, "{m}");
+    assert!(m.contains("max Re eig(A_a) = -2.8"), "{m}");
+    let (s, m) = init_with(&fmu, &[(OMEGA, 1.01)]);
+    assert_eq!(s, WARNING, "{m}");
+    assert!(m.contains("settling takes about"), "{m}");
+}
+
+/// Issue 10, item 10: reading u in Initialization Mode with an invalid design is
+/// fmi2Discard and leaves the instance alive, so the corrected value can be applied.
+#[test]
+fn reading_u_during_initialization_with_a_bad_design_is_not_fatal() {
+    let fmu = load("init-get");
+    let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.setup(None, 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.set_real(&[OMEGA], &[1.0]), OK);
+    let mut u = [0.0];
+    assert_eq!(i.get_real(&[U], &mut u), DISCARD);
+    let m = messages(&i);
+    assert!(m.contains("omega[1] = 1 is not allowed"), "{m}");
+    assert_eq!(i.set_real(&[OMEGA], &[2.0]), OK);
+    assert_eq!(i.get_real(&[U], &mut u), OK);
+    assert_eq!(i.exit_init(), OK);
+    assert_eq!(i.do_step(0.0, 0.01), OK);
+}
