@@ -10,7 +10,7 @@ use crate::model::Factory;
 use crate::state_machine::Call;
 use crate::sys::*;
 use core::ffi::{CStr, c_char};
-use std::cell::{Cell, RefCell};
+use std::cell::Cell;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 unsafe extern "Rust" {
@@ -20,30 +20,45 @@ unsafe extern "Rust" {
 
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
+/// Where a panic happened: the end of the file path (inline, so that the thread-local
+/// needs no destructor and owns no heap memory when an importer unloads the library).
+#[derive(Clone, Copy)]
+struct PanicAt {
+    file: [u8; 96],
+    len: usize,
+    line: u32,
+}
+
 thread_local! {
     /// How many fmi2* calls are running on this thread (a logger callback may re-enter).
     static IN_CALL: Cell<u32> = const { Cell::new(0) };
     /// Where the last panic inside a call happened, for its log message.
-    static PANIC_AT: RefCell<Option<String>> = const { RefCell::new(None) };
+    static PANIC_AT: Cell<Option<PanicAt>> = const { Cell::new(None) };
 }
 
 /// A panic inside an fmi2* call is caught and reported through the importer's logger
-/// only: this hook keeps it off the host's stderr (and keeps its location for the
-/// message). Panics outside our calls go to the hook that was there before. The hook is
-/// this library's own (a cdylib carries its own std), installed once.
+/// only: this hook keeps it off the host's stderr and keeps its location for the
+/// message. It is this library's own hook (a cdylib carries its own std), installed once;
+/// all of this library's code runs inside fmi2* calls. It captures nothing, so setting
+/// it allocates nothing that could leak at dlclose.
 fn install_quiet_panic_hook() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
-            if IN_CALL.with(Cell::get) > 0 {
-                let at = info
-                    .location()
-                    .map(|l| format!("{}:{}", l.file(), l.line()));
-                PANIC_AT.with(|p| *p.borrow_mut() = at);
-            } else {
-                previous(info);
-            }
+        std::panic::set_hook(Box::new(|info| {
+            let at = info.location().map(|l| {
+                let f = l.file().as_bytes();
+                let tail = f.get(f.len().saturating_sub(96)..).unwrap_or(f);
+                let mut file = [0u8; 96];
+                for (d, s) in file.iter_mut().zip(tail) {
+                    *d = *s;
+                }
+                PanicAt {
+                    file,
+                    len: tail.len(),
+                    line: l.line(),
+                }
+            });
+            PANIC_AT.with(|p| p.set(at));
         }));
     });
 }
@@ -64,8 +79,11 @@ fn panic_text(p: &(dyn core::any::Any + Send)) -> String {
     } else {
         "panic".to_string()
     };
-    match PANIC_AT.with(|p| p.borrow_mut().take()) {
-        Some(at) => format!("{what} (at {at})"),
+    match PANIC_AT.with(Cell::take) {
+        Some(at) => {
+            let file = at.file.get(..at.len).unwrap_or(&[]);
+            format!("{what} (at {}:{})", String::from_utf8_lossy(file), at.line)
+        }
         None => what,
     }
 }

@@ -200,7 +200,7 @@ pub trait Factory: Sync {
     fn info(&self) -> ModelInfo;
     /// The GUID of modelDescription.xml (computed once per process and kept), or why the
     /// variable table is invalid.
-    fn guid(&self) -> Result<&str, &str>;
+    fn guid(&self) -> Result<&str, String>;
     fn build(&self, v: &Values, warnings: &mut Vec<String>) -> Result<Box<dyn DynModel>, String>;
     fn check_real(&self, vr: u32, value: f64, current: &Values) -> Check;
 }
@@ -208,9 +208,13 @@ pub trait Factory: Sync {
 /// The [`Factory`] of model type `M`.
 pub struct Bind<M> {
     model: PhantomData<fn() -> M>,
-    /// The GUID, or why the table cannot be written; filled at the first fmi2Instantiate.
-    guid: OnceLock<Result<String, String>>,
+    /// The GUID ("{8-4-4-4-12}", 38 ASCII bytes, inline: a static that owns heap memory
+    /// would leak when an importer unloads the library), or None if the table is invalid;
+    /// filled at the first fmi2Instantiate.
+    guid: OnceLock<Option<[u8; GUID_LEN]>>,
 }
+
+const GUID_LEN: usize = 38;
 
 impl<M> Bind<M> {
     pub const fn new() -> Self {
@@ -231,15 +235,22 @@ impl<M: Model> Factory for Bind<M> {
     fn info(&self) -> ModelInfo {
         M::info()
     }
-    fn guid(&self) -> Result<&str, &str> {
-        self.guid
-            .get_or_init(|| {
-                let info = M::info();
-                info.validate()?;
-                crate::xml::guid(&info)
-            })
-            .as_deref()
-            .map_err(String::as_str)
+    fn guid(&self) -> Result<&str, String> {
+        let stored = self.guid.get_or_init(|| {
+            let info = M::info();
+            info.validate().ok()?;
+            let g = crate::xml::guid(&info).ok()?;
+            g.as_bytes().try_into().ok()
+        });
+        match stored {
+            Some(bytes) => core::str::from_utf8(bytes).map_err(|e| e.to_string()),
+            // The rare path: say why, computed again rather than stored.
+            None => Err(M::info()
+                .validate()
+                .and_then(|()| crate::xml::guid(&M::info()).map(|_| ()))
+                .err()
+                .unwrap_or_else(|| "the GUID is not 38 characters long".into())),
+        }
     }
     fn build(&self, v: &Values, warnings: &mut Vec<String>) -> Result<Box<dyn DynModel>, String> {
         M::build(v, warnings).map(|m| Box::new(m) as Box<dyn DynModel>)
