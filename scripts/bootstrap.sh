@@ -33,6 +33,27 @@ if ! command -v valgrind >/dev/null; then
   fi
 fi
 
+# apt_need <command> <package>...: install Debian packages when a command is missing.
+apt_need() {
+  local cmd="$1"; shift
+  command -v "$cmd" >/dev/null && return 0
+  echo "$cmd not found: installing $*" >&2
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$@" >/dev/null; } \
+      || die "apt-get install $* failed"
+  else
+    die "$cmd is missing: install the Debian packages $* (needs root)"
+  fi
+}
+
+# win64 binaries: the MinGW-w64 cross compiler and Rust's target for it.
+apt_need x86_64-w64-mingw32-gcc gcc-mingw-w64-x86-64-win32
+if ! rustup target list --installed 2>/dev/null | grep -qx x86_64-pc-windows-gnu; then
+  command -v rustup >/dev/null || die "rustup is missing: the win64 build needs 'rustup target add x86_64-pc-windows-gnu'"
+  echo "adding the Rust target x86_64-pc-windows-gnu" >&2
+  rustup target add x86_64-pc-windows-gnu >/dev/null || die "rustup target add x86_64-pc-windows-gnu failed"
+fi
+
 PY="${PYTHON:-python3}"
 command -v "$PY" >/dev/null || die "python3 is missing"
 VENV="$ROOT/.venv"
@@ -43,3 +64,5 @@ if [ ! -x "$VENV/bin/python" ] || ! cmp -s python/requirements.txt "$VENV/.requi
   cp python/requirements.txt "$VENV/.requirements"
 fi
 VPY="$VENV/bin/python"
+# cargo-zigbuild (the linux64 build for glibc 2.17) and its zig come from the venv.
+export PATH="$VENV/bin:$PATH"

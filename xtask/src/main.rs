@@ -58,28 +58,153 @@ fn target_dir() -> PathBuf {
         .unwrap_or_else(|| root().join("target"))
 }
 
+/// The cargo profile of shipped binaries: release without debug info, stripped
+/// (Cargo.toml); `release` keeps debug info for benchmarks and profiling.
+const PROFILE: &str = "dist";
+
+/// A tool on PATH (or in the project's venv), or a message that says how to get it.
+fn tool(name: &str, how: &str) -> Result<PathBuf> {
+    let venv = root().join(".venv").join("bin").join(name);
+    if venv.is_file() {
+        return Ok(venv);
+    }
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    std::env::split_paths(&path)
+        .map(|d| d.join(name))
+        .find(|p| p.is_file())
+        .ok_or_else(|| format!("{name} is not installed: {how}"))
+}
+
+/// PATH with the project's venv first (cargo-zigbuild runs `python3 -m ziglang`).
+fn path_with_venv() -> std::ffi::OsString {
+    let mut dirs = vec![root().join(".venv").join("bin")];
+    if let Some(p) = std::env::var_os("PATH") {
+        dirs.extend(std::env::split_paths(&p));
+    }
+    std::env::join_paths(dirs).unwrap_or_default()
+}
+
+/// rustc flags for shipped binaries: no absolute build paths (the workspace and the cargo
+/// registry are remapped), as 0x1f-separated CARGO_ENCODED_RUSTFLAGS (paths may hold spaces).
+fn remap_flags() -> String {
+    let cargo_home = std::env::var_os("CARGO_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo")))
+        .unwrap_or_default();
+    [
+        format!("--remap-path-prefix={}=/cargo", cargo_home.display()),
+        format!("--remap-path-prefix={}=/build", root().display()),
+    ]
+    .join("\u{1f}")
+}
+
+/// Build the FMU cdylibs for one platform; returns the directory that holds them.
+fn build_platform(cargo: &str, p: &fmi2_export::platforms::Platform) -> Result<PathBuf> {
+    let root = root();
+    let mut cmd = match p.fmi_name {
+        "linux64" => {
+            // An old glibc: zig's linker against the manylinux2014 baseline.
+            let zb = tool(
+                "cargo-zigbuild",
+                "pip install cargo-zigbuild ziglang (pinned in python/requirements.txt; \
+                 scripts/bootstrap.sh installs them into .venv)",
+            )?;
+            let mut c = Command::new(zb);
+            // cargo-zigbuild hands zig's include flags to bindgen (fmi-sys); zig writes
+            // them relative to the working directory when its lib dir lies below it, and
+            // the build script runs elsewhere. From outside the tree they are absolute.
+            c.current_dir(std::env::temp_dir())
+                .arg("zigbuild")
+                .arg("--manifest-path")
+                .arg(root.join("Cargo.toml"));
+            c.arg("--target").arg(format!(
+                "{}.{}",
+                p.rust_target,
+                fmi2_export::platforms::GLIBC_BASELINE
+            ));
+            c
+        }
+        "win64" => {
+            tool(
+                "x86_64-w64-mingw32-gcc",
+                "apt-get install gcc-mingw-w64-x86-64-win32 (scripts/bootstrap.sh does)",
+            )?;
+            let mut c = Command::new(cargo);
+            c.args(["build", "--target", p.rust_target]);
+            let key = p.rust_target.to_uppercase().replace('-', "_");
+            c.env(
+                format!("CARGO_TARGET_{key}_LINKER"),
+                root.join("xtask").join("link-win64.sh"),
+            );
+            // bindgen (fmi-sys) needs gcc's own headers for this target (WIN64-NOTES.md).
+            if let Some(inc) = mingw_gcc_include() {
+                c.env(
+                    format!(
+                        "BINDGEN_EXTRA_CLANG_ARGS_{}",
+                        p.rust_target.replace('-', "_")
+                    ),
+                    format!("-I{}", inc.display()),
+                );
+            }
+            c
+        }
+        other => return Err(format!("no build recipe for platform {other}")),
+    };
+    if p.fmi_name != "linux64" {
+        cmd.current_dir(&root);
+    }
+    cmd.env("PATH", path_with_venv())
+        .env("CARGO_ENCODED_RUSTFLAGS", remap_flags())
+        .args(["--profile", PROFILE, "--lib"]);
+    for (pkg, ..) in FMUS {
+        cmd.args(["-p", pkg]);
+    }
+    run(&mut cmd)?;
+    Ok(target_dir().join(p.rust_target).join(PROFILE))
+}
+
+/// gcc's include directory for the MinGW target (its version is not fixed).
+fn mingw_gcc_include() -> Option<PathBuf> {
+    let base = Path::new("/usr/lib/gcc/x86_64-w64-mingw32");
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(base)
+        .ok()?
+        .filter_map(|e| e.ok().map(|e| e.path().join("include")))
+        .filter(|p| p.is_dir())
+        .collect();
+    dirs.sort();
+    dirs.pop()
+}
+
 fn dist() -> Result<()> {
     let root = root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut build = Command::new(&cargo);
-    build.current_dir(&root).args(["build", "--release"]);
-    for (pkg, ..) in FMUS {
-        build.args(["-p", pkg]);
+    // The describe tools run on this machine; the FMU binaries are never loaded here.
+    let mut describe = Command::new(&cargo);
+    describe.current_dir(&root).args(["build", "--release"]);
+    for (pkg, _, bin, _) in FMUS {
+        describe.args(["-p", pkg, "--bin", bin]);
     }
-    run(&mut build)?;
+    run(&mut describe)?;
+    let mut built = Vec::new();
+    for p in fmi2_export::platforms::PLATFORMS {
+        built.push((p, build_platform(&cargo, p)?));
+    }
     let release = target_dir().join("release");
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist).map_err(|e| e.to_string())?;
     for (_, id, describe, sub) in FMUS {
         let stage = target_dir().join("fmu-stage").join(id);
         let _ = std::fs::remove_dir_all(&stage);
-        let bin_dir = stage.join("binaries").join("linux64");
-        std::fs::create_dir_all(&bin_dir).map_err(|e| e.to_string())?;
+        std::fs::create_dir_all(&stage).map_err(|e| e.to_string())?;
         run(Command::new(release.join(describe)).arg(&stage))?;
-        let so = release.join(format!("lib{id}.so"));
-        std::fs::copy(&so, bin_dir.join(format!("{id}.so")))
-            .map_err(|e| format!("{}: {e}", so.display()))?;
-        check_exports(&bin_dir.join(format!("{id}.so")))?;
+        for (p, dir) in &built {
+            let bin_dir = stage.join("binaries").join(p.fmi_name);
+            std::fs::create_dir_all(&bin_dir).map_err(|e| e.to_string())?;
+            let from = dir.join(format!("{}{id}.{}", p.lib_prefix, p.lib_ext));
+            let to = bin_dir.join(format!("{id}.{}", p.lib_ext));
+            std::fs::copy(&from, &to).map_err(|e| format!("{}: {e}", from.display()))?;
+            check_exports(&to)?;
+        }
         let out_dir = dist.join(sub);
         std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
         let out = out_dir.join(format!("{id}.fmu"));
@@ -92,29 +217,52 @@ fn dist() -> Result<()> {
     Ok(())
 }
 
-/// Only fmi2* symbols may be exported (FMI 2.0 section 2.1; avoids clashes between FMUs).
-fn check_exports(so: &Path) -> Result<()> {
-    let out = Command::new("nm")
-        .args(["-D", "--defined-only"])
-        .arg(so)
-        .output();
-    let Ok(out) = out else {
-        eprintln!(
-            "xtask: nm not found, exported symbols of {} not checked",
-            so.display()
-        );
-        return Ok(());
+/// Only fmi2* symbols may be exported (FMI 2.0 section 2.1; avoids clashes between FMUs):
+/// nm -D for an ELF, the PE export table (objdump -p) for a DLL.
+fn check_exports(lib: &Path) -> Result<()> {
+    let is_dll = lib.extension().is_some_and(|e| e == "dll");
+    let out = if is_dll {
+        Command::new("x86_64-w64-mingw32-objdump")
+            .arg("-p")
+            .arg(lib)
+            .output()
+    } else {
+        Command::new("nm")
+            .args(["-D", "--defined-only"])
+            .arg(lib)
+            .output()
     };
+    let out = out.map_err(|e| format!("cannot list the exports of {}: {e}", lib.display()))?;
     let text = String::from_utf8_lossy(&out.stdout);
-    let bad: Vec<&str> = text
-        .lines()
-        .filter_map(|l| l.split_whitespace().nth(2))
-        .filter(|s| !s.starts_with("fmi2"))
-        .collect();
-    if bad.is_empty() {
+    let names: Vec<&str> = if is_dll {
+        // "[   3] fmi2DoStep" lines after "[Ordinal/Name Pointer] Table".
+        text.split("[Ordinal/Name Pointer] Table")
+            .nth(1)
+            .unwrap_or("")
+            .lines()
+            .skip(1)
+            .map_while(|l| l.trim().strip_prefix('[').map(str::trim))
+            .filter_map(|l| l.split(']').nth(1).map(str::trim))
+            .collect()
+    } else {
+        text.lines()
+            .filter_map(|l| l.split_whitespace().nth(2))
+            .collect()
+    };
+    let bad: Vec<&&str> = names.iter().filter(|s| !s.starts_with("fmi2")).collect();
+    if names.len() < 44 {
+        Err(format!(
+            "{} exports only {} fmi2 functions",
+            lib.display(),
+            names.len()
+        ))
+    } else if bad.is_empty() {
         Ok(())
     } else {
-        Err(format!("{} exports non-FMI symbols: {bad:?}", so.display()))
+        Err(format!(
+            "{} exports non-FMI symbols: {bad:?}",
+            lib.display()
+        ))
     }
 }
 

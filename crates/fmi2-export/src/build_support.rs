@@ -1,12 +1,29 @@
 //! For an FMU crate's build.rs: restrict the exported symbols of the cdylib to fmi2*.
 
-/// Call from build.rs: passes the linker version script `fmi2.map` of this crate.
+/// The linker version script: export fmi2* and nothing else.
+const VERSION_SCRIPT: &str = include_str!("../fmi2.map");
+
+/// Call from build.rs: writes the linker version script `fmi2.map` into OUT_DIR and passes
+/// it (Linux). The script's text is embedded rather than its source path, so that no
+/// absolute build path ends up in a shipped binary. For Windows, `cargo xtask dist` links
+/// through xtask/link-win64.sh, which does the same with the DLL's export list.
 pub fn export_only_fmi2_symbols() {
-    let map = concat!(env!("CARGO_MANIFEST_DIR"), "/fmi2.map");
-    println!("cargo:rerun-if-changed={map}");
-    if std::env::var("CARGO_CFG_TARGET_OS").is_ok_and(|os| os == "linux") {
-        println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={map}");
+    if !std::env::var("CARGO_CFG_TARGET_OS").is_ok_and(|os| os == "linux") {
+        return;
     }
+    let Some(out) = std::env::var_os("OUT_DIR").map(std::path::PathBuf::from) else {
+        println!("cargo:warning=OUT_DIR is not set: the fmi2* export restriction is skipped");
+        return;
+    };
+    let map = out.join("fmi2.map");
+    if let Err(e) = std::fs::write(&map, VERSION_SCRIPT) {
+        println!("cargo:warning=cannot write {}: {e}", map.display());
+        return;
+    }
+    println!(
+        "cargo:rustc-cdylib-link-arg=-Wl,--version-script={}",
+        map.display()
+    );
 }
 
 /// The body of an FMU crate's `describe` binary: write `modelDescription.xml` and
@@ -75,10 +92,14 @@ pub fn check_committed_description<M: crate::Model>() -> Result<(), String> {
     )
 }
 
+/// The workspace root of the crate under test: the nearest ancestor of its manifest
+/// directory (CARGO_MANIFEST_DIR, set by cargo when it runs tests) that holds Cargo.lock.
+/// Read at run time, so that no build path is compiled into the library.
 fn workspace_root() -> std::path::PathBuf {
-    // This crate lives in <root>/crates/fmi2-export.
-    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    here.parent()
-        .and_then(|p| p.parent())
-        .map_or_else(|| here.to_path_buf(), |p| p.to_path_buf())
+    let here = std::env::var_os("CARGO_MANIFEST_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_default();
+    here.ancestors()
+        .find(|d| d.join("Cargo.lock").is_file())
+        .map_or_else(|| here.clone(), std::path::Path::to_path_buf)
 }

@@ -15,6 +15,7 @@ pub mod exports;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod platforms;
 pub mod state_machine;
 pub mod uri;
 pub mod variables;
