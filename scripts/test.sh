@@ -2,7 +2,7 @@
 # Every test: formatting, clippy, the Rust tests, the FMUs through fmpy (pytest).
 source "$(dirname "$0")/bootstrap.sh"
 # The win64 binaries are tested under wine (tests/test_win64.py).
-apt_need wine64 wine64 wine
+apt_need wine wine64 wine
 step() { echo; echo "== $*"; }
 step "cargo fmt --check";   cargo fmt --all -- --check
 step "cargo clippy";        cargo clippy --workspace --all-targets --quiet -- -D warnings

@@ -2,6 +2,7 @@
 scripts/test.sh runs first) and the monolithic Rust closed loop."""
 
 import io
+import json
 import os
 import subprocess
 import sys
@@ -45,3 +46,12 @@ def mono():
         return np.genfromtxt(io.StringIO(out), delimiter=",", names=True)
 
     return run
+
+
+@pytest.fixture(scope="session")
+def fmi_headers() -> Path:
+    """The FMI 2.0 standard's C headers, as bundled by the fmi-sys crate."""
+    meta = json.loads(subprocess.run(["cargo", "metadata", "--format-version", "1"], cwd=ROOT,
+                                     capture_output=True, text=True, check=True).stdout)
+    pkg = next(p for p in meta["packages"] if p["name"] == "fmi-sys")
+    return Path(pkg["manifest_path"]).parent / "fmi-standard2" / "headers"

@@ -1,7 +1,6 @@
 """A C program built against the standard's headers loads a built FMU with dlopen and
 steps it; the FMU is unpacked into a path with spaces and non-ASCII characters."""
 
-import json
 import math
 import shutil
 import subprocess
@@ -14,19 +13,12 @@ from fmpy import read_model_description
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def fmi_headers() -> Path:
-    meta = json.loads(subprocess.run(["cargo", "metadata", "--format-version", "1"], cwd=ROOT,
-                                     capture_output=True, text=True, check=True).stdout)
-    pkg = next(p for p in meta["packages"] if p["name"] == "fmi-sys")
-    return Path(pkg["manifest_path"]).parent / "fmi-standard2" / "headers"
-
-
 @pytest.fixture(scope="module")
-def importer(tmp_path_factory):
+def importer(tmp_path_factory, fmi_headers):
     cc = shutil.which("cc") or shutil.which("gcc")
     assert cc, "a C compiler is needed"
     exe = tmp_path_factory.mktemp("c") / "importer"
-    subprocess.run([cc, "-std=c99", "-Wall", "-Werror", "-I", str(fmi_headers()), "-I", str(ROOT / "include"),
+    subprocess.run([cc, "-std=c99", "-Wall", "-Werror", "-I", str(fmi_headers), "-I", str(ROOT / "include"),
                     str(ROOT / "tests" / "c" / "importer.c"), "-ldl", "-o", str(exe)], check=True)
     return exe
 

@@ -1,0 +1,104 @@
+"""The win64 DLLs for real, under wine (issue 11): a C importer built with MinGW against
+the standard's headers runs the paper's case 1 closed loop on the two DLLs and must get
+the linux64 result; a C conformance check of the layer (states, illegal calls, a panic)
+runs on the test model's DLL. The wine prefix is the test's own: it gets a ProcessPrng
+shim (tests/c/wine/), which wine 8.0 lacks and real Windows has; no FMU ever ships it."""
+
+import os
+import shutil
+import subprocess
+import zipfile
+from pathlib import Path
+
+import pytest
+from fmpy import read_model_description
+
+ROOT = Path(__file__).resolve().parent.parent
+C = ROOT / "tests" / "c"
+MINGW = "x86_64-w64-mingw32-gcc"
+
+
+def _need(tool):
+    path = shutil.which(tool)
+    if not path:
+        pytest.fail(f"{tool} is missing: scripts/test.sh installs it (Debian: wine64, gcc-mingw-w64-x86-64-win32)")
+    return path
+
+
+@pytest.fixture(scope="module")
+def wine(tmp_path_factory):
+    """run(args) -> CompletedProcess under wine, in a fresh prefix with the test shim."""
+    wine = _need("wine")
+    _need(MINGW)
+    prefix = tmp_path_factory.mktemp("wineprefix")
+    env = dict(os.environ, WINEPREFIX=str(prefix), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
+    subprocess.run(["wineboot", "-i"], env=env, check=True, capture_output=True)
+    subprocess.run(["wineserver", "-w"], env=env, check=True, capture_output=True)
+    shim = prefix / "drive_c" / "windows" / "system32" / "bcryptprimitives.dll"
+    subprocess.run([MINGW, "-shared", "-O2", "-o", str(shim), str(C / "wine" / "bcryptprimitives.c"),
+                    str(C / "wine" / "bcryptprimitives.def"), "-ladvapi32"], check=True)
+
+    def run(args, cwd):
+        return subprocess.run([wine, *map(str, args)], env=env, cwd=cwd, capture_output=True, text=True,
+                              timeout=300)
+
+    yield run
+    subprocess.run(["wineserver", "-k"], env=env, capture_output=True)
+
+
+def _build(fmi_headers, src, out, windows):
+    cc = MINGW if windows else (shutil.which("cc") or shutil.which("gcc"))
+    libs = [] if windows else ["-ldl", "-lm"]
+    subprocess.run([cc, "-std=c99", "-O2", "-Wall", "-Werror", "-I", str(fmi_headers), str(src), *libs,
+                    "-o", str(out)], check=True)
+    return out
+
+
+def _unpack(fmu, d):
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(d)
+    return d
+
+
+def _fields(out):
+    return dict(kv.split("=") for kv in out.split())
+
+
+def test_paper_case_1_under_wine_matches_linux64(fmus, wine, fmi_headers, tmp_path):
+    lin = _build(fmi_headers, C / "loop.c", tmp_path / "loop", windows=False)
+    win = _build(fmi_headers, C / "loop.c", tmp_path / "loop.exe", windows=True)
+    plant, ctrl = _unpack(fmus["plant"], tmp_path / "plant"), _unpack(fmus["ctrl"], tmp_path / "ctrl")
+    mp, mc = read_model_description(str(plant)), read_model_description(str(ctrl))
+    vp = {v.name: v.valueReference for v in mp.modelVariables}
+    vc = {v.name: v.valueReference for v in mc.modelVariables}
+    vrs = [vp[n] for n in ("x1", "x2", "x3", "x4", "u")] + [vc[n] for n in ("x1", "x2", "x3", "x4", "u", "r")]
+    loop = ["300", "0.01", *map(str, vrs)]
+    r_lin = subprocess.run([str(lin), plant / "binaries/linux64/tora_plant.so", mp.guid,
+                            ctrl / "binaries/linux64/tora_ctrl.so", mc.guid, (plant / "resources").as_uri(), *loop],
+                           capture_output=True, text=True, timeout=300)
+    assert r_lin.returncode == 0, r_lin.stderr
+    # Under wine the Linux file system is drive Z:.
+    r_win = wine([win, r"plant\binaries\win64\tora_plant.dll", mp.guid, r"ctrl\binaries\win64\tora_ctrl.dll",
+                  mc.guid, "file:///Z:" + str(plant / "resources"), *loop], cwd=tmp_path)
+    assert r_win.returncode == 0, r_win.stdout + r_win.stderr
+    a, b = _fields(r_lin.stdout), _fields(r_win.stdout)
+    print(f"case 1, h = 0.01, t = 300: |y - r| linux64 {a['err']}, win64 under wine {b['err']}")
+    assert float(a["t"]) == float(b["t"]) == pytest.approx(300.0)
+    assert float(a["err"]) < 1e-4
+    assert abs(float(a["err"]) - float(b["err"])) < 1e-9
+    assert a["messages"] == b["messages"] == "0"
+
+
+def test_layer_conformance_and_a_contained_panic_under_wine(fmus, wine, fmi_headers, tmp_path):
+    tm = _unpack(fmus["testmodel"], tmp_path / "tm")
+    guid = read_model_description(str(tm)).guid
+    lin = _build(fmi_headers, C / "conformance.c", tmp_path / "conformance", windows=False)
+    win = _build(fmi_headers, C / "conformance.c", tmp_path / "conformance.exe", windows=True)
+    r_lin = subprocess.run([str(lin), tm / "binaries/linux64/fmi2_testmodel.so", guid, (tm / "resources").as_uri()],
+                           capture_output=True, text=True, timeout=120)
+    r_win = wine([win, r"tm\binaries\win64\fmi2_testmodel.dll", guid, "file:///Z:" + str(tm / "resources")],
+                 cwd=tmp_path)
+    for r, where in ((r_lin, "linux64"), (r_win, "win64 under wine")):
+        assert r.returncode == 0, f"{where}: {r.stdout}{r.stderr}"
+        f = _fields(r.stdout.strip().splitlines()[-1])
+        assert f["failures"] == "0" and int(f["checks"]) >= 60, f"{where}: {r.stdout}"
