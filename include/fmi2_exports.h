@@ -81,20 +81,20 @@ fmi2Status fmi2SetString(fmi2Component c,
                          size_t nvr,
                          const fmi2String *value);
 
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *_s);
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s);
 
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate _s);
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s);
 
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *_s);
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s);
 
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate _s, size_t *_n);
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *size);
 
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate _s, fmi2Byte *_b, size_t _n);
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte *bytes, size_t size);
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
-                                   const fmi2Byte *_b,
-                                   size_t _n,
-                                   fmi2FMUstate *_s);
+                                   const fmi2Byte *bytes,
+                                   size_t size,
+                                   fmi2FMUstate *s);
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
                                         const fmi2ValueReference *_vu,

@@ -111,9 +111,12 @@ fn build_platform(cargo: &str, p: &fmi2_export::platforms::Platform) -> Result<P
             )?;
             let mut c = Command::new(zb);
             // cargo-zigbuild hands zig's include flags to bindgen (fmi-sys); zig writes
-            // them relative to the working directory when its lib dir lies below it, and
-            // the build script runs elsewhere. From outside the tree they are absolute.
-            c.current_dir(std::env::temp_dir())
+            // them relative to the working directory when its lib dir (in .venv) lies
+            // below it, and the build script runs elsewhere. From a directory that does
+            // not contain the venv they are absolute.
+            let cwd = target_dir().join("zigbuild-cwd");
+            std::fs::create_dir_all(&cwd).map_err(|e| format!("{}: {e}", cwd.display()))?;
+            c.current_dir(cwd)
                 .arg("zigbuild")
                 .arg("--manifest-path")
                 .arg(root.join("Cargo.toml"));

@@ -4,7 +4,7 @@
 //! safe method of [`Instance`].
 #![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
 
-use crate::instance::{FmuType, Instance, Status, StatusKind};
+use crate::instance::{FmuState, FmuType, Instance, Status, StatusKind};
 use crate::logging::Logger;
 use crate::model::Factory;
 use crate::state_machine::Call;
@@ -39,12 +39,21 @@ thread_local! {
 /// A panic inside an fmi2* call is caught and reported through the importer's logger
 /// only: this hook keeps it off the host's stderr and keeps its location for the
 /// message. It is this library's own hook (a cdylib carries its own std), installed once;
-/// all of this library's code runs inside fmi2* calls. It captures nothing, so setting
-/// it allocates nothing that could leak at dlclose.
+/// in a cdylib all of this library's code runs inside fmi2* calls. A panic outside them
+/// (the exports linked into a Rust test binary) is printed as std would. The hook
+/// captures nothing, so setting it allocates nothing that could leak at dlclose.
 fn install_quiet_panic_hook() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         std::panic::set_hook(Box::new(|info| {
+            if IN_CALL.with(Cell::get) == 0 {
+                let at = info
+                    .location()
+                    .map(|l| format!(" at {}:{}", l.file(), l.line()));
+                let what = info.payload_as_str().unwrap_or("Box<dyn Any>");
+                eprintln!("panicked{}: {what}", at.unwrap_or_default());
+                return;
+            }
             let at = info.location().map(|l| {
                 let f = l.file().as_bytes();
                 let tail = f.get(f.len().saturating_sub(96)..).unwrap_or(f);
@@ -449,66 +458,154 @@ pub unsafe extern "C" fn fmi2SetString(
     })
 }
 
-// ---- optional capabilities this layer does not implement (the XML says false) -------
+// ---- FMU state (section 2.1.8; the logic is in instance/fmu_state.rs) ---------------
 
-const NO_STATE: &str = "canGetAndSetFMUstate=\"false\"";
-const NO_SERIAL: &str = "canSerializeFMUstate=\"false\"";
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
-    guarded(c, Call::GetFMUstate, |i| {
-        i.unsupported(Call::GetFMUstate, NO_STATE)
+/// The state object behind a handle, or a refusal that names the argument.
+fn state_arg<'a>(
+    inst: &mut Instance,
+    call: Call,
+    s: fmi2FMUstate,
+) -> Result<&'a mut FmuState, Status> {
+    // SAFETY: from_handle only dereferences handles that carry the state magic number.
+    unsafe { FmuState::from_handle(s) }.ok_or_else(|| {
+        inst.log_refusal(
+            Status::Error,
+            &format!(
+                "{}: FMUstate is NULL or not a state of this FMU (freed already?)",
+                call.name()
+            ),
+        )
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _s: fmi2FMUstate) -> fmi2Status {
-    guarded(c, Call::SetFMUstate, |i| {
-        i.unsupported(Call::SetFMUstate, NO_STATE)
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::GetFMUstate, |inst| {
+        if s.is_null() {
+            return null_arg(inst, Call::GetFMUstate, "FMUstate", 1);
+        }
+        // SAFETY: s is a valid pointer to the importer's handle variable.
+        let old = unsafe { *s };
+        // SAFETY: as in state_arg.
+        match unsafe { FmuState::from_handle(old) } {
+            // An existing state object of ours: overwrite it, no allocation.
+            Some(st) => inst.snapshot_into(st),
+            // SAFETY: s is valid for writing.
+            None => unsafe { *s = Box::into_raw(inst.get_fmu_state()).cast() },
+        }
+        Status::Ok
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
-    guarded(c, Call::FreeFMUstate, |i| {
-        i.unsupported(Call::FreeFMUstate, NO_STATE)
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::SetFMUstate, |inst| {
+        match state_arg(inst, Call::SetFMUstate, s) {
+            Ok(st) => inst.set_fmu_state(st),
+            Err(e) => e,
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::FreeFMUstate, |inst| {
+        if s.is_null() {
+            return null_arg(inst, Call::FreeFMUstate, "FMUstate", 1);
+        }
+        // SAFETY: s is a valid pointer to the importer's handle variable.
+        let h = unsafe { *s };
+        if h.is_null() {
+            return Status::Ok; // freeing NULL is a no-op
+        }
+        match state_arg(inst, Call::FreeFMUstate, h) {
+            Ok(st) => {
+                st.invalidate();
+                // SAFETY: created by Box::into_raw in this library and freed only here (its
+                // magic is now cleared, so a second free is refused).
+                drop(unsafe { Box::from_raw(h.cast::<FmuState>()) });
+                // SAFETY: s is valid for writing.
+                unsafe { *s = core::ptr::null_mut() };
+                Status::Ok
+            }
+            Err(e) => e,
+        }
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
-    _s: fmi2FMUstate,
-    _n: *mut usize,
+    s: fmi2FMUstate,
+    size: *mut usize,
 ) -> fmi2Status {
-    guarded(c, Call::SerializedFMUstateSize, |i| {
-        i.unsupported(Call::SerializedFMUstateSize, NO_SERIAL)
+    guarded(c, Call::SerializedFMUstateSize, |inst| {
+        if size.is_null() {
+            return null_arg(inst, Call::SerializedFMUstateSize, "size", 1);
+        }
+        match state_arg(inst, Call::SerializedFMUstateSize, s) {
+            Ok(st) => {
+                // SAFETY: size is valid for writing.
+                unsafe { *size = inst.serialized_size(st) };
+                Status::Ok
+            }
+            Err(e) => e,
+        }
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
-    _s: fmi2FMUstate,
-    _b: *mut fmi2Byte,
-    _n: usize,
+    s: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
 ) -> fmi2Status {
-    guarded(c, Call::SerializeFMUstate, |i| {
-        i.unsupported(Call::SerializeFMUstate, NO_SERIAL)
+    guarded(c, Call::SerializeFMUstate, |inst| {
+        let st = match state_arg(inst, Call::SerializeFMUstate, s) {
+            Ok(st) => st,
+            Err(e) => return e,
+        };
+        // SAFETY: importer-provided buffer of size bytes.
+        let Some(out) = (unsafe { arr_mut(bytes.cast::<u8>(), size) }) else {
+            return null_arg(inst, Call::SerializeFMUstate, "serializedState", size);
+        };
+        inst.serialize_fmu_state(st, out)
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
-    _b: *const fmi2Byte,
-    _n: usize,
-    _s: *mut fmi2FMUstate,
+    bytes: *const fmi2Byte,
+    size: usize,
+    s: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded(c, Call::DeSerializeFMUstate, |i| {
-        i.unsupported(Call::DeSerializeFMUstate, NO_SERIAL)
+    guarded(c, Call::DeSerializeFMUstate, |inst| {
+        if s.is_null() {
+            return null_arg(inst, Call::DeSerializeFMUstate, "FMUstate", 1);
+        }
+        // SAFETY: importer-provided buffer of size bytes.
+        let Some(blob) = (unsafe { arr(bytes.cast::<u8>(), size) }) else {
+            return null_arg(inst, Call::DeSerializeFMUstate, "serializedState", size);
+        };
+        let new = match inst.deserialize_fmu_state(blob) {
+            Ok(n) => n,
+            Err(e) => return e,
+        };
+        // SAFETY: s is a valid pointer to the importer's handle variable.
+        let old = unsafe { *s };
+        // SAFETY: as in state_arg.
+        match unsafe { FmuState::from_handle(old) } {
+            Some(st) => *st = *new,
+            // SAFETY: s is valid for writing.
+            None => unsafe { *s = Box::into_raw(new).cast() },
+        }
+        Status::Ok
     })
 }
+
+// ---- optional capabilities this layer does not implement (the XML says false) -------
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(

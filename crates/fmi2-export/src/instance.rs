@@ -9,6 +9,9 @@ use crate::sys;
 use crate::variables::{Causality, Initial, ModelInfo, VarKind, Variability, Variable};
 use ode::Dopri5;
 
+mod fmu_state;
+pub use fmu_state::{FmuState, STATE_FORMAT_VERSION};
+
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 #[repr(u32)]
@@ -107,6 +110,8 @@ pub struct Instance {
     solver: Dopri5,
     last_successful_time: f64,
     warnings: Vec<String>,
+    /// Indices into info.variables of the parameters (what a model build depends on).
+    params: Vec<usize>,
 }
 
 impl Instance {
@@ -173,6 +178,10 @@ impl Instance {
         }
         let tolerance = info.experiment.tolerance;
         let start_time = info.experiment.start;
+        let info_params = (info.variables.iter().enumerate())
+            .filter(|(_, v)| v.causality == Causality::Parameter)
+            .map(|(i, _)| i)
+            .collect();
         Ok(Box::new(Instance {
             magic: MAGIC,
             name: instance_name.to_string(),
@@ -205,6 +214,7 @@ impl Instance {
             solver: Dopri5::new(n, tolerance, tolerance),
             last_successful_time: start_time,
             warnings: Vec::new(),
+            params: info_params,
         }))
     }
 
@@ -236,8 +246,9 @@ impl Instance {
         self.fmu_type == FmuType::ModelExchange
     }
 
-    /// Log `msg` with `status`, and enter the error (or fatal) state when the status says so.
-    pub fn report(&mut self, status: Status, msg: &str) -> Status {
+    /// Log `msg` with `status` and change nothing else: for refusals that leave the
+    /// instance as it was (a bad FMU state blob, say).
+    pub fn log_refusal(&self, status: Status, msg: &str) -> Status {
         let cat = match status {
             Status::Ok => Category::Events,
             Status::Warning => Category::Warning,
@@ -246,6 +257,12 @@ impl Instance {
             Status::Fatal => Category::Fatal,
         };
         self.log.log(status.raw(), cat, msg);
+        status
+    }
+
+    /// Log `msg` with `status`, and enter the error (or fatal) state when the status says so.
+    pub fn report(&mut self, status: Status, msg: &str) -> Status {
+        self.log_refusal(status, msg);
         match status {
             Status::Error => self.state = State::Error,
             Status::Fatal => self.state = State::Fatal,
@@ -377,7 +394,7 @@ impl Instance {
         if self.model.is_some() && !self.model_dirty {
             return Ok(());
         }
-        match self.build_model() {
+        match self.build_model(self.initializing()) {
             Ok(()) => Ok(()),
             Err(e) if self.initializing() => Err(self.report(
                 Status::Discard,
@@ -393,10 +410,12 @@ impl Instance {
         matches!(self.state, State::Instantiated | State::InitializationMode)
     }
 
-    fn build_model(&mut self) -> Result<(), String> {
+    /// Build the model from the current values; with `initial_state`, the states become
+    /// the model's initial state at the current time.
+    fn build_model(&mut self, initial_state: bool) -> Result<(), String> {
         self.warnings.clear();
         let m = self.factory.build(&self.values, &mut self.warnings)?;
-        if self.initializing() {
+        if initial_state {
             m.initial_state(self.t, &self.values, &mut self.x);
         }
         self.nominals.clone_from(&self.table_nominals);
@@ -409,7 +428,7 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(e) = self.build_model() {
+        if let Err(e) = self.build_model(true) {
             return self.report(Status::Error, &e);
         }
         let mut status = Status::Ok;

@@ -6,11 +6,28 @@ use std::sync::OnceLock;
 
 /// The current values of all variables, indexed by value reference (one array per type;
 /// value references are contiguous from 0 within each type).
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Default, PartialEq)]
 pub struct Values {
     pub real: Vec<f64>,
     pub integer: Vec<i32>,
     pub boolean: Vec<bool>,
+}
+
+impl Clone for Values {
+    fn clone(&self) -> Self {
+        Values {
+            real: self.real.clone(),
+            integer: self.integer.clone(),
+            boolean: self.boolean.clone(),
+        }
+    }
+    /// Field by field, reusing the allocations (a derived Clone would allocate anew): FMU
+    /// state snapshots and restores copy values this way on the simulation path.
+    fn clone_from(&mut self, source: &Self) {
+        self.real.clone_from(&source.real);
+        self.integer.clone_from(&source.integer);
+        self.boolean.clone_from(&source.boolean);
+    }
 }
 
 impl Values {

@@ -60,12 +60,13 @@ struct Capabilities {
     directional: bool,
 }
 
-/// The layer never calls the memory callbacks and implements neither FMU states nor
-/// directional derivatives (those calls return fmi2Error with a message).
+/// The layer never calls the memory callbacks, implements FMU states with serialization
+/// for every model (instance/fmu_state.rs), and no directional derivatives yet (that
+/// call returns fmi2Error with a message).
 const CAPABILITIES: Capabilities = Capabilities {
     no_mem: true,
-    get_set_state: false,
-    serialize: false,
+    get_set_state: true,
+    serialize: true,
     directional: false,
 };
 

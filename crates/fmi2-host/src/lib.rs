@@ -429,6 +429,50 @@ impl Instance<'_> {
         // SAFETY: valid handle.
         unsafe { self.l().fmi2Reset(self.c) }
     }
+    /// fmi2GetFMUstate into `state` (NULL: a new state object).
+    pub fn get_state(&self, state: &mut sys::fmi2FMUstate) -> u32 {
+        // SAFETY: valid handle and pointer to the handle variable.
+        unsafe { self.l().fmi2GetFMUstate(self.c, state) }
+    }
+    // The FMU validates state handles (a magic number) before it uses them, as it does
+    // instance handles; these wrappers pass them through like the C API does.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
+    pub fn set_state(&self, state: sys::fmi2FMUstate) -> u32 {
+        // SAFETY: valid handle; the FMU checks the state handle.
+        unsafe { self.l().fmi2SetFMUstate(self.c, state) }
+    }
+    pub fn free_state(&self, state: &mut sys::fmi2FMUstate) -> u32 {
+        // SAFETY: valid handle and pointer to the handle variable.
+        unsafe { self.l().fmi2FreeFMUstate(self.c, state) }
+    }
+    /// fmi2SerializedFMUstateSize + fmi2SerializeFMUstate.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
+    pub fn serialize_state(&self, state: sys::fmi2FMUstate) -> Result<Vec<u8>, u32> {
+        let mut n = 0usize;
+        // SAFETY: valid handle, out pointer and a buffer of the announced size.
+        unsafe {
+            let s = self.l().fmi2SerializedFMUstateSize(self.c, state, &mut n);
+            if s != OK {
+                return Err(s);
+            }
+            let mut buf = vec![0u8; n];
+            let s = self
+                .l()
+                .fmi2SerializeFMUstate(self.c, state, buf.as_mut_ptr().cast(), n);
+            if s != OK {
+                return Err(s);
+            }
+            Ok(buf)
+        }
+    }
+    /// fmi2DeSerializeFMUstate into `state` (NULL: a new state object).
+    pub fn deserialize_state(&self, bytes: &[u8], state: &mut sys::fmi2FMUstate) -> u32 {
+        // SAFETY: valid handle, a buffer of bytes.len() bytes and the handle variable.
+        unsafe {
+            self.l()
+                .fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), state)
+        }
+    }
 }
 
 impl Drop for Instance<'_> {

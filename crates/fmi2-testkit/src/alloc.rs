@@ -49,6 +49,9 @@ pub struct Exports {
     pub get_real: fmi_sys::fmi2::fmi2GetRealTYPE,
     pub do_step: fmi_sys::fmi2::fmi2DoStepTYPE,
     pub free: fmi_sys::fmi2::fmi2FreeInstanceTYPE,
+    pub get_state: fmi_sys::fmi2::fmi2GetFMUstateTYPE,
+    pub set_state: fmi_sys::fmi2::fmi2SetFMUstateTYPE,
+    pub free_state: fmi_sys::fmi2::fmi2FreeFMUstateTYPE,
 }
 
 /// Drive an FMU through its exported functions: initialize, 100 warm-up steps, then count
@@ -108,8 +111,9 @@ pub fn per_step_allocations(
         assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), 0);
         assert_eq!(enter(c), 0);
         assert_eq!(exit(c), 0);
-        let mut t = 0.0;
+        let clock = Cell::new(0.0);
         let mut step = |k: u32| {
+            let t = clock.get();
             input(t, &mut u);
             assert_eq!(
                 set_real(c, inputs.as_ptr(), inputs.len(), u.as_ptr()),
@@ -117,7 +121,7 @@ pub fn per_step_allocations(
                 "step {k}"
             );
             assert_eq!(do_step(c, t, h, 1), 0, "step {k}");
-            t += h;
+            clock.set(t + h);
             assert_eq!(
                 get_real(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()),
                 0,
@@ -132,6 +136,32 @@ pub fn per_step_allocations(
         // The counter does count: one Vec is one allocation and one free.
         let (a, fr, ()) = count(|| drop(std::hint::black_box(vec![1u8; 8])));
         assert_eq!((a, fr), (1, 1), "the counting allocator is not installed");
+        // FMU state: getting a new one allocates; getting into it again, and setting it
+        // (a rollback: set, then the same steps again), allocate nothing.
+        if let (Some(get_state), Some(set_state), Some(free_state)) =
+            (f.get_state, f.set_state, f.free_state)
+        {
+            let mut st: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
+            let (a, _, s) = count(|| get_state(c, &mut st));
+            assert_eq!(s, 0);
+            assert!(a >= 1, "a new state object is an allocation");
+            let t0 = clock.get();
+            let (a2, f2, ()) = count(|| {
+                for _ in 0..10 {
+                    assert_eq!(get_state(c, &mut st), 0);
+                    (0..10).for_each(&mut step);
+                    assert_eq!(set_state(c, st), 0);
+                    clock.set(t0);
+                }
+            });
+            assert_eq!(
+                (a2, f2),
+                (0, 0),
+                "get into an existing state / set state allocated"
+            );
+            assert_eq!(free_state(c, &mut st), 0);
+            assert!(st.is_null());
+        }
         free(c);
         (allocs, frees)
     }
@@ -150,6 +180,9 @@ macro_rules! linked_exports {
             get_real: Some(fmi2_export::exports::fmi2GetReal),
             do_step: Some(fmi2_export::exports::fmi2DoStep),
             free: Some(fmi2_export::exports::fmi2FreeInstance),
+            get_state: Some(fmi2_export::exports::fmi2GetFMUstate),
+            set_state: Some(fmi2_export::exports::fmi2SetFMUstate),
+            free_state: Some(fmi2_export::exports::fmi2FreeFMUstate),
         }
     };
 }

@@ -100,12 +100,38 @@ pub unsafe fn invoke(l: &Fmi2Binding, c: sys::fmi2Component, call: Call, spec: &
             Call::SetInteger => l.fmi2SetInteger(c, vr.as_ptr(), 0, n.as_ptr()),
             Call::SetBoolean => l.fmi2SetBoolean(c, b_vr.as_ptr(), n_b, [0].as_ptr()),
             Call::SetString => l.fmi2SetString(c, vr.as_ptr(), 0, s.as_ptr()),
-            Call::GetFMUstate => l.fmi2GetFMUstate(c, &mut st),
-            Call::SetFMUstate => l.fmi2SetFMUstate(c, st),
-            Call::FreeFMUstate => l.fmi2FreeFMUstate(c, &mut st),
-            Call::SerializedFMUstateSize => l.fmi2SerializedFMUstateSize(c, st, &mut sz),
-            Call::SerializeFMUstate => l.fmi2SerializeFMUstate(c, st, std::ptr::null_mut(), 0),
-            Call::DeSerializeFMUstate => l.fmi2DeSerializeFMUstate(c, std::ptr::null(), 0, &mut st),
+            // Each FMU-state call after the fmi2GetFMUstate it needs (legal in the same states).
+            Call::GetFMUstate
+            | Call::SetFMUstate
+            | Call::FreeFMUstate
+            | Call::SerializedFMUstateSize
+            | Call::SerializeFMUstate
+            | Call::DeSerializeFMUstate => {
+                let got = l.fmi2GetFMUstate(c, &mut st);
+                if got != OK {
+                    return got;
+                }
+                let s = match call {
+                    Call::SetFMUstate => l.fmi2SetFMUstate(c, st),
+                    Call::SerializedFMUstateSize => l.fmi2SerializedFMUstateSize(c, st, &mut sz),
+                    Call::SerializeFMUstate | Call::DeSerializeFMUstate => {
+                        let _ = l.fmi2SerializedFMUstateSize(c, st, &mut sz);
+                        let mut buf = vec![0 as sys::fmi2Byte; sz];
+                        let s = l.fmi2SerializeFMUstate(c, st, buf.as_mut_ptr(), sz);
+                        if call == Call::DeSerializeFMUstate && s == OK {
+                            let mut st2: sys::fmi2FMUstate = std::ptr::null_mut();
+                            let d = l.fmi2DeSerializeFMUstate(c, buf.as_ptr(), sz, &mut st2);
+                            let _ = l.fmi2FreeFMUstate(c, &mut st2);
+                            d
+                        } else {
+                            s
+                        }
+                    }
+                    _ => OK,
+                };
+                let freed = l.fmi2FreeFMUstate(c, &mut st);
+                if s == OK { freed } else { s }
+            }
             Call::GetDirectionalDerivative => l.fmi2GetDirectionalDerivative(
                 c,
                 vr.as_ptr(),
@@ -163,13 +189,7 @@ pub unsafe fn invoke(l: &Fmi2Binding, c: sys::fmi2Component, call: Call, spec: &
 /// Legal calls whose answer is not fmi2OK by design.
 pub fn expected_legal(call: Call) -> &'static [u32] {
     match call {
-        Call::GetFMUstate
-        | Call::SetFMUstate
-        | Call::FreeFMUstate
-        | Call::SerializedFMUstateSize
-        | Call::SerializeFMUstate
-        | Call::DeSerializeFMUstate
-        | Call::GetDirectionalDerivative
+        Call::GetDirectionalDerivative
         | Call::SetRealInputDerivatives
         | Call::GetRealOutputDerivatives => &[ERROR],
         // Steps never pend, so there is no such status to report.

@@ -56,6 +56,14 @@ pub struct Stats {
     pub rhs_evals: u64,
 }
 
+/// See [`Dopri5::memory`].
+#[derive(Debug, Default, Clone, Copy, PartialEq)]
+pub struct Memory {
+    pub h_next: f64,
+    pub err_old: f64,
+    pub stats: Stats,
+}
+
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
 const C4: f64 = 4.0 / 5.0;
@@ -140,6 +148,24 @@ impl Dopri5 {
     /// The number of integrated components.
     pub fn n_active(&self) -> usize {
         self.active.len()
+    }
+
+    /// What the integrator carries from one call to the next (the proposed step size, the
+    /// step-size controller's last error, the statistics), for snapshots of a simulation.
+    pub fn memory(&self) -> Memory {
+        Memory {
+            h_next: self.h_next,
+            err_old: self.err_old,
+            stats: self.stats,
+        }
+    }
+
+    /// Restore what [`Dopri5::memory`] returned: the next call then continues exactly as
+    /// the original would have (the stage buffers carry nothing between calls).
+    pub fn set_memory(&mut self, m: Memory) {
+        self.h_next = m.h_next;
+        self.err_old = m.err_old;
+        self.stats = m.stats;
     }
 
     /// Forget the step-size history (after a discontinuity or a reset).

@@ -81,7 +81,40 @@ fn main() {
         });
         g.finish();
     }
+    {
+        // FMU state of each FMU mid-run: fmi2GetFMUstate into an existing object, and
+        // fmi2SetFMUstate (a rollback with unchanged parameters: no model rebuild).
+        let mut g = c.benchmark_group("fmu_state");
+        let mut lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
+        for k in 0..1000 {
+            lp.t = k as f64 * H;
+            lp.exchange().unwrap();
+            lp.step(H).unwrap();
+        }
+        for (name, i) in [("plant", &lp.plant), ("ctrl", &lp.ctrl)] {
+            let mut st: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(i.get_state(&mut st), OK);
+            g.bench_function(format!("{name}_get"), |b| {
+                b.iter(|| assert_eq!(i.get_state(&mut st), OK))
+            });
+            g.bench_function(format!("{name}_set"), |b| {
+                b.iter(|| assert_eq!(i.set_state(st), OK))
+            });
+            let bytes = i.serialize_state(st).unwrap();
+            println!(
+                "RATIO fmu_state: {name} serialized state = {} bytes",
+                bytes.len()
+            );
+            assert_eq!(i.free_state(&mut st), OK);
+        }
+        g.finish();
+    }
     c.final_summary();
+    for f in ["plant_get", "plant_set", "ctrl_get", "ctrl_set"] {
+        if let Some(ns) = fmi2_testkit::bench::mean_ns("fmu_state", f) {
+            println!("RATIO fmu_state: {f} = {ns:.0} ns");
+        }
+    }
     fmi2_testkit::bench::report_ratio("closed_loop_10s", "cosim_fmus", "monolithic");
     if let Some(ns) = fmi2_testkit::bench::mean_ns("set_get_per_step", "ctrl_set5_get1") {
         println!(

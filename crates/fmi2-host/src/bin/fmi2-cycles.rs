@@ -1,4 +1,5 @@
-//! Instantiate / initialize / step / free an FMU many times, for leak checks under
+//! Instantiate / initialize / step / get, set, serialize and free FMU states / free an
+//! FMU many times, for leak checks under
 //! valgrind or LeakSanitizer.
 //!
 //! usage: fmi2-cycles <file.fmu> <cycles> [steps per cycle] [step size]
@@ -9,6 +10,18 @@ fn main() {
     if let Err(e) = run() {
         eprintln!("fmi2-cycles: {e}");
         std::process::exit(1);
+    }
+}
+
+fn null() -> fmi_sys::fmi2::fmi2FMUstate {
+    std::ptr::null_mut()
+}
+
+fn state_ok(k: usize, s: u32) -> Result<(), String> {
+    if s == OK {
+        Ok(())
+    } else {
+        Err(format!("cycle {k}: an FMU-state call returned {s}"))
     }
 }
 
@@ -45,6 +58,21 @@ fn run() -> Result<(), String> {
                 }
                 t += h;
             }
+            // FMU state: two held at once, one serialized and restored into a third, a
+            // rollback, freed in another order than taken.
+            let (mut s1, mut s2, mut s3) = (null(), null(), null());
+            state_ok(k, i.get_state(&mut s1))?;
+            let _ = i.do_step(t, h);
+            state_ok(k, i.get_state(&mut s2))?;
+            let blob = i
+                .serialize_state(s1)
+                .map_err(|s| format!("cycle {k}: serialize {s}"))?;
+            state_ok(k, i.deserialize_state(&blob, &mut s3))?;
+            state_ok(k, i.set_state(s3))?;
+            let _ = i.deserialize_state(&blob[..blob.len() / 2], &mut s3); // refused
+            state_ok(k, i.free_state(&mut s2))?;
+            state_ok(k, i.free_state(&mut s3))?;
+            state_ok(k, i.free_state(&mut s1))?;
             // An error path too: a refused call logs and allocates a message.
             let _ = i.do_step(t + 1.0, h);
         }
