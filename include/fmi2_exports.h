@@ -97,24 +97,24 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
                                    fmi2FMUstate *s);
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
-                                        const fmi2ValueReference *_vu,
-                                        size_t _nu,
-                                        const fmi2ValueReference *_vk,
-                                        size_t _nk,
-                                        const fmi2Real *_dk,
-                                        fmi2Real *_du);
+                                        const fmi2ValueReference *vUnknown_ref,
+                                        size_t nUnknown,
+                                        const fmi2ValueReference *vKnown_ref,
+                                        size_t nKnown,
+                                        const fmi2Real *dvKnown,
+                                        fmi2Real *dvUnknown);
 
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c,
-                                       const fmi2ValueReference *_vr,
-                                       size_t _nvr,
-                                       const fmi2Integer *_order,
-                                       const fmi2Real *_value);
+                                       const fmi2ValueReference *vr,
+                                       size_t nvr,
+                                       const fmi2Integer *order,
+                                       const fmi2Real *value);
 
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c,
-                                        const fmi2ValueReference *_vr,
-                                        size_t _nvr,
-                                        const fmi2Integer *_order,
-                                        fmi2Real *_value);
+                                        const fmi2ValueReference *vr,
+                                        size_t nvr,
+                                        const fmi2Integer *order,
+                                        fmi2Real *value);
 
 fmi2Status fmi2DoStep(fmi2Component c,
                       fmi2Real currentCommunicationPoint,

@@ -55,14 +55,26 @@ impl std::error::Error for ParamError {}
 
 /// gamma(x3) = eps cos x3 / (1 - eps^2 cos^2 x3), the coupling of F_d into x4 (eq. RTACmodel4).
 #[inline]
-pub fn gamma(eps: f64, x3: f64) -> f64 {
+pub fn gamma<T: Scalar>(eps: f64, x3: T) -> T {
     gamma_of_cos(eps, x3.cos())
 }
 
 /// gamma from c = cos x3.
 #[inline]
-pub fn gamma_of_cos(eps: f64, c: f64) -> f64 {
-    eps * c / (1.0 - eps * eps * c * c)
+pub fn gamma_of_cos<T: Scalar>(eps: f64, c: T) -> T {
+    // eps c / (1 - eps^2 c^2), in the f64 operation order of the scalar formula.
+    c * eps / (-(c * (eps * eps) * c) + 1.0)
+}
+
+/// The number type the equations are written in: f64 for simulation, or a dual number
+/// (num-dual) for exact forward-mode derivatives of the same code (issue 13).
+pub trait Scalar: num_dual::DualNum<Primitive = f64> + Copy {}
+impl<T: num_dual::DualNum<Primitive = f64> + Copy> Scalar for T {}
+
+/// The constant `v` as a `T`.
+#[inline]
+pub fn c<T: Scalar>(v: f64) -> T {
+    T::from(v)
 }
 
 /// Check a frequency list: `n_freq` in 0..=MAX_FREQ and every used omega finite and >= 0.

@@ -2,7 +2,7 @@
 //! exosystem of Assumption 2, eq. (RTACdisturbance), in the canonical form of NOTES.md
 //! item 11.
 
-use crate::{MAX_FREQ, ParamError, check_freqs, gamma_of_cos};
+use crate::{MAX_FREQ, ParamError, Scalar, c, check_freqs, gamma_of_cos};
 
 /// The disturbance exosystem w' = S w, F_d = C_d^T w in canonical coordinates
 /// (NOTES.md item 11): a bias state with zero dynamics, then for each frequency a 2x2
@@ -102,17 +102,17 @@ impl Exosystem {
     }
 
     /// w' = S w, eq. (RTACdisturbance); unused frequency slots stay frozen.
-    pub fn derivatives(&self, w: &[f64], dw: &mut [f64]) {
-        dw.fill(0.0);
+    pub fn derivatives<T: Scalar>(&self, w: &[T], dw: &mut [T]) {
+        dw.fill(c(0.0));
         for i in 0..self.n_freq {
-            let (s, c) = (w[1 + 2 * i], w[2 + 2 * i]);
-            dw[1 + 2 * i] = self.omega[i] * c;
-            dw[2 + 2 * i] = -self.omega[i] * s;
+            let (s, co) = (w[1 + 2 * i], w[2 + 2 * i]);
+            dw[1 + 2 * i] = co * self.omega[i];
+            dw[2 + 2 * i] = s * -self.omega[i];
         }
     }
 
     /// F_d = C_d^T w, eq. (RTACdisturbance).
-    pub fn output(&self, w: &[f64]) -> f64 {
+    pub fn output<T: Scalar>(&self, w: &[T]) -> T {
         let mut f = w[0];
         for i in 0..self.n_freq {
             f += w[1 + 2 * i];
@@ -206,12 +206,13 @@ impl Plant {
     }
 
     /// The disturbance actually applied: exosystem output plus the external force.
-    pub fn disturbance(&self, x: &[f64], f_ext: f64) -> f64 {
+    pub fn disturbance<T: Scalar>(&self, x: &[T], f_ext: T) -> T {
         self.p.exo.output(&x[4..Self::N_STATES]) + f_ext
     }
 
-    /// Eqs. (RTACmodel1)-(RTACmodel4) and (RTACdisturbance): the full state derivative.
-    pub fn derivatives(&self, x: &[f64], u: f64, f_ext: f64, dx: &mut [f64]) {
+    /// Eqs. (RTACmodel1)-(RTACmodel4) and (RTACdisturbance): the full state derivative, in
+    /// any scalar type (f64, or dual numbers for exact derivatives).
+    pub fn derivatives<T: Scalar>(&self, x: &[T], u: T, f_ext: T, dx: &mut [T]) {
         let f_d = self.disturbance(x, f_ext);
         cart_derivatives(self.p.eps, x, u, f_d, dx);
         self.p
@@ -222,10 +223,10 @@ impl Plant {
 
 /// Eqs. (RTACmodel1)-(RTACmodel4): the cart and the rotor under torque u and force F_d.
 #[inline]
-pub fn cart_derivatives(eps: f64, x: &[f64], u: f64, f_d: f64, dx: &mut [f64]) {
+pub fn cart_derivatives<T: Scalar>(eps: f64, x: &[T], u: T, f_d: T, dx: &mut [T]) {
     let (s3, c3) = x[2].sin_cos();
     dx[0] = x[1];
-    dx[1] = -x[0] + eps * s3 + f_d;
+    dx[1] = -x[0] + s3 * eps + f_d;
     dx[2] = x[3];
     dx[3] = u - gamma_of_cos(eps, c3) * f_d;
 }

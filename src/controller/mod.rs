@@ -10,7 +10,7 @@ pub mod primary_controller;
 pub mod secondary_controller;
 pub mod secondary_observer;
 
-use crate::{MAX_FREQ, ParamError, gamma};
+use crate::{MAX_FREQ, ParamError, Scalar, c, gamma};
 use core::cell::Cell;
 pub use design::{Design, b_bound};
 
@@ -66,56 +66,65 @@ impl ControllerParams {
     }
 }
 
-/// Everything the control law computes at one instant (for outputs and diagnostics).
+/// Everything the control law computes at one instant (for outputs and diagnostics), in
+/// the scalar type of the evaluation (f64, or dual numbers for derivatives).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Signals {
+pub struct Signals<T = f64> {
     /// The applied control u, eq. (RTACmodelcontroller).
-    pub u: f64,
+    pub u: T,
     /// F_d hat = l1 C_d^T w_hat (Theorem 1; NOTES.md item 6).
-    pub f_d_hat: f64,
+    pub f_d_hat: T,
     /// Filtered tracking error e_p = (C + aB)^T x_p hat - r, eq. (definition).
-    pub e_p: f64,
-    pub v_p: f64,
-    pub v_s: f64,
-    pub x_p: [f64; 4],
-    pub x_s: [f64; 4],
+    pub e_p: T,
+    pub v_p: T,
+    pub v_s: T,
+    pub x_p: [T; 4],
+    pub x_s: [T; 4],
 }
 
 /// The terms of the control law that depend only on the measurement x and the reference
-/// r. A co-simulation holds both over a communication step, so they are computed once per
-/// (x, r) instead of once per evaluation: most of the transcendental functions.
+/// r. A co-simulation holds both over a communication step, so in f64 they are computed
+/// once per (x, r) instead of once per evaluation: most of the transcendental functions.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Measured {
-    key: [f64; 5],
+pub struct Measured<T = f64> {
     /// gamma(x3).
-    pub gamma: f64,
+    pub gamma: T,
     /// phi(y, ydot) - phi(r, 0), second component (the only nonzero one), y = x3, ydot = x4.
-    pub phi_diff: f64,
-    pub sin_r: f64,
+    pub phi_diff: T,
+    pub sin_r: T,
     /// The backstepping gain for r.
-    pub b: f64,
+    pub b: T,
     /// K^T x.
-    pub kx: f64,
+    pub kx: T,
+}
+
+/// [`Measured`] with the (x, r) it was computed for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Cached {
+    key: [f64; 5],
+    m: Measured,
 }
 
 /// The controller of Theorem 5 with its design (gains of Proposition 1) precomputed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Controller {
     pub d: Design,
-    cache: Cell<Measured>,
+    cache: Cell<Cached>,
 }
 
 impl Controller {
     /// Check the design conditions (see [`Design::new`]) and precompute the gains.
     pub fn new(p: ControllerParams, r: f64) -> Result<(Self, Vec<String>), ParamError> {
         let (d, warnings) = Design::new(p, r)?;
-        let cache = Cell::new(Measured {
+        let cache = Cell::new(Cached {
             key: [f64::NAN; 5],
-            gamma: 0.0,
-            phi_diff: 0.0,
-            sin_r: 0.0,
-            b: 0.0,
-            kx: 0.0,
+            m: Measured {
+                gamma: 0.0,
+                phi_diff: 0.0,
+                sin_r: 0.0,
+                b: 0.0,
+                kx: 0.0,
+            },
         });
         Ok((Controller { d, cache }, warnings))
     }
@@ -143,7 +152,16 @@ impl Controller {
     /// The backstepping gain in use for reference r.
     #[inline]
     pub fn b(&self, r: f64) -> f64 {
-        self.d.p.b.unwrap_or_else(|| 0.75 * b_bound(r))
+        self.b_of(r)
+    }
+
+    /// [`Controller::b`] in any scalar type (the rule depends on r).
+    #[inline]
+    fn b_of<T: Scalar>(&self, r: T) -> T {
+        match self.d.p.b {
+            Some(b) => c(b),
+            None => b_bound_of(r) * 0.75,
+        }
     }
 
     /// The (x, r)-only terms, from the cache when x and r are those of the last call.
@@ -152,20 +170,24 @@ impl Controller {
         let key = [x[0], x[1], x[2], x[3], r];
         let c = self.cache.get();
         if c.key == key {
-            return c;
+            return c.m;
         }
+        let m = self.measured_of(x, r);
+        self.cache.set(Cached { key, m });
+        m
+    }
+
+    /// The (x, r)-only terms in any scalar type, computed (no cache).
+    pub fn measured_of<T: Scalar>(&self, x: &[T; 4], r: T) -> Measured<T> {
         let p = &self.d.p;
-        let m = Measured {
-            key,
+        Measured {
             gamma: gamma(p.eps, x[2]),
             phi_diff: secondary_observer::phi2(p.eps, p.a, x[2], x[3])
-                - secondary_observer::phi2(p.eps, p.a, r, 0.0),
+                - secondary_observer::phi2(p.eps, p.a, r, c(0.0)),
             sin_r: r.sin(),
-            b: self.b(r),
-            kx: p.k.iter().zip(x).map(|(k, x)| k * x).sum(),
-        };
-        self.cache.set(m);
-        m
+            b: self.b_of(r),
+            kx: p.k.iter().zip(x).map(|(k, x)| *x * *k).sum(),
+        }
     }
 
     /// Eq. (RTACmodelcontroller): u = K^T x + v_p(xi, x_p hat, r) + v_s(x_p hat, x_s hat, r)
@@ -174,10 +196,15 @@ impl Controller {
         self.signals_with(z, x, r, &self.measured(x, r))
     }
 
-    fn signals_with(&self, z: &[f64], x: &[f64; 4], r: f64, m: &Measured) -> Signals {
+    /// [`Controller::signals`] in any scalar type.
+    pub fn signals_of<T: Scalar>(&self, z: &[T], x: &[T; 4], r: T) -> Signals<T> {
+        self.signals_with(z, x, r, &self.measured_of(x, r))
+    }
+
+    fn signals_with<T: Scalar>(&self, z: &[T], x: &[T; 4], r: T, m: &Measured<T>) -> Signals<T> {
         let p = &self.d.p;
         let f_d_hat = disturbance_observer::estimate(p.l1, p.n_freq, &z[W_HAT..X4_HAT]);
-        let x_s: [f64; 4] = [z[XS_HAT], z[XS_HAT + 1], z[XS_HAT + 2], z[XS_HAT + 3]];
+        let x_s: [T; 4] = [z[XS_HAT], z[XS_HAT + 1], z[XS_HAT + 2], z[XS_HAT + 3]];
         let x_p = secondary_observer::primary_estimate(x, &x_s);
         let e_p = primary_controller::filtered_error(p.a, &x_p, r);
         let v_p = primary_controller::v_p(&self.d, &z[XI..XS_HAT], &x_p);
@@ -196,8 +223,23 @@ impl Controller {
 
     /// The controller's state derivative with the plant state x and reference r held.
     pub fn derivatives(&self, z: &[f64], x: &[f64; 4], r: f64, dz: &mut [f64]) -> Signals {
-        let m = self.measured(x, r);
-        let s = self.signals_with(z, x, r, &m);
+        self.derivatives_with(z, x, r, &self.measured(x, r), dz)
+    }
+
+    /// [`Controller::derivatives`] in any scalar type (for exact derivatives by dual numbers).
+    pub fn derivatives_of<T: Scalar>(&self, z: &[T], x: &[T; 4], r: T, dz: &mut [T]) -> Signals<T> {
+        self.derivatives_with(z, x, r, &self.measured_of(x, r), dz)
+    }
+
+    fn derivatives_with<T: Scalar>(
+        &self,
+        z: &[T],
+        x: &[T; 4],
+        r: T,
+        m: &Measured<T>,
+        dz: &mut [T],
+    ) -> Signals<T> {
+        let s = self.signals_with(z, x, r, m);
         let p = &self.d.p;
         disturbance_observer::derivatives(p, &z[W_HAT..XI], x[3], m.gamma, s.u, &mut dz[W_HAT..XI]);
         primary_controller::xi_derivatives(&self.d, &z[XI..XS_HAT], s.e_p, &mut dz[XI..XS_HAT]);
@@ -210,4 +252,10 @@ impl Controller {
         );
         s
     }
+}
+
+/// [`b_bound`] in any scalar type, in the same f64 operation order.
+#[inline]
+fn b_bound_of<T: Scalar>(r: T) -> T {
+    (-(r.abs() * 2.0 / core::f64::consts::PI) + 1.0) * 2.0
 }

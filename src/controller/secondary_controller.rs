@@ -3,24 +3,25 @@
 
 use super::ControllerParams;
 use super::secondary_observer::s2_dot;
+use crate::Scalar;
 
 /// v_s = x3s' - 2 x4s' - K^T x_s - psi dot, eq. (RTAC_controlforsecon), evaluated on the
 /// observer state s = x_s hat; psi dot is the exact derivative along the observer dynamics
 /// (NOTES.md item 3), so it contains no v_s and there is no algebraic loop.
 /// `sin_r` = sin r and `phi_diff` = phi2(y, ydot) - phi2(r, 0) are passed in because they
 /// only change with the measurement and the reference.
-pub fn v_s(p: &ControllerParams, b: f64, s: &[f64; 4], r: f64, sin_r: f64, phi_diff: f64) -> f64 {
+pub fn v_s<T: Scalar>(p: &ControllerParams, b: T, s: &[T; 4], r: T, sin_r: T, phi_diff: T) -> T {
     let eps = p.eps;
-    let q = 1.0 + s[1] * s[1];
+    let q = s[1] * s[1] + 1.0;
     let (sin_sr, cos_sr) = (s[2] + r).sin_cos();
     // f = -s1 + eps sin(s3 + r) - eps sin r, psi = b f / (1 + s2^2).
-    let f = -s[0] + eps * sin_sr - eps * sin_r;
+    let f = -s[0] + sin_sr * eps - sin_r * eps;
     let psi = b * f / q;
     // eq. (RTAC_Transfer): x3s' = x3s + b atan x2s; eq. (Secondarysubsys2def1).
     let x3p = s[2] + b * s[1].atan();
     let x4p = x3p + s[3] + psi;
     let s2d = s2_dot(eps, p.a, s, phi_diff);
-    let psi_dot = -2.0 * b * s[1] * f * s2d / (q * q) + b * (-s[1] + eps * cos_sr * s[3]) / q;
-    let ks: f64 = p.k.iter().zip(s).map(|(k, s)| k * s).sum();
-    x3p - 2.0 * x4p - ks - psi_dot
+    let psi_dot = -(b * 2.0) * s[1] * f * s2d / (q * q) + b * (-s[1] + cos_sr * eps * s[3]) / q;
+    let ks: T = p.k.iter().zip(s).map(|(k, s)| *s * *k).sum();
+    x3p - x4p * 2.0 - ks - psi_dot
 }

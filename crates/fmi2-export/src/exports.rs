@@ -605,55 +605,77 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
-// ---- optional capabilities this layer does not implement (the XML says false) -------
+// ---- derivatives (the logic is in instance/derivatives.rs) ---------------------------
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vu: *const fmi2ValueReference,
-    _nu: usize,
-    _vk: *const fmi2ValueReference,
-    _nk: usize,
-    _dk: *const fmi2Real,
-    _du: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, Call::GetDirectionalDerivative, |i| {
-        i.unsupported(
-            Call::GetDirectionalDerivative,
-            "providesDirectionalDerivative=\"false\"",
-        )
+    const CALL: Call = Call::GetDirectionalDerivative;
+    guarded(c, CALL, |inst| {
+        // SAFETY: importer-provided arrays of the given lengths.
+        let (Some(vu), Some(vk), Some(dk), Some(du)) = (unsafe {
+            (
+                arr(vUnknown_ref, nUnknown),
+                arr(vKnown_ref, nKnown),
+                arr(dvKnown, nKnown),
+                arr_mut(dvUnknown, nUnknown),
+            )
+        }) else {
+            return null_arg(
+                inst,
+                CALL,
+                "vUnknown_ref, vKnown_ref, dvKnown or dvUnknown",
+                nUnknown.max(nKnown),
+            );
+        };
+        inst.get_directional_derivative(vu, vk, dk, du)
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
-    guarded(c, Call::SetRealInputDerivatives, |i| {
-        i.unsupported(
-            Call::SetRealInputDerivatives,
-            "canInterpolateInputs=\"false\"",
-        )
+    const CALL: Call = Call::SetRealInputDerivatives;
+    guarded(c, CALL, |inst| {
+        // SAFETY: importer-provided arrays of nvr elements.
+        let (Some(v), Some(o), Some(x)) =
+            (unsafe { (arr(vr, nvr), arr(order, nvr), arr(value, nvr)) })
+        else {
+            return null_arg(inst, CALL, "vr, order or value", nvr);
+        };
+        inst.set_real_input_derivatives(v, o, x)
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, Call::GetRealOutputDerivatives, |i| {
-        i.unsupported(
-            Call::GetRealOutputDerivatives,
-            "maxOutputDerivativeOrder=\"0\"",
-        )
+    const CALL: Call = Call::GetRealOutputDerivatives;
+    guarded(c, CALL, |inst| {
+        // SAFETY: importer-provided arrays of nvr elements.
+        let (Some(v), Some(o), Some(x)) =
+            (unsafe { (arr(vr, nvr), arr(order, nvr), arr_mut(value, nvr)) })
+        else {
+            return null_arg(inst, CALL, "vr, order or value", nvr);
+        };
+        inst.get_real_output_derivatives(v, o, x)
     })
 }
 

@@ -9,6 +9,7 @@ use crate::sys;
 use crate::variables::{Causality, Initial, ModelInfo, VarKind, Variability, Variable};
 use ode::Dopri5;
 
+mod derivatives;
 mod fmu_state;
 pub use fmu_state::{FmuState, STATE_FORMAT_VERSION};
 
@@ -112,6 +113,15 @@ pub struct Instance {
     warnings: Vec<String>,
     /// Indices into info.variables of the parameters (what a model build depends on).
     params: Vec<usize>,
+    /// Value references of the Real inputs and outputs, in table order.
+    real_inputs: Vec<u32>,
+    real_outputs: Vec<u32>,
+    /// d/dt of each Real input over the next steps (fmi2SetRealInputDerivatives).
+    input_slopes: Vec<f64>,
+    /// The values with interpolated inputs, during a step.
+    interp_scratch: Values,
+    /// Work arrays of the dual-number evaluations (derivatives.rs).
+    dual: derivatives::DualWork,
 }
 
 impl Instance {
@@ -178,6 +188,8 @@ impl Instance {
         }
         let tolerance = info.experiment.tolerance;
         let start_time = info.experiment.start;
+        let (real_inputs, real_outputs) = (info.real_inputs(), info.real_outputs());
+        let start_values = Values::start(&info);
         let info_params = (info.variables.iter().enumerate())
             .filter(|(_, v)| v.causality == Causality::Parameter)
             .map(|(i, _)| i)
@@ -215,6 +227,11 @@ impl Instance {
             last_successful_time: start_time,
             warnings: Vec::new(),
             params: info_params,
+            input_slopes: vec![0.0; real_inputs.len()],
+            dual: derivatives::DualWork::new(n, real_inputs.len(), real_outputs.len()),
+            real_inputs,
+            real_outputs,
+            interp_scratch: start_values,
         }))
     }
 
@@ -508,6 +525,7 @@ impl Instance {
         self.model_dirty = true;
         self.x.fill(0.0);
         self.nominals.clone_from(&self.table_nominals);
+        self.input_slopes.fill(0.0);
         self.exact.fill(false);
         self.exact_scratch = None;
         self.start_time = self.info.experiment.start;
@@ -730,6 +748,10 @@ impl Instance {
         let param = self.any_parameter(&self.real_var, vrs);
         for (vr, val) in vrs.iter().zip(vals) {
             self.values.set_r(*vr, *val);
+            // A new value without a new derivative is held over the next step.
+            if let Some(j) = self.real_inputs.iter().position(|i| i == vr) {
+                set(&mut self.input_slopes, j, 0.0);
+            }
         }
         match (self.after_set(param), warning) {
             (Status::Ok, Some(w)) => self.report(Status::Warning, &format!("fmi2SetReal: {w}")),
@@ -795,17 +817,6 @@ impl Instance {
         }
     }
 
-    /// An optional capability this layer does not implement (the XML says false).
-    pub fn unsupported(&mut self, call: Call, flag: &str) -> Status {
-        self.report(
-            Status::Error,
-            &format!(
-                "{} is not supported: modelDescription.xml declares {flag}",
-                call.name()
-            ),
-        )
-    }
-
     // ---- Co-Simulation --------------------------------------------------------------
 
     /// fmi2DoStep: integrate from the current communication point over `h` with the
@@ -854,6 +865,16 @@ impl Instance {
             self.solver.rtol = self.tolerance;
             self.solver.atol = self.tolerance;
         }
+        // Inputs with derivatives (fmi2SetRealInputDerivatives) are interpolated.
+        let interp =
+            self.input_slopes
+                .iter()
+                .any(|s| *s != 0.0)
+                .then(|| crate::model::Interpolation {
+                    vrs: &self.real_inputs,
+                    slopes: &self.input_slopes,
+                    scratch: &mut self.interp_scratch,
+                });
         let result = model.integrate(
             &mut self.solver,
             self.t,
@@ -861,6 +882,7 @@ impl Instance {
             &mut self.x,
             values,
             self.exact_scratch.as_deref_mut(),
+            interp,
         );
         self.outputs_valid = false;
         self.derivs_valid = false;

@@ -24,6 +24,8 @@ pub mod xml;
 pub use fmi_sys::fmi2 as sys;
 pub use instance::{FmuType, Instance, Status};
 pub use model::{Bind, Check, DynModel, Factory, Model, Values};
+/// The dual number of [`Model::eval_dual`] (forward-mode automatic differentiation).
+pub use num_dual::Dual64;
 pub use variables::{
     Causality, DefaultExperiment, Initial, ModelInfo, Unit, VarKind, Variability, Variable,
 };

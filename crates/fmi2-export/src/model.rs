@@ -1,6 +1,7 @@
 //! What a model provides, and its type-erased form used behind the C ABI.
 
 use crate::variables::ModelInfo;
+use num_dual::Dual64;
 use std::marker::PhantomData;
 use std::sync::OnceLock;
 
@@ -118,6 +119,22 @@ pub trait Model: Sized + Send + 'static {
     /// fmi2GetNominalsOfContinuousStates reports it (importers scale their absolute
     /// tolerances by it). `nominal` arrives holding the table's values.
     fn nominals(&self, _nominal: &mut [f64]) {}
+    /// The model's equations in dual numbers, for exact derivatives (forward-mode
+    /// automatic differentiation; declare `ModelInfo::exact_derivatives`): from the states
+    /// `x` and the Real inputs `u` (in the order of `ModelInfo::real_inputs`), write
+    /// dx/dt into `dx` and the Real outputs into `y` (order of `ModelInfo::real_outputs`);
+    /// parameters come from `v`. The layer seeds the dual parts and reads the
+    /// derivatives from them. Default: not provided.
+    fn eval_dual(
+        &self,
+        _t: Dual64,
+        _x: &[Dual64],
+        _u: &[Dual64],
+        _v: &Values,
+        _dx: &mut [Dual64],
+        _y: &mut [Dual64],
+    ) {
+    }
 }
 
 /// The verdict of [`Model::check_real`].
@@ -139,11 +156,22 @@ pub trait DynModel: Send {
     fn exact_states(&self, exact: &mut [bool]);
     fn exact_flow(&self, t: f64, x: &mut [f64]);
     fn nominals(&self, nominal: &mut [f64]);
-    /// Integrate from t0 to t1 with the inputs in `v` held. Here, not in the caller, so that
-    /// the right-hand side is called statically (and inlined) by the integrator: one
-    /// dynamic call per step instead of one per evaluation. With `exact`, the states of
-    /// [`Model::exact_states`] are set from their flow in every stage (through `scratch`,
-    /// of the state's length) and at the end.
+    fn eval_dual(
+        &self,
+        t: Dual64,
+        x: &[Dual64],
+        u: &[Dual64],
+        v: &Values,
+        dx: &mut [Dual64],
+        y: &mut [Dual64],
+    );
+    /// Integrate from t0 to t1 with the inputs in `v` held (or interpolated, with
+    /// `interp`). Here, not in the caller, so that the right-hand side is called
+    /// statically (and inlined) by the integrator: one dynamic call per step instead of
+    /// one per evaluation. With `exact`, the states of [`Model::exact_states`] are set from
+    /// their flow in every stage (through `exact`, a work array of the state's length) and
+    /// at the end.
+    #[allow(clippy::too_many_arguments)]
     fn integrate(
         &self,
         solver: &mut ode::Dopri5,
@@ -152,6 +180,7 @@ pub trait DynModel: Send {
         x: &mut [f64],
         v: &Values,
         exact: Option<&mut [f64]>,
+        interp: Option<Interpolation<'_>>,
     ) -> Result<(), ode::Failure>;
 }
 
@@ -177,6 +206,17 @@ impl<M: Model> DynModel for M {
     fn nominals(&self, nominal: &mut [f64]) {
         Model::nominals(self, nominal)
     }
+    fn eval_dual(
+        &self,
+        t: Dual64,
+        x: &[Dual64],
+        u: &[Dual64],
+        v: &Values,
+        dx: &mut [Dual64],
+        y: &mut [Dual64],
+    ) {
+        Model::eval_dual(self, t, x, u, v, dx, y)
+    }
     fn integrate(
         &self,
         solver: &mut ode::Dopri5,
@@ -184,32 +224,61 @@ impl<M: Model> DynModel for M {
         t1: f64,
         x: &mut [f64],
         v: &Values,
-        exact: Option<&mut [f64]>,
+        mut exact: Option<&mut [f64]>,
+        mut interp: Option<Interpolation<'_>>,
     ) -> Result<(), ode::Failure> {
-        let Some(scratch) = exact else {
+        if exact.is_none() && interp.is_none() {
+            // The common case, kept monomorphic and branch-free.
             let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
                 Model::derivatives(self, t, x, v, dx);
                 true
             };
             return solver.integrate(rhs, t0, t1, x);
-        };
+        }
+        if let Some(ip) = interp.as_mut() {
+            ip.scratch.clone_from(v);
+        }
         let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-            // The solver holds the exact states frozen at their value at t0: correct them.
-            for (s, xi) in scratch.iter_mut().zip(x) {
-                *s = *xi;
+            let vt: &Values = match interp.as_mut() {
+                Some(ip) => {
+                    for (vr, slope) in ip.vrs.iter().zip(ip.slopes) {
+                        ip.scratch.set_r(*vr, v.r(*vr) + slope * (t - t0));
+                    }
+                    ip.scratch
+                }
+                None => v,
+            };
+            match exact.as_deref_mut() {
+                Some(scratch) => {
+                    // The solver holds the exact states frozen at their value at t0.
+                    for (s, xi) in scratch.iter_mut().zip(x) {
+                        *s = *xi;
+                    }
+                    Model::exact_flow(self, t, scratch);
+                    Model::derivatives(self, t, scratch, vt, dx);
+                }
+                None => Model::derivatives(self, t, x, vt, dx),
             }
-            Model::exact_flow(self, t, scratch);
-            Model::derivatives(self, t, scratch, v, dx);
             true
         };
         let r = solver.integrate(rhs, t0, t1, x);
-        let t_end = match &r {
-            Ok(()) => t1,
-            Err(f) => f.last_good_time(),
-        };
-        Model::exact_flow(self, t_end, x);
+        if exact.is_some() {
+            let t_end = match &r {
+                Ok(()) => t1,
+                Err(f) => f.last_good_time(),
+            };
+            Model::exact_flow(self, t_end, x);
+        }
         r
     }
+}
+
+/// Inputs interpolated over a Co-Simulation step (fmi2SetRealInputDerivatives, order 1):
+/// u(t) = u(t0) + slope (t - t0) for the Reals `vrs`, evaluated into `scratch`.
+pub struct Interpolation<'a> {
+    pub vrs: &'a [u32],
+    pub slopes: &'a [f64],
+    pub scratch: &'a mut Values,
 }
 
 /// A model type, type-erased: what the exported functions are bound to.

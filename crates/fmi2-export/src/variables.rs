@@ -283,6 +283,9 @@ pub struct ModelInfo {
     pub variables: Vec<Variable>,
     /// The model's equations as an HTML fragment, for documentation/index.html.
     pub equations_html: &'static str,
+    /// The model implements [`crate::Model::eval_dual`]: the FMU then provides exact
+    /// directional derivatives and first-order output derivatives.
+    pub exact_derivatives: bool,
 }
 
 impl ModelInfo {
@@ -301,6 +304,26 @@ impl ModelInfo {
             }
         }
         out
+    }
+
+    /// The value references of the Real inputs, in table order (the `u` of
+    /// [`crate::Model::eval_dual`]).
+    pub fn real_inputs(&self) -> Vec<u32> {
+        self.real_of(Causality::Input)
+    }
+
+    /// The value references of the Real outputs, in table order (the `y` of
+    /// [`crate::Model::eval_dual`]).
+    pub fn real_outputs(&self) -> Vec<u32> {
+        self.real_of(Causality::Output)
+    }
+
+    fn real_of(&self, c: Causality) -> Vec<u32> {
+        self.variables
+            .iter()
+            .filter(|v| v.is_real() && v.causality == c)
+            .map(|v| v.vr)
+            .collect()
     }
 
     /// The index of the Real with value reference `vr`.
@@ -402,6 +425,7 @@ mod tests {
             },
             variables: vars,
             equations_html: "",
+            exact_derivatives: false,
         }
     }
 

@@ -60,15 +60,17 @@ struct Capabilities {
     directional: bool,
 }
 
-/// The layer never calls the memory callbacks, implements FMU states with serialization
-/// for every model (instance/fmu_state.rs), and no directional derivatives yet (that
-/// call returns fmi2Error with a message).
-const CAPABILITIES: Capabilities = Capabilities {
-    no_mem: true,
-    get_set_state: true,
-    serialize: true,
-    directional: false,
-};
+/// The layer never calls the memory callbacks and implements FMU states with
+/// serialization for every model (instance/fmu_state.rs); directional derivatives when
+/// the model provides its equations in dual numbers (instance/derivatives.rs).
+fn capabilities(info: &ModelInfo) -> Capabilities {
+    Capabilities {
+        no_mem: true,
+        get_set_state: true,
+        serialize: true,
+        directional: info.exact_derivatives,
+    }
+}
 
 #[derive(Serialize)]
 struct Me<'a> {
@@ -405,16 +407,18 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
         n_event_indicators: 0,
         me: Me {
             id: info.model_identifier,
-            caps: CAPABILITIES,
+            caps: capabilities(info),
         },
         cs: Cs {
             id: info.model_identifier,
             variable_step: true,
-            interpolate: false,
-            max_der: 0,
+            // Inputs are interpolated with the derivatives of fmi2SetRealInputDerivatives
+            // for every model; output derivatives need the model's dual-number equations.
+            interpolate: true,
+            max_der: u32::from(info.exact_derivatives),
             asynchronous: false,
             once: false,
-            caps: CAPABILITIES,
+            caps: capabilities(info),
         },
         units: if info.units.is_empty() {
             None

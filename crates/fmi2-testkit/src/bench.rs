@@ -79,6 +79,7 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(
                 &mut x,
                 &values,
                 scratch.as_deref_mut(),
+                None,
             );
             if r.is_err() {
                 std::process::abort();

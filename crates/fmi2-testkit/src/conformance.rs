@@ -189,9 +189,8 @@ pub unsafe fn invoke(l: &Fmi2Binding, c: sys::fmi2Component, call: Call, spec: &
 /// Legal calls whose answer is not fmi2OK by design.
 pub fn expected_legal(call: Call) -> &'static [u32] {
     match call {
-        Call::GetDirectionalDerivative
-        | Call::SetRealInputDerivatives
-        | Call::GetRealOutputDerivatives => &[ERROR],
+        // After a failed (diverging) step the derivative of an output may not be finite.
+        Call::GetRealOutputDerivatives => &[OK, WARNING, DISCARD],
         // Steps never pend, so there is no such status to report.
         Call::GetStatus | Call::GetIntegerStatus | Call::GetStringStatus => &[DISCARD],
         _ => &[OK, WARNING],

@@ -2,7 +2,7 @@
 //! direct-feedthrough output y = x + k u, and a switch that makes the model panic, so that
 //! the layer can be tested without TORA.
 
-use fmi2_export::{DefaultExperiment, Model, ModelInfo, Unit, Values, Variable};
+use fmi2_export::{DefaultExperiment, Dual64, Model, ModelInfo, Unit, Values, Variable};
 
 pub const X: u32 = 0;
 pub const DER_X: u32 = 1;
@@ -60,6 +60,7 @@ impl Model for Oscillator {
                 .tunable(),
             ],
             equations_html: "<p>x' = v, v' = -omega<sup>2</sup> x + u, y = x + k u.</p>",
+            exact_derivatives: true,
         }
     }
 
@@ -90,6 +91,23 @@ impl Model for Oscillator {
 
     fn outputs(&self, _t: f64, x: &[f64], v: &mut Values) {
         v.set_r(Y, x[0] + v.r(K) * v.r(U));
+    }
+
+    /// Inputs (u), outputs (x, v, y) in table order.
+    fn eval_dual(
+        &self,
+        _t: Dual64,
+        x: &[Dual64],
+        u: &[Dual64],
+        v: &Values,
+        dx: &mut [Dual64],
+        y: &mut [Dual64],
+    ) {
+        dx[0] = x[1];
+        dx[1] = x[0] * (-self.omega * self.omega) + u[0];
+        y[0] = x[0];
+        y[1] = x[1];
+        y[2] = x[0] + u[0] * v.r(K);
     }
 }
 

@@ -2,7 +2,7 @@
 //! layer. Inputs are the measured plant state and the reference; the output u has direct
 //! feedthrough from them and is computed from the current inputs when read.
 
-use fmi2_export::{Check, DefaultExperiment, Model, ModelInfo, Unit, Values, Variable};
+use fmi2_export::{Check, DefaultExperiment, Dual64, Model, ModelInfo, Unit, Values, Variable};
 use tora_fmu::MAX_FREQ;
 use tora_fmu::controller::{self, Controller, ControllerParams, b_bound};
 
@@ -239,6 +239,7 @@ impl Model for CtrlFmu {
             },
             variables: v,
             equations_html: EQUATIONS,
+            exact_derivatives: true,
         }
     }
 
@@ -300,6 +301,26 @@ impl Model for CtrlFmu {
 
     fn active_states(&self, active: &mut [bool]) {
         self.ctrl.active_states(active);
+    }
+
+    /// The same equations in dual numbers (exact derivatives): inputs (x1..x4, r), outputs
+    /// (u, F_d_hat, e_p, y_p, x_s[1..4], v_p, v_s), the table's order (checked by a test).
+    fn eval_dual(
+        &self,
+        _t: Dual64,
+        z: &[Dual64],
+        u: &[Dual64],
+        _v: &Values,
+        dz: &mut [Dual64],
+        y: &mut [Dual64],
+    ) {
+        let x = [u[0], u[1], u[2], u[3]];
+        let s = self.ctrl.derivatives_of(z, &x, u[4], dz);
+        let head = [s.u, s.f_d_hat, s.e_p, s.x_p[2]];
+        y[..4].copy_from_slice(&head);
+        y[4..8].copy_from_slice(&s.x_s);
+        y[8] = s.v_p;
+        y[9] = s.v_s;
     }
 
     fn outputs(&self, _t: f64, z: &[f64], v: &mut Values) {

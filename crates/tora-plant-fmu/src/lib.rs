@@ -1,7 +1,7 @@
 //! The TORA plant (eqs. RTACmodel1-4 with the exosystem of Assumption 2) bound to the
 //! FMI 2.0 layer. Third-party masters connect by name: the names below are the interface.
 
-use fmi2_export::{Check, DefaultExperiment, Model, ModelInfo, Unit, Values, Variable};
+use fmi2_export::{Check, DefaultExperiment, Dual64, Model, ModelInfo, Unit, Values, Variable};
 use tora_fmu::MAX_FREQ;
 use tora_fmu::plant::{Exosystem, Plant, PlantParams};
 
@@ -208,6 +208,7 @@ impl Model for PlantFmu {
             },
             variables: v,
             equations_html: EQUATIONS,
+            exact_derivatives: true,
         }
     }
 
@@ -284,6 +285,24 @@ impl Model for PlantFmu {
         v.set_r(Y, x[2]);
         let f = self.plant.disturbance(x, v.r(F_EXT));
         v.set_r(F_D, f);
+    }
+
+    /// The same equations in dual numbers (exact derivatives): inputs (u, F_ext), outputs
+    /// (x1, x2, x3, x4, y, F_d), the table's order (checked by a test).
+    fn eval_dual(
+        &self,
+        _t: Dual64,
+        x: &[Dual64],
+        u: &[Dual64],
+        _v: &Values,
+        dx: &mut [Dual64],
+        y: &mut [Dual64],
+    ) {
+        let (torque, f_ext) = (u[0], u[1]);
+        self.plant.derivatives(x, torque, f_ext, dx);
+        y[..4].copy_from_slice(&x[..4]);
+        y[4] = x[2];
+        y[5] = self.plant.disturbance(x, f_ext);
     }
 }
 

@@ -1,0 +1,217 @@
+//! Exact derivatives (FMI 2.0 sections 2.1.9, 4.2.1): directional derivatives of outputs
+//! and state derivatives, output derivatives for a Co-Simulation master, and the input
+//! derivatives the layer interpolates with over a step. All come from one dual-number
+//! evaluation of the model's own equations (`Model::eval_dual`, forward-mode automatic
+//! differentiation), never from finite differences.
+
+use super::{Instance, Slot, Status};
+use crate::state_machine::Call;
+use num_dual::Dual64;
+
+/// Preallocated dual-number work arrays: states, Real inputs, state derivatives, Real
+/// outputs. No call allocates.
+pub(super) struct DualWork {
+    x: Vec<Dual64>,
+    u: Vec<Dual64>,
+    dx: Vec<Dual64>,
+    y: Vec<Dual64>,
+}
+
+impl DualWork {
+    pub(super) fn new(n_x: usize, n_u: usize, n_y: usize) -> Self {
+        let z = Dual64::from(0.0);
+        DualWork {
+            x: vec![z; n_x],
+            u: vec![z; n_u],
+            dx: vec![z; n_x],
+            y: vec![z; n_y],
+        }
+    }
+}
+
+impl Instance {
+    fn require_exact(&mut self, call: Call) -> Result<(), Status> {
+        if self.info.exact_derivatives {
+            return Ok(());
+        }
+        Err(self.report(
+            Status::Error,
+            &format!(
+                "{} is not supported: modelDescription.xml declares providesDirectionalDerivative=\"false\" \
+                 and maxOutputDerivativeOrder=\"0\"",
+                call.name()
+            ),
+        ))
+    }
+
+    /// Load the current point into the dual work arrays, with zero dual parts.
+    fn load_point(&mut self) {
+        for (d, v) in self.dual.x.iter_mut().zip(&self.x) {
+            *d = Dual64::new(*v, 0.0);
+        }
+        for (d, vr) in self.dual.u.iter_mut().zip(&self.real_inputs) {
+            *d = Dual64::new(self.values.r(*vr), 0.0);
+        }
+    }
+
+    fn eval_dual(&mut self, t: Dual64) {
+        if let Some(m) = self.model.as_deref() {
+            let w = &mut self.dual;
+            m.eval_dual(t, &w.x, &w.u, &self.values, &mut w.dx, &mut w.y);
+        }
+    }
+
+    /// fmi2GetDirectionalDerivative: dv_unknown = J dv_known, with J the Jacobian of the
+    /// unknowns (Real outputs; in Model Exchange also state derivatives) with respect to
+    /// the knowns (Real inputs; in Model Exchange also continuous states).
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Status {
+        const CALL: Call = Call::GetDirectionalDerivative;
+        if let Err(s) = self.require_exact(CALL).and_then(|_| self.ensure_model()) {
+            return s;
+        }
+        self.load_point();
+        let me = self.is_model_exchange();
+        for (vr, seed) in knowns.iter().zip(dv_known) {
+            let j = self.real_inputs.iter().position(|i| i == vr);
+            match (j, self.slots.get(*vr as usize)) {
+                (Some(j), _) => {
+                    if let Some(d) = self.dual.u.get_mut(j) {
+                        d.eps += *seed;
+                    }
+                }
+                (None, Some(Slot::State(k))) if me => {
+                    if let Some(d) = self.dual.x.get_mut(*k) {
+                        d.eps += *seed;
+                    }
+                }
+                _ => {
+                    let msg = format!(
+                        "fmi2GetDirectionalDerivative: vKnown_ref {vr} is not a Real input{} (FMI 2.0 section 2.1.9)",
+                        if me { " or a continuous state" } else { "" }
+                    );
+                    return self.report(Status::Error, &msg);
+                }
+            }
+        }
+        self.eval_dual(Dual64::new(self.t, 0.0));
+        for (vr, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
+            let j = self.real_outputs.iter().position(|o| o == vr);
+            *out = match (j, self.slots.get(*vr as usize)) {
+                (Some(j), _) => self.dual.y.get(j).map_or(f64::NAN, |d| d.eps),
+                (None, Some(Slot::Derivative(k))) if me => {
+                    self.dual.dx.get(*k).map_or(f64::NAN, |d| d.eps)
+                }
+                _ => {
+                    let msg = format!(
+                        "fmi2GetDirectionalDerivative: vUnknown_ref {vr} is not a Real output{} (FMI 2.0 section 2.1.9)",
+                        if me { " or a state derivative" } else { "" }
+                    );
+                    return self.report(Status::Error, &msg);
+                }
+            };
+        }
+        Status::Ok
+    }
+
+    /// fmi2SetRealInputDerivatives (order 1): over the next steps the inputs follow
+    /// u(t) = u(t_k) + u'(t - t_k), until a new value is set.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Status {
+        for ((vr, order), v) in vrs.iter().zip(orders).zip(values) {
+            let Some(j) = self.real_inputs.iter().position(|i| i == vr) else {
+                let msg = format!(
+                    "fmi2SetRealInputDerivatives: value reference {vr} is not a Real input"
+                );
+                return self.report(Status::Error, &msg);
+            };
+            if *order != 1 {
+                let msg = format!(
+                    "fmi2SetRealInputDerivatives: order {order} for {}: only order 1 is supported \
+                     (inputs are interpolated linearly)",
+                    self.input_name(j)
+                );
+                return self.report(Status::Error, &msg);
+            }
+            if !v.is_finite() {
+                let msg = format!(
+                    "fmi2SetRealInputDerivatives: der({}) = {v} refused: it must be finite",
+                    self.input_name(j)
+                );
+                return self.report(Status::Discard, &msg);
+            }
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            if let Some(j) = self.real_inputs.iter().position(|i| i == vr)
+                && let Some(s) = self.input_slopes.get_mut(j)
+            {
+                *s = *v;
+            }
+        }
+        Status::Ok
+    }
+
+    fn input_name(&self, j: usize) -> String {
+        let vr = self.real_inputs.get(j).copied().unwrap_or(u32::MAX);
+        self.real_var
+            .get(vr as usize)
+            .and_then(|i| self.info.variables.get(*i))
+            .map_or(format!("#{vr}"), |v| v.name.clone())
+    }
+
+    /// fmi2GetRealOutputDerivatives (order 1): the exact time derivative of each output at
+    /// the communication point, along the model's own dynamics and the inputs' derivatives.
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Status {
+        const CALL: Call = Call::GetRealOutputDerivatives;
+        if let Err(s) = self
+            .require_exact(CALL)
+            .and_then(|_| self.refresh_derivatives())
+        {
+            return s;
+        }
+        if let Some(o) = orders.iter().find(|o| **o != 1) {
+            let msg = format!(
+                "fmi2GetRealOutputDerivatives: order {o}: modelDescription.xml declares maxOutputDerivativeOrder=\"1\""
+            );
+            return self.report(Status::Error, &msg);
+        }
+        self.load_point();
+        for (d, dxi) in self.dual.x.iter_mut().zip(&self.dx) {
+            d.eps = *dxi;
+        }
+        for (d, s) in self.dual.u.iter_mut().zip(&self.input_slopes) {
+            d.eps = *s;
+        }
+        self.eval_dual(Dual64::new(self.t, 1.0));
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let Some(j) = self.real_outputs.iter().position(|y| y == vr) else {
+                let msg = format!(
+                    "fmi2GetRealOutputDerivatives: value reference {vr} is not a Real output"
+                );
+                return self.report(Status::Error, &msg);
+            };
+            *o = self.dual.y.get(j).map_or(f64::NAN, |d| d.eps);
+            if !o.is_finite() {
+                let msg = format!(
+                    "fmi2GetRealOutputDerivatives: the derivative of output {vr} is not finite"
+                );
+                return self.report(Status::Discard, &msg);
+            }
+        }
+        Status::Ok
+    }
+}
