@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod conformance;
+pub mod derivatives;
 pub mod random;
 
 pub use conformance::Spec;

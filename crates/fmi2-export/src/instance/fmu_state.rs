@@ -51,6 +51,8 @@ pub struct FmuState {
     model_built: bool,
     values: Values,
     x: Vec<f64>,
+    /// The input derivatives for the next steps (fmi2SetRealInputDerivatives).
+    input_slopes: Vec<f64>,
     solver: ode::Memory,
 }
 
@@ -114,6 +116,7 @@ impl Instance {
             model_built: false,
             values: Values::default(),
             x: Vec::new(),
+            input_slopes: Vec::new(),
             solver: ode::Memory::default(),
         });
         self.snapshot_into(&mut s);
@@ -133,6 +136,7 @@ impl Instance {
         s.model_built = self.model.is_some() && !self.model_dirty;
         s.values.clone_from(&self.values);
         s.x.clone_from(&self.x);
+        s.input_slopes.clone_from(&self.input_slopes);
         s.solver = self.solver.memory();
     }
 
@@ -150,9 +154,17 @@ impl Instance {
                 s.fmu_type, self.fmu_type
             ));
         }
-        let dims =
-            |v: &Values, x: &[f64]| (v.real.len(), v.integer.len(), v.boolean.len(), x.len());
-        if dims(&s.values, &s.x) != dims(&self.values, &self.x) {
+        let dims = |v: &Values, x: &[f64], d: &[f64]| {
+            (
+                v.real.len(),
+                v.integer.len(),
+                v.boolean.len(),
+                x.len(),
+                d.len(),
+            )
+        };
+        if dims(&s.values, &s.x, &s.input_slopes) != dims(&self.values, &self.x, &self.input_slopes)
+        {
             return Some("the FMU state has other dimensions than this FMU".into());
         }
         None
@@ -185,6 +197,7 @@ impl Instance {
             && !(self.model.is_some() && !self.model_dirty && self.same_parameters(&s.values));
         self.values.clone_from(&s.values);
         self.x.clone_from(&s.x);
+        self.input_slopes.clone_from(&s.input_slopes);
         self.t = s.t;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
@@ -322,23 +335,22 @@ fn header_len(id: &str, guid: &str) -> usize {
 }
 
 fn payload_len(s: &FmuState) -> usize {
+    let counted = |n: usize, size: usize| 4 + n * size;
     4 + 8 * 5
         + 8 * 2
         + 8 * 3
-        + 4
-        + 8 * s.values.real.len()
-        + 4
-        + 4 * s.values.integer.len()
-        + 4
-        + s.values.boolean.len()
-        + 4
-        + 8 * s.x.len()
+        + counted(s.values.real.len(), 8)
+        + counted(s.values.integer.len(), 4)
+        + counted(s.values.boolean.len(), 1)
+        + counted(s.x.len(), 8)
+        + counted(s.input_slopes.len(), 8)
 }
 
 /// The payload, in this order: fmu type, FSM state, model built, stop time defined (u8
 /// each); t, start time, stop time, tolerance, last successful time; the integrator's
 /// proposed step and last error (f64); its accepted, rejected steps and evaluations (u64);
-/// then Reals, Integers, Booleans (u8) and continuous states, each a u32 count + values.
+/// then Reals, Integers, Booleans (u8), continuous states and input derivatives, each a
+/// u32 count + values.
 fn write_payload(w: &mut Writer<'_>, s: &FmuState) {
     w.bytes(&[
         type_code(s.fmu_type),
@@ -378,6 +390,8 @@ fn write_payload(w: &mut Writer<'_>, s: &FmuState) {
         .for_each(|v| w.bytes(&[u8::from(*v)]));
     w.u32(s.x.len() as u32);
     s.x.iter().for_each(|v| w.f64(*v));
+    w.u32(s.input_slopes.len() as u32);
+    s.input_slopes.iter().for_each(|v| w.f64(*v));
 }
 
 fn read_payload(r: &mut Reader<'_>, s: &mut FmuState) -> Option<()> {
@@ -434,6 +448,8 @@ fn read_payload(r: &mut Reader<'_>, s: &mut FmuState) -> Option<()> {
         .collect::<Option<_>>()?;
     let n = r.u32()? as usize;
     s.x = (0..n).map(|_| r.f64()).collect::<Option<_>>()?;
+    let n = r.u32()? as usize;
+    s.input_slopes = (0..n).map(|_| r.f64()).collect::<Option<_>>()?;
     Some(())
 }
 

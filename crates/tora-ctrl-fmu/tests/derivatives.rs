@@ -1,0 +1,144 @@
+//! The controller's exact derivatives through its C ABI (issue 13): directional
+//! derivatives against central differences at random points (Model Exchange: state
+//! derivatives and outputs with respect to states and inputs; Co-Simulation: outputs with
+//! respect to inputs), and du/dt against a central difference in time along the
+//! controller's own dynamics with ramping inputs.
+
+#![allow(clippy::unwrap_used)]
+
+use fmi2_export::Model;
+use fmi2_host::{Fmu, Instance, Kind, OK};
+use fmi2_testkit::derivatives::{
+    Lcg, Vrs, at_random_point, central_differences, jacobian, max_rel_diff,
+};
+use tora_ctrl::{CtrlFmu, E_P, F_D_HAT, N_FREQ, OMEGA, R, U, V_P, V_S, X, X_S, Y_P};
+
+fn load(tag: &str) -> Fmu {
+    let xml = fmi2_export::xml::model_description(&CtrlFmu::info()).unwrap();
+    fmi2_host::load_test_build("tora_ctrl", &xml, tag).unwrap()
+}
+
+#[test]
+fn the_dual_numbers_see_inputs_and_outputs_in_table_order() {
+    let info = CtrlFmu::info();
+    assert_eq!(info.real_inputs(), vec![X[0], X[1], X[2], X[3], R]);
+    let xs: Vec<u32> = (0..4).map(|k| X_S + k).collect();
+    assert_eq!(
+        info.real_outputs(),
+        [vec![U, F_D_HAT, E_P, Y_P], xs, vec![V_P, V_S]].concat()
+    );
+}
+
+#[test]
+fn directional_derivatives_match_central_differences_at_random_points() {
+    let fmu = load("fd");
+    let v = Vrs::of(&CtrlFmu::info());
+    let mut rng = Lcg(11);
+    let prepare = |i: &Instance<'_>| {
+        assert_eq!(i.set_integer(&[N_FREQ], &[2]), OK);
+        assert_eq!(i.set_real(&[OMEGA + 1], &[1.5]), OK);
+    };
+    // r within |r| < pi/2; the measured state anywhere reasonable.
+    let inputs = |j: usize| if j == 4 { (-1.2, 1.2) } else { (-1.0, 1.0) };
+    let mut worst: f64 = 0.0;
+    for _ in 0..10 {
+        let (i, mut x) = at_random_point(
+            &fmu,
+            Kind::ModelExchange,
+            &v,
+            &mut rng,
+            &prepare,
+            (-0.5, 0.5),
+            &inputs,
+        );
+        let knowns = [v.states.clone(), v.inputs.clone()].concat();
+        let unknowns = [v.derivatives.clone(), v.outputs.clone()].concat();
+        let ad = jacobian(&i, &unknowns, &knowns);
+        let fd = central_differences(&i, &v, &mut x, &unknowns, &knowns);
+        worst = worst.max(max_rel_diff(&ad, &fd));
+        let (c, _) = at_random_point(
+            &fmu,
+            Kind::CoSimulation,
+            &v,
+            &mut rng,
+            &prepare,
+            (0.0, 0.0),
+            &inputs,
+        );
+        let ad = jacobian(&c, &v.outputs, &v.inputs);
+        let fd = central_differences(&c, &v, &mut [], &v.outputs, &v.inputs);
+        worst = worst.max(max_rel_diff(&ad, &fd));
+    }
+    eprintln!("controller: max relative difference AD vs central differences: {worst:.2e}");
+    assert!(worst < 1e-6, "{worst:e}");
+}
+
+/// u at time t0 + dt after stepping from t0 with the inputs x(t) = x0 + x1 (t - t0).
+fn u_after(fmu: &Fmu, warm: &[u8], x0: [f64; 4], x1: [f64; 4], dt: f64) -> f64 {
+    let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
+    let mut s = std::ptr::null_mut();
+    assert_eq!(i.deserialize_state(warm, &mut s), OK);
+    assert_eq!(i.set_state(s), OK);
+    let t0 = 2.0;
+    let x = core::array::from_fn::<f64, 4, _>(|k| x0[k] + x1[k] * dt);
+    if dt != 0.0 {
+        assert_eq!(i.set_real(&X, &x0), OK);
+        // SAFETY: valid handle and arrays of 4.
+        let st = unsafe {
+            fmu.lib
+                .fmi2SetRealInputDerivatives(i.c, X.as_ptr(), 4, [1; 4].as_ptr(), x1.as_ptr())
+        };
+        assert_eq!(st, OK);
+        assert_eq!(i.do_step(t0, dt.abs()), OK);
+    }
+    assert_eq!(i.set_real(&X, &x), OK);
+    let u = i.real("u");
+    assert_eq!(i.free_state(&mut s), OK);
+    u
+}
+
+#[test]
+fn du_dt_follows_the_controller_state_and_the_input_derivatives() {
+    let fmu = load("dudt");
+    let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(Some(1e-12), None), OK);
+    // Warm up with some held input so that the controller state is not zero.
+    assert_eq!(i.set_real(&X, &[0.01, -0.02, 0.1, 0.05]), OK);
+    for k in 0..20 {
+        assert_eq!(i.do_step(f64::from(k) * 0.1, 0.1), OK);
+    }
+    let (x0, x1) = ([0.02, -0.01, 0.2, 0.03], [0.3, -0.2, 0.1, 0.4]);
+    assert_eq!(i.set_real(&X, &x0), OK);
+    // SAFETY: valid handle and arrays of 4 and 1.
+    let d = unsafe {
+        assert_eq!(
+            fmu.lib
+                .fmi2SetRealInputDerivatives(i.c, X.as_ptr(), 4, [1; 4].as_ptr(), x1.as_ptr()),
+            OK
+        );
+        let mut d = [0.0];
+        assert_eq!(
+            fmu.lib.fmi2GetRealOutputDerivatives(
+                i.c,
+                [U].as_ptr(),
+                1,
+                [1].as_ptr(),
+                d.as_mut_ptr()
+            ),
+            OK
+        );
+        d[0]
+    };
+    let mut st = std::ptr::null_mut();
+    assert_eq!(i.get_state(&mut st), OK);
+    let warm = i.serialize_state(st).unwrap();
+    // Forward differences at two step sizes, extrapolated (Richardson): O(h^2).
+    let u0 = u_after(&fmu, &warm, x0, x1, 0.0);
+    let (h1, h2) = (2e-4, 1e-4);
+    let f1 = (u_after(&fmu, &warm, x0, x1, h1) - u0) / h1;
+    let f2 = (u_after(&fmu, &warm, x0, x1, h2) - u0) / h2;
+    let fd = 2.0 * f2 - f1;
+    eprintln!("du/dt exact {d:.10}, finite differences in time {fd:.10}");
+    assert!((d - fd).abs() < 1e-6 * d.abs().max(1.0), "{d} vs {fd}");
+    assert_eq!(i.free_state(&mut st), OK);
+}

@@ -1,0 +1,253 @@
+//! The plant's exact derivatives through its C ABI (issue 13): directional derivatives
+//! against central differences at random points and against the analytic linearisation
+//! at the origin, linear in the seed; output derivatives equal to dx/dt; inputs
+//! interpolated with their derivatives against a closed-form-driven independent solution.
+
+#![allow(clippy::unwrap_used)]
+
+use fmi2_export::Model;
+use fmi2_host::{Fmu, Instance, Kind, OK};
+use fmi2_testkit::derivatives::{
+    Lcg, Vrs, at_random_point, central_differences, directional, jacobian, max_rel_diff,
+};
+use tora_plant::{AMP, EPS, F_D, F_EXT, PlantFmu, U, X, Y};
+
+fn load(tag: &str) -> Fmu {
+    let xml = fmi2_export::xml::model_description(&PlantFmu::info()).unwrap();
+    fmi2_host::load_test_build("tora_plant", &xml, tag).unwrap()
+}
+
+#[test]
+fn the_dual_numbers_see_inputs_and_outputs_in_table_order() {
+    let info = PlantFmu::info();
+    assert_eq!(info.real_inputs(), vec![U, F_EXT]);
+    assert_eq!(info.real_outputs(), vec![X[0], X[1], X[2], X[3], Y, F_D]);
+}
+
+#[test]
+fn directional_derivatives_match_central_differences_at_random_points() {
+    let fmu = load("fd");
+    let v = Vrs::of(&PlantFmu::info());
+    let mut rng = Lcg(7);
+    let prepare = |i: &Instance<'_>| {
+        assert_eq!(i.set_integer(&[tora_plant::N_FREQ], &[3]), OK);
+    };
+    let mut worst: f64 = 0.0;
+    for _ in 0..20 {
+        // Model Exchange: derivatives and outputs with respect to states and inputs.
+        let (i, mut x) = at_random_point(
+            &fmu,
+            Kind::ModelExchange,
+            &v,
+            &mut rng,
+            &prepare,
+            (-1.5, 1.5),
+            &|_| (-2.0, 2.0),
+        );
+        let knowns = [v.states.clone(), v.inputs.clone()].concat();
+        let unknowns = [v.derivatives.clone(), v.outputs.clone()].concat();
+        let ad = jacobian(&i, &unknowns, &knowns);
+        let fd = central_differences(&i, &v, &mut x, &unknowns, &knowns);
+        worst = worst.max(max_rel_diff(&ad, &fd));
+        // Linear in the seed: J (a s1 + b s2) = a J s1 + b J s2.
+        let s1: Vec<f64> = knowns.iter().map(|_| rng.uniform(-1.0, 1.0)).collect();
+        let s2: Vec<f64> = knowns.iter().map(|_| rng.uniform(-1.0, 1.0)).collect();
+        let mix: Vec<f64> = s1.iter().zip(&s2).map(|(a, b)| 2.0 * a - 3.0 * b).collect();
+        let (j1, j2, jm) = (
+            directional(&i, &unknowns, &knowns, &s1),
+            directional(&i, &unknowns, &knowns, &s2),
+            directional(&i, &unknowns, &knowns, &mix),
+        );
+        for k in 0..unknowns.len() {
+            let want = 2.0 * j1[k] - 3.0 * j2[k];
+            assert!(
+                (jm[k] - want).abs() <= 1e-12 * want.abs().max(1.0),
+                "{k}: {} vs {want}",
+                jm[k]
+            );
+        }
+        // Co-Simulation: outputs with respect to inputs (F_d feeds through F_ext).
+        let (c, _) = at_random_point(
+            &fmu,
+            Kind::CoSimulation,
+            &v,
+            &mut rng,
+            &prepare,
+            (0.0, 0.0),
+            &|_| (-2.0, 2.0),
+        );
+        let ad = jacobian(&c, &v.outputs, &v.inputs);
+        let fd = central_differences(&c, &v, &mut [], &v.outputs, &v.inputs);
+        worst = worst.max(max_rel_diff(&ad, &fd));
+        assert_eq!(ad[5], vec![0.0, 1.0], "dF_d/d(u, F_ext)");
+    }
+    eprintln!("plant: max relative difference AD vs central differences: {worst:.2e}");
+    assert!(worst < 1e-6, "{worst:e}");
+}
+
+#[test]
+fn the_jacobian_at_the_origin_is_the_analytic_linearisation() {
+    let fmu = load("origin");
+    let i = fmu
+        .instantiate("plant", Kind::ModelExchange, false)
+        .unwrap();
+    let eps = 0.3;
+    assert_eq!(i.set_real(&[EPS, AMP], &[eps, 0.0]), OK);
+    assert_eq!(i.init(None, None), OK);
+    let v = Vrs::of(&PlantFmu::info());
+    // SAFETY: valid handle.
+    unsafe { assert_eq!(fmu.lib.fmi2EnterContinuousTimeMode(i.c), OK) };
+    let der_x = &v.derivatives[..4];
+    let a = jacobian(&i, der_x, &v.states[..4]);
+    let b = jacobian(&i, der_x, &v.inputs);
+    let g0 = eps / (1.0 - eps * eps);
+    let a_want = [
+        [0.0, 1.0, 0.0, 0.0],
+        [-1.0, 0.0, eps, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+        [0.0, 0.0, 0.0, 0.0],
+    ];
+    let b_want = [[0.0, 0.0], [0.0, 1.0], [0.0, 0.0], [1.0, -g0]];
+    for r in 0..4 {
+        for c in 0..4 {
+            assert!(
+                (a[r][c] - a_want[r][c]).abs() < 1e-15,
+                "A[{r}][{c}] = {}",
+                a[r][c]
+            );
+        }
+        for c in 0..2 {
+            assert!(
+                (b[r][c] - b_want[r][c]).abs() < 1e-15,
+                "B[{r}][{c}] = {}",
+                b[r][c]
+            );
+        }
+    }
+    // The disturbance enters like F_ext: through the bias state and each frequency's first state.
+    let e = jacobian(&i, der_x, &v.states[4..7]);
+    assert_eq!([e[1][0], e[1][1], e[1][2]], [1.0, 1.0, 0.0]);
+    assert!((e[3][0] + g0).abs() < 1e-15 && (e[3][1] + g0).abs() < 1e-15);
+}
+
+#[test]
+fn output_derivatives_are_the_state_derivatives_and_the_disturbance_rate() {
+    let fmu = load("outder");
+    let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.set_real(&[U], &[0.3]), OK);
+    for k in 0..50 {
+        assert_eq!(i.do_step(f64::from(k) * 0.1, 0.1), OK);
+    }
+    let t: f64 = 5.0;
+    let outs = [X[0], X[1], X[2], X[3], Y, F_D];
+    let mut d = [0.0; 6];
+    // SAFETY: valid handle and arrays of 6.
+    let s = unsafe {
+        fmu.lib
+            .fmi2GetRealOutputDerivatives(i.c, outs.as_ptr(), 6, [1; 6].as_ptr(), d.as_mut_ptr())
+    };
+    assert_eq!(s, OK);
+    let mut x = [0.0; 4];
+    assert_eq!(i.get_real(&X, &mut x), OK);
+    // Written from the equations: x1' = x2, x2' = -x1 + eps sin x3 + F_d, x3' = x4,
+    // x4' = u - gamma(x3) F_d, F_d = 0.02 sin 2t, F_d' = 0.04 cos 2t.
+    let (eps, fd): (f64, f64) = (0.2, 0.02 * (2.0 * t).sin());
+    let c3 = x[2].cos();
+    let want = [
+        x[1],
+        -x[0] + eps * x[2].sin() + fd,
+        x[3],
+        0.3 - eps * c3 / (1.0 - eps * eps * c3 * c3) * fd,
+        x[3],
+        0.04 * (2.0 * t).cos(),
+    ];
+    for k in 0..6 {
+        assert!(
+            (d[k] - want[k]).abs() < 1e-12,
+            "output {k}: {} vs {}",
+            d[k],
+            want[k]
+        );
+    }
+}
+
+/// RK4 of the plant with u(t) = u0 + u1 t and F_d = 0.02 sin 2t, from the equations.
+fn reference(u0: f64, u1: f64, t_end: f64) -> [f64; 4] {
+    let eps: f64 = 0.2;
+    let f = |t: f64, x: &[f64; 4]| {
+        let fd = 0.02 * (2.0 * t).sin();
+        let c = x[2].cos();
+        [
+            x[1],
+            -x[0] + eps * x[2].sin() + fd,
+            x[3],
+            u0 + u1 * t - eps * c / (1.0 - eps * eps * c * c) * fd,
+        ]
+    };
+    let (n, mut x) = (20_000usize, [0.0; 4]);
+    let dt = t_end / n as f64;
+    for k in 0..n {
+        let t = k as f64 * dt;
+        let k1 = f(t, &x);
+        let k2 = f(
+            t + dt / 2.0,
+            &core::array::from_fn(|j| x[j] + dt / 2.0 * k1[j]),
+        );
+        let k3 = f(
+            t + dt / 2.0,
+            &core::array::from_fn(|j| x[j] + dt / 2.0 * k2[j]),
+        );
+        let k4 = f(t + dt, &core::array::from_fn(|j| x[j] + dt * k3[j]));
+        for j in 0..4 {
+            x[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+    }
+    x
+}
+
+#[test]
+fn an_input_with_its_derivative_is_interpolated_over_the_step() {
+    let fmu = load("interp");
+    let (u0, u1, h) = (0.1, 0.05, 0.5);
+    let want = reference(u0, u1, 10.0);
+    let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(Some(1e-11), None), OK);
+    for k in 0..20 {
+        let t = f64::from(k) * h;
+        assert_eq!(i.set_real(&[U], &[u0 + u1 * t]), OK);
+        // SAFETY: valid handle and arrays of 1.
+        let s = unsafe {
+            fmu.lib
+                .fmi2SetRealInputDerivatives(i.c, [U].as_ptr(), 1, [1].as_ptr(), [u1].as_ptr())
+        };
+        assert_eq!(s, OK);
+        assert_eq!(i.do_step(t, h), OK);
+    }
+    let mut x = [0.0; 4];
+    assert_eq!(i.get_real(&X, &mut x), OK);
+    let err = (0..4).map(|j| (x[j] - want[j]).abs()).fold(0.0, f64::max);
+    eprintln!("ramp input interpolated over steps of 0.5: max |x - x_ref| = {err:.2e}");
+    assert!(err < 1e-8, "{x:?} vs {want:?}");
+    // Held (no derivative): the same run is off by the ramp's zero-order hold.
+    let j = fmu.instantiate("held", Kind::CoSimulation, false).unwrap();
+    assert_eq!(j.init(Some(1e-11), None), OK);
+    for k in 0..20 {
+        let t = f64::from(k) * h;
+        assert_eq!(j.set_real(&[U], &[u0 + u1 * t]), OK);
+        assert_eq!(j.do_step(t, h), OK);
+    }
+    assert_eq!(j.get_real(&X, &mut x), OK);
+    assert!(
+        (x[2] - want[2]).abs() > 1e-3,
+        "held input should differ: {}",
+        x[2] - want[2]
+    );
+    // Only order 1, only inputs.
+    // SAFETY: valid handle and arrays of 1.
+    let s = unsafe {
+        fmu.lib
+            .fmi2SetRealInputDerivatives(j.c, [U].as_ptr(), 1, [2].as_ptr(), [1.0].as_ptr())
+    };
+    assert_eq!(s, fmi2_host::ERROR);
+}
