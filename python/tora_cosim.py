@@ -156,11 +156,17 @@ def run_loop(
     out_csv: str | None = None,
     progress: bool = False,
     record_every: int = 1,
+    derivatives: bool = False,
 ) -> dict:
     """Co-simulate plant and controller; returns {name: numpy array} of every signal.
 
     r_steps: [(t, r), ...] reference changes applied at the first communication point >= t.
+    derivatives: pass first-order derivatives both ways (fmi2GetRealOutputDerivatives ->
+    fmi2SetRealInputDerivatives), so that each FMU interpolates its inputs linearly over a
+    step instead of holding them (Gauss-Seidel only).
     """
+    if derivatives and order != "gauss-seidel":
+        raise ValueError("derivatives are passed in the Gauss-Seidel order only")
     if order not in ("gauss-seidel", "jacobi"):
         raise ValueError(f"order must be 'gauss-seidel' or 'jacobi', not {order!r}")
     plant = Slave("plant", plant_fmu).open()
@@ -180,6 +186,7 @@ def run_loop(
 
         p_out, c_out = plant.refs(PLANT_OUT), ctrl.refs(CTRL_OUT)
         c_in, p_u, c_r = ctrl.refs(CONNECT), plant.refs(["u"]), ctrl.refs(["r"])
+        p_x, c_u, ones4 = plant.refs(CONNECT), ctrl.refs(["u"]), [1, 1, 1, 1]
         n = int(round(stop / step))
         if abs(n * step - stop) > 1e-9 * max(1.0, stop):
             raise ValueError(f"stop {stop} is not a multiple of step {step}")
@@ -195,12 +202,18 @@ def run_loop(
             if order == "gauss-seidel":
                 y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
                 ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, y[:4])
+                if derivatives:
+                    dx = plant.call("fmi2GetRealOutputDerivatives", plant.fmu.getRealOutputDerivatives, p_x, ones4)
+                    ctrl.call("fmi2SetRealInputDerivatives", ctrl.fmu.setRealInputDerivatives, c_in, ones4, dx)
                 c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
             else:
                 y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
                 c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
                 ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, y[:4])
             plant.call("fmi2SetReal", plant.fmu.setReal, p_u, [c[0]])
+            if derivatives:
+                du = ctrl.call("fmi2GetRealOutputDerivatives", ctrl.fmu.getRealOutputDerivatives, c_u, [1])
+                plant.call("fmi2SetRealInputDerivatives", plant.fmu.setRealInputDerivatives, p_u, [1], du)
             if k % record_every == 0:
                 rows.append([t, r, *y, *c])
             if k == n:
@@ -237,11 +250,14 @@ def main(argv=None):
     ap.add_argument("--tolerance", type=float, default=None)
     ap.add_argument("--r", type=float, default=None, help="reference (default 0.5)")
     ap.add_argument("--out", default=None, help="CSV of every input and output")
+    ap.add_argument("--derivatives", action="store_true",
+                    help="pass first-order output derivatives to the inputs (inputs interpolated over a step)")
     a = ap.parse_args(argv)
     pp, cp = paper_case(a.case)
     r_steps = [(0.0, a.r)] if a.r is not None else None
     try:
-        res = run_loop(a.plant, a.ctrl, a.stop, a.step, pp, cp, r_steps, a.order, a.tolerance, a.out, progress=True)
+        res = run_loop(a.plant, a.ctrl, a.stop, a.step, pp, cp, r_steps, a.order, a.tolerance, a.out, progress=True,
+                       derivatives=a.derivatives)
     except CosimError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1

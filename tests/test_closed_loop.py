@@ -1,10 +1,14 @@
 """The paper's closed loop, co-simulated through fmpy on the built FMUs."""
 
+import subprocess
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 import tora_cosim as tc
 
+ROOT = Path(__file__).resolve().parent.parent
 STATES = ["x1", "x2", "x3", "x4"]
 
 
@@ -66,3 +70,28 @@ def test_master_writes_a_csv_of_every_signal(fmus, tmp_path):
     lines = out.read_text().splitlines()
     assert lines[0].split(",") == ["time", "r", *tc.PLANT_OUT, *tc.CTRL_OUT]
     assert len(lines) == 12
+
+
+def test_derivatives_both_ways_cut_the_cosim_error_to_second_order(fmus, mono, tmp_path):
+    # Issue 13: with first-order derivatives passed both ways (each FMU interpolates its
+    # inputs over a step), the co-simulation error in y against the monolithic loop drops
+    # from first to second order in h.
+    errs = {}
+    for h in (0.05, 0.025, 0.01):
+        m = mono(1, 30.0, h)
+        for d in (False, True):
+            r = tc.run_loop(fmus["plant"], fmus["ctrl"], 30.0, h, derivatives=d)
+            errs[(h, d)] = np.max(np.abs(r["y"] - m["x3"]))
+    for h in (0.05, 0.025, 0.01):
+        print(f"h = {h}: max |y - y_mono| held {errs[(h, False)]:.3e}, interpolated {errs[(h, True)]:.3e}")
+    gain = errs[(0.01, False)] / errs[(0.01, True)]
+    order = np.log2(errs[(0.05, True)] / errs[(0.025, True)])
+    assert gain >= 20, f"gain {gain:.1f}"
+    assert order >= 1.7, f"observed order {order:.2f}"
+    # The native runner's option runs the same scheme: the same numbers.
+    exe = ROOT / "target" / "release" / "tora-cosim"
+    out = tmp_path / "native.csv"
+    subprocess.run([str(exe), "--plant", fmus["plant"], "--ctrl", fmus["ctrl"], "--stop", "30", "--step", "0.01",
+                    "--derivatives", "--out", str(out)], check=True, capture_output=True)
+    native = np.genfromtxt(out, delimiter=",", names=True)
+    assert abs(np.max(np.abs(native["x3"] - mono(1, 30.0, 0.01)["x3"])) - errs[(0.01, True)]) < 1e-12

@@ -429,6 +429,34 @@ impl Instance<'_> {
         // SAFETY: valid handle.
         unsafe { self.l().fmi2Reset(self.c) }
     }
+    /// fmi2GetRealOutputDerivatives of order 1 (at most 8 outputs at once).
+    pub fn get_output_derivatives(&self, vr: &[u32], out: &mut [f64]) -> u32 {
+        assert!(vr.len() == out.len() && vr.len() <= 8);
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.l().fmi2GetRealOutputDerivatives(
+                self.c,
+                vr.as_ptr(),
+                vr.len(),
+                [1; 8].as_ptr(),
+                out.as_mut_ptr(),
+            )
+        }
+    }
+    /// fmi2SetRealInputDerivatives of order 1 (at most 8 inputs at once).
+    pub fn set_input_derivatives(&self, vr: &[u32], v: &[f64]) -> u32 {
+        assert!(vr.len() == v.len() && vr.len() <= 8);
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.l().fmi2SetRealInputDerivatives(
+                self.c,
+                vr.as_ptr(),
+                vr.len(),
+                [1; 8].as_ptr(),
+                v.as_ptr(),
+            )
+        }
+    }
     /// fmi2GetFMUstate into `state` (NULL: a new state object).
     pub fn get_state(&self, state: &mut sys::fmi2FMUstate) -> u32 {
         // SAFETY: valid handle and pointer to the handle variable.

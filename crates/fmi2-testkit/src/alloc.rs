@@ -52,6 +52,8 @@ pub struct Exports {
     pub get_state: fmi_sys::fmi2::fmi2GetFMUstateTYPE,
     pub set_state: fmi_sys::fmi2::fmi2SetFMUstateTYPE,
     pub free_state: fmi_sys::fmi2::fmi2FreeFMUstateTYPE,
+    pub set_input_derivatives: fmi_sys::fmi2::fmi2SetRealInputDerivativesTYPE,
+    pub get_output_derivatives: fmi_sys::fmi2::fmi2GetRealOutputDerivativesTYPE,
 }
 
 /// Drive an FMU through its exported functions: initialize, 100 warm-up steps, then count
@@ -112,6 +114,10 @@ pub fn per_step_allocations(
         assert_eq!(enter(c), 0);
         assert_eq!(exit(c), 0);
         let clock = Cell::new(0.0);
+        // With `interp`, each step also passes input derivatives (interpolated inputs).
+        let interp = Cell::new(false);
+        let orders = vec![1; inputs.len().max(outputs.len())];
+        let slopes = vec![0.01; inputs.len()];
         let mut step = |k: u32| {
             let t = clock.get();
             input(t, &mut u);
@@ -120,6 +126,18 @@ pub fn per_step_allocations(
                 0,
                 "step {k}"
             );
+            if interp.get()
+                && let Some(set_der) = f.set_input_derivatives
+            {
+                let s = set_der(
+                    c,
+                    inputs.as_ptr(),
+                    inputs.len(),
+                    orders.as_ptr(),
+                    slopes.as_ptr(),
+                );
+                assert_eq!(s, 0, "fmi2SetRealInputDerivatives");
+            }
             assert_eq!(do_step(c, t, h, 1), 0, "step {k}");
             clock.set(t + h);
             assert_eq!(
@@ -162,6 +180,25 @@ pub fn per_step_allocations(
             assert_eq!(free_state(c, &mut st), 0);
             assert!(st.is_null());
         }
+        // Interpolated inputs and output derivatives (issue 13): still nothing allocated.
+        if let Some(get_der) = f.get_output_derivatives {
+            interp.set(true);
+            let mut dy = vec![0.0; outputs.len()];
+            let (a3, f3, ()) = count(|| {
+                for k in 0..1000 {
+                    step(k);
+                    let s = get_der(
+                        c,
+                        outputs.as_ptr(),
+                        outputs.len(),
+                        orders.as_ptr(),
+                        dy.as_mut_ptr(),
+                    );
+                    assert_eq!(s, 0, "fmi2GetRealOutputDerivatives");
+                }
+            });
+            assert_eq!((a3, f3), (0, 0), "steps with interpolated inputs allocated");
+        }
         free(c);
         (allocs, frees)
     }
@@ -183,6 +220,8 @@ macro_rules! linked_exports {
             get_state: Some(fmi2_export::exports::fmi2GetFMUstate),
             set_state: Some(fmi2_export::exports::fmi2SetFMUstate),
             free_state: Some(fmi2_export::exports::fmi2FreeFMUstate),
+            set_input_derivatives: Some(fmi2_export::exports::fmi2SetRealInputDerivatives),
+            get_output_derivatives: Some(fmi2_export::exports::fmi2GetRealOutputDerivatives),
         }
     };
 }

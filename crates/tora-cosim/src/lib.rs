@@ -62,6 +62,13 @@ pub struct Loop<'a> {
     c_u: [u32; 1],
     p_u: [u32; 1],
     jacobi: bool,
+    /// Pass first-order derivatives both ways (Gauss-Seidel): plant dx/dt to the
+    /// controller's inputs, the controller's du/dt to the plant's u, so that each FMU
+    /// interpolates its inputs over a step instead of holding them.
+    pub derivatives: bool,
+    /// The last exchanged derivatives.
+    pub dx: [f64; 4],
+    pub du: [f64; 1],
     /// The current communication point.
     pub t: f64,
     /// The last exchanged plant outputs x1..x4 and control u.
@@ -118,6 +125,9 @@ impl<'a> Loop<'a> {
             c_u,
             p_u,
             jacobi,
+            derivatives: false,
+            dx: [0.0; 4],
+            du: [0.0],
             t: 0.0,
             x: [0.0; 4],
             u: [0.0],
@@ -134,9 +144,25 @@ impl<'a> Loop<'a> {
             check(c, "fmi2SetReal", c.set_real(&self.c_in, &self.x))?;
         } else {
             check(c, "fmi2SetReal", c.set_real(&self.c_in, &self.x))?;
+            if self.derivatives {
+                let s = p.get_output_derivatives(&self.p_out, &mut self.dx);
+                check(p, "fmi2GetRealOutputDerivatives", s)?;
+                let s = c.set_input_derivatives(&self.c_in, &self.dx);
+                check(c, "fmi2SetRealInputDerivatives", s)?;
+            }
             check(c, "fmi2GetReal", c.get_real(&self.c_u, &mut self.u))?;
         }
-        check(p, "fmi2SetReal", p.set_real(&self.p_u, &self.u))
+        check(p, "fmi2SetReal", p.set_real(&self.p_u, &self.u))?;
+        if self.derivatives && !self.jacobi {
+            let s = c.get_output_derivatives(&self.c_u, &mut self.du);
+            check(c, "fmi2GetRealOutputDerivatives", s)?;
+            check(
+                p,
+                "fmi2SetRealInputDerivatives",
+                p.set_input_derivatives(&self.p_u, &self.du),
+            )?;
+        }
+        Ok(())
     }
 
     /// Step both FMUs from the current communication point over `h`.

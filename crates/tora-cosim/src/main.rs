@@ -9,6 +9,7 @@
 //! usage: tora-cosim [--plant dist/tora_plant.fmu] [--ctrl dist/tora_ctrl.fmu] [--stop 300]
 //!        [--step 0.01] [--tol T] [--order gauss-seidel|jacobi] [--out loop.csv]
 //!        [--set plant.NAME=V]... [--set ctrl.NAME=V]... [--case 1|2] [--workdir DIR]
+//!        [--derivatives]   (pass first-order derivatives both ways: inputs interpolated)
 
 use fmi2_host::Fmu;
 use std::io::Write;
@@ -22,6 +23,7 @@ struct Args {
     step: f64,
     tol: Option<f64>,
     jacobi: bool,
+    derivatives: bool,
     out: Option<String>,
     sets: Vec<(String, String, String)>,
     /// Unpack here and keep the files (for profilers); default: a temporary directory.
@@ -36,6 +38,7 @@ fn parse() -> Result<Args, String> {
         step: 0.01,
         tol: None,
         jacobi: false,
+        derivatives: false,
         out: None,
         sets: Vec::new(),
         workdir: None,
@@ -55,6 +58,7 @@ fn parse() -> Result<Args, String> {
             "--tol" => a.tol = Some(num(v()?)?),
             "--out" => a.out = Some(v()?),
             "--workdir" => a.workdir = Some(v()?),
+            "--derivatives" => a.derivatives = true,
             "--order" => {
                 a.jacobi = match v()?.as_str() {
                     "jacobi" => true,
@@ -126,7 +130,11 @@ fn run() -> Result<(), String> {
     };
     let plant = Fmu::unpack(a.plant.as_ref(), &tmp.join("plant"))?;
     let ctrl = Fmu::unpack(a.ctrl.as_ref(), &tmp.join("ctrl"))?;
+    if a.derivatives && a.jacobi {
+        return Err("--derivatives passes derivatives in the Gauss-Seidel order only".into());
+    }
     let mut lp = Loop::new(&plant, &ctrl, &a.sets, a.tol, Some(a.stop), a.jacobi)?;
+    lp.derivatives = a.derivatives;
     let mut out = match &a.out {
         Some(path) => {
             let mut f = std::io::BufWriter::new(
