@@ -122,6 +122,9 @@ pub struct Description {
     /// (name, valueReference, type, causality)
     pub variables: Vec<(String, u32, String, String)>,
     pub n_states: usize,
+    /// The continuous states as (state value reference, derivative value reference), in
+    /// the order of the state vector (the derivatives' order in the table).
+    pub states: Vec<(u32, u32)>,
 }
 
 impl Description {
@@ -164,9 +167,13 @@ impl Description {
                         t @ ("Real" | "Integer" | "Boolean" | "String" | "Enumeration") => {
                             if let Some((n, vr, c)) = current.take() {
                                 d.variables.push((n, vr, t.to_string(), c));
-                            }
-                            if attr("derivative").is_some() {
-                                d.n_states += 1;
+                                if let Some(of) =
+                                    attr("derivative").and_then(|v| v.parse::<usize>().ok())
+                                {
+                                    d.n_states += 1;
+                                    // 1-based index of the state variable; resolved below.
+                                    d.states.push((of as u32, vr));
+                                }
                             }
                         }
                         _ => {}
@@ -174,6 +181,12 @@ impl Description {
                 }
                 _ => {}
             }
+        }
+        for (state, _) in d.states.iter_mut() {
+            *state = (*state as usize)
+                .checked_sub(1)
+                .and_then(|i| d.variables.get(i))
+                .map_or(u32::MAX, |v| v.1);
         }
         Ok(d)
     }

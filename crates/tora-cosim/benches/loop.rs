@@ -46,6 +46,24 @@ fn main() {
                 BatchSize::LargeInput,
             )
         });
+        g.bench_function("cosim_fmus_derivatives", |b| {
+            b.iter_batched(
+                || {
+                    let mut lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
+                    lp.derivatives = true;
+                    lp
+                },
+                |mut lp| {
+                    for k in 0..n {
+                        lp.t = k as f64 * H;
+                        lp.exchange().unwrap();
+                        lp.step(H).unwrap();
+                    }
+                    lp.x[2]
+                },
+                BatchSize::LargeInput,
+            )
+        });
         g.bench_function("monolithic", |b| {
             b.iter_batched(
                 || {
@@ -109,7 +127,46 @@ fn main() {
         }
         g.finish();
     }
+    {
+        // One fmi2GetDirectionalDerivative of every output with respect to every input
+        // (one dual-number evaluation of the model), mid-run.
+        let mut g = c.benchmark_group("directional_derivative");
+        let lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
+        for (name, fmu, i) in [("plant", &plant, &lp.plant), ("ctrl", &ctrl, &lp.ctrl)] {
+            let ins: Vec<u32> = names(fmu, "input");
+            let outs: Vec<u32> = names(fmu, "output");
+            let seed = vec![1.0; ins.len()];
+            let mut out = vec![0.0; outs.len()];
+            g.bench_function(name, |b| {
+                b.iter(|| {
+                    // SAFETY: valid handle and arrays of the given lengths.
+                    let s = unsafe {
+                        fmu.lib.fmi2GetDirectionalDerivative(
+                            i.c,
+                            outs.as_ptr(),
+                            outs.len(),
+                            ins.as_ptr(),
+                            ins.len(),
+                            seed.as_ptr(),
+                            out.as_mut_ptr(),
+                        )
+                    };
+                    assert_eq!(s, OK);
+                    out[0]
+                })
+            });
+        }
+        g.finish();
+    }
     c.final_summary();
+    fmi2_testkit::bench::report_ratio("closed_loop_10s", "cosim_fmus_derivatives", "cosim_fmus");
+    for f in ["plant", "ctrl"] {
+        if let Some(ns) = fmi2_testkit::bench::mean_ns("directional_derivative", f) {
+            println!(
+                "RATIO directional_derivative: {f}, all outputs along one input direction = {ns:.0} ns"
+            );
+        }
+    }
     for f in ["plant_get", "plant_set", "ctrl_get", "ctrl_set"] {
         if let Some(ns) = fmi2_testkit::bench::mean_ns("fmu_state", f) {
             println!("RATIO fmu_state: {f} = {ns:.0} ns");
@@ -122,6 +179,16 @@ fn main() {
         );
     }
     let _ = std::fs::remove_dir_all(&tmp);
+}
+
+/// The value references of the Real variables of a causality.
+fn names(f: &Fmu, causality: &str) -> Vec<u32> {
+    f.desc
+        .variables
+        .iter()
+        .filter(|v| v.2 == "Real" && v.3 == causality)
+        .map(|v| v.1)
+        .collect()
 }
 
 fn fmi2_host_vr(f: &Fmu, name: &str) -> u32 {

@@ -1,6 +1,8 @@
 //! The closed loop of the plant and controller FMUs, as an importer runs it: the library
 //! behind the `tora-cosim` runner and its benchmarks.
 
+pub mod linearize;
+
 use fmi2_host::{Fmu, Instance, Kind, WARNING};
 
 /// Plant outputs connected to the controller inputs of the same names.

@@ -1,0 +1,193 @@
+//! tora-linearize: the A, B, C, D matrices of the plant FMU, of the controller FMU and of
+//! their closed loop, from the FMUs' exact directional derivatives (Model Exchange, C ABI),
+//! at the undisturbed equilibrium for r (reached by co-simulating the loop with the
+//! disturbance off), and the closed loop's eigenvalues.
+//!
+//! usage: tora-linearize [--plant dist/tora_plant.fmu] [--ctrl dist/tora_ctrl.fmu]
+//!        [--r 0.5] [--case 1|2] [--settle 3000] [--out results/linearization]
+//! writes <out>.json (everything) and <out>_{plant,ctrl,loop}_A.csv ... ; prints the
+//! closed-loop eigenvalues, slowest first.
+
+use fmi2_host::Fmu;
+use nalgebra::DMatrix;
+use std::fmt::Write as _;
+use tora_cosim::linearize::{Abcd, abcd, close_loop, settle};
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("tora-linearize: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn json_matrix(m: &DMatrix<f64>) -> String {
+    let rows: Vec<String> = (0..m.nrows())
+        .map(|r| {
+            let v: Vec<String> = (0..m.ncols()).map(|c| format!("{:e}", m[(r, c)])).collect();
+            format!("[{}]", v.join(","))
+        })
+        .collect();
+    format!("[{}]", rows.join(","))
+}
+
+fn json_names(v: &[String]) -> String {
+    let q: Vec<String> = v.iter().map(|s| format!("{s:?}")).collect();
+    format!("[{}]", q.join(","))
+}
+
+fn csv(path: &str, m: &DMatrix<f64>) -> Result<(), String> {
+    let mut s = String::new();
+    for r in 0..m.nrows() {
+        let v: Vec<String> = (0..m.ncols()).map(|c| format!("{:e}", m[(r, c)])).collect();
+        let _ = writeln!(s, "{}", v.join(","));
+    }
+    std::fs::write(path, s).map_err(|e| format!("{path}: {e}"))
+}
+
+fn lin_json(l: &Abcd) -> String {
+    format!(
+        "{{\"states\":{},\"inputs\":{},\"outputs\":{},\"A\":{},\"B\":{},\"C\":{},\"D\":{}}}",
+        json_names(&l.states),
+        json_names(&l.inputs),
+        json_names(&l.outputs),
+        json_matrix(&l.a),
+        json_matrix(&l.b),
+        json_matrix(&l.c),
+        json_matrix(&l.d)
+    )
+}
+
+fn run() -> Result<(), String> {
+    let mut plant_path = "dist/tora_plant.fmu".to_string();
+    let mut ctrl_path = "dist/tora_ctrl.fmu".to_string();
+    let (mut r, mut case, mut t_settle, mut out) =
+        (0.5, 1, 3000.0, "results/linearization".to_string());
+    let mut it = std::env::args().skip(1);
+    while let Some(k) = it.next() {
+        let mut v = || it.next().ok_or(format!("{k} needs a value"));
+        match k.as_str() {
+            "--plant" => plant_path = v()?,
+            "--ctrl" => ctrl_path = v()?,
+            "--r" => r = v()?.parse().map_err(|_| "--r: not a number")?,
+            "--case" => case = v()?.parse().map_err(|_| "--case: 1 or 2")?,
+            "--settle" => t_settle = v()?.parse().map_err(|_| "--settle: not a number")?,
+            "--out" => out = v()?,
+            o => return Err(format!("unknown option {o} (see the usage in the source)")),
+        }
+    }
+    let tmp = std::env::temp_dir().join(format!("tora-linearize-{}", std::process::id()));
+    let plant = Fmu::unpack(std::path::Path::new(&plant_path), &tmp.join("p"))?;
+    let ctrl = Fmu::unpack(std::path::Path::new(&ctrl_path), &tmp.join("c"))?;
+    // The paper's case (internal model), the reference, and no disturbance.
+    let mut p_sets: Vec<(String, String)> = vec![("bias".into(), "0".into())];
+    for k in 1..=8 {
+        p_sets.push((format!("amp[{k}]"), "0".into()));
+    }
+    let mut c_sets: Vec<(String, String)> = Vec::new();
+    match case {
+        1 => {}
+        2 => {
+            p_sets.extend([
+                ("n_freq".into(), "2".into()),
+                ("omega[2]".into(), "1.5".into()),
+            ]);
+            c_sets.extend([
+                ("n_freq".into(), "2".into()),
+                ("omega[2]".into(), "1.5".into()),
+            ]);
+        }
+        c => return Err(format!("--case {c}: the paper has cases 1 and 2")),
+    }
+    c_sets.push(("r".into(), r.to_string()));
+    let loop_sets: Vec<(String, String, String)> = p_sets
+        .iter()
+        .map(|(n, v)| ("plant".to_string(), n.clone(), v.clone()))
+        .chain(
+            c_sets
+                .iter()
+                .map(|(n, v)| ("ctrl".to_string(), n.clone(), v.clone())),
+        )
+        .collect();
+    let (xp, xc) = settle(&plant, &ctrl, &loop_sets, t_settle, 0.05)?;
+    let xin: Vec<(u32, f64)> = tora_cosim::CONNECT
+        .iter()
+        .zip(&xp)
+        .map(|(n, v)| Ok((tora_cosim::vr(&ctrl, n)?, *v)))
+        .collect::<Result<_, String>>()?;
+    let lc = abcd(&ctrl, &c_sets, &xc, &xin)?;
+    // The control at the point, for the plant's linearisation there.
+    let u_eq = {
+        let i = ctrl
+            .instantiate("u", fmi2_host::Kind::ModelExchange, false)
+            .map_err(|e| e.0)?;
+        tora_cosim::check(&i, "setup", i.setup(None, 0.0, None))?;
+        for (n, v) in &c_sets {
+            tora_cosim::set_by_name(&ctrl, &i, n, v)?;
+        }
+        tora_cosim::check(&i, "init", i.enter_init().max(i.exit_init()))?;
+        // SAFETY: valid handle and an array of the FMU's number of states.
+        unsafe {
+            let _ = ctrl.lib.fmi2EnterContinuousTimeMode(i.c);
+            let s = ctrl.lib.fmi2SetContinuousStates(i.c, xc.as_ptr(), xc.len());
+            tora_cosim::check(&i, "fmi2SetContinuousStates", s)?;
+        }
+        for (vr, v) in &xin {
+            tora_cosim::check(&i, "fmi2SetReal", i.set_real(&[*vr], &[*v]))?;
+        }
+        i.real("u")
+    };
+    let lp = abcd(
+        &plant,
+        &p_sets,
+        &xp,
+        &[(tora_cosim::vr(&plant, "u")?, u_eq)],
+    )?;
+    let cl = close_loop(&lp, &lc)?;
+    if let Some(dir) = std::path::Path::new(&out).parent() {
+        std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    }
+    for (tag, l) in [("plant", &lp), ("ctrl", &lc)] {
+        for (m, name) in [(&l.a, "A"), (&l.b, "B"), (&l.c, "C"), (&l.d, "D")] {
+            csv(&format!("{out}_{tag}_{name}.csv"), m)?;
+        }
+    }
+    csv(&format!("{out}_loop_A.csv"), &cl.a)?;
+    let eig: Vec<String> = cl
+        .eigenvalues
+        .iter()
+        .map(|(re, im)| format!("[{re:e},{im:e}]"))
+        .collect();
+    let json = format!(
+        "{{\"case\":{case},\"r\":{r},\"operating_point\":{{\"plant\":{:?},\"ctrl\":{:?},\"u\":{u_eq:e}}},\
+         \"plant\":{},\"ctrl\":{},\"loop\":{{\"states\":{},\"A\":{},\"eigenvalues\":[{}]}}}}\n",
+        xp,
+        xc,
+        lin_json(&lp),
+        lin_json(&lc),
+        json_names(&cl.states),
+        json_matrix(&cl.a),
+        eig.join(",")
+    );
+    std::fs::write(format!("{out}.json"), json).map_err(|e| e.to_string())?;
+    println!(
+        "case {case}, r = {r}: undisturbed equilibrium after {t_settle} time units: x = [{:.6}, {:.2e}, {:.6}, {:.2e}], u = {u_eq:.3e}",
+        xp[0], xp[1], xp[2], xp[3]
+    );
+    println!(
+        "plant A {}x{}, controller A {}x{}; closed loop over {} states:",
+        lp.a.nrows(),
+        lp.a.ncols(),
+        lc.a.nrows(),
+        lc.a.ncols(),
+        cl.states.len()
+    );
+    for (re, im) in &cl.eigenvalues {
+        println!("  {re:+.6} {im:+.6}j");
+    }
+    println!(
+        "slowest closed-loop mode: max Re = {:.6}; wrote {out}.json and CSVs",
+        cl.eigenvalues.first().map_or(f64::NAN, |e| e.0)
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+    Ok(())
+}
