@@ -1,5 +1,7 @@
 """The paper's two simulation cases in closed loop through the FMUs: CSVs, plots (the
-paper's Figs. 3 and 4, plus |y - r| on a log scale) and the final tracking errors."""
+paper's Figs. 3 and 4, plus |y - r| on a log scale) and the final tracking errors; then
+the co-simulation error against the communication step, with inputs held and with
+derivatives passed both ways (results/cosim_error_vs_h.csv and .png)."""
 
 import sys
 from pathlib import Path
@@ -37,6 +39,41 @@ def plot(res, case, path):
     plt.close(fig)
 
 
+def derivative_study(plant, ctrl, out):
+    """Co-simulation error in y against the monolithic loop, case 1 over 30 time units, for
+    held inputs and for first-order derivatives passed both ways (issue 13)."""
+    import io
+    import subprocess
+
+    mono_exe = ROOT / "target" / "release" / "tora-closed-loop"
+    subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "tora-fmu", "--bin", "tora-closed-loop"],
+                   cwd=ROOT, check=True)
+    hs = [0.1, 0.05, 0.025, 0.01, 0.005]
+    rows = []
+    for h in hs:
+        m = np.genfromtxt(io.StringIO(subprocess.run([str(mono_exe), "--case", "1", "--stop", "30", "--dt", str(h)],
+                                                     capture_output=True, text=True, check=True).stdout),
+                          delimiter=",", names=True)
+        e = [np.max(np.abs(tc.run_loop(plant, ctrl, 30.0, h, derivatives=d)["y"] - m["x3"])) for d in (False, True)]
+        rows.append((h, *e))
+        print(f"  h = {h:<6g} max |y - y_mono|: held {e[0]:.2e}, derivatives both ways {e[1]:.2e}")
+    np.savetxt(out / "cosim_error_vs_h.csv", np.array(rows), delimiter=",", header="h,held,derivatives", comments="")
+    fig, ax = plt.subplots(figsize=(6, 4))
+    a = np.array(rows)
+    ax.loglog(a[:, 0], a[:, 1], "o-", label="inputs held (zero-order hold)")
+    ax.loglog(a[:, 0], a[:, 2], "s-", label="derivatives both ways (inputs interpolated)")
+    ax.loglog(a[:, 0], 0.15 * a[:, 0], "k:", lw=0.8, label="0.15 h")
+    ax.loglog(a[:, 0], 0.28 * a[:, 0] ** 2, "k--", lw=0.8, label="0.28 h^2")
+    ax.set_xlabel("communication step h")
+    ax.set_ylabel("max |y - y_monolithic| over 0..30")
+    ax.set_title("Paper case 1: co-simulation error against the monolithic loop", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "cosim_error_vs_h.png", dpi=110)
+    plt.close(fig)
+
+
 def main():
     out = ROOT / "results"
     out.mkdir(exist_ok=True)
@@ -53,6 +90,8 @@ def main():
         plot(res, case, png)
         err = abs(res["y"][-1] - res["r"][-1])
         print(f"case {case}: final |y - r| at t = {stop:g} is {err:.3e}  ({csv.relative_to(ROOT)}, {png.relative_to(ROOT)})")
+    print("co-simulation error against h, held inputs vs derivatives both ways (results/cosim_error_vs_h.*):")
+    derivative_study(plant, ctrl, out)
     return 0
 
 

@@ -1,7 +1,8 @@
 //! The monolithic closed loop (plant and controller as one ODE, no sampling) of the
 //! paper's cases, printed as CSV: the reference the co-simulations are compared with.
 //!
-//! usage: tora-closed-loop [--case 1|2] [--stop T] [--dt D] [--tol TOL]
+//! usage: tora-closed-loop [--case 1|2] [--stop T] [--dt D] [--tol TOL] [--r R] [--eps E]
+//!        [--omega W]   (W: the first disturbance frequency, in plant and internal model)
 
 use tora_fmu::closed_loop::ClosedLoop;
 use tora_fmu::controller::{Controller, ControllerParams};
@@ -30,18 +31,25 @@ fn run(args: &[String]) -> Result<(), String> {
     let stop = arg(args, "--stop", 300.0)?;
     let dt = arg(args, "--dt", 0.01)?;
     let tol = arg(args, "--tol", 1e-10)?;
-    let (exo, cp) = match case {
+    let r = arg(args, "--r", 0.5)?;
+    let eps = arg(args, "--eps", 0.2)?;
+    let omega = arg(args, "--omega", 2.0)?;
+    let (mut exo, mut cp) = match case {
         1 => (Exosystem::default(), ControllerParams::default()),
         2 => (Exosystem::paper_case2(), ControllerParams::paper_case2()),
         c => return Err(format!("the paper has cases 1 and 2, not {c}")),
     };
+    exo.omega[0] = omega;
+    cp.omega[0] = omega;
+    cp.eps = eps;
     let plant = Plant::new(PlantParams {
         exo,
+        eps,
         ..Default::default()
     })
     .map_err(|e| e.to_string())?;
-    let (ctrl, _) = Controller::new(cp, 0.5).map_err(|e| e.to_string())?;
-    let mut cl = ClosedLoop::new(plant, ctrl, 0.5, tol);
+    let (ctrl, _) = Controller::new(cp, r).map_err(|e| e.to_string())?;
+    let mut cl = ClosedLoop::new(plant, ctrl, r, tol);
     println!("time,x1,x2,x3,x4,u");
     let n = (stop / dt).round() as u64;
     for k in 0..=n {

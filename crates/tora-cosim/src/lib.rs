@@ -2,8 +2,19 @@
 //! behind the `tora-cosim` runner and its benchmarks.
 
 pub mod linearize;
+pub mod point;
 
 use fmi2_host::{Fmu, Instance, Kind, WARNING};
+
+/// The paper's case 2 (Section 4; NOTES.md item 11) on top of the FMUs' defaults (case
+/// 1): (fmu, variable, value).
+pub const PAPER_CASE2: [(&str, &str, &str); 5] = [
+    ("plant", "n_freq", "2"),
+    ("plant", "omega[2]", "1.5"),
+    ("plant", "amp[2]", "0.02"),
+    ("ctrl", "n_freq", "2"),
+    ("ctrl", "omega[2]", "1.5"),
+];
 
 /// Plant outputs connected to the controller inputs of the same names.
 pub const CONNECT: [&str; 4] = ["x1", "x2", "x3", "x4"];

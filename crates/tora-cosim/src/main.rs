@@ -69,16 +69,9 @@ fn parse() -> Result<Args, String> {
             "--case" => match v()?.as_str() {
                 "1" => {}
                 "2" => {
-                    for (fmu, n, val) in [
-                        ("plant", "n_freq", "2"),
-                        ("plant", "omega[2]", "1.5"),
-                        ("plant", "amp[2]", "0.02"),
-                    ] {
+                    for (fmu, n, val) in tora_cosim::PAPER_CASE2 {
                         a.sets.push((fmu.into(), n.into(), val.into()));
                     }
-                    a.sets.push(("ctrl".into(), "n_freq".into(), "2".into()));
-                    a.sets
-                        .push(("ctrl".into(), "omega[2]".into(), "1.5".into()));
                 }
                 c => return Err(format!("--case {c}: the paper has cases 1 and 2")),
             },

@@ -1,0 +1,91 @@
+//! tora-batch: run many closed-loop points on the two FMUs in one process (unpacked and
+//! loaded once), for the robustness maps of `python -m tora_sweep`: one point per input
+//! line, one result per output line, in input order.
+//!
+//! usage: tora-batch [--plant dist/tora_plant.fmu] [--ctrl dist/tora_ctrl.fmu] < points
+//! input line:  id case r eps omega horizon step settle_tol      (whitespace-separated)
+//! output line: id TAB status TAB t_settle TAB peak_abs_u TAB final_abs_err TAB message
+//! (t_settle empty when the loop does not settle; numbers in shortest round-trip form)
+
+use fmi2_host::Fmu;
+use std::io::{BufRead, Write};
+use tora_cosim::point::{Point, run};
+
+fn main() {
+    if let Err(e) = main_() {
+        eprintln!("tora-batch: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn parse(line: &str) -> Result<(String, Point), String> {
+    let f: Vec<&str> = line.split_whitespace().collect();
+    let [id, case, r, eps, omega, horizon, step, tol] = f.as_slice() else {
+        return Err(format!(
+            "expected 8 fields (id case r eps omega horizon step settle_tol): {line:?}"
+        ));
+    };
+    let num = |s: &str, what: &str| {
+        s.parse::<f64>()
+            .map_err(|_| format!("{what} = {s:?} is not a number"))
+    };
+    Ok((
+        id.to_string(),
+        Point {
+            case: case
+                .parse()
+                .map_err(|_| format!("case = {case:?} is not 1 or 2"))?,
+            r: num(r, "r")?,
+            eps: num(eps, "eps")?,
+            omega: num(omega, "omega")?,
+            horizon: num(horizon, "horizon")?,
+            step: num(step, "step")?,
+            settle_tol: num(tol, "settle_tol")?,
+        },
+    ))
+}
+
+fn main_() -> Result<(), String> {
+    let (mut plant, mut ctrl) = (
+        "dist/tora_plant.fmu".to_string(),
+        "dist/tora_ctrl.fmu".to_string(),
+    );
+    let mut it = std::env::args().skip(1);
+    while let Some(k) = it.next() {
+        match k.as_str() {
+            "--plant" => plant = it.next().ok_or("--plant needs a value")?,
+            "--ctrl" => ctrl = it.next().ok_or("--ctrl needs a value")?,
+            o => return Err(format!("unknown option {o}")),
+        }
+    }
+    let tmp = std::env::temp_dir().join(format!("tora-batch-{}", std::process::id()));
+    let p = Fmu::unpack(std::path::Path::new(&plant), &tmp.join("p"))?;
+    let c = Fmu::unpack(std::path::Path::new(&ctrl), &tmp.join("c"))?;
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    for line in std::io::stdin().lock().lines() {
+        let line = line.map_err(|e| e.to_string())?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let (id, point) = parse(&line)?;
+        let o = run(&p, &c, &point);
+        let msg: String = o
+            .message
+            .chars()
+            .map(|ch| if ch.is_control() { ' ' } else { ch })
+            .collect();
+        writeln!(
+            out,
+            "{id}\t{}\t{}\t{}\t{}\t{msg}",
+            o.status.name(),
+            o.t_settle.map(|t| t.to_string()).unwrap_or_default(),
+            o.peak_abs_u,
+            o.final_abs_err
+        )
+        .and_then(|()| out.flush())
+        .map_err(|e| e.to_string())?;
+    }
+    let _ = std::fs::remove_dir_all(&tmp);
+    Ok(())
+}

@@ -1,0 +1,91 @@
+"""GRID.toml: what to sweep, checked whole before any work starts."""
+
+import itertools
+import math
+import tomllib
+from dataclasses import dataclass
+
+TOP_KEYS = {"step", "settle_tol", "cases"}
+CASE_KEYS = {"case", "horizon", "r", "eps", "omega"}
+
+
+class GridError(ValueError):
+    """A bad grid: the message names the key and the rule."""
+
+
+@dataclass(frozen=True)
+class Point:
+    case: int
+    r: float
+    eps: float
+    omega: float
+    horizon: float
+    step: float
+    settle_tol: float
+
+    def key(self):
+        return (self.case, self.r, self.eps, self.omega, self.horizon, self.step, self.settle_tol)
+
+
+def _number(where, v, rule, ok):
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not ok(v):
+        raise GridError(f"{where} = {v!r}: {rule}")
+    return float(v)
+
+
+def _axis(where, v, rule, ok):
+    if not isinstance(v, list):
+        v = [v]
+    if not v:
+        raise GridError(f"{where} is empty: give at least one value")
+    return [_number(f"{where}[{i}]", x, rule, ok) for i, x in enumerate(v)]
+
+
+def parse_grid(text: str) -> list[Point]:
+    """The points of a grid, in a deterministic order: cases as written, then r, eps, omega."""
+    try:
+        g = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise GridError(f"not valid TOML: {e}") from None
+    unknown = set(g) - TOP_KEYS
+    if unknown:
+        raise GridError(f"unknown key(s) {sorted(unknown)}; allowed: {sorted(TOP_KEYS)}")
+    for k in ("step", "settle_tol"):
+        if k not in g:
+            raise GridError(f"{k} is missing")
+    step = _number("step", g["step"], "the communication step must be > 0", lambda v: v > 0)
+    tol = _number("settle_tol", g["settle_tol"], "the settling band must be > 0", lambda v: v > 0)
+    cases = g.get("cases")
+    if not isinstance(cases, list) or not cases:
+        raise GridError("[[cases]] is missing or empty: give at least one case table")
+    points = []
+    for n, c in enumerate(cases):
+        w = f"cases[{n}]"
+        if not isinstance(c, dict):
+            raise GridError(f"{w} is not a table")
+        unknown = set(c) - CASE_KEYS
+        if unknown:
+            raise GridError(f"{w}: unknown key(s) {sorted(unknown)}; allowed: {sorted(CASE_KEYS)}")
+        for k in ("case", "horizon", "r", "eps"):
+            if k not in c:
+                raise GridError(f"{w}.{k} is missing")
+        case = c["case"]
+        if case not in (1, 2) or isinstance(case, bool):
+            raise GridError(f"{w}.case = {case!r}: the paper's case 1 or 2")
+        horizon = _number(f"{w}.horizon", c["horizon"], "the horizon must be > 0", lambda v: v > 0)
+        if abs(round(horizon / step) * step - horizon) > 1e-9 * max(1.0, horizon):
+            raise GridError(f"{w}.horizon = {horizon} is not a multiple of step = {step}")
+        rs = _axis(f"{w}.r", c["r"], "|r| < pi/2 (Section 2)", lambda v: abs(v) < math.pi / 2)
+        es = _axis(f"{w}.eps", c["eps"], "eps in the open interval (0, 1)", lambda v: 0 < v < 1)
+        ws = _axis(f"{w}.omega", c.get("omega", [2.0]), "a frequency > 0", lambda v: v > 0)
+        for r, e, om in itertools.product(rs, es, ws):
+            points.append(Point(case, r, e, om, horizon, step, tol))
+    return points
+
+
+def load_grid(path) -> list[Point]:
+    try:
+        with open(path, encoding="utf-8") as f:
+            return parse_grid(f.read())
+    except OSError as e:
+        raise GridError(f"cannot read the grid: {e}") from None

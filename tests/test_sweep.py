@@ -1,0 +1,146 @@
+"""Robustness maps (issue 14): python -m tora_sweep on small grids, against the monolithic
+Rust loop; an existing scheduler gives the LocalCluster table; a rerun computes only what
+is missing; bad grids are refused before any work."""
+
+import csv
+import io
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+VENV_BIN = Path(sys.executable).parent
+MONO = ROOT / "target" / "release" / "tora-closed-loop"
+
+GRID = """
+step = 0.01
+settle_tol = 0.05
+[[cases]]
+case = 1
+horizon = 20
+r = [-0.5, 0.3]
+eps = [0.2, 0.5]
+omega = [2.0, 1.0]
+[[cases]]
+case = 2
+horizon = 20
+r = [0.4]
+eps = [0.3]
+"""
+
+
+def sweep(grid_text, out, *extra):
+    g = out.parent / f"{out.name}.toml"
+    g.write_text(grid_text)
+    return subprocess.run([sys.executable, "-m", "tora_sweep", "--grid", str(g), "--out", str(out), "--quiet", *extra],
+                          capture_output=True, text=True, timeout=600, cwd=ROOT)
+
+
+def rows(out):
+    with open(out / "sweep.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def local(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sweep") / "local"
+    r = sweep(GRID, out, "--workers", "2")
+    assert r.returncode == 0, r.stdout + r.stderr
+    return out
+
+
+def test_points_agree_with_the_monolithic_loop(local):
+    table = rows(local)
+    assert [(int(t["case"]), float(t["r"]), float(t["eps"]), float(t["omega"])) for t in table] == [
+        (1, r, e, w) for r in (-0.5, 0.3) for e in (0.2, 0.5) for w in (2.0, 1.0)] + [(2, 0.4, 0.3, 2.0)]
+    for t in table:
+        if float(t["omega"]) == 1.0:
+            # Remark 5: the design is refused, and the row says why.
+            assert t["status"] == "design_refused" and "Remark 5" in t["message"], t
+            continue
+        assert t["status"] == "ok", t
+        args = ["--case", t["case"], "--stop", "20", "--dt", "0.01", "--r", t["r"], "--eps", t["eps"], "--omega", t["omega"]]
+        m = np.genfromtxt(io.StringIO(subprocess.run([str(MONO), *args], capture_output=True, text=True,
+                                                     check=True).stdout), delimiter=",", names=True)
+        err = np.abs(m["x3"] - float(t["r"]))
+        bad = np.nonzero(err >= 0.05)[0]
+        t_mono = m["time"][bad[-1] + 1] if len(bad) else 0.0
+        # The co-simulation (inputs held over 0.01) differs from the monolithic loop by O(h).
+        assert abs(float(t["t_settle"]) - t_mono) <= 0.05, (t, t_mono)
+        assert abs(float(t["final_abs_err"]) - err[-1]) < 2e-3, (t, err[-1])
+        # u is held over each step in the co-simulation: its peak differs by O(h) too.
+        assert abs(float(t["peak_abs_u"]) - np.max(np.abs(m["u"]))) < 0.05 * np.max(np.abs(m["u"])), t
+    assert sorted((local).glob("*.png")), "no maps written"
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_an_existing_scheduler_gives_the_same_table(local, tmp_path):
+    port = _free_port()
+    addr = f"tcp://127.0.0.1:{port}"
+    procs = [subprocess.Popen([str(VENV_BIN / "dask"), "scheduler", "--host", "127.0.0.1", "--port", str(port),
+                               "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    try:
+        procs.append(subprocess.Popen([str(VENV_BIN / "dask"), "worker", addr, "--nworkers", "1", "--nthreads", "1",
+                                       "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                      cwd=tmp_path))
+        from dask.distributed import Client
+
+        deadline = time.time() + 60
+        while True:
+            try:
+                with Client(addr, timeout=5) as c:
+                    c.wait_for_workers(1, timeout=60)
+                break
+            except OSError:
+                if time.time() > deadline:
+                    raise
+                time.sleep(0.5)
+        out = tmp_path / "remote"
+        r = sweep(GRID, out, "--scheduler", addr)
+        assert r.returncode == 0, r.stdout + r.stderr
+        assert "on 1 workers" in r.stdout
+        assert (out / "sweep.csv").read_text() == (local / "sweep.csv").read_text()
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+            p.wait(timeout=30)
+
+
+def test_a_rerun_computes_only_what_is_missing(local, tmp_path):
+    out = tmp_path / "resume"
+    out.mkdir()
+    lines = (local / "sweep.csv").read_text().splitlines(keepends=True)
+    # An interrupted run: two rows missing, the last one torn.
+    (out / "sweep.csv").write_text("".join(lines[:3] + lines[5:-1]) + lines[-1][:10])
+    r = sweep(GRID, out, "--workers", "1")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "(3 computed" in r.stdout, r.stdout
+    assert (out / "sweep.csv").read_text() == (local / "sweep.csv").read_text()
+    r = sweep(GRID, out, "--workers", "1")
+    assert "(0 computed" in r.stdout, r.stdout
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda g: g + "\nworkers = 3\n", "unknown key"),
+    (lambda g: g.replace("eps = [0.3]", "eps = []"), "cases[1].eps is empty"),
+    (lambda g: g.replace("r = [0.4]", "r = [1.6]"), "|r| < pi/2"),
+    (lambda g: g.replace("eps = [0.3]", "eps = [1.0]"), "open interval (0, 1)"),
+    (lambda g: g.replace("step = 0.01", "step = 0"), "step = 0"),
+    (lambda g: g.replace("horizon = 20\nr = [0.4]", "horizon = 20\nfoo = 1\nr = [0.4]"), "unknown key(s) ['foo']"),
+])
+def test_bad_grids_are_refused_before_any_work(tmp_path, edit, message):
+    out = tmp_path / "bad"
+    r = sweep(edit(GRID), out, "--workers", "1")
+    assert r.returncode == 2, r.stdout + r.stderr
+    assert message in r.stderr, r.stderr
+    assert not (out / "sweep.csv").exists()
