@@ -103,7 +103,7 @@ pub fn run(plant: &Fmu, ctrl: &Fmu, p: &Point) -> Outcome {
         }
         err = (lp.x[2] - p.r).abs();
         peak = peak.max(lp.u[0].abs());
-        if !(err < p.settle_tol) {
+        if err.is_nan() || err >= p.settle_tol {
             last_bad = Some(k);
         }
         if !err.is_finite() || lp.x.iter().any(|v| v.abs() > 1e3) {
