@@ -18,3 +18,8 @@ echo
 echo "== native runner: 10^6 closed-loop steps of paper case 1, h = 0.01, one core"
 cargo build --release --quiet -p tora-cosim --bin tora-cosim
 taskset -c 0 ./target/release/tora-cosim --stop 10000 --step 0.01 2>/dev/null || ./target/release/tora-cosim --stop 10000 --step 0.01
+
+echo
+echo "== robustness-map sweep: 10^3 points, 1 vs 2 LocalCluster workers (cluster start included)"
+cargo build --release --quiet -p tora-cosim --bin tora-batch
+"$VPY" python/sweep_bench.py

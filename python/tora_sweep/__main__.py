@@ -39,7 +39,8 @@ def main(argv=None) -> int:
     for row in st["rows"]:
         counts[row[10]] = counts.get(row[10], 0) + 1
     summary = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
-    print(f"{st['points']} points ({st['computed']} computed in {st['wall_time']:.1f} s on {st['workers']} workers): "
+    print(f"{st['points']} points ({st['computed']} computed in {st['wall_time']:.1f} s on {st['workers']} workers, "
+          f"{st['cluster_start']:.1f} s of it to connect or start the cluster): "
           f"{summary}; wrote {a.out}/sweep.csv and {len(maps)} maps")
     return 0
 

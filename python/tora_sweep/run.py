@@ -97,11 +97,12 @@ def sweep(points: list[Point], out_dir, workers=None, scheduler=None, runner=Non
     done = _read_done(table)
     todo = [(i, p) for i, p in enumerate(points) if p.key() not in done]
     t0 = time.time()
-    stats = {"points": len(points), "computed": len(todo), "wall_time": 0.0, "workers": 0}
+    stats = {"points": len(points), "computed": len(todo), "wall_time": 0.0, "workers": 0, "cluster_start": 0.0}
     if todo:
         from dask.distributed import Client, LocalCluster, as_completed
 
         cluster = None
+        t_start = time.time()
         if scheduler:
             client = Client(scheduler)
         else:
@@ -111,7 +112,8 @@ def sweep(points: list[Point], out_dir, workers=None, scheduler=None, runner=Non
         try:
             nw = max(1, len(client.scheduler_info().get("workers", {})) or (workers or 1))
             stats["workers"] = nw
-            size = batch_size or max(1, min(16, math.ceil(len(todo) / (4 * nw))))
+            stats["cluster_start"] = time.time() - t_start
+            size = batch_size or max(1, min(64, math.ceil(len(todo) / (4 * nw))))
             batches = [todo[k:k + size] for k in range(0, len(todo), size)]
             futures = {}
             for b in batches:
