@@ -114,8 +114,58 @@ pub struct Dopri5 {
     pub max_steps: u64,
     /// Step size proposed for the next step (0: estimate one).
     h_next: f64,
-    err_old: f64,
+    control: StepController,
     pub stats: Stats,
+}
+
+/// The PI step-size controller of Hairer's `dopri5` (alpha = 0.2 - 0.75 beta,
+/// beta = 0.04, safety 0.9, factors within [0.2, 10]), with what it remembers between steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct StepController {
+    /// The scaled error of the last accepted step (at least 1e-4).
+    err_old: f64,
+    /// The last step was rejected: the next accepted one may not grow the step.
+    after_reject: bool,
+}
+
+impl StepController {
+    const fn new() -> Self {
+        StepController {
+            err_old: 1e-4,
+            after_reject: false,
+        }
+    }
+
+    /// The next step size after a step of size `hs` accepted with scaled error `err`.
+    fn accept(&mut self, hs: f64, err: f64) -> f64 {
+        let fac = (err.max(1e-10).powf(0.17) * self.err_old.powf(-0.04) / 0.9).clamp(0.1, 5.0);
+        let h = if self.after_reject {
+            (hs / fac).min(hs)
+        } else {
+            hs / fac
+        };
+        self.err_old = err.max(1e-4);
+        self.after_reject = false;
+        h
+    }
+
+    /// An accepted step that was shortened to land on the end time: keep the proposal `h`.
+    fn accept_shortened(&mut self, h: f64) -> f64 {
+        self.after_reject = false;
+        h
+    }
+
+    /// The step size to retry with after a step of size `hs` was rejected with scaled error
+    /// `err` (> 1, or not finite: then a tenth).
+    fn reject(&mut self, hs: f64, err: f64) -> f64 {
+        self.after_reject = true;
+        let shrink = if err.is_finite() {
+            (0.9 * err.powf(-0.2)).clamp(0.2, 1.0)
+        } else {
+            0.1
+        };
+        hs * shrink
+    }
 }
 
 impl Dopri5 {
@@ -131,7 +181,7 @@ impl Dopri5 {
             atol,
             max_steps: 1_000_000,
             h_next: 0.0,
-            err_old: 1e-4,
+            control: StepController::new(),
             stats: Stats::default(),
         }
     }
@@ -155,7 +205,7 @@ impl Dopri5 {
     pub fn memory(&self) -> Memory {
         Memory {
             h_next: self.h_next,
-            err_old: self.err_old,
+            err_old: self.control.err_old,
             stats: self.stats,
         }
     }
@@ -164,14 +214,17 @@ impl Dopri5 {
     /// the original would have (the stage buffers carry nothing between calls).
     pub fn set_memory(&mut self, m: Memory) {
         self.h_next = m.h_next;
-        self.err_old = m.err_old;
+        self.control = StepController {
+            err_old: m.err_old,
+            after_reject: false,
+        };
         self.stats = m.stats;
     }
 
     /// Forget the step-size history (after a discontinuity or a reset).
     pub fn restart(&mut self) {
         self.h_next = 0.0;
-        self.err_old = 1e-4;
+        self.control = StepController::new();
     }
 
     /// Integrate `y' = f(t, y)` from `t0` to exactly `t1 > t0`, updating `y` in place.
@@ -219,7 +272,6 @@ impl Dopri5 {
             )
         };
         let mut steps = 0u64;
-        let mut reject_streak = false;
         loop {
             let remaining = t1 - t;
             // Land exactly on t1: stretch or shorten the last step (by at most 1%).
@@ -290,31 +342,19 @@ impl Dopri5 {
                 core::mem::swap(k1, k7);
                 t = t_new;
                 // A last step shortened to land on t1 says nothing about the step size the
-                // solution allows: keep the proposal (and skip the controller's two powf).
-                if !(last && hs < h) {
-                    // PI step-size control (Hairer's dopri5: alpha = 0.2 - 0.75 beta, beta = 0.04).
-                    let fac = err.max(1e-10).powf(0.17) * self.err_old.powf(-0.04) / 0.9;
-                    let fac = fac.clamp(0.1, 5.0);
-                    h = hs / fac;
-                    if reject_streak {
-                        h = h.min(hs);
-                    }
-                    self.err_old = err.max(1e-4);
-                }
-                reject_streak = false;
+                // solution allows: keep the proposal.
+                h = if last && hs < h {
+                    self.control.accept_shortened(h)
+                } else {
+                    self.control.accept(hs, err)
+                };
                 if last {
                     self.h_next = h;
                     return Ok(());
                 }
             } else {
                 self.stats.rejected += 1;
-                reject_streak = true;
-                let shrink = if err.is_finite() {
-                    (0.9 * err.powf(-0.2)).clamp(0.2, 1.0)
-                } else {
-                    0.1
-                };
-                h = hs * shrink;
+                h = self.control.reject(hs, err);
                 if !err.is_finite() && hs < 1e-12 * span.max(t.abs()) {
                     return Err(Failure::RhsFailed { t });
                 }
