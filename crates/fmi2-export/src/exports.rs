@@ -105,14 +105,23 @@ fn guarded(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -> Status
     };
     let ptr: *mut Instance = inst;
     match contained(|| match inst.enter(call) {
-        Ok(()) => f(inst),
-        Err(s) => s,
+        // The state the call leads to comes from the call table (state_machine::RULES).
+        Ok(()) => {
+            let s = f(inst);
+            inst.finish(call, s)
+        }
+        Err(s) => {
+            inst.fail();
+            s
+        }
     }) {
         Ok(s) => s.raw(),
         Err(p) => {
             // SAFETY: the instance outlives the call; the closure that held the borrow is gone.
             let inst = unsafe { &mut *ptr };
-            inst.panicked(call, &panic_text(p.as_ref())).raw()
+            let s = inst.panicked(call, &panic_text(p.as_ref()));
+            inst.fail();
+            s.raw()
         }
     }
 }

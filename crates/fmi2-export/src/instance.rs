@@ -75,14 +75,16 @@ impl StatusKind {
 pub struct Instance {
     magic: u64,
     /// The instanceName given to fmi2Instantiate.
-    pub name: String,
-    pub log: Logger,
-    pub fmu_type: FmuType,
-    pub state: State,
+    name: String,
+    log: Logger,
+    fmu_type: FmuType,
+    /// Written only by the call table's transitions (`finish`, `fail`) and by
+    /// fmi2SetFMUstate's restore.
+    state: State,
     factory: &'static dyn Factory,
-    pub info: ModelInfo,
+    info: ModelInfo,
     start: Values,
-    pub values: Values,
+    values: Values,
     slots: Vec<Slot>,
     /// Index into info.variables, per Real / Integer / Boolean value reference.
     real_var: Vec<usize>,
@@ -102,7 +104,7 @@ pub struct Instance {
     exact_scratch: Option<Vec<f64>>,
     /// fmuResourceLocation as given (parsed only when a resource is needed).
     resource_location: Option<String>,
-    pub t: f64,
+    t: f64,
     start_time: f64,
     stop_time: Option<f64>,
     tolerance: f64,
@@ -259,6 +261,11 @@ impl Instance {
         self.magic = 0;
     }
 
+    /// The state of the FMI state machine.
+    pub fn state(&self) -> State {
+        self.state
+    }
+
     pub fn is_model_exchange(&self) -> bool {
         self.fmu_type == FmuType::ModelExchange
     }
@@ -277,15 +284,25 @@ impl Instance {
         status
     }
 
-    /// Log `msg` with `status`, and enter the error (or fatal) state when the status says so.
+    /// Log `msg` with `status` and return the status. The state changes, if at all, when
+    /// the call returns: [`Instance::finish`] applies the call table's row.
     pub fn report(&mut self, status: Status, msg: &str) -> Status {
-        self.log_refusal(status, msg);
-        match status {
-            Status::Error => self.state = State::Error,
-            Status::Fatal => self.state = State::Fatal,
-            _ => {}
+        self.log_refusal(status, msg)
+    }
+
+    /// The end of an fmi2* call: the state the call table gives for `call` and `status`.
+    pub fn finish(&mut self, call: Call, status: Status) -> Status {
+        if let Some(rule) = state_machine::rule(call) {
+            self.state = rule.after(self.state, status, self.is_model_exchange());
         }
         status
+    }
+
+    /// An illegal call or a panic: the error state (unless already fatal), whatever the row.
+    pub fn fail(&mut self) {
+        if self.state != State::Fatal {
+            self.state = State::Error;
+        }
     }
 
     fn event(&self, msg: &str) {
@@ -398,7 +415,6 @@ impl Instance {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Status {
-        self.state = State::InitializationMode;
         self.event("entered initialization mode");
         Status::Ok
     }
@@ -463,11 +479,6 @@ impl Instance {
             return s;
         }
         self.last_successful_time = self.t;
-        self.state = if self.is_model_exchange() {
-            State::EventMode
-        } else {
-            State::StepComplete
-        };
         self.event(&format!("initialization done at t = {}", self.t));
         status
     }
@@ -514,7 +525,6 @@ impl Instance {
     }
 
     pub fn terminate(&mut self) -> Status {
-        self.state = State::Terminated;
         self.event(&format!("terminated at t = {}", self.t));
         Status::Ok
     }
@@ -535,7 +545,6 @@ impl Instance {
         self.outputs_valid = false;
         self.derivs_valid = false;
         self.last_successful_time = self.t;
-        self.state = State::Instantiated;
         self.event("reset to the start values");
         Status::Ok
     }
@@ -896,7 +905,6 @@ impl Instance {
                 self.t = f.last_good_time();
                 self.last_successful_time = self.t;
                 self.solver.restart();
-                self.state = State::StepFailed;
                 let msg = format!(
                     "fmi2DoStep from {ccp} over {h} failed: {f}; fmi2LastSuccessfulTime = {}",
                     self.t
@@ -1041,12 +1049,10 @@ impl Instance {
     }
 
     pub fn enter_event_mode(&mut self) -> Status {
-        self.state = State::EventMode;
         Status::Ok
     }
 
     pub fn enter_continuous_time_mode(&mut self) -> Status {
-        self.state = State::ContinuousTimeMode;
         Status::Ok
     }
 

@@ -110,6 +110,42 @@ pub struct Rule {
     pub me: u16,
     /// Same for a Co-Simulation instance.
     pub cs: u16,
+    /// The state after the call returned fmi2OK or fmi2Warning.
+    pub then: Next,
+    /// The state after fmi2Discard (None: unchanged).
+    pub on_discard: Option<State>,
+    /// fmi2Error enters the error state (false: the refusal leaves the instance as it was).
+    pub error_enters_error: bool,
+}
+
+/// Where a successful call leads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Next {
+    Stay,
+    To(State),
+    /// Event Mode for Model Exchange, Step Complete for Co-Simulation.
+    InitializationDone,
+    /// The state held by the FMU state object (fmi2SetFMUstate sets it).
+    Restored,
+}
+
+impl Rule {
+    /// The state after this call returned `status` in `state`.
+    pub fn after(&self, state: State, status: crate::Status, model_exchange: bool) -> State {
+        use crate::Status as S;
+        match status {
+            S::Ok | S::Warning => match self.then {
+                Next::Stay | Next::Restored => state,
+                Next::To(s) => s,
+                Next::InitializationDone if model_exchange => EventMode,
+                Next::InitializationDone => StepComplete,
+            },
+            S::Discard => self.on_discard.unwrap_or(state),
+            S::Error if self.error_enters_error => Error,
+            S::Error => state,
+            S::Fatal => Fatal,
+        }
+    }
 }
 
 // Evaluated at compile time only, where an out-of-bounds index is a build error.
@@ -170,26 +206,46 @@ const CS_STATUS: u16 = mask(&[StepComplete, StepInProgress, StepFailed, Terminat
 
 macro_rules! rule {
     ($call:ident, $me:expr, $cs:expr) => {
+        rule!($call, $me, $cs, Next::Stay)
+    };
+    ($call:ident, $me:expr, $cs:expr, $then:expr) => {
+        rule!($call, $me, $cs, $then, None, true)
+    };
+    ($call:ident, $me:expr, $cs:expr, $then:expr, $discard:expr, $error:expr) => {
         Rule {
             call: Call::$call,
             name: concat!("fmi2", stringify!($call)),
             me: $me,
             cs: $cs,
+            then: $then,
+            on_discard: $discard,
+            error_enters_error: $error,
         }
     };
 }
 
-/// The table. Sources: FMI 2.0.4, section 3.2.3 (Model Exchange state machine) and the
-/// table of section 4.2.4 (Co-Simulation). Set calls are further restricted per variable
-/// (see `Instance::settable`).
+/// The table: where each call is legal and where it leads. Sources: FMI 2.0.4, section
+/// 3.2.3 (Model Exchange state machine) and the table of section 4.2.4 (Co-Simulation).
+/// Set calls are further restricted per variable (see `Instance::settable`). An illegal
+/// call, and a panic, enter the error state whatever the row says.
 pub const RULES: &[Rule] = &[
     rule!(SetDebugLogging, ALL_BUT_FATAL, ALL_BUT_FATAL),
     rule!(FreeInstance, FREE_RESET, FREE_RESET),
     rule!(SetupExperiment, INST, INST),
-    rule!(EnterInitializationMode, INST, INST),
-    rule!(ExitInitializationMode, INIT, INIT),
-    rule!(Terminate, EV_CT, mask(&[StepComplete, StepFailed])),
-    rule!(Reset, FREE_RESET, FREE_RESET),
+    rule!(
+        EnterInitializationMode,
+        INST,
+        INST,
+        Next::To(InitializationMode)
+    ),
+    rule!(ExitInitializationMode, INIT, INIT, Next::InitializationDone),
+    rule!(
+        Terminate,
+        EV_CT,
+        mask(&[StepComplete, StepFailed]),
+        Next::To(Terminated)
+    ),
+    rule!(Reset, FREE_RESET, FREE_RESET, Next::To(Instantiated)),
     rule!(GetReal, ME_GET, CS_GET),
     rule!(GetInteger, ME_GET, CS_GET),
     rule!(GetBoolean, ME_GET, CS_GET),
@@ -199,15 +255,23 @@ pub const RULES: &[Rule] = &[
     rule!(SetBoolean, ME_SET & !CT, CS_SET),
     rule!(SetString, ME_SET & !CT, CS_SET),
     rule!(GetFMUstate, FMU_STATE, FMU_STATE),
-    rule!(SetFMUstate, FMU_STATE, FMU_STATE),
+    rule!(SetFMUstate, FMU_STATE, FMU_STATE, Next::Restored),
     rule!(FreeFMUstate, FMU_STATE, FMU_STATE),
     rule!(SerializedFMUstateSize, FMU_STATE, FMU_STATE),
     rule!(SerializeFMUstate, FMU_STATE, FMU_STATE),
-    rule!(DeSerializeFMUstate, FMU_STATE, FMU_STATE),
+    // A refused blob changes nothing (issue 12): the instance stays usable.
+    rule!(
+        DeSerializeFMUstate,
+        FMU_STATE,
+        FMU_STATE,
+        Next::Stay,
+        None,
+        false
+    ),
     rule!(GetDirectionalDerivative, ME_GET, CS_GET),
-    rule!(EnterEventMode, EV_CT, 0),
+    rule!(EnterEventMode, EV_CT, 0, Next::To(EventMode)),
     rule!(NewDiscreteStates, EV, 0),
-    rule!(EnterContinuousTimeMode, EV, 0),
+    rule!(EnterContinuousTimeMode, EV, 0, Next::To(ContinuousTimeMode)),
     rule!(CompletedIntegratorStep, CT, 0),
     rule!(SetTime, EV_CT, 0),
     rule!(SetContinuousStates, CT, 0),
@@ -231,7 +295,15 @@ pub const RULES: &[Rule] = &[
         0,
         mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error])
     ),
-    rule!(DoStep, 0, mask(&[StepComplete])),
+    // A step that fails (diverges) is fmi2Discard and leaves the instance in Step Failed.
+    rule!(
+        DoStep,
+        0,
+        mask(&[StepComplete]),
+        Next::Stay,
+        Some(StepFailed),
+        true
+    ),
     rule!(CancelStep, 0, mask(&[StepInProgress])),
     rule!(GetStatus, 0, CS_STATUS),
     rule!(GetRealStatus, 0, CS_STATUS),
