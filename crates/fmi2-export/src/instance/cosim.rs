@@ -1,0 +1,130 @@
+//! The Co-Simulation interface (FMI 2.0 chapter 4): stepping with the embedded integrator
+//! and the status queries.
+use super::{Instance, Status, StatusKind};
+use crate::state_machine::Call;
+use crate::sys;
+
+impl Instance {
+    // ---- Co-Simulation --------------------------------------------------------------
+
+    /// fmi2DoStep: integrate from the current communication point over `h` with the
+    /// inputs held, landing exactly on `t + h`.
+    pub fn do_step(&mut self, ccp: f64, h: f64) -> Status {
+        if !(h > 0.0 && h.is_finite()) {
+            return self.report(
+                Status::Error,
+                &format!("fmi2DoStep: communicationStepSize = {h} must be a finite number > 0 (FMI 2.0 section 4.2.2)"),
+            );
+        }
+        let scale = self.t.abs().max(ccp.abs()).max(1.0);
+        if !ccp.is_finite() || (ccp - self.t).abs() > 1e-9 * scale {
+            let msg = format!(
+                "fmi2DoStep: currentCommunicationPoint = {ccp} is not the FMU's time {}: steps must follow each other",
+                self.t
+            );
+            return self.report(Status::Error, &msg);
+        }
+        // The master's clock ends the step; the FMU's own (a rounding away) starts it, and
+        // time never runs backwards.
+        let t_end = ccp + h;
+        if t_end <= self.t {
+            let msg = format!(
+                "fmi2DoStep: the step from {ccp} over {h} would end at {t_end}, not after the FMU's time {}: time cannot run backwards",
+                self.t
+            );
+            return self.report(Status::Error, &msg);
+        }
+        if let Some(stop) = self.stop_time
+            && t_end > stop + 1e-9 * stop.abs().max(1.0)
+        {
+            let msg = format!(
+                "fmi2DoStep: the step would end at {t_end}, past stopTime = {stop} of fmi2SetupExperiment"
+            );
+            return self.report(Status::Error, &msg);
+        }
+        if let Err(s) = self.ensure_model() {
+            return s;
+        }
+        let Some(model) = self.model.as_deref() else {
+            return self.report(Status::Error, "no model");
+        };
+        let values = &self.values;
+        if self.solver.rtol != self.tolerance {
+            self.solver.rtol = self.tolerance;
+            self.solver.atol = self.tolerance;
+        }
+        // Inputs with derivatives (fmi2SetRealInputDerivatives) are interpolated.
+        let interp =
+            self.input_slopes
+                .iter()
+                .any(|s| *s != 0.0)
+                .then(|| crate::model::Interpolation {
+                    vrs: &self.real_inputs,
+                    slopes: &self.input_slopes,
+                    scratch: &mut self.interp_scratch,
+                });
+        let result = model.integrate(
+            &mut self.solver,
+            self.t,
+            t_end,
+            &mut self.x,
+            values,
+            self.exact_scratch.as_deref_mut(),
+            interp,
+        );
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+        match result {
+            Ok(()) => {
+                self.t = t_end;
+                self.last_successful_time = t_end;
+                Status::Ok
+            }
+            Err(f) => {
+                self.t = f.last_good_time();
+                self.last_successful_time = self.t;
+                self.solver.restart();
+                let msg = format!(
+                    "fmi2DoStep from {ccp} over {h} failed: {f}; fmi2LastSuccessfulTime = {}",
+                    self.t
+                );
+                self.report(Status::Discard, &msg)
+            }
+        }
+    }
+
+    pub fn get_real_status(&mut self, kind: StatusKind, out: &mut f64) -> Status {
+        match kind {
+            StatusKind::LastSuccessfulTime => {
+                *out = self.last_successful_time;
+                Status::Ok
+            }
+            k => self.report(
+                Status::Discard,
+                &format!("fmi2GetRealStatus: no Real status of kind {k:?}"),
+            ),
+        }
+    }
+
+    pub fn get_boolean_status(&mut self, kind: StatusKind, out: &mut sys::fmi2Boolean) -> Status {
+        match kind {
+            StatusKind::Terminated => {
+                *out = 0;
+                Status::Ok
+            }
+            k => self.report(
+                Status::Discard,
+                &format!("fmi2GetBooleanStatus: no Boolean status of kind {k:?}"),
+            ),
+        }
+    }
+
+    /// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: steps never pend here.
+    pub fn get_other_status(&mut self, call: Call, kind: StatusKind) -> Status {
+        let msg = format!(
+            "{}: no status of kind {kind:?}: fmi2DoStep never returns fmi2Pending",
+            call.name()
+        );
+        self.report(Status::Discard, &msg)
+    }
+}

@@ -1,0 +1,123 @@
+//! The Model Exchange interface (FMI 2.0 chapter 3): time, continuous states, derivatives,
+//! nominals, event indicators and the mode changes.
+use super::{Instance, Status};
+use crate::state_machine::Call;
+
+impl Instance {
+    // ---- Model Exchange -------------------------------------------------------------
+
+    pub fn set_time(&mut self, t: f64) -> Status {
+        if !t.is_finite() {
+            return self.report(
+                Status::Error,
+                &format!("fmi2SetTime: time {t} is not finite"),
+            );
+        }
+        self.t = t;
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+        Status::Ok
+    }
+
+    pub(super) fn check_n(&mut self, call: Call, n: usize) -> Result<(), Status> {
+        if n == self.x.len() {
+            Ok(())
+        } else {
+            Err(self.report(
+                Status::Error,
+                &format!(
+                    "{}: nx = {n}, but the FMU has {} continuous states",
+                    call.name(),
+                    self.x.len()
+                ),
+            ))
+        }
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        if let Err(s) = self.check_n(Call::SetContinuousStates, x.len()) {
+            return s;
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            let msg = format!(
+                "fmi2SetContinuousStates: {} = {} is not finite",
+                self.state_name(i),
+                x.get(i).copied().unwrap_or(0.0)
+            );
+            return self.report(Status::Error, &msg);
+        }
+        self.x.copy_from_slice(x);
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+        Status::Ok
+    }
+
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Status {
+        if let Err(s) = self
+            .check_n(Call::GetContinuousStates, out.len())
+            .and_then(|_| self.ensure_model())
+        {
+            return s;
+        }
+        out.copy_from_slice(&self.x);
+        Status::Ok
+    }
+
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> Status {
+        if let Err(s) = self
+            .check_n(Call::GetDerivatives, out.len())
+            .and_then(|_| self.refresh_derivatives())
+        {
+            return s;
+        }
+        if let Some(i) = self.dx.iter().position(|v| !v.is_finite()) {
+            // Discard, not Error: a variable-step solver retries with a smaller step.
+            let msg = format!(
+                "fmi2GetDerivatives: the derivative of {} is not finite at t = {}",
+                self.state_name(i),
+                self.t
+            );
+            return self.report(Status::Discard, &msg);
+        }
+        out.copy_from_slice(&self.dx);
+        Status::Ok
+    }
+
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Status {
+        if let Err(s) = self.check_n(Call::GetNominalsOfContinuousStates, out.len()) {
+            return s;
+        }
+        // The model's own scales once it is built (at the latest when initialization
+        // ends), the table's before.
+        out.copy_from_slice(&self.nominals);
+        Status::Ok
+    }
+
+    pub fn get_event_indicators(&mut self, n: usize) -> Status {
+        if n != 0 {
+            return self.report(
+                Status::Error,
+                &format!("fmi2GetEventIndicators: ni = {n}, but the FMU has 0 event indicators"),
+            );
+        }
+        Status::Ok
+    }
+
+    pub fn enter_event_mode(&mut self) -> Status {
+        Status::Ok
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        Status::Ok
+    }
+
+    /// The directory fmuResourceLocation names, for a model that reads resources. The
+    /// location is parsed here, not at fmi2Instantiate, so importers that pass NULL or a
+    /// plain path can still load a model that needs none.
+    pub fn resource_dir(&self) -> Result<std::path::PathBuf, String> {
+        match self.resource_location.as_deref() {
+            None => Err("fmuResourceLocation was NULL at fmi2Instantiate".into()),
+            Some(loc) => crate::uri::file_uri_to_path(loc),
+        }
+    }
+}
