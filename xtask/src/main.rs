@@ -8,17 +8,55 @@ use std::process::Command;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-/// (cargo package, model identifier, describe binary, output sub-directory of dist/)
-const FMUS: &[(&str, &str, &str, &str)] = &[
-    ("tora-plant-fmu", "tora_plant", "describe-tora-plant", ""),
-    ("tora-ctrl-fmu", "tora_ctrl", "describe-tora-ctrl", ""),
-    (
-        "fmi2-testmodel",
-        "fmi2_testmodel",
-        "describe-fmi2-testmodel",
-        "testmodel",
-    ),
-];
+/// An FMU crate of the workspace, as its `[package.metadata.fmu]` declares it.
+struct FmuCrate {
+    package: String,
+    model_identifier: String,
+    describe: String,
+    /// The sub-directory of dist/ ("" for dist/ itself).
+    dist_dir: String,
+}
+
+/// Every workspace package with a `[package.metadata.fmu]` table, in the workspace order:
+/// adding a model never edits this tool.
+fn fmu_crates(cargo: &str) -> Result<Vec<FmuCrate>> {
+    let out = Command::new(cargo)
+        .current_dir(root())
+        .args(["metadata", "--no-deps", "--format-version", "1"])
+        .output()
+        .map_err(|e| format!("cargo metadata: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "cargo metadata failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    let meta: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata: {e}"))?;
+    let mut fmus = Vec::new();
+    for p in meta["packages"].as_array().into_iter().flatten() {
+        let m = &p["metadata"]["fmu"];
+        if m.is_null() {
+            continue;
+        }
+        let field = |k: &str| -> Result<String> {
+            m[k].as_str().map(str::to_string).ok_or(format!(
+                "{}: [package.metadata.fmu] needs a string {k}",
+                p["name"]
+            ))
+        };
+        fmus.push(FmuCrate {
+            package: p["name"].as_str().unwrap_or_default().to_string(),
+            model_identifier: field("model-identifier")?,
+            describe: field("describe")?,
+            dist_dir: m["dist-dir"].as_str().unwrap_or("").to_string(),
+        });
+    }
+    if fmus.is_empty() {
+        return Err("no workspace package declares [package.metadata.fmu]".into());
+    }
+    Ok(fmus)
+}
 
 type Result<T> = std::result::Result<T, String>;
 
@@ -99,7 +137,11 @@ fn remap_flags() -> String {
 }
 
 /// Build the FMU cdylibs for one platform; returns the directory that holds them.
-fn build_platform(cargo: &str, p: &fmi2_export::platforms::Platform) -> Result<PathBuf> {
+fn build_platform(
+    cargo: &str,
+    p: &fmi2_export::platforms::Platform,
+    fmus: &[FmuCrate],
+) -> Result<PathBuf> {
     let root = root();
     let mut cmd = match p.fmi_name {
         "linux64" => {
@@ -159,8 +201,8 @@ fn build_platform(cargo: &str, p: &fmi2_export::platforms::Platform) -> Result<P
     cmd.env("PATH", path_with_venv())
         .env("CARGO_ENCODED_RUSTFLAGS", remap_flags())
         .args(["--profile", PROFILE, "--lib"]);
-    for (pkg, ..) in FMUS {
-        cmd.args(["-p", pkg]);
+    for f in fmus {
+        cmd.args(["-p", &f.package]);
     }
     run(&mut cmd)?;
     Ok(target_dir().join(p.rust_target).join(PROFILE))
@@ -182,20 +224,22 @@ fn dist() -> Result<()> {
     let root = root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     // The describe tools run on this machine; the FMU binaries are never loaded here.
+    let fmus = fmu_crates(&cargo)?;
     let mut describe = Command::new(&cargo);
     describe.current_dir(&root).args(["build", "--release"]);
-    for (pkg, _, bin, _) in FMUS {
-        describe.args(["-p", pkg, "--bin", bin]);
+    for f in &fmus {
+        describe.args(["-p", &f.package, "--bin", &f.describe]);
     }
     run(&mut describe)?;
     let mut built = Vec::new();
     for p in fmi2_export::platforms::PLATFORMS {
-        built.push((p, build_platform(&cargo, p)?));
+        built.push((p, build_platform(&cargo, p, &fmus)?));
     }
     let release = target_dir().join("release");
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist).map_err(|e| e.to_string())?;
-    for (_, id, describe, sub) in FMUS {
+    for f in &fmus {
+        let (id, describe, sub) = (&f.model_identifier, &f.describe, &f.dist_dir);
         let stage = target_dir().join("fmu-stage").join(id);
         let _ = std::fs::remove_dir_all(&stage);
         std::fs::create_dir_all(&stage).map_err(|e| e.to_string())?;
