@@ -19,16 +19,13 @@ pub fn index_html(info: &ModelInfo) -> String {
                 min,
                 max,
                 unit,
+                open,
                 ..
             } => (
                 start.map(|s| format!("{s}")).unwrap_or_default(),
                 match (min, max) {
                     (None, None) => String::new(),
-                    (a, b) => format!(
-                        "[{}, {}]",
-                        a.map_or("-inf".into(), |v| v.to_string()),
-                        b.map_or("inf".into(), |v| v.to_string())
-                    ),
+                    (a, b) => crate::variables::range_text(*a, *b, *open),
                 },
                 unit.unwrap_or(""),
             ),

@@ -41,6 +41,9 @@ pub enum VarKind {
         nominal: Option<f64>,
         /// For a derivative: the value reference of its state.
         derivative_of: Option<u32>,
+        /// min and max are excluded (an open interval, as 0 < eps < 1): the XML says
+        /// min and max, the set-time check refuses the bounds themselves.
+        open: bool,
     },
     Integer {
         start: Option<i32>,
@@ -97,6 +100,7 @@ impl Variable {
             unit: None,
             nominal: None,
             derivative_of: None,
+            open: false,
         }
     }
     /// A fixed Real parameter with a start value.
@@ -204,6 +208,29 @@ impl Variable {
         }
         self
     }
+    /// Set an open range lo < value < hi (Real): the one rule for the XML's min and max,
+    /// the check at every set and its message.
+    pub fn open_range(mut self, lo: f64, hi: f64) -> Self {
+        if let VarKind::Real { min, max, open, .. } = &mut self.kind {
+            *min = Some(lo);
+            *max = Some(hi);
+            *open = true;
+        }
+        self
+    }
+    /// The range rule of a Real: `Err` with the interval when `value` is outside it.
+    pub fn check_range(&self, value: f64) -> Result<(), String> {
+        let VarKind::Real { min, max, open, .. } = self.kind else {
+            return Ok(());
+        };
+        let below = min.is_some_and(|m| if open { value <= m } else { value < m });
+        let above = max.is_some_and(|m| if open { value >= m } else { value > m });
+        if below || above {
+            Err(range_text(min, max, open))
+        } else {
+            Ok(())
+        }
+    }
     /// Set min (Real).
     pub fn min(mut self, lo: f64) -> Self {
         if let VarKind::Real { min, .. } = &mut self.kind {
@@ -286,6 +313,16 @@ pub struct ModelInfo {
     /// The model implements [`crate::Model::eval_dual`]: the FMU then provides exact
     /// directional derivatives and first-order output derivatives.
     pub exact_derivatives: bool,
+}
+
+/// "[lo, hi]" or "(lo, hi)", with -inf / inf for a missing bound.
+pub fn range_text(min: Option<f64>, max: Option<f64>, open: bool) -> String {
+    let (l, r) = if open { ('(', ')') } else { ('[', ']') };
+    format!(
+        "{l}{}, {}{r}",
+        min.map_or("-inf".to_string(), |m| m.to_string()),
+        max.map_or("inf".to_string(), |m| m.to_string())
+    )
 }
 
 impl ModelInfo {
@@ -378,21 +415,14 @@ impl ModelInfo {
                     ));
                 }
             }
-            if let VarKind::Real {
-                start,
-                min,
-                max,
-                unit,
-                ..
-            } = &v.kind
-            {
+            if let VarKind::Real { start, unit, .. } = &v.kind {
                 if let Some(u) = unit
                     && !self.units.iter().any(|x| x.name == *u)
                 {
                     return Err(format!("{} uses the undeclared unit {u}", v.name));
                 }
                 if let Some(s) = start
-                    && (min.is_some_and(|m| *s < m) || max.is_some_and(|m| *s > m))
+                    && v.check_range(*s).is_err()
                 {
                     return Err(format!("start {s} of {} is outside [min, max]", v.name));
                 }

@@ -351,6 +351,7 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
         .iter()
         .map(|v| {
             let (real, integer, boolean) = match &v.kind {
+                // An open range is written as min and max; the FMU refuses the bounds.
                 VarKind::Real {
                     start,
                     min,
@@ -358,6 +359,7 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
                     unit,
                     nominal,
                     derivative_of,
+                    open: _,
                 } => (
                     Some(RealEl {
                         unit: *unit,

@@ -97,7 +97,7 @@ impl Model for CtrlFmu {
         }
         v.push(
             Variable::input("r", R, 0.5, "reference for y = x3, |r| < pi/2")
-                .range(-HALF_PI, HALF_PI)
+                .open_range(-HALF_PI, HALF_PI)
                 .unit("rad"),
         );
         v.push(
@@ -148,7 +148,7 @@ impl Model for CtrlFmu {
                 d.eps,
                 "coupling 0 < eps < 1 assumed by the controller",
             )
-            .range(0.0, 1.0),
+            .open_range(0.0, 1.0),
         );
         v.push(Variable::parameter("a", A, d.a, "filter constant a > 0 of e_p").min(0.0));
         for i in 0..4 {
@@ -268,17 +268,8 @@ impl Model for CtrlFmu {
     }
 
     fn check_real(vr: u32, value: f64, current: &Values) -> Check {
-        if vr == R && value.abs() >= HALF_PI {
-            return Check::Refuse(format!(
-                "r = {value} is not allowed: |r| < pi/2 (Section 2)"
-            ));
-        }
-        if vr == EPS && !(value > 0.0 && value < 1.0) {
-            return Check::Refuse(format!(
-                "eps = {value} is not allowed: the open interval (0, 1)"
-            ));
-        }
-        // A new reference may leave an explicitly set b above the bound of Theorem 3.
+        // Ranges (eps in (0, 1), |r| < pi/2) are the table's; only the rule that joins two
+        // variables is here. A new reference may leave an explicitly set b above the bound of Theorem 3.
         let b = current.r(B);
         if vr == R && value != current.r(R) && b != 0.0 && b >= b_bound(value) {
             return Check::Warn(format!(

@@ -121,7 +121,7 @@ fn reference_and_inputs_are_checked_when_set() {
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(None, None), OK);
     assert_eq!(i.set_real(&[R], &[core::f64::consts::FRAC_PI_2]), DISCARD);
-    assert!(messages(&i).contains("|r| < pi/2"));
+    assert!(messages(&i).contains("r = 1.5707963267948966 refused: outside its range (-1.5707963267948966, 1.5707963267948966)"));
     assert_eq!(i.set_real(&[X[2]], &[f64::NAN]), DISCARD);
     assert!(messages(&i).contains("x3 = NaN refused"));
     assert_eq!(i.set_real(&[R], &[-0.3]), OK);

@@ -1,7 +1,7 @@
 //! The TORA plant (eqs. RTACmodel1-4 with the exosystem of Assumption 2) bound to the
 //! FMI 2.0 layer. Third-party masters connect by name: the names below are the interface.
 
-use fmi2_export::{Check, DefaultExperiment, Dual64, Model, ModelInfo, Unit, Values, Variable};
+use fmi2_export::{DefaultExperiment, Dual64, Model, ModelInfo, Unit, Values, Variable};
 use tora_fmu::MAX_FREQ;
 use tora_fmu::plant::{Exosystem, Plant, PlantParams};
 
@@ -88,7 +88,7 @@ impl Model for PlantFmu {
                 0.2,
                 "coupling 0 < eps < 1 between cart and rotor",
             )
-            .range(0.0, 1.0),
+            .open_range(0.0, 1.0),
         );
         for (i, unit) in units.iter().enumerate() {
             let mut p = Variable::parameter(
@@ -234,15 +234,6 @@ impl Model for PlantFmu {
         })
         .map_err(|e| e.to_string())?;
         Ok(PlantFmu { plant })
-    }
-
-    fn check_real(vr: u32, value: f64, _current: &Values) -> Check {
-        if vr == EPS && !(value > 0.0 && value < 1.0) {
-            return Check::Refuse(format!(
-                "eps = {value} is not allowed: the open interval (0, 1)"
-            ));
-        }
-        Check::Ok
     }
 
     fn initial_state(&self, t: f64, _v: &Values, x: &mut [f64]) {

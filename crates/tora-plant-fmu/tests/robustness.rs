@@ -63,9 +63,9 @@ fn bad_parameters_and_inputs_are_named_and_the_instance_reusable() {
     let fmu = load("params");
     let i = fmu.instantiate("p", Kind::CoSimulation, false).unwrap();
     for (vr, v, want) in [
-        (EPS, 1.0, "eps = 1 is not allowed: the open interval (0, 1)"),
-        (EPS, 0.0, "eps = 0 is not allowed: the open interval (0, 1)"),
-        (EPS, 1.5, "eps = 1.5 refused: outside its range [0, 1]"),
+        (EPS, 1.0, "eps = 1 refused: outside its range (0, 1)"),
+        (EPS, 0.0, "eps = 0 refused: outside its range (0, 1)"),
+        (EPS, 1.5, "eps = 1.5 refused: outside its range (0, 1)"),
         (
             OMEGA,
             -2.0,

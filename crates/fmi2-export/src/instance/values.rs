@@ -185,14 +185,10 @@ impl Instance {
                 );
                 return self.report(Status::Discard, &msg);
             }
-            if let VarKind::Real { min, max, .. } = var.kind
-                && (min.is_some_and(|m| *val < m) || max.is_some_and(|m| *val > m))
-            {
+            if let Err(range) = var.check_range(*val) {
                 let msg = format!(
-                    "fmi2SetReal: {} = {val} refused: outside its range [{}, {}]",
-                    var.name,
-                    min.map_or("-inf".to_string(), |m| m.to_string()),
-                    max.map_or("inf".to_string(), |m| m.to_string())
+                    "fmi2SetReal: {} = {val} refused: outside its range {range}",
+                    var.name
                 );
                 return self.report(Status::Discard, &msg);
             }
