@@ -405,14 +405,18 @@ fn component(name: &str, fmu: &Path, connected: &[&str]) -> Result<String> {
 }
 
 /// The signals of the loop: plant x1..x4 to the controller, its u back.
-const LOOP_SIGNALS: [&str; 5] = ["x1", "x2", "x3", "x4", "u"];
+/// The loop's connections are the native runner's (one source): plant x1..x4 to the
+/// controller's inputs of the same names, the controller's u back.
+fn loop_signals() -> Vec<&'static str> {
+    tora_cosim::CONNECT.iter().copied().chain(["u"]).collect()
+}
 
 /// dist/tora_loop.ssp: SystemStructure.ssd with both FMUs, connected by name (SSP 1.0).
 fn write_ssp(dist: &Path, out: &Path) -> Result<()> {
     let plant = dist.join("tora_plant.fmu");
     let ctrl = dist.join("tora_ctrl.fmu");
     let mut conns = String::new();
-    for x in ["x1", "x2", "x3", "x4"] {
+    for x in tora_cosim::CONNECT {
         conns.push_str(&format!(
             "      <ssd:Connection startElement=\"plant\" startConnector=\"{x}\" endElement=\"ctrl\" endConnector=\"{x}\"/>\n"
         ));
@@ -427,8 +431,8 @@ fn write_ssp(dist: &Path, out: &Path) -> Result<()> {
     <ssd:Elements>\n{}{}    </ssd:Elements>\n    <ssd:Connections>\n{conns}    </ssd:Connections>\n  </ssd:System>\n\
   <ssd:DefaultExperiment startTime=\"0\" stopTime=\"300\"/>\n\
 </ssd:SystemStructureDescription>\n",
-        component("plant", &plant, &LOOP_SIGNALS)?,
-        component("ctrl", &ctrl, &LOOP_SIGNALS)?
+        component("plant", &plant, &loop_signals())?,
+        component("ctrl", &ctrl, &loop_signals())?
     );
     let tmp = out.with_extension("part");
     let f = std::fs::File::create(&tmp).map_err(|e| e.to_string())?;

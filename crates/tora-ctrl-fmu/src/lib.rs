@@ -35,19 +35,8 @@ pub struct CtrlFmu {
     ctrl: Controller,
 }
 
-const EQUATIONS: &str = r#"<p>Quan &amp; Cai, Theorem 5, with the readings of shared/paper/NOTES.md:</p>
-<pre>
-gamma = eps cos x3 / (1 - eps^2 cos^2 x3)
-disturbance observer (Thm 1):  w_hat' = S w_hat + l1 gamma C_d (x4_hat - x4)
-                               x4_hat' = -l2 (x4_hat - x4) - l1 gamma C_d^T w_hat + u,  F_d_hat = l1 C_d^T w_hat
-secondary observer (Thm 4):    x_s' = A x_s + B v_s + phi(y, ydot) - phi(r, 0),  x_p = x - x_s
-primary controller (Thm 2):    xi' = S_a xi + L1 e_p,  e_p = x_p3 + a x_p4 - r,  v_p = L2^T x_p + L3^T xi
-secondary controller (eq. RTAC_controlforsecon): v_s = x3s' - 2 x4s' - K^T x_s - psi_dot (true psi_dot, NOTES item 3)
-control law:                   u = K^T x + v_p + v_s + gamma F_d_hat
-A = A0 + B K^T + eps D (C + aB)^T,  S_a = diag(0, S),  L1 = [1, C_d],  L2 = -(1/a)C - B - (1/a)H - K,  L3 = -(1/a) L1
-</pre>
-<p>All internal states start at 0 (NOTES item 5). Design checks at fmi2ExitInitializationMode: eps in (0, 1);
-a, l1, l2 &gt; 0; |r| &lt; pi/2; omega_i &gt; 0, distinct, not 1 (Remark 5); A and A_a Hurwitz.</p>"#;
+/// The equations for documentation/index.html, kept as a file next to the crate.
+const EQUATIONS: &str = include_str!("../equations.html");
 
 fn state_names() -> Vec<(String, String)> {
     let mut s = Vec::new();

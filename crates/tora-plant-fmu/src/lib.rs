@@ -26,19 +26,8 @@ pub struct PlantFmu {
     plant: Plant,
 }
 
-const EQUATIONS: &str = r#"<p>Quan &amp; Cai, eqs. (RTACmodel1)-(RTACmodel4) and (RTACdisturbance):</p>
-<pre>
-x1' = x2
-x2' = -x1 + eps sin x3 + F_d
-x3' = x4
-x4' = u - eps cos x3 / (1 - eps^2 cos^2 x3) * F_d
-F_d = C_d^T w + F_ext,  w' = S w
-</pre>
-<p>The exosystem is in canonical form (shared/paper/NOTES.md item 11): w[1] is a bias state
-(w[1]' = 0), and frequency i has the pair (w[2i], w[2i+1]) with
-w[2i]' = omega_i w[2i+1], w[2i+1]' = -omega_i w[2i], w[2i](0) = amp_i sin phase_i,
-w[2i+1](0) = amp_i cos phase_i, so that F_d = bias + sum_i amp_i sin(omega_i t + phase_i) + F_ext.
-Only the first n_freq frequency slots are active.</p>"#;
+/// The equations for documentation/index.html, kept as a file next to the crate.
+const EQUATIONS: &str = include_str!("../equations.html");
 
 impl Model for PlantFmu {
     fn info() -> ModelInfo {

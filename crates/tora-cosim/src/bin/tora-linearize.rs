@@ -87,14 +87,18 @@ fn run() -> Result<(), String> {
     match case {
         1 => {}
         2 => {
-            p_sets.extend([
-                ("n_freq".into(), "2".into()),
-                ("omega[2]".into(), "1.5".into()),
-            ]);
-            c_sets.extend([
-                ("n_freq".into(), "2".into()),
-                ("omega[2]".into(), "1.5".into()),
-            ]);
+            for (fmu, n, v) in tora_cosim::PAPER_CASE2 {
+                // The disturbance stays off: only the frequencies of case 2.
+                if n.starts_with("amp") {
+                    continue;
+                }
+                let sets = if fmu == "plant" {
+                    &mut p_sets
+                } else {
+                    &mut c_sets
+                };
+                sets.push((n.into(), v.into()));
+            }
         }
         c => return Err(format!("--case {c}: the paper has cases 1 and 2")),
     }
