@@ -392,7 +392,8 @@ fn component(name: &str, fmu: &Path, connected: &[&str]) -> Result<String> {
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default()
     );
-    for (n, _, ty, causality) in &d.variables {
+    for v in &d.variables {
+        let (n, ty, causality) = (&v.name, &v.type_name, &v.causality);
         if (causality == "input" || causality == "output") && connected.contains(&n.as_str()) {
             c.push_str(&format!(
                 "        <ssd:Connector name=\"{}\" kind=\"{causality}\"><ssc:{ty}/></ssd:Connector>\n",

@@ -112,6 +112,17 @@ pub fn callbacks(sink: &LogSink) -> sys::fmi2CallbackFunctions {
     }
 }
 
+/// One ScalarVariable as the importer reads it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ScalarVariable {
+    pub name: String,
+    pub value_reference: u32,
+    /// Real, Integer, Boolean, String or Enumeration.
+    pub type_name: String,
+    /// input, output, parameter, local, ...
+    pub causality: String,
+}
+
 /// What the importer reads from modelDescription.xml.
 #[derive(Debug, Clone, Default)]
 pub struct Description {
@@ -119,8 +130,7 @@ pub struct Description {
     pub model_name: String,
     pub cs_identifier: Option<String>,
     pub me_identifier: Option<String>,
-    /// (name, valueReference, type, causality)
-    pub variables: Vec<(String, u32, String, String)>,
+    pub variables: Vec<ScalarVariable>,
     pub n_states: usize,
     /// The continuous states as (state value reference, derivative value reference), in
     /// the order of the state vector (the derivatives' order in the table).
@@ -166,7 +176,12 @@ impl Description {
                         }
                         t @ ("Real" | "Integer" | "Boolean" | "String" | "Enumeration") => {
                             if let Some((n, vr, c)) = current.take() {
-                                d.variables.push((n, vr, t.to_string(), c));
+                                d.variables.push(ScalarVariable {
+                                    name: n,
+                                    value_reference: vr,
+                                    type_name: t.to_string(),
+                                    causality: c,
+                                });
                                 if let Some(of) =
                                     attr("derivative").and_then(|v| v.parse::<usize>().ok())
                                 {
@@ -186,14 +201,17 @@ impl Description {
             *state = (*state as usize)
                 .checked_sub(1)
                 .and_then(|i| d.variables.get(i))
-                .map_or(u32::MAX, |v| v.1);
+                .map_or(u32::MAX, |v| v.value_reference);
         }
         Ok(d)
     }
 
     /// The value reference of the variable called `name`.
     pub fn vr(&self, name: &str) -> Option<u32> {
-        self.variables.iter().find(|v| v.0 == name).map(|v| v.1)
+        self.variables
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.value_reference)
     }
 }
 

@@ -186,8 +186,8 @@ fn names(f: &Fmu, causality: &str) -> Vec<u32> {
     f.desc
         .variables
         .iter()
-        .filter(|v| v.2 == "Real" && v.3 == causality)
-        .map(|v| v.1)
+        .filter(|v| v.type_name == "Real" && v.causality == causality)
+        .map(|v| v.value_reference)
         .collect()
 }
 

@@ -45,25 +45,25 @@ pub fn set_by_name(fmu: &Fmu, i: &Instance, name: &str, val: &str) -> Result<(),
         .desc
         .variables
         .iter()
-        .find(|v| v.0 == name)
+        .find(|v| v.name == name)
         .ok_or(format!("{} has no variable {name:?}", fmu.desc.model_name))?;
-    let s = match v.2.as_str() {
+    let s = match v.type_name.as_str() {
         "Real" => i.set_real(
-            &[v.1],
+            &[v.value_reference],
             &[val
                 .parse()
                 .map_err(|_| format!("{name} = {val}: not a number"))?],
         ),
         "Integer" => i.set_integer(
-            &[v.1],
+            &[v.value_reference],
             &[val
                 .parse()
                 .map_err(|_| format!("{name} = {val}: not an integer"))?],
         ),
-        "Boolean" => i.set_boolean(&[v.1], &[matches!(val, "1" | "true")]),
+        "Boolean" => i.set_boolean(&[v.value_reference], &[matches!(val, "1" | "true")]),
         t => return Err(format!("{name} has type {t}, which --set does not handle")),
     };
-    check(i, &format!("fmi2Set{}({name} = {val})", v.2), s)
+    check(i, &format!("fmi2Set{}({name} = {val})", v.type_name), s)
 }
 
 /// Plant and controller instances, initialized and connected by name.

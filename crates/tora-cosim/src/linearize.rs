@@ -32,16 +32,16 @@ fn name_of(fmu: &Fmu, vr: u32) -> String {
     fmu.desc
         .variables
         .iter()
-        .find(|v| v.1 == vr && v.2 == "Real")
-        .map_or(format!("#{vr}"), |v| v.0.clone())
+        .find(|v| v.value_reference == vr && v.type_name == "Real")
+        .map_or(format!("#{vr}"), |v| v.name.clone())
 }
 
 fn reals(fmu: &Fmu, causality: &str) -> Vec<u32> {
     fmu.desc
         .variables
         .iter()
-        .filter(|v| v.2 == "Real" && v.3 == causality)
-        .map(|v| v.1)
+        .filter(|v| v.type_name == "Real" && v.causality == causality)
+        .map(|v| v.value_reference)
         .collect()
 }
 
