@@ -20,11 +20,15 @@ pub struct Abcd {
 }
 
 /// The linearised closed loop: its states (plant x1..x4 and the controller's active
-/// states), A, and the eigenvalues of A.
+/// states), A, B, C, D from r to y, and the eigenvalues of A.
 #[derive(Debug, Clone)]
 pub struct ClosedLoopLin {
     pub states: Vec<String>,
+    /// x' = A x + B r, y = C x + D r: input the reference r, output y = x3.
     pub a: DMatrix<f64>,
+    pub b: DMatrix<f64>,
+    pub c: DMatrix<f64>,
+    pub d: DMatrix<f64>,
     pub eigenvalues: Vec<(f64, f64)>,
 }
 
@@ -193,6 +197,28 @@ pub fn close_loop(p: &Abcd, c: &Abcd) -> Result<ClosedLoopLin, String> {
         })
         .collect();
     let ar = DMatrix::from_fn(keep.len(), keep.len(), |r, k| a[(keep[r], keep[k])]);
+    // The reference enters through the controller: its B column and the feedthrough to u;
+    // y = x3 leaves the plant through its C row (no feedthrough from r to y).
+    let c_r = pos(&c.inputs, "r")?;
+    let p_y = pos(&p.outputs, "y")?;
+    let b_full: Vec<f64> = (0..n)
+        .map(|i| {
+            if i < np {
+                p.b[(i, p_u)] * c.d[(c_u, c_r)]
+            } else {
+                c.b[(i - np, c_r)]
+            }
+        })
+        .collect();
+    let br = DMatrix::from_fn(keep.len(), 1, |r, _| b_full[keep[r]]);
+    let cr = DMatrix::from_fn(1, keep.len(), |_, k| {
+        if keep[k] < np {
+            p.c[(p_y, keep[k])]
+        } else {
+            0.0
+        }
+    });
+    let dr = DMatrix::from_element(1, 1, p.d[(p_y, p_u)] * c.d[(c_u, c_r)]);
     let names = keep
         .iter()
         .map(|&i| {
@@ -212,6 +238,9 @@ pub fn close_loop(p: &Abcd, c: &Abcd) -> Result<ClosedLoopLin, String> {
     Ok(ClosedLoopLin {
         states: names,
         a: ar,
+        b: br,
+        c: cr,
+        d: dr,
         eigenvalues: eig,
     })
 }

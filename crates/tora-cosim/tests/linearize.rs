@@ -98,6 +98,10 @@ fn the_slowest_closed_loop_mode_matches_finite_differences_of_the_monolithic_loo
         "{} vs {max_re}",
         slowest.0
     );
+    // Tracking: the closed loop's steady-state gain from r to y is 1 (internal model).
+    let x_ss = cl.a.clone().lu().solve(&cl.b).unwrap();
+    let gain = (&cl.d - &cl.c * x_ss)[(0, 0)];
+    assert!((gain - 1.0).abs() < 1e-9, "DC gain r -> y = {gain}");
     // And it is the design's max Re eig(A_a) of case 1 (NOTES.md item 4).
     assert!(
         (slowest.0 - c.d.max_re_aa).abs() < 1e-5,

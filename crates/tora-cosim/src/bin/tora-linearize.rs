@@ -155,7 +155,9 @@ fn run() -> Result<(), String> {
             csv(&format!("{out}_{tag}_{name}.csv"), m)?;
         }
     }
-    csv(&format!("{out}_loop_A.csv"), &cl.a)?;
+    for (m, name) in [(&cl.a, "A"), (&cl.b, "B"), (&cl.c, "C"), (&cl.d, "D")] {
+        csv(&format!("{out}_loop_{name}.csv"), m)?;
+    }
     let eig: Vec<String> = cl
         .eigenvalues
         .iter()
@@ -163,13 +165,16 @@ fn run() -> Result<(), String> {
         .collect();
     let json = format!(
         "{{\"case\":{case},\"r\":{r},\"operating_point\":{{\"plant\":{:?},\"ctrl\":{:?},\"u\":{u_eq:e}}},\
-         \"plant\":{},\"ctrl\":{},\"loop\":{{\"states\":{},\"A\":{},\"eigenvalues\":[{}]}}}}\n",
+         \"plant\":{},\"ctrl\":{},\"loop\":{{\"states\":{},\"inputs\":[\"r\"],\"outputs\":[\"y\"],\"A\":{},\"B\":{},\"C\":{},\"D\":{},\"eigenvalues\":[{}]}}}}\n",
         xp,
         xc,
         lin_json(&lp),
         lin_json(&lc),
         json_names(&cl.states),
         json_matrix(&cl.a),
+        json_matrix(&cl.b),
+        json_matrix(&cl.c),
+        json_matrix(&cl.d),
         eig.join(",")
     );
     std::fs::write(format!("{out}.json"), json).map_err(|e| e.to_string())?;
