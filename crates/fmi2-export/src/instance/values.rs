@@ -165,32 +165,62 @@ impl Instance {
         Status::Ok
     }
 
+    /// The table index of the `ty` variable `vr`, if it exists and may be set now; the
+    /// one lookup and rule of every fmi2Set* call.
+    fn settable_index(&mut self, ty: Ty, vr: u32) -> Result<usize, Status> {
+        let table = match ty {
+            Ty::Real => &self.real_var,
+            Ty::Integer => &self.int_var,
+            Ty::Boolean => &self.bool_var,
+        };
+        let Some(var) = table
+            .get(vr as usize)
+            .copied()
+            .and_then(|i| self.info.variables.get(i).map(|v| (i, v)))
+        else {
+            return Err(self.unknown_vr(ty.name(), vr));
+        };
+        let (idx, var) = var;
+        match self.settable(var) {
+            Ok(()) => Ok(idx),
+            Err(e) => Err(self.report(Status::Error, &format!("fmi2Set{}: {e}", ty.name()))),
+        }
+    }
+
+    fn refuse_value(
+        &mut self,
+        ty: Ty,
+        idx: usize,
+        val: impl core::fmt::Display,
+        why: &str,
+    ) -> Status {
+        let msg = format!(
+            "fmi2Set{}: {} = {val} refused: {why}",
+            ty.name(),
+            self.var_name(idx)
+        );
+        self.report(Status::Discard, &msg)
+    }
+
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
         let mut warning = None;
         // Check everything first, so that a refused call changes nothing.
         for (vr, val) in vrs.iter().zip(vals) {
-            let Some(&idx) = self.real_var.get(*vr as usize) else {
-                return self.unknown_vr("Real", *vr);
+            let idx = match self.settable_index(Ty::Real, *vr) {
+                Ok(i) => i,
+                Err(s) => return s,
             };
-            let Some(var) = self.info.variables.get(idx) else {
-                return self.unknown_vr("Real", *vr);
-            };
-            if let Err(e) = self.settable(var) {
-                return self.report(Status::Error, &format!("fmi2SetReal: {e}"));
-            }
             if !val.is_finite() {
-                let msg = format!(
-                    "fmi2SetReal: {} = {val} refused: the value must be finite",
-                    self.var_name(idx)
-                );
-                return self.report(Status::Discard, &msg);
+                return self.refuse_value(Ty::Real, idx, val, "the value must be finite");
             }
-            if let Err(range) = var.check_range(*val) {
-                let msg = format!(
-                    "fmi2SetReal: {} = {val} refused: outside its range {range}",
-                    var.name
+            let range = self.info.variables.get(idx).map(|v| v.check_range(*val));
+            if let Some(Err(range)) = range {
+                return self.refuse_value(
+                    Ty::Real,
+                    idx,
+                    val,
+                    &format!("outside its range {range}"),
                 );
-                return self.report(Status::Discard, &msg);
             }
             match self.factory.check_real(*vr, *val, &self.values) {
                 Check::Ok => {}
@@ -216,51 +246,36 @@ impl Instance {
 
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
         for (vr, val) in vrs.iter().zip(vals) {
-            let Some(&idx) = self.int_var.get(*vr as usize) else {
-                return self.unknown_vr("Integer", *vr);
+            let idx = match self.settable_index(Ty::Integer, *vr) {
+                Ok(i) => i,
+                Err(s) => return s,
             };
-            let Some(var) = self.info.variables.get(idx) else {
-                return self.unknown_vr("Integer", *vr);
-            };
-            if let Err(e) = self.settable(var) {
-                return self.report(Status::Error, &format!("fmi2SetInteger: {e}"));
-            }
-            if let VarKind::Integer { min, max, .. } = var.kind
+            if let Some(VarKind::Integer { min, max, .. }) =
+                self.info.variables.get(idx).map(|v| &v.kind)
                 && (min.is_some_and(|m| *val < m) || max.is_some_and(|m| *val > m))
             {
-                let msg = format!(
-                    "fmi2SetInteger: {} = {val} refused: outside its range [{}, {}]",
-                    var.name,
+                let why = format!(
+                    "outside its range [{}, {}]",
                     min.unwrap_or(i32::MIN),
                     max.unwrap_or(i32::MAX)
                 );
-                return self.report(Status::Discard, &msg);
+                return self.refuse_value(Ty::Integer, idx, val, &why);
             }
         }
         for (vr, val) in vrs.iter().zip(vals) {
-            if let Some(slot) = self.values.integer.get_mut(*vr as usize) {
-                *slot = *val;
-            }
+            set(&mut self.values.integer, *vr as usize, *val);
         }
         self.after_set(self.any_parameter(&self.int_var, vrs))
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], vals: &[sys::fmi2Boolean]) -> Status {
         for vr in vrs {
-            let Some(&idx) = self.bool_var.get(*vr as usize) else {
-                return self.unknown_vr("Boolean", *vr);
-            };
-            let Some(var) = self.info.variables.get(idx) else {
-                return self.unknown_vr("Boolean", *vr);
-            };
-            if let Err(e) = self.settable(var) {
-                return self.report(Status::Error, &format!("fmi2SetBoolean: {e}"));
+            if let Err(s) = self.settable_index(Ty::Boolean, *vr) {
+                return s;
             }
         }
         for (vr, val) in vrs.iter().zip(vals) {
-            if let Some(slot) = self.values.boolean.get_mut(*vr as usize) {
-                *slot = *val != 0;
-            }
+            set(&mut self.values.boolean, *vr as usize, *val != 0);
         }
         self.after_set(self.any_parameter(&self.bool_var, vrs))
     }
@@ -269,6 +284,24 @@ impl Instance {
         match vrs.first() {
             Some(vr) => self.unknown_vr("String", *vr),
             None => Status::Ok,
+        }
+    }
+}
+
+/// The value types of the set calls.
+#[derive(Debug, Clone, Copy)]
+enum Ty {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl Ty {
+    fn name(self) -> &'static str {
+        match self {
+            Ty::Real => "Real",
+            Ty::Integer => "Integer",
+            Ty::Boolean => "Boolean",
         }
     }
 }
