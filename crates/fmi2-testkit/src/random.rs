@@ -119,7 +119,17 @@ pub fn run(
             } else {
                 (vrs.as_ptr(), out.as_mut_ptr())
             };
-            let op = if rng.chance(300) { 8 } else { rng.below(22) };
+            let op = if rng.chance(300) { 8 } else { rng.below(26) };
+            // Orders for the derivative calls: mostly 1, sometimes 0, 2 or negative.
+            let orders: Vec<i32> = (0..n.max(1))
+                .map(|_| {
+                    if rng.chance(800) {
+                        1
+                    } else {
+                        [0, 2, -1][rng.below(3)]
+                    }
+                })
+                .collect();
             // SAFETY: every non-NULL pointer is valid for the length passed (buffers of 64).
             let status = unsafe {
                 match op {
@@ -207,6 +217,47 @@ pub fn run(
                             rng.below(5) as u32,
                             if null { std::ptr::null_mut() } else { &mut v },
                         )
+                    }
+                    21 => l.fmi2SetRealInputDerivatives(c, vp, n, orders.as_ptr(), vals.as_ptr()),
+                    22 => l.fmi2GetRealOutputDerivatives(c, vp, n, orders.as_ptr(), wp),
+                    23 => {
+                        let k = rng.below(4);
+                        l.fmi2GetDirectionalDerivative(
+                            c,
+                            vp,
+                            n,
+                            vrs[4..].as_ptr(),
+                            k,
+                            vals.as_ptr(),
+                            wp,
+                        )
+                    }
+                    24 => {
+                        // FMU state: take one, maybe corrupt its bytes, restore it.
+                        let mut st: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
+                        let mut s = l.fmi2GetFMUstate(c, &mut st);
+                        if s == OK {
+                            let mut size = 0usize;
+                            let _ = l.fmi2SerializedFMUstateSize(c, st, &mut size);
+                            let mut buf = vec![0 as fmi_sys::fmi2::fmi2Byte; size];
+                            let _ = l.fmi2SerializeFMUstate(c, st, buf.as_mut_ptr(), size);
+                            if !buf.is_empty() && rng.chance(500) {
+                                let at = rng.below(buf.len());
+                                buf[at] = buf[at].wrapping_add(1 + rng.below(200) as i8);
+                            }
+                            let cut = if rng.chance(200) {
+                                rng.below(size + 1)
+                            } else {
+                                size
+                            };
+                            let mut back: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
+                            if l.fmi2DeSerializeFMUstate(c, buf.as_ptr(), cut, &mut back) == OK {
+                                s = l.fmi2SetFMUstate(c, back);
+                                let _ = l.fmi2FreeFMUstate(c, &mut back);
+                            }
+                            let _ = l.fmi2FreeFMUstate(c, &mut st);
+                        }
+                        s
                     }
                     _ => l.fmi2GetContinuousStates(
                         c,
