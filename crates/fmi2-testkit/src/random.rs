@@ -243,7 +243,7 @@ pub fn run(
                             let _ = l.fmi2SerializeFMUstate(c, st, buf.as_mut_ptr(), size);
                             if !buf.is_empty() && rng.chance(500) {
                                 let at = rng.below(buf.len());
-                                buf[at] = buf[at].wrapping_add(1 + rng.below(200) as i8);
+                                buf[at] = buf[at].wrapping_add((1 + rng.below(200)) as u8 as i8);
                             }
                             let cut = if rng.chance(200) {
                                 rng.below(size + 1)
