@@ -31,6 +31,11 @@ case = 2
 horizon = 20
 r = [0.4]
 eps = [0.3]
+[[cases]]
+case = 1
+horizon = 20
+r = [1.55]
+eps = [0.95]
 """
 
 
@@ -57,8 +62,13 @@ def local(tmp_path_factory):
 def test_points_agree_with_the_monolithic_loop(local):
     table = rows(local)
     assert [(int(t["case"]), float(t["r"]), float(t["eps"]), float(t["omega"])) for t in table] == [
-        (1, r, e, w) for r in (-0.5, 0.3) for e in (0.2, 0.5) for w in (2.0, 1.0)] + [(2, 0.4, 0.3, 2.0)]
+        (1, r, e, w) for r in (-0.5, 0.3) for e in (0.2, 0.5) for w in (2.0, 1.0)] + [(2, 0.4, 0.3, 2.0),
+                                                                                    (1, 1.55, 0.95, 2.0)]
     for t in table:
+        if float(t["r"]) == 1.55:
+            # Close to |r| = pi/2 with strong coupling the loop leaves: a row, not a crash.
+            assert t["status"] == "diverged" and "diverged at t =" in t["message"], t
+            continue
         if float(t["omega"]) == 1.0:
             # Remark 5: the design is refused, and the row says why.
             assert t["status"] == "design_refused" and "Remark 5" in t["message"], t
@@ -120,8 +130,9 @@ def test_a_rerun_computes_only_what_is_missing(local, tmp_path):
     out = tmp_path / "resume"
     out.mkdir()
     lines = (local / "sweep.csv").read_text().splitlines(keepends=True)
-    # An interrupted run: two rows missing, the last one torn.
-    (out / "sweep.csv").write_text("".join(lines[:3] + lines[5:-1]) + lines[-1][:10])
+    # An interrupted run: two rows missing, the last one torn (cut inside its status).
+    torn = lines[-1][: lines[-1].index(",diverged") + 5]
+    (out / "sweep.csv").write_text("".join(lines[:3] + lines[5:-1]) + torn)
     r = sweep(GRID, out, "--workers", "1")
     assert r.returncode == 0, r.stdout + r.stderr
     assert "(3 computed" in r.stdout, r.stdout

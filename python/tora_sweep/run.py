@@ -1,6 +1,7 @@
 """Run the points of a grid on Dask and keep the table on disk as points finish."""
 
 import csv
+import io
 import math
 import os
 import subprocess
@@ -56,12 +57,17 @@ def _row(p: Point, res: list[str]) -> list[str]:
 def _read_done(path: Path) -> dict:
     done = {}
     if path.exists():
-        with open(path, newline="", encoding="utf-8") as f:
-            for row in csv.DictReader(f):
-                try:
-                    done[_key_of_row(row)] = [row[c] for c in COLUMNS]
-                except (KeyError, ValueError):
-                    continue  # a torn last line of an interrupted run
+        text = path.read_text(encoding="utf-8")
+        # Rows are written whole and flushed; a last line without its line end is torn.
+        if text and not text.endswith("\n"):
+            text = text[: text.rfind("\n") + 1]
+        for row in csv.DictReader(io.StringIO(text, newline="")):
+            if any(row.get(c) is None for c in COLUMNS):
+                continue  # a short row: not a row of this table
+            try:
+                done[_key_of_row(row)] = [row[c] for c in COLUMNS]
+            except ValueError:
+                continue
     return done
 
 
