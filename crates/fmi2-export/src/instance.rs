@@ -105,8 +105,6 @@ pub struct Instance {
     exact: Vec<bool>,
     /// Work array for the exact flow (None when the model has no exact states).
     exact_scratch: Option<Vec<f64>>,
-    /// fmuResourceLocation as given (parsed only when a resource is needed).
-    resource_location: Option<String>,
     t: f64,
     start_time: f64,
     stop_time: Option<f64>,
@@ -121,6 +119,9 @@ pub struct Instance {
     /// Value references of the Real inputs and outputs, in table order.
     real_inputs: Vec<u32>,
     real_outputs: Vec<u32>,
+    /// Per Real value reference: its position in real_inputs / real_outputs.
+    input_of: Vec<Option<usize>>,
+    output_of: Vec<Option<usize>>,
     /// d/dt of each Real input over the next steps (fmi2SetRealInputDerivatives).
     input_slopes: Vec<f64>,
     /// The values with interpolated inputs, during a step.
@@ -138,7 +139,7 @@ impl Instance {
         instance_name: &str,
         fmu_type: FmuType,
         guid: &str,
-        resource_location: Option<&str>,
+        _resource_location: Option<&str>,
         log: Logger,
         _visible: bool,
     ) -> Result<Box<Instance>, Refusal> {
@@ -157,8 +158,9 @@ impl Instance {
         }
         // The GUID is the whole consistency check: tools edit modelDescription.xml
         // (line ends, descriptions, start values, renamed variables) and must still load.
-        // fmuResourceLocation is kept as given: importers pass NULL, "", plain paths or
-        // other schemes, and only a model that reads a resource needs it to be a file URI.
+        // fmuResourceLocation is not parsed: importers pass NULL, "", plain paths or other
+        // schemes, and no model of this layer reads resources (uri.rs parses a file URI for
+        // one that will).
         let info = factory.info();
         // Value reference -> index into the table, per type.
         let index = |ty: &str| {
@@ -172,6 +174,7 @@ impl Instance {
             m
         };
         let (real_var, int_var, bool_var) = (index("Real"), index("Integer"), index("Boolean"));
+        let n_real = real_var.len();
         let start = Values::start(&info);
         let states = info.states();
         let n = states.len();
@@ -221,7 +224,6 @@ impl Instance {
             nominals,
             exact: vec![false; n],
             exact_scratch: None,
-            resource_location: resource_location.map(str::to_string),
             t: start_time,
             start_time,
             stop_time: None,
@@ -234,6 +236,8 @@ impl Instance {
             params: info_params,
             input_slopes: vec![0.0; real_inputs.len()],
             dual: derivatives::DualWork::new(n, real_inputs.len(), real_outputs.len()),
+            input_of: position_of(&real_inputs, n_real),
+            output_of: position_of(&real_outputs, n_real),
             real_inputs,
             real_outputs,
             interp_scratch: start_values,
@@ -264,18 +268,24 @@ impl Instance {
         self.magic = 0;
     }
 
-    /// The state of the FMI state machine.
-    pub fn state(&self) -> State {
-        self.state
+    /// The position of Real `vr` among the Real inputs (the order of
+    /// `ModelInfo::real_inputs`), if it is one.
+    fn input_index(&self, vr: u32) -> Option<usize> {
+        self.input_of.get(vr as usize).copied().flatten()
+    }
+
+    /// The position of Real `vr` among the Real outputs, if it is one.
+    fn output_index(&self, vr: u32) -> Option<usize> {
+        self.output_of.get(vr as usize).copied().flatten()
     }
 
     pub fn is_model_exchange(&self) -> bool {
         self.fmu_type == FmuType::ModelExchange
     }
 
-    /// Log `msg` with `status` and change nothing else: for refusals that leave the
-    /// instance as it was (a bad FMU state blob, say).
-    pub fn log_refusal(&self, status: Status, msg: &str) -> Status {
+    /// Log `msg` with `status` and return the status. The state changes, if at all, when
+    /// the call returns: [`Instance::finish`] applies the call table's row.
+    pub fn report(&self, status: Status, msg: &str) -> Status {
         let cat = match status {
             Status::Ok => Category::Events,
             Status::Warning => Category::Warning,
@@ -285,12 +295,6 @@ impl Instance {
         };
         self.log.log(status.raw(), cat, msg);
         status
-    }
-
-    /// Log `msg` with `status` and return the status. The state changes, if at all, when
-    /// the call returns: [`Instance::finish`] applies the call table's row.
-    pub fn report(&mut self, status: Status, msg: &str) -> Status {
-        self.log_refusal(status, msg)
     }
 
     /// The end of an fmi2* call: the state the call table gives for `call` and `status`.
@@ -566,6 +570,15 @@ pub type Refusal = Box<(Logger, String)>;
 
 fn refuse(log: Logger, msg: String) -> Result<Box<Instance>, Refusal> {
     Err(Box::new((log, msg)))
+}
+
+/// For each value reference below `n`: its position in `vrs`.
+fn position_of(vrs: &[u32], n: usize) -> Vec<Option<usize>> {
+    let mut m = vec![None; n];
+    for (j, vr) in vrs.iter().enumerate() {
+        set(&mut m, *vr as usize, Some(j));
+    }
+    m
 }
 
 fn grow<T: Clone>(v: &mut Vec<T>, at: usize, fill: T) {

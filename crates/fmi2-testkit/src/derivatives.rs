@@ -1,22 +1,9 @@
 //! Checks of an FMU's exact derivatives through its C ABI, against central finite
 //! differences of the FMU's own values (an independent second method), at random points.
 
+use crate::random::Rng;
 use fmi2_export::ModelInfo;
 use fmi2_host::{Fmu, Instance, Kind, OK};
-
-/// A small deterministic generator (no dependency, same points on every run).
-pub struct Lcg(pub u64);
-
-impl Lcg {
-    /// Uniform in [lo, hi).
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
 
 /// The value references the checks use, from the model's table.
 pub struct Vrs {
@@ -145,7 +132,7 @@ pub fn at_random_point<'a>(
     fmu: &'a Fmu,
     kind: Kind,
     v: &Vrs,
-    rng: &mut Lcg,
+    rng: &mut Rng,
     prepare: &dyn Fn(&Instance<'_>),
     state_range: (f64, f64),
     input_range: &dyn Fn(usize) -> (f64, f64),
@@ -176,4 +163,33 @@ pub fn at_random_point<'a>(
         );
     }
     (i, x)
+}
+
+/// Classical fourth-order Runge-Kutta for x' = f(t, x) from t = 0 over n steps to t_end:
+/// the independent reference solution of tests written from a model's equations.
+pub fn rk4<const N: usize>(
+    f: impl Fn(f64, &[f64; N]) -> [f64; N],
+    x0: [f64; N],
+    t_end: f64,
+    n: usize,
+) -> [f64; N] {
+    let dt = t_end / n as f64;
+    let mut x = x0;
+    for k in 0..n {
+        let t = k as f64 * dt;
+        let k1 = f(t, &x);
+        let k2 = f(
+            t + dt / 2.0,
+            &core::array::from_fn(|j| x[j] + dt / 2.0 * k1[j]),
+        );
+        let k3 = f(
+            t + dt / 2.0,
+            &core::array::from_fn(|j| x[j] + dt / 2.0 * k2[j]),
+        );
+        let k4 = f(t + dt, &core::array::from_fn(|j| x[j] + dt * k3[j]));
+        for j in 0..N {
+            x[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+    }
+    x
 }

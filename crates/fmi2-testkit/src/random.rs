@@ -24,6 +24,10 @@ impl Rng {
     pub fn chance(&mut self, per_mille: u64) -> bool {
         self.next_u64() % 1000 < per_mille
     }
+    /// Uniform in [lo, hi).
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
     /// A value from the nasty list, or an ordinary one.
     pub fn real(&mut self) -> f64 {
         const NASTY: [f64; 9] = [

@@ -248,8 +248,10 @@ impl Dopri5 {
         let (y1, yt) = (&mut self.y1, &mut self.ytmp);
         // The stage loops write only the active components; the frozen ones must still
         // carry y's values into every stage, or the right-hand side reads stale numbers.
-        yt[..n].copy_from_slice(&y[..n]);
-        y1[..n].copy_from_slice(&y[..n]);
+        if idx.len() < n {
+            yt[..n].copy_from_slice(&y[..n]);
+            y1[..n].copy_from_slice(&y[..n]);
+        }
         // Inputs may have changed since the last call: the first stage is always fresh.
         if !eval(&mut f, t, y, k1, &mut self.stats) || idx.iter().any(|&i| !k1[i].is_finite()) {
             return Err(Failure::RhsFailed { t });

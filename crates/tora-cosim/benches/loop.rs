@@ -32,38 +32,26 @@ fn main() {
     {
         let mut g = c.benchmark_group("closed_loop_10s");
         g.sample_size(20);
-        g.bench_function("cosim_fmus", |b| {
-            b.iter_batched(
-                || Loop::new(&plant, &ctrl, &[], None, None, false).unwrap(),
-                |mut lp| {
-                    for k in 0..n {
-                        lp.t = k as f64 * H;
-                        lp.exchange().unwrap();
-                        lp.step(H).unwrap();
-                    }
-                    lp.x[2]
-                },
-                BatchSize::LargeInput,
-            )
-        });
-        g.bench_function("cosim_fmus_derivatives", |b| {
-            b.iter_batched(
-                || {
-                    let mut lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
-                    lp.derivatives = true;
-                    lp
-                },
-                |mut lp| {
-                    for k in 0..n {
-                        lp.t = k as f64 * H;
-                        lp.exchange().unwrap();
-                        lp.step(H).unwrap();
-                    }
-                    lp.x[2]
-                },
-                BatchSize::LargeInput,
-            )
-        });
+        for (name, derivatives) in [("cosim_fmus", false), ("cosim_fmus_derivatives", true)] {
+            g.bench_function(name, |b| {
+                b.iter_batched(
+                    || {
+                        let mut lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
+                        lp.derivatives = derivatives;
+                        lp
+                    },
+                    |mut lp| {
+                        for k in 0..n {
+                            lp.t = k as f64 * H;
+                            lp.exchange().unwrap();
+                            lp.step(H).unwrap();
+                        }
+                        lp.x[2]
+                    },
+                    BatchSize::LargeInput,
+                )
+            });
+        }
         g.bench_function("monolithic", |b| {
             b.iter_batched(
                 || {

@@ -13,6 +13,8 @@ pub struct Abcd {
     pub states: Vec<String>,
     pub inputs: Vec<String>,
     pub outputs: Vec<String>,
+    /// The outputs' values at the point.
+    pub y: Vec<f64>,
     pub a: DMatrix<f64>,
     pub b: DMatrix<f64>,
     pub c: DMatrix<f64>,
@@ -106,7 +108,10 @@ pub fn abcd(
     let xs: Vec<u32> = fmu.desc.states.iter().map(|s| s.0).collect();
     let dxs: Vec<u32> = fmu.desc.states.iter().map(|s| s.1).collect();
     let (ins, outs) = (reals(fmu, "input"), reals(fmu, "output"));
+    let mut y = vec![0.0; outs.len()];
+    check(&i, "fmi2GetReal", i.get_real(&outs, &mut y))?;
     let lin = Abcd {
+        y,
         states: xs.iter().map(|v| name_of(fmu, *v)).collect(),
         inputs: ins.iter().map(|v| name_of(fmu, *v)).collect(),
         outputs: outs.iter().map(|v| name_of(fmu, *v)).collect(),

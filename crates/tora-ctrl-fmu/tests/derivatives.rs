@@ -9,7 +9,7 @@
 use fmi2_export::Model;
 use fmi2_host::{Fmu, Instance, Kind, OK};
 use fmi2_testkit::derivatives::{
-    Lcg, Vrs, at_random_point, central_differences, jacobian, max_rel_diff,
+    Vrs, at_random_point, central_differences, jacobian, max_rel_diff,
 };
 use tora_ctrl::{CtrlFmu, E_P, F_D_HAT, N_FREQ, OMEGA, R, U, V_P, V_S, X, X_S, Y_P};
 
@@ -33,7 +33,7 @@ fn the_dual_numbers_see_inputs_and_outputs_in_table_order() {
 fn directional_derivatives_match_central_differences_at_random_points() {
     let fmu = load("fd");
     let v = Vrs::of(&CtrlFmu::info());
-    let mut rng = Lcg(11);
+    let mut rng = fmi2_testkit::random::Rng(11);
     let prepare = |i: &Instance<'_>| {
         assert_eq!(i.set_integer(&[N_FREQ], &[2]), OK);
         assert_eq!(i.set_real(&[OMEGA + 1], &[1.5]), OK);

@@ -8,7 +8,7 @@
 use fmi2_export::Model;
 use fmi2_host::{Fmu, Instance, Kind, OK};
 use fmi2_testkit::derivatives::{
-    Lcg, Vrs, at_random_point, central_differences, directional, jacobian, max_rel_diff,
+    Vrs, at_random_point, central_differences, directional, jacobian, max_rel_diff,
 };
 use tora_plant::{AMP, EPS, F_D, F_EXT, PlantFmu, U, X, Y};
 
@@ -28,7 +28,7 @@ fn the_dual_numbers_see_inputs_and_outputs_in_table_order() {
 fn directional_derivatives_match_central_differences_at_random_points() {
     let fmu = load("fd");
     let v = Vrs::of(&PlantFmu::info());
-    let mut rng = Lcg(7);
+    let mut rng = fmi2_testkit::random::Rng(7);
     let prepare = |i: &Instance<'_>| {
         assert_eq!(i.set_integer(&[tora_plant::N_FREQ], &[3]), OK);
     };
@@ -185,25 +185,7 @@ fn reference(u0: f64, u1: f64, t_end: f64) -> [f64; 4] {
             u0 + u1 * t - eps * c / (1.0 - eps * eps * c * c) * fd,
         ]
     };
-    let (n, mut x) = (20_000usize, [0.0; 4]);
-    let dt = t_end / n as f64;
-    for k in 0..n {
-        let t = k as f64 * dt;
-        let k1 = f(t, &x);
-        let k2 = f(
-            t + dt / 2.0,
-            &core::array::from_fn(|j| x[j] + dt / 2.0 * k1[j]),
-        );
-        let k3 = f(
-            t + dt / 2.0,
-            &core::array::from_fn(|j| x[j] + dt / 2.0 * k2[j]),
-        );
-        let k4 = f(t + dt, &core::array::from_fn(|j| x[j] + dt * k3[j]));
-        for j in 0..4 {
-            x[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-        }
-    }
-    x
+    fmi2_testkit::derivatives::rk4(f, [0.0; 4], t_end, 20_000)
 }
 
 #[test]

@@ -60,26 +60,7 @@ fn rhs(d: &Dist, t: f64, x: &[f64; 4]) -> [f64; 4] {
 /// Classical RK4 with step dt (time-dependent right-hand side), from 0 to t_end.
 fn rk4(d: &Dist, t_end: f64, dt: f64) -> [f64; 4] {
     let n = (t_end / dt).round() as usize;
-    let mut x = [0.0; 4];
-    for k in 0..n {
-        let t = k as f64 * dt;
-        let k1 = rhs(d, t, &x);
-        let k2 = rhs(
-            d,
-            t + dt / 2.0,
-            &core::array::from_fn(|j| x[j] + dt / 2.0 * k1[j]),
-        );
-        let k3 = rhs(
-            d,
-            t + dt / 2.0,
-            &core::array::from_fn(|j| x[j] + dt / 2.0 * k2[j]),
-        );
-        let k4 = rhs(d, t + dt, &core::array::from_fn(|j| x[j] + dt * k3[j]));
-        for j in 0..4 {
-            x[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-        }
-    }
-    x
+    fmi2_testkit::derivatives::rk4(|t, x| rhs(d, t, x), [0.0; 4], t_end, n)
 }
 
 /// Item 1: a nonzero bias acts at its full value (it acted as about 0.909 of itself when

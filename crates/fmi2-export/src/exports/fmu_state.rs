@@ -14,7 +14,7 @@ fn state_arg<'a>(
 ) -> Result<&'a mut FmuState, Status> {
     // SAFETY: from_handle only dereferences handles that carry the state magic number.
     unsafe { FmuState::from_handle(s) }.ok_or_else(|| {
-        inst.log_refusal(
+        inst.report(
             Status::Error,
             &format!(
                 "{}: FMUstate is NULL or not a state of this FMU (freed already?)",

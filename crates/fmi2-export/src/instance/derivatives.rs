@@ -78,7 +78,7 @@ impl Instance {
         self.load_point();
         let me = self.is_model_exchange();
         for (vr, seed) in knowns.iter().zip(dv_known) {
-            let j = self.real_inputs.iter().position(|i| i == vr);
+            let j = self.input_index(*vr);
             match (j, self.slots.get(*vr as usize)) {
                 (Some(j), _) => {
                     if let Some(d) = self.dual.u.get_mut(j) {
@@ -101,7 +101,7 @@ impl Instance {
         }
         self.eval_dual(Dual64::new(self.t, 0.0));
         for (vr, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
-            let j = self.real_outputs.iter().position(|o| o == vr);
+            let j = self.output_index(*vr);
             *out = match (j, self.slots.get(*vr as usize)) {
                 (Some(j), _) => self.dual.y.get(j).map_or(f64::NAN, |d| d.eps),
                 (None, Some(Slot::Derivative(k))) if me => {
@@ -128,7 +128,7 @@ impl Instance {
         values: &[f64],
     ) -> Status {
         for ((vr, order), v) in vrs.iter().zip(orders).zip(values) {
-            let Some(j) = self.real_inputs.iter().position(|i| i == vr) else {
+            let Some(j) = self.input_index(*vr) else {
                 let msg = format!(
                     "fmi2SetRealInputDerivatives: value reference {vr} is not a Real input"
                 );
@@ -151,7 +151,7 @@ impl Instance {
             }
         }
         for (vr, v) in vrs.iter().zip(values) {
-            if let Some(j) = self.real_inputs.iter().position(|i| i == vr)
+            if let Some(j) = self.input_index(*vr)
                 && let Some(s) = self.input_slopes.get_mut(j)
             {
                 *s = *v;
@@ -198,7 +198,7 @@ impl Instance {
         }
         self.eval_dual(Dual64::new(self.t, 1.0));
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let Some(j) = self.real_outputs.iter().position(|y| y == vr) else {
+            let Some(j) = self.output_index(*vr) else {
                 let msg = format!(
                     "fmi2GetRealOutputDerivatives: value reference {vr} is not a Real output"
                 );

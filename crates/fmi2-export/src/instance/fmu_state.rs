@@ -191,7 +191,7 @@ impl Instance {
     /// parameters differ and the model must be rebuilt.
     pub fn set_fmu_state(&mut self, s: &FmuState) -> Status {
         if let Some(why) = self.incompatible(s) {
-            return self.log_refusal(Status::Error, &format!("fmi2SetFMUstate: {why}"));
+            return self.report(Status::Error, &format!("fmi2SetFMUstate: {why}"));
         }
         let rebuild = s.model_built
             && !(self.model.is_some() && !self.model_dirty && self.same_parameters(&s.values));
@@ -240,7 +240,7 @@ impl Instance {
     /// fmi2SerializeFMUstate into `out` (at least [`Instance::serialized_size`] bytes).
     pub fn serialize_fmu_state(&self, s: &FmuState, out: &mut [u8]) -> Status {
         if let Some(why) = self.incompatible(s) {
-            return self.log_refusal(Status::Error, &format!("fmi2SerializeFMUstate: {why}"));
+            return self.report(Status::Error, &format!("fmi2SerializeFMUstate: {why}"));
         }
         let need = self.serialized_size(s);
         let Some(out) = out.get_mut(..need) else {
@@ -248,7 +248,7 @@ impl Instance {
                 "fmi2SerializeFMUstate: size = {} is too small: fmi2SerializedFMUstateSize gives {need}",
                 out.len()
             );
-            return self.log_refusal(Status::Error, &msg);
+            return self.report(Status::Error, &msg);
         };
         let mut w = Writer { out, at: 0 };
         w.bytes(MAGIC);
@@ -266,9 +266,8 @@ impl Instance {
     /// fmi2DeSerializeFMUstate: a snapshot from bytes, after checking each part; a refused
     /// blob changes nothing (the message says which check failed).
     pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<Box<FmuState>, Status> {
-        self.parse(bytes).map_err(|why| {
-            self.log_refusal(Status::Error, &format!("fmi2DeSerializeFMUstate: {why}"))
-        })
+        self.parse(bytes)
+            .map_err(|why| self.report(Status::Error, &format!("fmi2DeSerializeFMUstate: {why}")))
     }
 
     fn parse(&self, bytes: &[u8]) -> Result<Box<FmuState>, String> {

@@ -110,14 +110,4 @@ impl Instance {
     pub fn enter_continuous_time_mode(&mut self) -> Status {
         Status::Ok
     }
-
-    /// The directory fmuResourceLocation names, for a model that reads resources. The
-    /// location is parsed here, not at fmi2Instantiate, so importers that pass NULL or a
-    /// plain path can still load a model that needs none.
-    pub fn resource_dir(&self) -> Result<std::path::PathBuf, String> {
-        match self.resource_location.as_deref() {
-            None => Err("fmuResourceLocation was NULL at fmi2Instantiate".into()),
-            Some(loc) => crate::uri::file_uri_to_path(loc),
-        }
-    }
 }

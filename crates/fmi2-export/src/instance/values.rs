@@ -155,7 +155,7 @@ impl Instance {
         self.derivs_valid = false;
         if param_changed {
             self.model_dirty = true;
-            if !matches!(self.state, State::Instantiated | State::InitializationMode) {
+            if !self.initializing() {
                 // A tunable parameter changed while simulating: check it now.
                 if let Err(s) = self.ensure_model() {
                     return s;
@@ -234,7 +234,7 @@ impl Instance {
         for (vr, val) in vrs.iter().zip(vals) {
             self.values.set_r(*vr, *val);
             // A new value without a new derivative is held over the next step.
-            if let Some(j) = self.real_inputs.iter().position(|i| i == vr) {
+            if let Some(j) = self.input_index(*vr) {
                 set(&mut self.input_slopes, j, 0.0);
             }
         }

@@ -120,26 +120,12 @@ fn run() -> Result<(), String> {
         .collect::<Result<_, String>>()?;
     let lc = abcd(&ctrl, &c_sets, &xc, &xin)?;
     // The control at the point, for the plant's linearisation there.
-    let u_eq = {
-        let i = ctrl
-            .instantiate("u", fmi2_host::Kind::ModelExchange, false)
-            .map_err(|e| e.0)?;
-        tora_cosim::check(&i, "setup", i.setup(None, 0.0, None))?;
-        for (n, v) in &c_sets {
-            tora_cosim::set_by_name(&ctrl, &i, n, v)?;
-        }
-        tora_cosim::check(&i, "init", i.enter_init().max(i.exit_init()))?;
-        // SAFETY: valid handle and an array of the FMU's number of states.
-        unsafe {
-            let _ = ctrl.lib.fmi2EnterContinuousTimeMode(i.c);
-            let s = ctrl.lib.fmi2SetContinuousStates(i.c, xc.as_ptr(), xc.len());
-            tora_cosim::check(&i, "fmi2SetContinuousStates", s)?;
-        }
-        for (vr, v) in &xin {
-            tora_cosim::check(&i, "fmi2SetReal", i.set_real(&[*vr], &[*v]))?;
-        }
-        i.real("u")
-    };
+    let u_eq = lc
+        .outputs
+        .iter()
+        .position(|n| n == "u")
+        .and_then(|k| lc.y.get(k).copied())
+        .ok_or("the controller has no output u")?;
     let lp = abcd(
         &plant,
         &p_sets,
