@@ -30,8 +30,8 @@ def test_c_importer_steps_the_plant(fmus, importer, tmp_path):
     (d / "resources").mkdir(exist_ok=True)
     md = read_model_description(fmus["plant"])
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    assert vr["u"] == 10  # the C program sets u by this value reference
-    p = subprocess.run([str(importer), str(d), "tora_plant", md.guid, str(vr["x1"]), "1000", "0.01"],
+    p = subprocess.run([str(importer), str(d), "tora_plant", md.guid, str(vr["x1"]), str(vr["u"]),
+                        "1000", "0.01"],
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     fields = dict(kv.split("=") for kv in p.stdout.split())

@@ -2,7 +2,8 @@
  * generates from the Rust exports (a declaration that differs is a compile error). It
  * loads an unpacked FMU with dlopen and steps it the way C importers do.
  *
- * usage: importer <unpacked dir> <modelIdentifier> <guid> <output name> <steps> <h>
+ * usage: importer <unpacked dir> <modelIdentifier> <guid> <output vr> <input vr> <steps> <h>
+ * (value references as the caller read them from modelDescription.xml)
  */
 #include <dlfcn.h>
 #include <stdarg.h>
@@ -31,10 +32,10 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     if (!p_##f) { fprintf(stderr, "missing symbol %s\n", #f); return 2; }
 
 int main(int argc, char **argv) {
-    if (argc != 7) { fprintf(stderr, "usage: %s dir id guid output steps h\n", argv[0]); return 2; }
-    const char *dir = argv[1], *id = argv[2], *guid = argv[3], *out = argv[4];
-    int steps = atoi(argv[5]);
-    double h = atof(argv[6]);
+    if (argc != 8) { fprintf(stderr, "usage: %s dir id guid output_vr input_vr steps h\n", argv[0]); return 2; }
+    const char *dir = argv[1], *id = argv[2], *guid = argv[3], *out = argv[4], *in = argv[5];
+    int steps = atoi(argv[6]);
+    double h = atof(argv[7]);
     char so[4096], uri[4200];
     snprintf(so, sizeof so, "%s/binaries/linux64/%s.so", dir, id);
     void *lib = dlopen(so, RTLD_NOW | RTLD_LOCAL);
@@ -68,12 +69,11 @@ int main(int argc, char **argv) {
         t += h;
     }
     /* A NaN input must be refused with a message through the logger's componentEnvironment. */
-    fmi2ValueReference vr_u = 10;
+    fmi2ValueReference vr_u = (fmi2ValueReference)atoi(in);
     double nan = 0.0 / 0.0;
     fmi2Status s = p_fmi2SetReal(c, &vr_u, 1, &nan);
     fmi2ValueReference vr;
     double value;
-    /* The output is looked up by the caller: its value reference is passed as a name=vr pair. */
     vr = (fmi2ValueReference)atoi(out);
     if (p_fmi2GetReal(c, &vr, 1, &value) != fmi2OK) return 1;
     printf("t=%.17g value=%.17g nan_status=%d messages=%d\n", t, value, (int)s, messages);

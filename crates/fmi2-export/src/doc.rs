@@ -27,7 +27,7 @@ pub fn index_html(info: &ModelInfo) -> String {
                     (None, None) => String::new(),
                     (a, b) => crate::variables::range_text(*a, *b, *open),
                 },
-                unit.unwrap_or(""),
+                unit.map_or("", |u| u.name),
             ),
             VarKind::Integer { start, min, max } => (
                 start.map(|s| s.to_string()).unwrap_or_default(),

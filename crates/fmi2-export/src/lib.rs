@@ -27,7 +27,8 @@ pub use model::{Bind, Check, DynModel, Factory, Model, Values};
 /// The dual number of [`Model::eval_dual`] (forward-mode automatic differentiation).
 pub use num_dual::Dual64;
 pub use variables::{
-    Causality, DefaultExperiment, Initial, ModelInfo, Unit, VarKind, Variability, Variable,
+    About, Causality, DefaultExperiment, Initial, ModelInfo, Table, Unit, VarKind, Variability,
+    Variable, units,
 };
 
 /// Bind one model type to the exported fmi2* functions of this cdylib. Use once, in the

@@ -1,6 +1,6 @@
 //! What a model provides, and its type-erased form used behind the C ABI.
 
-use crate::variables::ModelInfo;
+use crate::variables::{About, ModelInfo, Table};
 use num_dual::Dual64;
 use std::marker::PhantomData;
 use std::sync::OnceLock;
@@ -87,14 +87,30 @@ fn put<T: Clone + Default>(v: &mut Vec<T>, at: usize, val: T) {
 
 /// A model: its variable table and its equations. Everything FMI is the layer's.
 pub trait Model: Sized + Send + 'static {
-    /// The variable table and the rest of modelDescription.xml: the one source of truth.
-    fn info() -> ModelInfo;
+    /// The value references the table handed out, as the model keeps them (a struct of
+    /// `u32`s and `[u32; N]`s, say): what `declare` returns.
+    type Refs: Copy + Send + Sync + 'static;
+    /// Everything in modelDescription.xml except the variables.
+    const ABOUT: About;
+    /// Declare every variable in `t` (the one source of truth of the XML, the set rules
+    /// and the documentation) and return the references it handed out.
+    fn declare(t: &mut Table) -> Self::Refs;
+    /// The model's description: [`Model::ABOUT`] with the declared table.
+    fn info() -> ModelInfo {
+        let mut t = Table::new();
+        Self::declare(&mut t);
+        ModelInfo::new(Self::ABOUT, t)
+    }
+    /// The value references, as [`Model::declare`] hands them out.
+    fn refs() -> Self::Refs {
+        Self::declare(&mut Table::new())
+    }
     /// Validate the parameters in `v` and precompute from them; called when
     /// initialization ends and when a tunable parameter changes. `Err` names the culprit.
-    fn build(v: &Values, warnings: &mut Vec<String>) -> Result<Self, String>;
-    /// A check beyond min/max of a Real about to be set to `value` (an open bound, or a
-    /// condition that involves other variables, read from `current`). Runs on every set.
-    fn check_real(_vr: u32, _value: f64, _current: &Values) -> Check {
+    fn build(r: &Self::Refs, v: &Values, warnings: &mut Vec<String>) -> Result<Self, String>;
+    /// A check beyond the table's range of a Real about to be set to `value` (a condition
+    /// that involves other variables, read from `current`). Runs on every set.
+    fn check_real(_r: &Self::Refs, _vr: u32, _value: f64, _current: &Values) -> Check {
         Check::Ok
     }
     /// The continuous states at the start time `t` (fmi2SetupExperiment's startTime).
@@ -292,8 +308,11 @@ pub trait Factory: Sync {
 }
 
 /// The [`Factory`] of model type `M`.
-pub struct Bind<M> {
+pub struct Bind<M: Model> {
     model: PhantomData<fn() -> M>,
+    /// The model's value references, declared once (plain integers: nothing to free when
+    /// the library is unloaded).
+    refs: OnceLock<M::Refs>,
     /// The GUID ("{8-4-4-4-12}", 38 ASCII bytes, inline: a static that owns heap memory
     /// would leak when an importer unloads the library), or None if the table is invalid;
     /// filled at the first fmi2Instantiate.
@@ -302,16 +321,17 @@ pub struct Bind<M> {
 
 const GUID_LEN: usize = 38;
 
-impl<M> Bind<M> {
+impl<M: Model> Bind<M> {
     pub const fn new() -> Self {
         Bind {
             model: PhantomData,
+            refs: OnceLock::new(),
             guid: OnceLock::new(),
         }
     }
 }
 
-impl<M> Default for Bind<M> {
+impl<M: Model> Default for Bind<M> {
     fn default() -> Self {
         Self::new()
     }
@@ -339,9 +359,10 @@ impl<M: Model> Factory for Bind<M> {
         }
     }
     fn build(&self, v: &Values, warnings: &mut Vec<String>) -> Result<Box<dyn DynModel>, String> {
-        M::build(v, warnings).map(|m| Box::new(m) as Box<dyn DynModel>)
+        M::build(self.refs.get_or_init(M::refs), v, warnings)
+            .map(|m| Box::new(m) as Box<dyn DynModel>)
     }
     fn check_real(&self, vr: u32, value: f64, current: &Values) -> Check {
-        M::check_real(vr, value, current)
+        M::check_real(self.refs.get_or_init(M::refs), vr, value, current)
     }
 }

@@ -37,7 +37,7 @@ pub enum VarKind {
         start: Option<f64>,
         min: Option<f64>,
         max: Option<f64>,
-        unit: Option<&'static str>,
+        unit: Option<Unit>,
         nominal: Option<f64>,
         /// For a derivative: the value reference of its state.
         derivative_of: Option<u32>,
@@ -72,17 +72,10 @@ pub struct Variable {
 }
 
 impl Variable {
-    fn new(
-        name: impl Into<String>,
-        vr: u32,
-        kind: VarKind,
-        c: Causality,
-        v: Variability,
-        d: &str,
-    ) -> Self {
+    fn new(name: impl Into<String>, kind: VarKind, c: Causality, v: Variability, d: &str) -> Self {
         Variable {
             name: name.into(),
-            vr,
+            vr: UNASSIGNED,
             kind,
             causality: c,
             variability: v,
@@ -104,10 +97,9 @@ impl Variable {
         }
     }
     /// A fixed Real parameter with a start value.
-    pub fn parameter(name: impl Into<String>, vr: u32, start: f64, d: &str) -> Self {
+    pub fn parameter(name: impl Into<String>, start: f64, d: &str) -> Self {
         let mut v = Self::new(
             name,
-            vr,
             Self::real_kind(Some(start)),
             Causality::Parameter,
             Variability::Fixed,
@@ -117,28 +109,20 @@ impl Variable {
         v
     }
     /// A fixed Integer parameter with a start value and a range.
-    pub fn int_parameter(
-        name: impl Into<String>,
-        vr: u32,
-        start: i32,
-        min: i32,
-        max: i32,
-        d: &str,
-    ) -> Self {
+    pub fn int_parameter(name: impl Into<String>, start: i32, min: i32, max: i32, d: &str) -> Self {
         let kind = VarKind::Integer {
             start: Some(start),
             min: Some(min),
             max: Some(max),
         };
-        let mut v = Self::new(name, vr, kind, Causality::Parameter, Variability::Fixed, d);
+        let mut v = Self::new(name, kind, Causality::Parameter, Variability::Fixed, d);
         v.initial = Some(Initial::Exact);
         v
     }
     /// A fixed Boolean parameter.
-    pub fn bool_parameter(name: impl Into<String>, vr: u32, start: bool, d: &str) -> Self {
+    pub fn bool_parameter(name: impl Into<String>, start: bool, d: &str) -> Self {
         let mut v = Self::new(
             name,
-            vr,
             VarKind::Boolean { start: Some(start) },
             Causality::Parameter,
             Variability::Fixed,
@@ -148,10 +132,9 @@ impl Variable {
         v
     }
     /// A continuous Real input.
-    pub fn input(name: impl Into<String>, vr: u32, start: f64, d: &str) -> Self {
+    pub fn input(name: impl Into<String>, start: f64, d: &str) -> Self {
         Self::new(
             name,
-            vr,
             Self::real_kind(Some(start)),
             Causality::Input,
             Variability::Continuous,
@@ -159,10 +142,9 @@ impl Variable {
         )
     }
     /// A continuous Real output, calculated from the states and the inputs it depends on.
-    pub fn output(name: impl Into<String>, vr: u32, d: &str) -> Self {
+    pub fn output(name: impl Into<String>, d: &str) -> Self {
         let mut v = Self::new(
             name,
-            vr,
             Self::real_kind(None),
             Causality::Output,
             Variability::Continuous,
@@ -173,10 +155,9 @@ impl Variable {
         v
     }
     /// A continuous state that is not an output, calculated at initialization.
-    pub fn state(name: impl Into<String>, vr: u32, d: &str) -> Self {
+    pub fn state(name: impl Into<String>, d: &str) -> Self {
         let mut v = Self::new(
             name,
-            vr,
             Self::real_kind(None),
             Causality::Local,
             Variability::Continuous,
@@ -186,8 +167,8 @@ impl Variable {
         v
     }
     /// The derivative of the state with value reference `state`.
-    pub fn derivative(name: impl Into<String>, vr: u32, state: u32, d: &str) -> Self {
-        let mut v = Self::state(name, vr, d);
+    pub fn derivative(name: impl Into<String>, state: u32, d: &str) -> Self {
+        let mut v = Self::state(name, d);
         if let VarKind::Real { derivative_of, .. } = &mut v.kind {
             *derivative_of = Some(state);
         }
@@ -238,8 +219,8 @@ impl Variable {
         }
         self
     }
-    /// Set the unit (Real); it must be declared in [`ModelInfo::units`].
-    pub fn unit(mut self, u: &'static str) -> Self {
+    /// Set the unit (Real); the table declares every unit its variables use.
+    pub fn unit(mut self, u: Unit) -> Self {
         if let VarKind::Real { unit, .. } = &mut self.kind {
             *unit = Some(u);
         }
@@ -280,13 +261,122 @@ impl Variable {
 }
 
 /// A unit with its SI base-unit exponents (only those used here).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Unit {
     pub name: &'static str,
     /// Exponent of rad in the base unit (0: none).
     pub rad: i32,
     /// Exponent of s in the base unit (0: none).
     pub s: i32,
+}
+
+/// The units models share, defined once.
+pub mod units {
+    use super::Unit;
+    /// Angle.
+    pub const RAD: Unit = Unit {
+        name: "rad",
+        rad: 1,
+        s: 0,
+    };
+    /// Angular velocity.
+    pub const RAD_PER_S: Unit = Unit {
+        name: "rad/s",
+        rad: 1,
+        s: -1,
+    };
+    /// Frequency.
+    pub const PER_S: Unit = Unit {
+        name: "1/s",
+        rad: 0,
+        s: -1,
+    };
+}
+
+/// The value reference of a variable not yet in a [`Table`].
+const UNASSIGNED: u32 = u32::MAX;
+
+/// The variable table under construction: it hands out each variable's value reference
+/// as the variable is declared (contiguous from 0 per type, in declaration order), so no
+/// model numbers its variables by hand.
+#[derive(Debug, Default)]
+pub struct Table {
+    variables: Vec<Variable>,
+    /// The next value reference of Real, Integer, Boolean.
+    next: [u32; 3],
+}
+
+impl Table {
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// Declare one variable; its value reference.
+    pub fn add(&mut self, mut v: Variable) -> u32 {
+        let slot = match v.kind {
+            VarKind::Real { .. } => 0,
+            VarKind::Integer { .. } => 1,
+            VarKind::Boolean { .. } => 2,
+        };
+        let vr = self.next.get(slot).copied().unwrap_or(UNASSIGNED);
+        if let Some(n) = self.next.get_mut(slot) {
+            *n += 1;
+        }
+        v.vr = vr;
+        self.variables.push(v);
+        vr
+    }
+    /// Declare `N` variables of one type, `declare(i)` the i-th; their value references.
+    pub fn array<const N: usize>(
+        &mut self,
+        mut declare: impl FnMut(usize) -> Variable,
+    ) -> [u32; N] {
+        let mut vrs = [UNASSIGNED; N];
+        for (i, vr) in vrs.iter_mut().enumerate() {
+            *vr = self.add(declare(i));
+        }
+        vrs
+    }
+    /// Declare the derivative of the Real state `state`, named "der(<state>)" per the
+    /// structured naming convention, described as its derivative; its value reference.
+    pub fn derivative(&mut self, state: u32) -> u32 {
+        let name = self
+            .variables
+            .iter()
+            .find(|v| v.is_real() && v.vr == state)
+            .map_or_else(|| format!("state {state}"), |v| v.name.clone());
+        self.add(Variable::derivative(
+            format!("der({name})"),
+            state,
+            &format!("derivative of {name}"),
+        ))
+    }
+    /// Declare that the output `output` (a Real) depends directly on the inputs `inputs`,
+    /// for an output declared before them.
+    pub fn depends_on(&mut self, output: u32, inputs: &[u32]) {
+        if let Some(v) = self
+            .variables
+            .iter_mut()
+            .find(|v| v.is_real() && v.vr == output)
+        {
+            v.depends_on_inputs.extend_from_slice(inputs);
+        }
+    }
+    /// The declared variables, in declaration order.
+    pub fn variables(&self) -> &[Variable] {
+        &self.variables
+    }
+    /// The variables and the units they use, in order of first use.
+    pub fn finish(self) -> (Vec<Variable>, Vec<Unit>) {
+        let mut units: Vec<Unit> = Vec::new();
+        for v in &self.variables {
+            if let VarKind::Real { unit: Some(u), .. } = v.kind
+                && !units.iter().any(|k| k.name == u.name)
+            {
+                units.push(u);
+            }
+        }
+        (self.variables, units)
+    }
 }
 
 /// `<DefaultExperiment>`.
@@ -296,6 +386,21 @@ pub struct DefaultExperiment {
     pub stop: f64,
     pub tolerance: f64,
     pub step: f64,
+}
+
+/// What a model says of itself besides its variables: the rest of modelDescription.xml.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct About {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub version: &'static str,
+    pub experiment: DefaultExperiment,
+    /// The model's equations as an HTML fragment, for documentation/index.html.
+    pub equations_html: &'static str,
+    /// The model implements [`crate::Model::eval_dual`]: the FMU then provides exact
+    /// directional derivatives and first-order output derivatives.
+    pub exact_derivatives: bool,
 }
 
 /// Everything about a model that goes into modelDescription.xml and the documentation.
@@ -326,6 +431,22 @@ pub fn range_text(min: Option<f64>, max: Option<f64>, open: bool) -> String {
 }
 
 impl ModelInfo {
+    /// A model's description and its declared table.
+    pub fn new(about: About, table: Table) -> Self {
+        let (variables, units) = table.finish();
+        ModelInfo {
+            model_name: about.model_name,
+            model_identifier: about.model_identifier,
+            description: about.description,
+            version: about.version,
+            units,
+            experiment: about.experiment,
+            variables,
+            equations_html: about.equations_html,
+            exact_derivatives: about.exact_derivatives,
+        }
+    }
+
     /// The continuous states as (state variable index, derivative variable index) pairs,
     /// in the order of the derivatives in the table (the order of the state vector).
     pub fn states(&self) -> Vec<(usize, usize)> {
@@ -417,9 +538,12 @@ impl ModelInfo {
             }
             if let VarKind::Real { start, unit, .. } = &v.kind {
                 if let Some(u) = unit
-                    && !self.units.iter().any(|x| x.name == *u)
+                    && !self.units.contains(u)
                 {
-                    return Err(format!("{} uses the undeclared unit {u}", v.name));
+                    return Err(format!(
+                        "{} uses the unit {}, which the table does not declare so",
+                        v.name, u.name
+                    ));
                 }
                 if let Some(s) = start
                     && v.check_range(*s).is_err()
@@ -442,11 +566,7 @@ mod tests {
             model_identifier: "m",
             description: "",
             version: "0",
-            units: vec![Unit {
-                name: "rad",
-                rad: 1,
-                s: 0,
-            }],
+            units: vec![units::RAD],
             experiment: DefaultExperiment {
                 start: 0.0,
                 stop: 1.0,
@@ -459,13 +579,39 @@ mod tests {
         }
     }
 
+    /// A hand-numbered variable, to build inconsistent tables.
+    fn at(mut v: Variable, vr: u32) -> Variable {
+        v.vr = vr;
+        v
+    }
+
+    #[test]
+    fn the_table_hands_out_references_per_type_in_declaration_order() {
+        let mut t = Table::new();
+        let x = t.add(Variable::output("x", ""));
+        let n = t.add(Variable::int_parameter("n", 1, 0, 3, ""));
+        let p: [u32; 3] =
+            t.array(|i| Variable::parameter(format!("p[{i}]"), 0.0, "").unit(units::RAD));
+        let b = t.add(Variable::bool_parameter("b", false, ""));
+        let d = t.add(Variable::derivative("der(x)", x, "").unit(units::PER_S));
+        assert_eq!((x, n, p, b, d), (0, 0, [1, 2, 3], 0, 4));
+        let names: Vec<&str> = t.variables().iter().map(|v| v.name.as_str()).collect();
+        assert_eq!(names, ["x", "n", "p[0]", "p[1]", "p[2]", "b", "der(x)"]);
+        let (vars, used) = t.finish();
+        assert_eq!(used, [units::RAD, units::PER_S]);
+        assert_eq!(
+            vars.iter().map(|v| v.vr).collect::<Vec<_>>(),
+            [0, 0, 1, 2, 3, 0, 4]
+        );
+    }
+
     /// The packager writes no FMU whose table is inconsistent: model_description refuses.
     #[test]
     fn inconsistent_tables_are_refused_with_the_reason() {
         let ok = || {
             vec![
-                Variable::output("x", 0, ""),
-                Variable::derivative("der(x)", 1, 0, ""),
+                at(Variable::output("x", ""), 0),
+                at(Variable::derivative("der(x)", 0, ""), 1),
             ]
         };
         assert!(crate::xml::model_description(&info(ok())).is_ok());
@@ -473,7 +619,7 @@ mod tests {
             (
                 {
                     let mut v = ok();
-                    v.push(Variable::input("x", 2, 0.0, ""));
+                    v.push(at(Variable::input("x", 0.0, ""), 2));
                     v
                 },
                 "used twice",
@@ -481,7 +627,7 @@ mod tests {
             (
                 {
                     let mut v = ok();
-                    v.push(Variable::input("u", 5, 0.0, ""));
+                    v.push(at(Variable::input("u", 0.0, ""), 5));
                     v
                 },
                 "not 0..3",
@@ -489,7 +635,7 @@ mod tests {
             (
                 {
                     let mut v = ok();
-                    v.push(Variable::parameter("p", 2, 5.0, "").range(0.0, 1.0));
+                    v.push(at(Variable::parameter("p", 5.0, "").range(0.0, 1.0), 2));
                     v
                 },
                 "outside [min, max]",
@@ -497,15 +643,18 @@ mod tests {
             (
                 {
                     let mut v = ok();
-                    v.push(Variable::parameter("p", 2, 0.0, "").unit("m/s"));
+                    v.push(at(
+                        Variable::parameter("p", 0.0, "").unit(units::RAD_PER_S),
+                        2,
+                    ));
                     v
                 },
-                "undeclared unit",
+                "does not declare so",
             ),
             (
                 {
                     let mut v = ok();
-                    v.push(Variable::derivative("der(q)", 2, 9, ""));
+                    v.push(at(Variable::derivative("der(q)", 9, ""), 2));
                     v
                 },
                 "unknown Real 9",
@@ -513,7 +662,7 @@ mod tests {
             (
                 {
                     let mut v = ok();
-                    v.push(Variable::output("y", 2, "").depends_on(&[0]));
+                    v.push(at(Variable::output("y", "").depends_on(&[0]), 2));
                     v
                 },
                 "not a Real input",
@@ -527,8 +676,8 @@ mod tests {
 
     #[test]
     fn the_guid_changes_with_the_table() {
-        let a = info(vec![Variable::input("u", 0, 0.0, "one")]);
-        let b = info(vec![Variable::input("u", 0, 0.0, "two")]);
+        let a = info(vec![at(Variable::input("u", 0.0, "one"), 0)]);
+        let b = info(vec![at(Variable::input("u", 0.0, "two"), 0)]);
         assert_ne!(crate::xml::guid(&a).unwrap(), crate::xml::guid(&b).unwrap());
         assert_eq!(
             crate::xml::guid(&a).unwrap(),

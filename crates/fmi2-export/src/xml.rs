@@ -362,7 +362,7 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
                     open: _,
                 } => (
                     Some(RealEl {
-                        unit: *unit,
+                        unit: unit.map(|u| u.name),
                         min: min.map(num),
                         max: max.map(num),
                         nominal: nominal.map(num),

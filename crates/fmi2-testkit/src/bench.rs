@@ -50,7 +50,7 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(
     let info = M::info();
     let tol = info.experiment.tolerance;
     let values = fmi2_export::Values::start(&info);
-    let model = M::build(&values, &mut Vec::new())?;
+    let model = M::build(&M::refs(), &values, &mut Vec::new())?;
     let n = info.states().len();
     let group = format!("do_step_{tag}");
     let mut g = c.benchmark_group(&group);

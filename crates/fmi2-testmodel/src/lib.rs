@@ -2,81 +2,94 @@
 //! direct-feedthrough output y = x + k u, and a switch that makes the model panic, so that
 //! the layer can be tested without TORA.
 
-use fmi2_export::{DefaultExperiment, Dual64, Model, ModelInfo, Unit, Values, Variable};
+use fmi2_export::{About, DefaultExperiment, Dual64, Model, Table, Values, Variable, units};
 
-pub const X: u32 = 0;
-pub const DER_X: u32 = 1;
-pub const V: u32 = 2;
-pub const DER_V: u32 = 3;
-pub const U: u32 = 4;
-pub const Y: u32 = 5;
-pub const OMEGA: u32 = 6;
-pub const K: u32 = 7;
-pub const X0: u32 = 8;
-/// Boolean: panic in the derivatives (tunable).
-pub const PANIC: u32 = 0;
+/// The value references the table hands out.
+#[derive(Debug, Clone, Copy)]
+pub struct Refs {
+    pub x: u32,
+    pub v: u32,
+    pub u: u32,
+    pub y: u32,
+    pub omega: u32,
+    pub k: u32,
+    pub x0: u32,
+    /// Boolean: panic in the derivatives (tunable).
+    pub panic: u32,
+}
 
 pub struct Oscillator {
     omega: f64,
     panic: bool,
+    r: Refs,
 }
 
 impl Model for Oscillator {
-    fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "Oscillator",
-            model_identifier: "fmi2_testmodel",
-            description: "Harmonic oscillator with an input and a feedthrough output (test model of fmi2-export)",
-            version: env!("CARGO_PKG_VERSION"),
-            units: vec![Unit {
-                name: "1/s",
-                rad: 0,
-                s: -1,
-            }],
-            experiment: DefaultExperiment {
-                start: 0.0,
-                stop: 10.0,
-                tolerance: 1e-8,
-                step: 0.01,
-            },
-            variables: vec![
-                Variable::output("x", X, "position"),
-                Variable::derivative("der(x)", DER_X, X, "velocity"),
-                Variable::output("v", V, "velocity"),
-                Variable::derivative("der(v)", DER_V, V, "acceleration"),
-                Variable::input("u", U, 0.0, "force"),
-                Variable::output("y", Y, "x + k u (direct feedthrough of u)").depends_on(&[U]),
-                Variable::parameter("omega", OMEGA, 1.0, "angular frequency")
-                    .range(0.0, 1e3)
-                    .unit("1/s"),
-                Variable::parameter("k", K, 0.5, "feedthrough gain").tunable(),
-                Variable::parameter("x0", X0, 1.0, "initial position"),
-                Variable::bool_parameter(
-                    "panic",
-                    PANIC,
-                    false,
-                    "panic in the derivatives (tests the C boundary)",
-                )
-                .tunable(),
-            ],
-            equations_html: "<p>x' = v, v' = -omega<sup>2</sup> x + u, y = x + k u.</p>",
-            exact_derivatives: true,
+    type Refs = Refs;
+
+    const ABOUT: About = About {
+        model_name: "Oscillator",
+        model_identifier: "fmi2_testmodel",
+        description: "Harmonic oscillator with an input and a feedthrough output (test model of fmi2-export)",
+        version: env!("CARGO_PKG_VERSION"),
+        experiment: DefaultExperiment {
+            start: 0.0,
+            stop: 10.0,
+            tolerance: 1e-8,
+            step: 0.01,
+        },
+        equations_html: "<p>x' = v, v' = -omega<sup>2</sup> x + u, y = x + k u.</p>",
+        exact_derivatives: true,
+    };
+
+    fn declare(t: &mut Table) -> Refs {
+        let x = t.add(Variable::output("x", "position"));
+        t.add(Variable::derivative("der(x)", x, "velocity"));
+        let v = t.add(Variable::output("v", "velocity"));
+        t.add(Variable::derivative("der(v)", v, "acceleration"));
+        let u = t.add(Variable::input("u", 0.0, "force"));
+        let y = t.add(Variable::output("y", "x + k u (direct feedthrough of u)").depends_on(&[u]));
+        let omega = t.add(
+            Variable::parameter("omega", 1.0, "angular frequency")
+                .range(0.0, 1e3)
+                .unit(units::PER_S),
+        );
+        let k = t.add(Variable::parameter("k", 0.5, "feedthrough gain").tunable());
+        let x0 = t.add(Variable::parameter("x0", 1.0, "initial position"));
+        let panic = t.add(
+            Variable::bool_parameter(
+                "panic",
+                false,
+                "panic in the derivatives (tests the C boundary)",
+            )
+            .tunable(),
+        );
+        Refs {
+            x,
+            v,
+            u,
+            y,
+            omega,
+            k,
+            x0,
+            panic,
         }
     }
 
-    fn build(v: &Values, _warnings: &mut Vec<String>) -> Result<Self, String> {
-        let omega = v.r(OMEGA);
+    fn build(r: &Refs, v: &Values, _warnings: &mut Vec<String>) -> Result<Self, String> {
+        let omega = v.r(r.omega);
         if omega <= 0.0 {
             return Err(format!("omega = {omega} is not allowed: it must be > 0"));
         }
         Ok(Oscillator {
             omega,
-            panic: v.b(PANIC),
+            panic: v.b(r.panic),
+            r: *r,
         })
     }
 
     fn initial_state(&self, _t: f64, v: &Values, x: &mut [f64]) {
-        x[0] = v.r(X0);
+        x[0] = v.r(self.r.x0);
         x[1] = 0.0;
     }
 
@@ -86,11 +99,11 @@ impl Model for Oscillator {
             panic!("injected panic in the test model");
         }
         dx[0] = x[1];
-        dx[1] = -self.omega * self.omega * x[0] + v.r(U);
+        dx[1] = -self.omega * self.omega * x[0] + v.r(self.r.u);
     }
 
     fn outputs(&self, _t: f64, x: &[f64], v: &mut Values) {
-        v.set_r(Y, x[0] + v.r(K) * v.r(U));
+        v.set_r(self.r.y, x[0] + v.r(self.r.k) * v.r(self.r.u));
     }
 
     /// Inputs (u), outputs (x, v, y) in table order.
@@ -107,7 +120,7 @@ impl Model for Oscillator {
         dx[1] = x[0] * (-self.omega * self.omega) + u[0];
         y[0] = x[0];
         y[1] = x[1];
-        y[2] = x[0] + u[0] * v.r(K);
+        y[2] = x[0] + u[0] * v.r(self.r.k);
     }
 }
 

@@ -4,7 +4,10 @@
 mod common;
 
 use fmi2_host::{DISCARD, ERROR, Kind, OK, WARNING};
-use fmi2_testmodel::{K, OMEGA, PANIC, U, X, X0, Y};
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<fmi2_testmodel::Refs> =
+    std::sync::LazyLock::new(<fmi2_testmodel::Oscillator as fmi2_export::Model>::refs);
 
 #[test]
 fn co_simulation_follows_the_closed_form_and_lands_on_every_point() {
@@ -30,13 +33,13 @@ fn feedthrough_output_sees_the_input_at_once() {
     let fmu = common::load("ft");
     let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(None, None), OK);
-    assert_eq!(i.set_real(&[U], &[2.0]), OK);
+    assert_eq!(i.set_real(&[R.u], &[2.0]), OK);
     let mut v = [0.0; 2];
-    assert_eq!(i.get_real(&[X, Y], &mut v), OK);
+    assert_eq!(i.get_real(&[R.x, R.y], &mut v), OK);
     assert_eq!(v[1], v[0] + 0.5 * 2.0);
     // A tunable parameter changes the output at once too.
-    assert_eq!(i.set_real(&[K], &[3.0]), OK);
-    assert_eq!(i.get_real(&[X, Y], &mut v), OK);
+    assert_eq!(i.set_real(&[R.k], &[3.0]), OK);
+    assert_eq!(i.get_real(&[R.x, R.y], &mut v), OK);
     assert_eq!(v[1], v[0] + 3.0 * 2.0);
 }
 
@@ -64,17 +67,17 @@ fn a_wrong_guid_and_an_empty_instance_name_are_refused_with_a_message() {
 fn out_of_range_and_non_finite_values_are_discarded_with_the_name() {
     let fmu = common::load("range");
     let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
-    assert_eq!(i.set_real(&[OMEGA], &[-1.0]), DISCARD);
+    assert_eq!(i.set_real(&[R.omega], &[-1.0]), DISCARD);
     let m = i.log.take();
     assert!(
         m.iter()
             .any(|m| m.text.contains("omega = -1") && m.text.contains("[0, 1000]")),
         "{m:?}"
     );
-    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
     assert!(i.log.take().iter().any(|m| m.text.contains("u = NaN")));
     // The model's own check runs when initialization ends.
-    assert_eq!(i.set_real(&[OMEGA], &[0.0]), OK);
+    assert_eq!(i.set_real(&[R.omega], &[0.0]), OK);
     assert_eq!(i.init(None, None), ERROR);
     assert!(
         i.log
@@ -93,7 +96,7 @@ fn fixed_parameters_are_refused_after_initialization() {
     let fmu = common::load("fixed");
     let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(None, None), OK);
-    assert_eq!(i.set_real(&[X0], &[2.0]), ERROR);
+    assert_eq!(i.set_real(&[R.x0], &[2.0]), ERROR);
     assert!(
         i.log
             .take()
@@ -152,7 +155,7 @@ fn a_diverging_step_is_discarded_with_the_last_successful_time() {
     let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(None, None), OK);
     assert_eq!(i.do_step(0.0, 1.0), OK);
-    assert_eq!(i.set_real(&[U], &[1e308]), OK);
+    assert_eq!(i.set_real(&[R.u], &[1e308]), OK);
     assert_eq!(i.do_step(1.0, 1e6), DISCARD);
     let (s, t) = i.last_successful_time();
     assert_eq!(s, OK);
@@ -173,7 +176,7 @@ fn an_injected_panic_is_an_error_and_the_host_survives() {
     let fmu = common::load("panic");
     let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(None, None), OK);
-    assert_eq!(i.set_boolean(&[PANIC], &[true]), OK);
+    assert_eq!(i.set_boolean(&[R.panic], &[true]), OK);
     assert_eq!(i.do_step(0.0, 0.1), ERROR);
     let m = i.log.take();
     assert!(
@@ -241,7 +244,7 @@ fn the_logger_is_called_only_for_enabled_categories() {
         .unwrap();
     assert_eq!(i.init(None, None), OK);
     assert!(i.log.take().is_empty());
-    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
     let m = i.log.take();
     assert_eq!(m.len(), 1);
     assert_eq!(m[0].category, "logStatusDiscard");
@@ -249,7 +252,7 @@ fn the_logger_is_called_only_for_enabled_categories() {
     let cat = [c"logStatusDiscard".as_ptr()];
     // SAFETY: valid handle and category array.
     unsafe { assert_eq!(fmu.lib.fmi2SetDebugLogging(i.c, 0, 1, cat.as_ptr()), OK) };
-    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
     assert!(i.log.take().is_empty());
     // logAll on: events are logged too.
     let all = [c"logAll".as_ptr()];

@@ -5,7 +5,10 @@
 mod common;
 
 use fmi2_host::{ERROR, Instance, Kind, OK};
-use fmi2_testmodel::{OMEGA, U};
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<fmi2_testmodel::Refs> =
+    std::sync::LazyLock::new(<fmi2_testmodel::Oscillator as fmi2_export::Model>::refs);
 
 type State = fmi_sys::fmi2::fmi2FMUstate;
 
@@ -18,7 +21,7 @@ fn run(i: &Instance<'_>, t0: f64, n: u32) -> Vec<[u64; 3]> {
     (0..n)
         .map(|k| {
             let t = t0 + f64::from(k) * 0.05;
-            assert_eq!(i.set_real(&[U], &[(3.0 * t).sin()]), OK);
+            assert_eq!(i.set_real(&[R.u], &[(3.0 * t).sin()]), OK);
             assert_eq!(i.do_step(t, 0.05), OK);
             let (_, lst) = i.last_successful_time();
             [i.real("x").to_bits(), i.real("v").to_bits(), lst.to_bits()]
@@ -30,7 +33,7 @@ fn run(i: &Instance<'_>, t0: f64, n: u32) -> Vec<[u64; 3]> {
 fn a_rollback_repeats_the_run_bitwise() {
     let fmu = common::load("rollback");
     let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
-    assert_eq!(i.set_real(&[OMEGA], &[2.5]), OK);
+    assert_eq!(i.set_real(&[R.omega], &[2.5]), OK);
     assert_eq!(i.init(Some(1e-7), None), OK);
     run(&i, 0.0, 40);
     let mut s = null();
@@ -93,7 +96,7 @@ fn states_are_independent_objects_freed_in_any_order_and_shared_between_instance
 fn a_serialized_state_continues_bitwise_in_a_fresh_instance_with_default_parameters() {
     let fmu = common::load("serial");
     let a = fmu.instantiate("a", Kind::CoSimulation, false).unwrap();
-    assert_eq!(a.set_real(&[OMEGA], &[2.5]), OK);
+    assert_eq!(a.set_real(&[R.omega], &[2.5]), OK);
     assert_eq!(a.init(Some(1e-7), None), OK);
     run(&a, 0.0, 40);
     let mut s = null();

@@ -5,7 +5,10 @@
 mod common;
 
 use fmi2_host::{DISCARD, ERROR, Kind, OK};
-use fmi2_testmodel::{OMEGA, PANIC, U};
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<fmi2_testmodel::Refs> =
+    std::sync::LazyLock::new(<fmi2_testmodel::Oscillator as fmi2_export::Model>::refs);
 
 /// Item 7: the GUID is the consistency check; tools edit the XML and must still load it.
 #[test]
@@ -64,7 +67,7 @@ fn any_resource_location_is_accepted_by_a_model_that_needs_no_resources() {
 fn a_non_finite_derivative_is_discarded_and_the_solver_may_retry() {
     let fmu = common::load("me-nan");
     let i = fmu.instantiate("osc", Kind::ModelExchange, false).unwrap();
-    assert_eq!(i.set_real(&[OMEGA], &[1e3]), OK);
+    assert_eq!(i.set_real(&[R.omega], &[1e3]), OK);
     assert_eq!(i.init(None, None), OK);
     let l = &fmu.lib;
     let mut dx = [0.0; 2];
@@ -97,22 +100,22 @@ fn an_invalid_parameter_read_during_initialization_is_not_fatal() {
     assert_eq!(i.setup(None, 0.0, None), OK);
     assert_eq!(i.enter_init(), OK);
     // omega = 0 passes min/max but the model's build refuses it.
-    assert_eq!(i.set_real(&[OMEGA], &[0.0]), OK);
+    assert_eq!(i.set_real(&[R.omega], &[0.0]), OK);
     let mut y = [0.0];
-    assert_eq!(i.get_real(&[fmi2_testmodel::Y], &mut y), DISCARD);
+    assert_eq!(i.get_real(&[R.y], &mut y), DISCARD);
     let m = i.log.take();
     assert!(
         m.iter()
             .any(|m| m.status == DISCARD && m.text.contains("omega = 0 is not allowed")),
         "{m:?}"
     );
-    assert_eq!(i.set_real(&[OMEGA], &[2.0]), OK);
-    assert_eq!(i.get_real(&[fmi2_testmodel::Y], &mut y), OK);
+    assert_eq!(i.set_real(&[R.omega], &[2.0]), OK);
+    assert_eq!(i.get_real(&[R.y], &mut y), OK);
     assert_eq!(i.exit_init(), OK);
     assert_eq!(i.do_step(0.0, 0.1), OK);
     // Left uncorrected, fmi2ExitInitializationMode refuses it with fmi2Error.
     let j = fmu.instantiate("osc2", Kind::CoSimulation, false).unwrap();
-    assert_eq!(j.set_real(&[OMEGA], &[0.0]), OK);
+    assert_eq!(j.set_real(&[R.omega], &[0.0]), OK);
     assert_eq!(j.init(None, None), ERROR);
 }
 
@@ -139,11 +142,11 @@ fn a_category_list_restricts_logging_to_the_listed_categories() {
         "{m:?}"
     );
     // A discard is not in the list: silent.
-    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
     assert!(i.log.take().is_empty());
     // Now only discards.
     assert_eq!(set_logging(&i, true, &[c"logStatusDiscard"]), OK);
-    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
     assert_eq!(i.terminate(), OK);
     let m = i.log.take();
     assert!(m.len() == 1 && m[0].category == "logStatusDiscard", "{m:?}");
@@ -154,7 +157,7 @@ fn a_category_list_restricts_logging_to_the_listed_categories() {
     );
     assert_eq!(set_logging(&i, false, &[c"logStatusDiscard"]), OK);
     assert_eq!(i.reset(), OK);
-    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
     let m = i.log.take();
     assert!(m.len() == 1 && m[0].category == "logEvents", "{m:?}");
 }
@@ -168,7 +171,7 @@ fn a_caught_panic_reaches_the_logger_and_not_the_host_stderr() {
         let fmu = common::load("panic-quiet");
         let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
         assert_eq!(i.init(None, None), OK);
-        assert_eq!(i.set_boolean(&[PANIC], &[true]), OK);
+        assert_eq!(i.set_boolean(&[R.panic], &[true]), OK);
         assert_eq!(i.do_step(0.0, 0.1), ERROR);
         let m = i.log.take();
         assert!(

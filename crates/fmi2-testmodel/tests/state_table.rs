@@ -5,26 +5,34 @@ mod common;
 use fmi2_export::state_machine::RULES;
 use fmi2_host::{Instance, Kind, OK};
 use fmi2_testkit::Spec;
-use fmi2_testmodel::{PANIC, U, X};
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<fmi2_testmodel::Refs> =
+    std::sync::LazyLock::new(<fmi2_testmodel::Oscillator as fmi2_export::Model>::refs);
 
 fn fail_step(i: &Instance) -> u32 {
-    assert_eq!(i.set_real(&[U], &[1e308]), OK);
+    assert_eq!(i.set_real(&[R.u], &[1e308]), OK);
     i.do_step(0.0, 1e6)
 }
 
-const SPEC: Spec = Spec {
-    input: U,
-    input_value: 0.0,
-    output: X,
-    n_states: 2,
-    boolean: Some(PANIC),
-    fail_step,
-};
+/// The conformance run's view of the model, from its table.
+fn spec() -> Spec {
+    Spec {
+        input: R.u,
+        input_value: 0.0,
+        output: R.x,
+        n_states: <fmi2_testmodel::Oscillator as fmi2_export::Model>::info()
+            .states()
+            .len(),
+        boolean: Some(R.panic),
+        fail_step,
+    }
+}
 
 #[test]
 fn co_simulation_every_call_in_every_state() {
     let fmu = common::load("table-cs");
-    let n = fmi2_testkit::conformance::every_call_in_every_state(&fmu, Kind::CoSimulation, &SPEC);
+    let n = fmi2_testkit::conformance::every_call_in_every_state(&fmu, Kind::CoSimulation, &spec());
     // 6 reachable states (all but fatal) x 41 functions with an instance.
     assert_eq!(n, 6 * RULES.len());
 }
@@ -32,6 +40,7 @@ fn co_simulation_every_call_in_every_state() {
 #[test]
 fn model_exchange_every_call_in_every_state() {
     let fmu = common::load("table-me");
-    let n = fmi2_testkit::conformance::every_call_in_every_state(&fmu, Kind::ModelExchange, &SPEC);
+    let n =
+        fmi2_testkit::conformance::every_call_in_every_state(&fmu, Kind::ModelExchange, &spec());
     assert_eq!(n, 6 * RULES.len());
 }

@@ -31,9 +31,12 @@ fn the_slowest_closed_loop_mode_matches_finite_differences_of_the_monolithic_loo
         ("ctrl".to_string(), "r".to_string(), r.to_string()),
     ];
     let (xp, xc) = settle(&plant, &ctrl, &loop_sets, 2000.0, 0.05).unwrap();
-    let xin: Vec<(u32, f64)> = (0..4).map(|k| (k as u32, xp[k])).collect();
+    // The controller's inputs x1..x4 at the plant's state, by name (as an importer connects).
+    let xin: Vec<(u32, f64)> = (0..4)
+        .map(|k| (ctrl.desc.vr(&format!("x{}", k + 1)).unwrap(), xp[k]))
+        .collect();
     let lc = abcd(&ctrl, &c_sets, &xc, &xin).unwrap();
-    let lp = abcd(&plant, &p_sets, &xp, &[(tora_plant::U, 0.0)]).unwrap();
+    let lp = abcd(&plant, &p_sets, &xp, &[(plant.desc.vr("u").unwrap(), 0.0)]).unwrap();
     let cl = close_loop(&lp, &lc).unwrap();
     let slowest = cl.eigenvalues[0];
 

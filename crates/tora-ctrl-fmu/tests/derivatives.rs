@@ -11,7 +11,11 @@ use fmi2_host::{Fmu, Instance, Kind, OK};
 use fmi2_testkit::derivatives::{
     Vrs, at_random_point, central_differences, jacobian, max_rel_diff,
 };
-use tora_ctrl::{CtrlFmu, E_P, F_D_HAT, N_FREQ, OMEGA, R, U, V_P, V_S, X, X_S, Y_P};
+use tora_ctrl::CtrlFmu;
+
+/// The value references, as the table hands them out.
+static V: std::sync::LazyLock<tora_ctrl::Refs> =
+    std::sync::LazyLock::new(<CtrlFmu as fmi2_export::Model>::refs);
 
 fn load(tag: &str) -> Fmu {
     let xml = fmi2_export::xml::model_description(&CtrlFmu::info()).unwrap();
@@ -21,11 +25,14 @@ fn load(tag: &str) -> Fmu {
 #[test]
 fn the_dual_numbers_see_inputs_and_outputs_in_table_order() {
     let info = CtrlFmu::info();
-    assert_eq!(info.real_inputs(), vec![X[0], X[1], X[2], X[3], R]);
-    let xs: Vec<u32> = (0..4).map(|k| X_S + k).collect();
+    assert_eq!(
+        info.real_inputs(),
+        vec![V.x[0], V.x[1], V.x[2], V.x[3], V.r]
+    );
+    let xs: Vec<u32> = V.x_s.to_vec();
     assert_eq!(
         info.real_outputs(),
-        [vec![U, F_D_HAT, E_P, Y_P], xs, vec![V_P, V_S]].concat()
+        [vec![V.u, V.f_d_hat, V.e_p, V.y_p], xs, vec![V.v_p, V.v_s]].concat()
     );
 }
 
@@ -35,8 +42,8 @@ fn directional_derivatives_match_central_differences_at_random_points() {
     let v = Vrs::of(&CtrlFmu::info());
     let mut rng = fmi2_testkit::random::Rng(11);
     let prepare = |i: &Instance<'_>| {
-        assert_eq!(i.set_integer(&[N_FREQ], &[2]), OK);
-        assert_eq!(i.set_real(&[OMEGA + 1], &[1.5]), OK);
+        assert_eq!(i.set_integer(&[V.n_freq], &[2]), OK);
+        assert_eq!(i.set_real(&[V.omega[1]], &[1.5]), OK);
     };
     // r within |r| < pi/2; the measured state anywhere reasonable.
     let inputs = |j: usize| if j == 4 { (-1.2, 1.2) } else { (-1.0, 1.0) };
@@ -82,16 +89,16 @@ fn u_after(fmu: &Fmu, warm: &[u8], x0: [f64; 4], x1: [f64; 4], dt: f64) -> f64 {
     let t0 = 2.0;
     let x = core::array::from_fn::<f64, 4, _>(|k| x0[k] + x1[k] * dt);
     if dt != 0.0 {
-        assert_eq!(i.set_real(&X, &x0), OK);
+        assert_eq!(i.set_real(&V.x, &x0), OK);
         // SAFETY: valid handle and arrays of 4.
         let st = unsafe {
             fmu.lib
-                .fmi2SetRealInputDerivatives(i.c, X.as_ptr(), 4, [1; 4].as_ptr(), x1.as_ptr())
+                .fmi2SetRealInputDerivatives(i.c, V.x.as_ptr(), 4, [1; 4].as_ptr(), x1.as_ptr())
         };
         assert_eq!(st, OK);
         assert_eq!(i.do_step(t0, dt.abs()), OK);
     }
-    assert_eq!(i.set_real(&X, &x), OK);
+    assert_eq!(i.set_real(&V.x, &x), OK);
     let u = i.real("u");
     assert_eq!(i.free_state(&mut s), OK);
     u
@@ -103,24 +110,24 @@ fn du_dt_follows_the_controller_state_and_the_input_derivatives() {
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(Some(1e-12), None), OK);
     // Warm up with some held input so that the controller state is not zero.
-    assert_eq!(i.set_real(&X, &[0.01, -0.02, 0.1, 0.05]), OK);
+    assert_eq!(i.set_real(&V.x, &[0.01, -0.02, 0.1, 0.05]), OK);
     for k in 0..20 {
         assert_eq!(i.do_step(f64::from(k) * 0.1, 0.1), OK);
     }
     let (x0, x1) = ([0.02, -0.01, 0.2, 0.03], [0.3, -0.2, 0.1, 0.4]);
-    assert_eq!(i.set_real(&X, &x0), OK);
+    assert_eq!(i.set_real(&V.x, &x0), OK);
     // SAFETY: valid handle and arrays of 4 and 1.
     let d = unsafe {
         assert_eq!(
             fmu.lib
-                .fmi2SetRealInputDerivatives(i.c, X.as_ptr(), 4, [1; 4].as_ptr(), x1.as_ptr()),
+                .fmi2SetRealInputDerivatives(i.c, V.x.as_ptr(), 4, [1; 4].as_ptr(), x1.as_ptr()),
             OK
         );
         let mut d = [0.0];
         assert_eq!(
             fmu.lib.fmi2GetRealOutputDerivatives(
                 i.c,
-                [U].as_ptr(),
+                [V.u].as_ptr(),
                 1,
                 [1].as_ptr(),
                 d.as_mut_ptr()

@@ -2,7 +2,11 @@
 //! functions never allocates nor frees, counted by a global allocator over 10^4 steps.
 
 use fmi2_export::Model;
-use tora_ctrl::{CtrlFmu, E_P, F_D_HAT, R, U, V_P, V_S, X};
+use tora_ctrl::CtrlFmu;
+
+/// The value references, as the table hands them out.
+static V: std::sync::LazyLock<tora_ctrl::Refs> =
+    std::sync::LazyLock::new(<CtrlFmu as fmi2_export::Model>::refs);
 
 #[global_allocator]
 static COUNTING: fmi2_testkit::alloc::Counting = fmi2_testkit::alloc::Counting;
@@ -22,9 +26,9 @@ fn ten_thousand_steps_allocate_nothing() {
     let counts = fmi2_testkit::alloc::per_step_allocations(
         &fmi2_testkit::linked_exports!(),
         &guid,
-        &[X[0], X[1], X[2], X[3], R],
+        &[V.x[0], V.x[1], V.x[2], V.x[3], V.r],
         input,
-        &[U, F_D_HAT, E_P, V_P, V_S],
+        &[V.u, V.f_d_hat, V.e_p, V.v_p, V.v_s],
         0.01,
         10_000,
     );

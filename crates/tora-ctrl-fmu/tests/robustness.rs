@@ -6,7 +6,11 @@ use fmi2_export::Model;
 use fmi2_export::state_machine::RULES;
 use fmi2_host::{DISCARD, ERROR, Fmu, Instance, Kind, OK, WARNING};
 use fmi2_testkit::Spec;
-use tora_ctrl::{A, B, CtrlFmu, K, OMEGA, R, U, X};
+use tora_ctrl::CtrlFmu;
+
+/// The value references, as the table hands them out.
+static V: std::sync::LazyLock<tora_ctrl::Refs> =
+    std::sync::LazyLock::new(<CtrlFmu as fmi2_export::Model>::refs);
 
 fn load(tag: &str) -> Fmu {
     let xml = fmi2_export::xml::model_description(&CtrlFmu::info()).unwrap();
@@ -14,32 +18,40 @@ fn load(tag: &str) -> Fmu {
 }
 
 fn fail_step(i: &Instance) -> u32 {
-    assert_eq!(i.set_real(&[X[3]], &[1e308]), OK);
+    assert_eq!(i.set_real(&[V.x[3]], &[1e308]), OK);
     i.do_step(0.0, 1e6)
 }
 
-const SPEC: Spec = Spec {
-    input: X[0],
-    input_value: 0.01,
-    output: U,
-    n_states: 38,
-    boolean: None,
-    fail_step,
-};
+/// The conformance run's view of the model, from its table.
+fn spec() -> Spec {
+    Spec {
+        input: V.x[0],
+        input_value: 0.01,
+        output: V.u,
+        n_states: <CtrlFmu as fmi2_export::Model>::info().states().len(),
+        boolean: None,
+        fail_step,
+    }
+}
 
 #[test]
 fn every_call_in_every_state_both_interfaces() {
-    let n = fmi2_testkit::conformance::both_interfaces(&load("table"), &SPEC);
+    let n = fmi2_testkit::conformance::both_interfaces(&load("table"), &spec());
     assert_eq!(n, 2 * 6 * RULES.len());
 }
 
 #[test]
 fn random_call_sequences_never_crash_or_give_nan() {
     let fmu = load("random");
-    let vrs: Vec<u32> = (0..104).collect();
+    let vrs: Vec<u32> = CtrlFmu::info()
+        .variables
+        .iter()
+        .filter(|v| v.is_real())
+        .map(|v| v.vr)
+        .collect();
     let c = fmi2_testkit::random::run(
         &fmu,
-        &SPEC,
+        &spec(),
         &vrs,
         fmi2_testkit::random::cases(150),
         60,
@@ -77,13 +89,13 @@ fn design_checks_fail_initialization_with_their_reason() {
     let fmu = load("design");
     let cases: [(&[(u32, f64)], &str); 5] = [
         (
-            &[(OMEGA, 1.0)],
+            &[(V.omega[0], 1.0)],
             "omega[1] = 1 is not allowed: any frequency but 1",
         ),
-        (&[(OMEGA, 0.0)], "omega[1] = 0 is not allowed: > 0"),
-        (&[(A, 0.0)], "a = 0 is not allowed: a finite number > 0"),
-        (&[(K + 2, 1.0)], "max Re eig(A) ="),
-        (&[(K + 3, 0.5), (K + 2, 0.3)], "Hurwitz"),
+        (&[(V.omega[0], 0.0)], "omega[1] = 0 is not allowed: > 0"),
+        (&[(V.a, 0.0)], "a = 0 is not allowed: a finite number > 0"),
+        (&[(V.k[2], 1.0)], "max Re eig(A) ="),
+        (&[(V.k[3], 0.5), (V.k[2], 0.3)], "Hurwitz"),
     ];
     for (set, want) in cases {
         let (s, m) = init_with(&fmu, set);
@@ -95,7 +107,7 @@ fn design_checks_fail_initialization_with_their_reason() {
 #[test]
 fn an_explicit_b_above_the_bound_warns_with_the_bound() {
     let fmu = load("b");
-    let (s, m) = init_with(&fmu, &[(B, 1.5)]);
+    let (s, m) = init_with(&fmu, &[(V.b, 1.5)]);
     assert_eq!(s, WARNING, "{m}");
     assert!(m.contains("bound 2(1 - 2|r|/pi) = 1"), "{m}");
 }
@@ -104,14 +116,14 @@ fn an_explicit_b_above_the_bound_warns_with_the_bound() {
 fn a_new_reference_that_breaks_the_bound_of_an_explicit_b_warns() {
     let fmu = load("b-r");
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
-    assert_eq!(i.set_real(&[B], &[0.9]), OK);
+    assert_eq!(i.set_real(&[V.b], &[0.9]), OK);
     assert_eq!(i.init(None, None), OK);
     // The bound at r = 0.5 is 1; at r = 0.8 it is 2(1 - 1.6/pi) = 0.98..., at r = 1.0 0.727.
-    assert_eq!(i.set_real(&[R], &[0.8]), OK);
-    assert_eq!(i.set_real(&[R], &[1.0]), WARNING);
+    assert_eq!(i.set_real(&[V.r], &[0.8]), OK);
+    assert_eq!(i.set_real(&[V.r], &[1.0]), WARNING);
     assert!(messages(&i).contains("bound 2(1 - 2|r|/pi) = 0.72"));
     // Setting the same r again does not repeat the warning.
-    assert_eq!(i.set_real(&[R], &[1.0]), OK);
+    assert_eq!(i.set_real(&[V.r], &[1.0]), OK);
     assert_eq!(i.do_step(0.0, 0.1), OK);
 }
 
@@ -120,11 +132,11 @@ fn reference_and_inputs_are_checked_when_set() {
     let fmu = load("inputs");
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(None, None), OK);
-    assert_eq!(i.set_real(&[R], &[core::f64::consts::FRAC_PI_2]), DISCARD);
+    assert_eq!(i.set_real(&[V.r], &[core::f64::consts::FRAC_PI_2]), DISCARD);
     assert!(messages(&i).contains("r = 1.5707963267948966 refused: outside its range (-1.5707963267948966, 1.5707963267948966)"));
-    assert_eq!(i.set_real(&[X[2]], &[f64::NAN]), DISCARD);
+    assert_eq!(i.set_real(&[V.x[2]], &[f64::NAN]), DISCARD);
     assert!(messages(&i).contains("x3 = NaN refused"));
-    assert_eq!(i.set_real(&[R], &[-0.3]), OK);
+    assert_eq!(i.set_real(&[V.r], &[-0.3]), OK);
     assert_eq!(i.do_step(0.0, 0.1), OK);
     assert!(i.real("u").is_finite());
 }
@@ -133,9 +145,9 @@ fn reference_and_inputs_are_checked_when_set() {
 fn sixteen_threads_match_sequential_runs_bitwise() {
     let fmu = load("threads");
     fn setup(i: &Instance, k: usize) {
-        assert_eq!(i.set_real(&[X[2]], &[0.02 * k as f64]), OK);
+        assert_eq!(i.set_real(&[V.x[2]], &[0.02 * k as f64]), OK);
     }
-    let n = fmi2_testkit::threads::parallel_equals_sequential(&fmu, 16, setup, &[U], 500, 0.01);
+    let n = fmi2_testkit::threads::parallel_equals_sequential(&fmu, 16, setup, &[V.u], 500, 0.01);
     assert_eq!(n, 16 * 500);
 }
 
@@ -153,10 +165,10 @@ fn every_parameter_and_input_refuses_non_finite_and_out_of_range_values_by_name(
 #[test]
 fn a_marginal_design_is_refused_and_a_slow_one_warned() {
     let fmu = load("margin");
-    let (s, m) = init_with(&fmu, &[(OMEGA, 1.000002)]);
+    let (s, m) = init_with(&fmu, &[(V.omega[0], 1.000002)]);
     assert_eq!(s, ERROR, "{m}");
     assert!(m.contains("max Re eig(A_a) = -2.8"), "{m}");
-    let (s, m) = init_with(&fmu, &[(OMEGA, 1.01)]);
+    let (s, m) = init_with(&fmu, &[(V.omega[0], 1.01)]);
     assert_eq!(s, WARNING, "{m}");
     assert!(m.contains("settling takes about"), "{m}");
 }
@@ -169,13 +181,13 @@ fn reading_u_during_initialization_with_a_bad_design_is_not_fatal() {
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.setup(None, 0.0, None), OK);
     assert_eq!(i.enter_init(), OK);
-    assert_eq!(i.set_real(&[OMEGA], &[1.0]), OK);
+    assert_eq!(i.set_real(&[V.omega[0]], &[1.0]), OK);
     let mut u = [0.0];
-    assert_eq!(i.get_real(&[U], &mut u), DISCARD);
+    assert_eq!(i.get_real(&[V.u], &mut u), DISCARD);
     let m = messages(&i);
     assert!(m.contains("omega[1] = 1 is not allowed"), "{m}");
-    assert_eq!(i.set_real(&[OMEGA], &[2.0]), OK);
-    assert_eq!(i.get_real(&[U], &mut u), OK);
+    assert_eq!(i.set_real(&[V.omega[0]], &[2.0]), OK);
+    assert_eq!(i.get_real(&[V.u], &mut u), OK);
     assert_eq!(i.exit_init(), OK);
     assert_eq!(i.do_step(0.0, 0.01), OK);
 }

@@ -8,7 +8,11 @@
 use fmi2_export::Model;
 use fmi2_host::{Kind, OK};
 use tora_fmu::plant::{Plant, PlantParams};
-use tora_plant::{PlantFmu, U, X};
+use tora_plant::PlantFmu;
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<tora_plant::Refs> =
+    std::sync::LazyLock::new(<PlantFmu as fmi2_export::Model>::refs);
 
 fn steps_regular(h: f64, t_end: f64) -> Vec<f64> {
     let n = (t_end / h).round() as usize;
@@ -85,10 +89,10 @@ fn max_error(tag: &str, steps: &[f64]) -> f64 {
     let mut worst: f64 = 0.0;
     let mut x = [0.0; 4];
     for (h, want) in steps.iter().zip(&reference) {
-        assert_eq!(i.set_real(&[U], &[u(t)]), OK);
+        assert_eq!(i.set_real(&[R.u], &[u(t)]), OK);
         assert_eq!(i.do_step(t, *h), OK);
         t += h;
-        assert_eq!(i.get_real(&X, &mut x), OK);
+        assert_eq!(i.get_real(&R.x, &mut x), OK);
         for k in 0..4 {
             worst = worst.max((x[k] - want[k]).abs());
         }

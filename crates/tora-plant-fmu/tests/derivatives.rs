@@ -10,7 +10,11 @@ use fmi2_host::{Fmu, Instance, Kind, OK};
 use fmi2_testkit::derivatives::{
     Vrs, at_random_point, central_differences, directional, jacobian, max_rel_diff,
 };
-use tora_plant::{AMP, EPS, F_D, F_EXT, PlantFmu, U, X, Y};
+use tora_plant::PlantFmu;
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<tora_plant::Refs> =
+    std::sync::LazyLock::new(<PlantFmu as fmi2_export::Model>::refs);
 
 fn load(tag: &str) -> Fmu {
     let xml = fmi2_export::xml::model_description(&PlantFmu::info()).unwrap();
@@ -20,8 +24,11 @@ fn load(tag: &str) -> Fmu {
 #[test]
 fn the_dual_numbers_see_inputs_and_outputs_in_table_order() {
     let info = PlantFmu::info();
-    assert_eq!(info.real_inputs(), vec![U, F_EXT]);
-    assert_eq!(info.real_outputs(), vec![X[0], X[1], X[2], X[3], Y, F_D]);
+    assert_eq!(info.real_inputs(), vec![R.u, R.f_ext]);
+    assert_eq!(
+        info.real_outputs(),
+        vec![R.x[0], R.x[1], R.x[2], R.x[3], R.y, R.f_d]
+    );
 }
 
 #[test]
@@ -30,7 +37,7 @@ fn directional_derivatives_match_central_differences_at_random_points() {
     let v = Vrs::of(&PlantFmu::info());
     let mut rng = fmi2_testkit::random::Rng(7);
     let prepare = |i: &Instance<'_>| {
-        assert_eq!(i.set_integer(&[tora_plant::N_FREQ], &[3]), OK);
+        assert_eq!(i.set_integer(&[R.n_freq], &[3]), OK);
     };
     let mut worst: f64 = 0.0;
     for _ in 0..20 {
@@ -92,7 +99,7 @@ fn the_jacobian_at_the_origin_is_the_analytic_linearisation() {
         .instantiate("plant", Kind::ModelExchange, false)
         .unwrap();
     let eps = 0.3;
-    assert_eq!(i.set_real(&[EPS, AMP], &[eps, 0.0]), OK);
+    assert_eq!(i.set_real(&[R.eps, R.amp[0]], &[eps, 0.0]), OK);
     assert_eq!(i.init(None, None), OK);
     let v = Vrs::of(&PlantFmu::info());
     // SAFETY: valid handle.
@@ -135,12 +142,12 @@ fn output_derivatives_are_the_state_derivatives_and_the_disturbance_rate() {
     let fmu = load("outder");
     let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(None, None), OK);
-    assert_eq!(i.set_real(&[U], &[0.3]), OK);
+    assert_eq!(i.set_real(&[R.u], &[0.3]), OK);
     for k in 0..50 {
         assert_eq!(i.do_step(f64::from(k) * 0.1, 0.1), OK);
     }
     let t: f64 = 5.0;
-    let outs = [X[0], X[1], X[2], X[3], Y, F_D];
+    let outs = [R.x[0], R.x[1], R.x[2], R.x[3], R.y, R.f_d];
     let mut d = [0.0; 6];
     // SAFETY: valid handle and arrays of 6.
     let s = unsafe {
@@ -149,7 +156,7 @@ fn output_derivatives_are_the_state_derivatives_and_the_disturbance_rate() {
     };
     assert_eq!(s, OK);
     let mut x = [0.0; 4];
-    assert_eq!(i.get_real(&X, &mut x), OK);
+    assert_eq!(i.get_real(&R.x, &mut x), OK);
     // Written from the equations: x1' = x2, x2' = -x1 + eps sin x3 + F_d, x3' = x4,
     // x4' = u - gamma(x3) F_d, F_d = 0.02 sin 2t, F_d' = 0.04 cos 2t.
     let (eps, fd): (f64, f64) = (0.2, 0.02 * (2.0 * t).sin());
@@ -197,17 +204,17 @@ fn an_input_with_its_derivative_is_interpolated_over_the_step() {
     assert_eq!(i.init(Some(1e-11), None), OK);
     for k in 0..20 {
         let t = f64::from(k) * h;
-        assert_eq!(i.set_real(&[U], &[u0 + u1 * t]), OK);
+        assert_eq!(i.set_real(&[R.u], &[u0 + u1 * t]), OK);
         // SAFETY: valid handle and arrays of 1.
         let s = unsafe {
             fmu.lib
-                .fmi2SetRealInputDerivatives(i.c, [U].as_ptr(), 1, [1].as_ptr(), [u1].as_ptr())
+                .fmi2SetRealInputDerivatives(i.c, [R.u].as_ptr(), 1, [1].as_ptr(), [u1].as_ptr())
         };
         assert_eq!(s, OK);
         assert_eq!(i.do_step(t, h), OK);
     }
     let mut x = [0.0; 4];
-    assert_eq!(i.get_real(&X, &mut x), OK);
+    assert_eq!(i.get_real(&R.x, &mut x), OK);
     let err = (0..4).map(|j| (x[j] - want[j]).abs()).fold(0.0, f64::max);
     eprintln!("ramp input interpolated over steps of 0.5: max |x - x_ref| = {err:.2e}");
     assert!(err < 1e-8, "{x:?} vs {want:?}");
@@ -216,10 +223,10 @@ fn an_input_with_its_derivative_is_interpolated_over_the_step() {
     assert_eq!(j.init(Some(1e-11), None), OK);
     for k in 0..20 {
         let t = f64::from(k) * h;
-        assert_eq!(j.set_real(&[U], &[u0 + u1 * t]), OK);
+        assert_eq!(j.set_real(&[R.u], &[u0 + u1 * t]), OK);
         assert_eq!(j.do_step(t, h), OK);
     }
-    assert_eq!(j.get_real(&X, &mut x), OK);
+    assert_eq!(j.get_real(&R.x, &mut x), OK);
     assert!(
         (x[2] - want[2]).abs() > 1e-3,
         "held input should differ: {}",
@@ -229,7 +236,7 @@ fn an_input_with_its_derivative_is_interpolated_over_the_step() {
     // SAFETY: valid handle and arrays of 1.
     let s = unsafe {
         fmu.lib
-            .fmi2SetRealInputDerivatives(j.c, [U].as_ptr(), 1, [2].as_ptr(), [1.0].as_ptr())
+            .fmi2SetRealInputDerivatives(j.c, [R.u].as_ptr(), 1, [2].as_ptr(), [1.0].as_ptr())
     };
     assert_eq!(s, fmi2_host::ERROR);
 }

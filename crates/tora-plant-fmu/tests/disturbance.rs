@@ -7,7 +7,11 @@
 
 use fmi2_export::Model;
 use fmi2_host::{ERROR, Fmu, Instance, Kind, OK};
-use tora_plant::{AMP, BIAS, F_D, N_FREQ, OMEGA, PHASE, PlantFmu, U, X};
+use tora_plant::PlantFmu;
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<tora_plant::Refs> =
+    std::sync::LazyLock::new(<PlantFmu as fmi2_export::Model>::refs);
 
 fn load(tag: &str) -> Fmu {
     let xml = fmi2_export::xml::model_description(&PlantFmu::info()).unwrap();
@@ -31,12 +35,15 @@ impl Dist {
     }
     fn set(&self, i: &Instance) {
         let n = self.freqs.len();
-        assert_eq!(i.set_real(&[BIAS], &[self.bias]), OK);
-        assert_eq!(i.set_integer(&[N_FREQ], &[n as i32]), OK);
+        assert_eq!(i.set_real(&[R.bias], &[self.bias]), OK);
+        assert_eq!(i.set_integer(&[R.n_freq], &[n as i32]), OK);
         for (k, (w, a, p)) in self.freqs.iter().enumerate() {
             let k = k as u32;
             assert_eq!(
-                i.set_real(&[OMEGA + k, AMP + k, PHASE + k], &[*w, *a, *p]),
+                i.set_real(
+                    &[R.omega[k as usize], R.amp[k as usize], R.phase[k as usize]],
+                    &[*w, *a, *p]
+                ),
                 OK
             );
         }
@@ -82,7 +89,7 @@ fn a_bias_acts_at_its_full_value_against_an_independent_solution() {
             assert_eq!(i.do_step(k as f64 * h, h), OK);
         }
         let mut x = [0.0; 4];
-        assert_eq!(i.get_real(&X, &mut x), OK);
+        assert_eq!(i.get_real(&R.x, &mut x), OK);
         let err = (0..4).map(|j| (x[j] - want[j]).abs()).fold(0.0, f64::max);
         eprintln!("bias 0.05, h = {h}: max |x - x_ref| at t = 20: {err:.2e}");
         assert!(err < 1e-8, "h = {h}: {x:?} vs {want:?}");
@@ -95,8 +102,8 @@ fn a_bias_acts_at_its_full_value_against_an_independent_solution() {
 fn a_large_bias_takes_few_internal_steps() {
     let info = PlantFmu::info();
     let mut values = fmi2_export::Values::start(&info);
-    values.set_r(BIAS, 1.0);
-    let model = PlantFmu::build(&values, &mut Vec::new()).unwrap();
+    values.set_r(R.bias, 1.0);
+    let model = PlantFmu::build(&PlantFmu::refs(), &values, &mut Vec::new()).unwrap();
     let n = info.states().len();
     let mut x = vec![0.0; n];
     Model::initial_state(&model, 0.0, &values, &mut x);
@@ -119,7 +126,7 @@ fn a_large_bias_takes_few_internal_steps() {
     // And through the C ABI: one doStep over 10 s succeeds.
     let fmu = load("bias1");
     let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
-    assert_eq!(i.set_real(&[BIAS], &[1.0]), OK);
+    assert_eq!(i.set_real(&[R.bias], &[1.0]), OK);
     assert_eq!(i.init(None, None), OK);
     assert_eq!(i.do_step(0.0, 10.0), OK);
 }
@@ -145,7 +152,6 @@ fn the_disturbance_is_exact_at_a_large_step_a_loose_tolerance_and_a_long_horizon
     }
     eprintln!("h = 1, tol 1e-6, 1e4 s: max |F_d - closed form| = {worst:.2e}");
     assert!(worst < 1e-12, "{worst:e}");
-    let _ = F_D;
 }
 
 /// Item 3: the documented formula holds in absolute time from any start time, in both
@@ -231,5 +237,4 @@ fn state_nominals_follow_the_disturbance_scale() {
     assert_eq!(&nom[..4], &[1.0; 4]);
     assert_eq!(&nom[4..9], &[0.05, 0.02, 0.02, 0.3, 0.3]);
     assert!(nom[9..].iter().all(|v| *v == 1.0), "{nom:?}");
-    let _ = U;
 }

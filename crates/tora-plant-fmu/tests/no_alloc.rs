@@ -2,7 +2,11 @@
 //! functions never allocates nor frees, counted by a global allocator over 10^4 steps.
 
 use fmi2_export::Model;
-use tora_plant::{F_D, F_EXT, PlantFmu, U, X, Y};
+use tora_plant::PlantFmu;
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<tora_plant::Refs> =
+    std::sync::LazyLock::new(<PlantFmu as fmi2_export::Model>::refs);
 
 #[global_allocator]
 static COUNTING: fmi2_testkit::alloc::Counting = fmi2_testkit::alloc::Counting;
@@ -14,11 +18,11 @@ fn ten_thousand_steps_allocate_nothing() {
         u[0] = 0.1 * (0.7 * t).sin();
         u[1] = 0.0;
     };
-    let outs = [X[0], X[1], X[2], X[3], Y, F_D];
+    let outs = [R.x[0], R.x[1], R.x[2], R.x[3], R.y, R.f_d];
     let counts = fmi2_testkit::alloc::per_step_allocations(
         &fmi2_testkit::linked_exports!(),
         &guid,
-        &[U, F_EXT],
+        &[R.u, R.f_ext],
         input,
         &outs,
         0.01,

@@ -6,7 +6,11 @@ use fmi2_export::Model;
 use fmi2_export::state_machine::RULES;
 use fmi2_host::{DISCARD, ERROR, Fmu, Instance, Kind, OK};
 use fmi2_testkit::Spec;
-use tora_plant::{AMP, EPS, F_EXT, N_FREQ, OMEGA, PlantFmu, U, X};
+use tora_plant::PlantFmu;
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<tora_plant::Refs> =
+    std::sync::LazyLock::new(<PlantFmu as fmi2_export::Model>::refs);
 
 fn load(tag: &str) -> Fmu {
     let xml = fmi2_export::xml::model_description(&PlantFmu::info()).unwrap();
@@ -14,32 +18,40 @@ fn load(tag: &str) -> Fmu {
 }
 
 fn fail_step(i: &Instance) -> u32 {
-    assert_eq!(i.set_real(&[U], &[1e308]), OK);
+    assert_eq!(i.set_real(&[R.u], &[1e308]), OK);
     i.do_step(0.0, 1e6)
 }
 
-const SPEC: Spec = Spec {
-    input: U,
-    input_value: 0.1,
-    output: X[0],
-    n_states: 21,
-    boolean: None,
-    fail_step,
-};
+/// The conformance run's view of the model, from its table.
+fn spec() -> Spec {
+    Spec {
+        input: R.u,
+        input_value: 0.1,
+        output: R.x[0],
+        n_states: <PlantFmu as fmi2_export::Model>::info().states().len(),
+        boolean: None,
+        fail_step,
+    }
+}
 
 #[test]
 fn every_call_in_every_state_both_interfaces() {
-    let n = fmi2_testkit::conformance::both_interfaces(&load("table"), &SPEC);
+    let n = fmi2_testkit::conformance::both_interfaces(&load("table"), &spec());
     assert_eq!(n, 2 * 6 * RULES.len());
 }
 
 #[test]
 fn random_call_sequences_never_crash_or_give_nan() {
     let fmu = load("random");
-    let vrs: Vec<u32> = (0..76).collect();
+    let vrs: Vec<u32> = PlantFmu::info()
+        .variables
+        .iter()
+        .filter(|v| v.is_real())
+        .map(|v| v.vr)
+        .collect();
     let c = fmi2_testkit::random::run(
         &fmu,
-        &SPEC,
+        &spec(),
         &vrs,
         fmi2_testkit::random::cases(150),
         60,
@@ -63,34 +75,34 @@ fn bad_parameters_and_inputs_are_named_and_the_instance_reusable() {
     let fmu = load("params");
     let i = fmu.instantiate("p", Kind::CoSimulation, false).unwrap();
     for (vr, v, want) in [
-        (EPS, 1.0, "eps = 1 refused: outside its range (0, 1)"),
-        (EPS, 0.0, "eps = 0 refused: outside its range (0, 1)"),
-        (EPS, 1.5, "eps = 1.5 refused: outside its range (0, 1)"),
+        (R.eps, 1.0, "eps = 1 refused: outside its range (0, 1)"),
+        (R.eps, 0.0, "eps = 0 refused: outside its range (0, 1)"),
+        (R.eps, 1.5, "eps = 1.5 refused: outside its range (0, 1)"),
         (
-            OMEGA,
+            R.omega[0],
             -2.0,
             "omega[1] = -2 refused: outside its range [0, inf]",
         ),
         (
-            AMP + 1,
+            R.amp[1],
             f64::INFINITY,
             "amp[2] = inf refused: the value must be finite",
         ),
-        (U, f64::NAN, "u = NaN refused: the value must be finite"),
-        (F_EXT, f64::NEG_INFINITY, "F_ext = -inf refused"),
+        (R.u, f64::NAN, "u = NaN refused: the value must be finite"),
+        (R.f_ext, f64::NEG_INFINITY, "F_ext = -inf refused"),
     ] {
         assert_eq!(i.set_real(&[vr], &[v]), DISCARD, "{want}");
         let m = message(&i);
         assert!(m.contains(want), "{m}");
     }
-    assert_eq!(i.set_integer(&[N_FREQ], &[9]), DISCARD);
+    assert_eq!(i.set_integer(&[R.n_freq], &[9]), DISCARD);
     assert!(message(&i).contains("n_freq = 9 refused: outside its range [0, 8]"));
     // A NaN start never got in: the instance initializes with the defaults.
     assert_eq!(i.init(None, None), OK);
     assert_eq!(i.do_step(0.0, 0.1), OK);
     assert!(i.real("x1").is_finite());
     // A non-finite input while stepping is refused; the state stays finite.
-    assert_eq!(i.set_real(&[U], &[f64::NAN]), DISCARD);
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
     assert_eq!(i.do_step(0.1, 0.1), OK);
     assert!(i.real("x4").is_finite());
     assert_eq!(i.reset(), OK);
@@ -101,9 +113,9 @@ fn bad_parameters_and_inputs_are_named_and_the_instance_reusable() {
 fn sixteen_threads_match_sequential_runs_bitwise() {
     let fmu = load("threads");
     fn setup(i: &Instance, k: usize) {
-        assert_eq!(i.set_real(&[U], &[0.01 * k as f64]), OK);
+        assert_eq!(i.set_real(&[R.u], &[0.01 * k as f64]), OK);
     }
-    let n = fmi2_testkit::threads::parallel_equals_sequential(&fmu, 16, setup, &X, 500, 0.01);
+    let n = fmi2_testkit::threads::parallel_equals_sequential(&fmu, 16, setup, &R.x, 500, 0.01);
     assert_eq!(n, 16 * 500 * 4);
 }
 
@@ -112,7 +124,7 @@ fn a_diverging_plant_reports_discard_and_the_last_successful_time() {
     let fmu = load("diverge");
     let i = fmu.instantiate("p", Kind::CoSimulation, false).unwrap();
     // A huge disturbance and no controller.
-    assert_eq!(i.set_real(&[AMP], &[1e300]), OK);
+    assert_eq!(i.set_real(&[R.amp[0]], &[1e300]), OK);
     assert_eq!(i.init(None, None), OK);
     let mut t = 0.0;
     let mut status = OK;
@@ -126,7 +138,7 @@ fn a_diverging_plant_reports_discard_and_the_last_successful_time() {
     assert!(lst < t && lst >= t - 10.0, "{lst} {t}");
     assert!(message(&i).contains("fmi2LastSuccessfulTime"));
     let mut x = [0.0; 4];
-    assert_eq!(i.get_real(&X, &mut x), OK);
+    assert_eq!(i.get_real(&R.x, &mut x), OK);
     assert!(x.iter().all(|v| v.is_finite()), "{x:?}");
     assert_eq!(i.do_step(lst, 1.0), ERROR);
 }
