@@ -393,8 +393,13 @@ fn component(name: &str, fmu: &Path, connected: &[&str]) -> Result<String> {
             .unwrap_or_default()
     );
     for v in &d.variables {
-        let (n, ty, causality) = (&v.name, &v.type_name, &v.causality);
-        if (causality == "input" || causality == "output") && connected.contains(&n.as_str()) {
+        let (n, ty) = (&v.name, v.type_name());
+        let causality = match v.causality {
+            fmi2_host::Causality::Input => "input",
+            fmi2_host::Causality::Output => "output",
+            _ => continue,
+        };
+        if connected.contains(&n.as_str()) {
             c.push_str(&format!(
                 "        <ssd:Connector name=\"{}\" kind=\"{causality}\"><ssc:{ty}/></ssd:Connector>\n",
                 esc(n)

@@ -1,34 +1,8 @@
 //! The variable table: every variable declared once, with everything modelDescription.xml
 //! and the per-variable set rules need.
 
-/// FMI 2.0 causality (section 2.2.7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-/// FMI 2.0 variability (section 2.2.7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-/// FMI 2.0 initial (section 2.2.7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
+/// FMI 2.0 causality, variability and initial: the schema's types, shared with the importer.
+pub use fmi2_schema::{Causality, Initial, Variability};
 
 /// The type of a variable with its type-specific attributes.
 #[derive(Debug, Clone, PartialEq)]

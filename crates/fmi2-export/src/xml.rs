@@ -1,268 +1,36 @@
-//! modelDescription.xml, derived from the variable table with serde and quick-xml.
+//! modelDescription.xml, derived from the variable table as the typed schema of
+//! `fmi2-schema` (which the importer reads with).
 //!
-//! The GUID is a hash of the document written with an empty guid attribute, so any
-//! change of the table (a stale binary) or of the XML (an edited file) is caught at
-//! fmi2Instantiate.
+//! The GUID is a hash of the document written with an empty guid attribute: any change of
+//! the table changes it, so a stale binary is caught at fmi2Instantiate (and a file that
+//! a tool edited keeps its GUID and still loads).
 
 use crate::logging::CATEGORIES;
-use crate::variables::{Causality, Initial, ModelInfo, VarKind, Variability};
-use serde::Serialize;
+use crate::variables::{Causality, Initial, ModelInfo, VarKind};
+use fmi2_schema as schema;
+use schema::{Unknown, Unknowns};
 use sha2::{Digest, Sha256};
 
 /// The generationTool attribute: this layer and its version.
 pub const GENERATION_TOOL: &str = concat!("fmi2-export ", env!("CARGO_PKG_VERSION"));
 
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct Doc<'a> {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'static str,
-    #[serde(rename = "@modelName")]
-    model_name: &'a str,
-    #[serde(rename = "@guid")]
-    guid: &'a str,
-    #[serde(rename = "@description")]
-    description: &'a str,
-    #[serde(rename = "@version")]
-    version: &'a str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: &'static str,
-    #[serde(rename = "@variableNamingConvention")]
-    naming: &'static str,
-    #[serde(rename = "@numberOfEventIndicators")]
-    n_event_indicators: u32,
-    #[serde(rename = "ModelExchange")]
-    me: Me<'a>,
-    #[serde(rename = "CoSimulation")]
-    cs: Cs<'a>,
-    #[serde(rename = "UnitDefinitions", skip_serializing_if = "Option::is_none")]
-    units: Option<Units>,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    experiment: Experiment,
-    #[serde(rename = "ModelVariables")]
-    variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    structure: ModelStructure,
-}
-
-/// The capability flags both interfaces declare, once: what the layer implements.
-#[derive(Serialize, Clone, Copy)]
+/// The capability flags both interfaces declare, once: what the layer implements. The
+/// layer never calls the memory callbacks and implements FMU states with serialization
+/// for every model (instance/fmu_state.rs); directional derivatives when the model
+/// provides its equations in dual numbers (instance/derivatives.rs).
 struct Capabilities {
-    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
     no_mem: bool,
-    #[serde(rename = "@canGetAndSetFMUstate")]
     get_set_state: bool,
-    #[serde(rename = "@canSerializeFMUstate")]
     serialize: bool,
-    #[serde(rename = "@providesDirectionalDerivative")]
     directional: bool,
 }
 
-/// The layer never calls the memory callbacks and implements FMU states with
-/// serialization for every model (instance/fmu_state.rs); directional derivatives when
-/// the model provides its equations in dual numbers (instance/derivatives.rs).
 fn capabilities(info: &ModelInfo) -> Capabilities {
     Capabilities {
         no_mem: true,
         get_set_state: true,
         serialize: true,
         directional: info.exact_derivatives,
-    }
-}
-
-#[derive(Serialize)]
-struct Me<'a> {
-    #[serde(rename = "@modelIdentifier")]
-    id: &'a str,
-    #[serde(flatten)]
-    caps: Capabilities,
-}
-
-#[derive(Serialize)]
-struct Cs<'a> {
-    #[serde(rename = "@modelIdentifier")]
-    id: &'a str,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
-    variable_step: bool,
-    #[serde(rename = "@canInterpolateInputs")]
-    interpolate: bool,
-    #[serde(rename = "@maxOutputDerivativeOrder")]
-    max_der: u32,
-    #[serde(rename = "@canRunAsynchronuously")]
-    asynchronous: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
-    once: bool,
-    #[serde(flatten)]
-    caps: Capabilities,
-}
-
-#[derive(Serialize)]
-struct Units {
-    #[serde(rename = "Unit")]
-    unit: Vec<UnitEl>,
-}
-
-#[derive(Serialize)]
-struct UnitEl {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base: BaseUnit,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@s", skip_serializing_if = "Option::is_none")]
-    s: Option<i32>,
-    #[serde(rename = "@rad", skip_serializing_if = "Option::is_none")]
-    rad: Option<i32>,
-}
-
-#[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    category: Vec<CategoryEl>,
-}
-
-#[derive(Serialize)]
-struct CategoryEl {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct Experiment {
-    #[serde(rename = "@startTime")]
-    start: String,
-    #[serde(rename = "@stopTime")]
-    stop: String,
-    #[serde(rename = "@tolerance")]
-    tolerance: String,
-    #[serde(rename = "@stepSize")]
-    step: String,
-}
-
-#[derive(Serialize)]
-struct ModelVariables {
-    #[serde(rename = "ScalarVariable")]
-    var: Vec<ScalarVariable>,
-}
-
-#[derive(Serialize)]
-struct ScalarVariable {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    vr: u32,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
-    #[serde(rename = "Real", skip_serializing_if = "Option::is_none")]
-    real: Option<RealEl>,
-    #[serde(rename = "Integer", skip_serializing_if = "Option::is_none")]
-    integer: Option<IntegerEl>,
-    #[serde(rename = "Boolean", skip_serializing_if = "Option::is_none")]
-    boolean: Option<BooleanEl>,
-}
-
-#[derive(Serialize)]
-struct RealEl {
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<&'static str>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<String>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<String>,
-    #[serde(rename = "@nominal", skip_serializing_if = "Option::is_none")]
-    nominal: Option<String>,
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<String>,
-    #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
-    derivative: Option<usize>,
-}
-
-#[derive(Serialize)]
-struct IntegerEl {
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<i32>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<i32>,
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<i32>,
-}
-
-#[derive(Serialize)]
-struct BooleanEl {
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<bool>,
-}
-
-#[derive(Serialize)]
-struct ModelStructure {
-    #[serde(rename = "Outputs", skip_serializing_if = "Option::is_none")]
-    outputs: Option<Unknowns>,
-    #[serde(rename = "Derivatives", skip_serializing_if = "Option::is_none")]
-    derivatives: Option<Unknowns>,
-    #[serde(rename = "InitialUnknowns", skip_serializing_if = "Option::is_none")]
-    initial: Option<Unknowns>,
-}
-
-#[derive(Serialize)]
-struct Unknowns {
-    #[serde(rename = "Unknown")]
-    unknown: Vec<Unknown>,
-}
-
-#[derive(Serialize)]
-struct Unknown {
-    #[serde(rename = "@index")]
-    index: usize,
-    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
-    dependencies: Option<String>,
-    #[serde(rename = "@dependenciesKind", skip_serializing_if = "Option::is_none")]
-    kinds: Option<String>,
-}
-
-fn num(v: f64) -> String {
-    // Shortest representation that reads back to the same double.
-    format!("{v:?}")
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
     }
 }
 
@@ -278,7 +46,7 @@ fn unknowns(u: Vec<Unknown>) -> Option<Unknowns> {
 /// direct dependencies (inputs and, if they depend on them, the continuous states);
 /// Derivatives all derivatives (dependencies omitted: "depends on all knowns");
 /// InitialUnknowns the outputs, states and derivatives with initial calculated or approx.
-fn structure(info: &ModelInfo) -> ModelStructure {
+fn structure(info: &ModelInfo) -> schema::ModelStructure {
     let states = info.states();
     let index_of_vr = |vr: u32| info.real_index(vr).map(|i| i + 1);
     let mut outputs = Vec::new();
@@ -309,7 +77,7 @@ fn structure(info: &ModelInfo) -> ModelStructure {
         outputs.push(Unknown {
             index: i + 1,
             dependencies: Some(list),
-            kinds: Some(kinds),
+            dependencies_kind: Some(kinds),
         });
     }
     let mut ders: Vec<Unknown> = states
@@ -317,7 +85,7 @@ fn structure(info: &ModelInfo) -> ModelStructure {
         .map(|(_, d)| Unknown {
             index: d + 1,
             dependencies: None,
-            kinds: None,
+            dependencies_kind: None,
         })
         .collect();
     ders.sort_by_key(|u| u.index);
@@ -334,23 +102,37 @@ fn structure(info: &ModelInfo) -> ModelStructure {
             init.push(Unknown {
                 index: i + 1,
                 dependencies: None,
-                kinds: None,
+                dependencies_kind: None,
             });
         }
     }
-    ModelStructure {
+    schema::ModelStructure {
         outputs: unknowns(outputs),
         derivatives: unknowns(ders),
-        initial: unknowns(init),
+        initial_unknowns: unknowns(init),
     }
 }
 
 fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
+    let index_of = |vr: u32| info.real_index(vr).map(|i| i + 1);
     let variables = info
         .variables
         .iter()
         .map(|v| {
-            let (real, integer, boolean) = match &v.kind {
+            let mut sv = schema::ScalarVariable {
+                name: v.name.clone(),
+                value_reference: v.vr,
+                description: v.description.clone(),
+                causality: v.causality,
+                variability: v.variability,
+                initial: v.initial,
+                real: None,
+                integer: None,
+                boolean: None,
+                string: None,
+                enumeration: None,
+            };
+            match &v.kind {
                 // An open range is written as min and max; the FMU refuses the bounds.
                 VarKind::Real {
                     start,
@@ -360,111 +142,94 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
                     nominal,
                     derivative_of,
                     open: _,
-                } => (
-                    Some(RealEl {
-                        unit: unit.map(|u| u.name),
-                        min: min.map(num),
-                        max: max.map(num),
-                        nominal: nominal.map(num),
-                        start: start.map(num),
-                        derivative: derivative_of
-                            .and_then(|s| info.real_index(s))
-                            .map(|i| i + 1),
-                    }),
-                    None,
-                    None,
-                ),
-                VarKind::Integer { start, min, max } => (
-                    None,
-                    Some(IntegerEl {
+                } => {
+                    sv.real = Some(schema::Real {
+                        unit: unit.map(|u| u.name.to_string()),
+                        min: *min,
+                        max: *max,
+                        nominal: *nominal,
+                        start: *start,
+                        derivative: derivative_of.and_then(index_of),
+                    })
+                }
+                VarKind::Integer { start, min, max } => {
+                    sv.integer = Some(schema::Integer {
                         min: *min,
                         max: *max,
                         start: *start,
-                    }),
-                    None,
-                ),
-                VarKind::Boolean { start } => (None, None, Some(BooleanEl { start: *start })),
-            };
-            ScalarVariable {
-                name: v.name.clone(),
-                vr: v.vr,
-                description: v.description.clone(),
-                causality: causality(v.causality),
-                variability: variability(v.variability),
-                initial: v.initial.map(initial),
-                real,
-                integer,
-                boolean,
+                    })
+                }
+                VarKind::Boolean { start } => sv.boolean = Some(schema::Boolean { start: *start }),
             }
+            sv
         })
         .collect();
-    let doc = Doc {
-        fmi_version: "2.0",
-        model_name: info.model_name,
-        guid,
-        description: info.description,
-        version: info.version,
-        generation_tool: GENERATION_TOOL,
-        naming: "structured",
-        n_event_indicators: 0,
-        me: Me {
-            id: info.model_identifier,
-            caps: capabilities(info),
-        },
-        cs: Cs {
-            id: info.model_identifier,
-            variable_step: true,
+    let caps = capabilities(info);
+    let id = info.model_identifier.to_string();
+    let doc = schema::ModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: info.model_name.into(),
+        guid: guid.into(),
+        description: info.description.into(),
+        version: info.version.into(),
+        generation_tool: GENERATION_TOOL.into(),
+        variable_naming_convention: "structured".into(),
+        number_of_event_indicators: 0,
+        model_exchange: Some(schema::ModelExchange {
+            model_identifier: id.clone(),
+            can_not_use_memory_management_functions: caps.no_mem,
+            can_get_and_set_fmu_state: caps.get_set_state,
+            can_serialize_fmu_state: caps.serialize,
+            provides_directional_derivative: caps.directional,
+        }),
+        co_simulation: Some(schema::CoSimulation {
+            model_identifier: id,
+            can_handle_variable_communication_step_size: true,
             // Inputs are interpolated with the derivatives of fmi2SetRealInputDerivatives
             // for every model; output derivatives need the model's dual-number equations.
-            interpolate: true,
-            max_der: u32::from(info.exact_derivatives),
-            asynchronous: false,
-            once: false,
-            caps: capabilities(info),
-        },
-        units: if info.units.is_empty() {
-            None
-        } else {
-            Some(Units {
-                unit: info
-                    .units
-                    .iter()
-                    .map(|u| UnitEl {
-                        name: u.name,
-                        base: BaseUnit {
-                            s: (u.s != 0).then_some(u.s),
-                            rad: (u.rad != 0).then_some(u.rad),
-                        },
-                    })
-                    .collect(),
-            })
-        },
-        log_categories: LogCategories {
-            category: CATEGORIES
+            can_interpolate_inputs: true,
+            max_output_derivative_order: u32::from(info.exact_derivatives),
+            can_run_asynchronuously: false,
+            can_be_instantiated_only_once_per_process: false,
+            can_not_use_memory_management_functions: caps.no_mem,
+            can_get_and_set_fmu_state: caps.get_set_state,
+            can_serialize_fmu_state: caps.serialize,
+            provides_directional_derivative: caps.directional,
+        }),
+        unit_definitions: (!info.units.is_empty()).then(|| schema::UnitDefinitions {
+            unit: info
+                .units
                 .iter()
-                .map(|(n, d)| CategoryEl {
-                    name: n,
-                    description: d,
+                .map(|u| schema::Unit {
+                    name: u.name.into(),
+                    base_unit: Some(schema::BaseUnit {
+                        s: (u.s != 0).then_some(u.s),
+                        rad: (u.rad != 0).then_some(u.rad),
+                    }),
                 })
                 .collect(),
+        }),
+        log_categories: Some(schema::LogCategories {
+            category: CATEGORIES
+                .iter()
+                .map(|(n, d)| schema::Category {
+                    name: (*n).into(),
+                    description: Some((*d).into()),
+                })
+                .collect(),
+        }),
+        default_experiment: Some(schema::DefaultExperiment {
+            start_time: Some(info.experiment.start),
+            stop_time: Some(info.experiment.stop),
+            tolerance: Some(info.experiment.tolerance),
+            step_size: Some(info.experiment.step),
+        }),
+        model_variables: schema::ModelVariables {
+            scalar_variable: variables,
         },
-        experiment: Experiment {
-            start: num(info.experiment.start),
-            stop: num(info.experiment.stop),
-            tolerance: num(info.experiment.tolerance),
-            step: num(info.experiment.step),
-        },
-        variables: ModelVariables { var: variables },
-        structure: structure(info),
+        model_structure: structure(info),
     };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    doc.serialize(ser)
-        .map_err(|e| format!("cannot write modelDescription.xml: {e}"))?;
-    Ok(format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
-    ))
+    schema::to_xml(&doc)
 }
 
 /// The GUID of a model: a SHA-256 of its modelDescription.xml with an empty guid, cut to

@@ -112,19 +112,12 @@ pub fn callbacks(sink: &LogSink) -> sys::fmi2CallbackFunctions {
     }
 }
 
-/// One ScalarVariable as the importer reads it.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ScalarVariable {
-    pub name: String,
-    pub value_reference: u32,
-    /// Real, Integer, Boolean, String or Enumeration.
-    pub type_name: String,
-    /// input, output, parameter, local, ...
-    pub causality: String,
-}
+/// One ScalarVariable as the importer reads it: the exporter's own schema type.
+pub use fmi2_schema::{Causality, ScalarVariable};
 
-/// What the importer reads from modelDescription.xml.
-#[derive(Debug, Clone, Default)]
+/// What the importer reads from modelDescription.xml (through `fmi2-schema`, the types
+/// the exporter writes with).
+#[derive(Debug, Clone)]
 pub struct Description {
     pub guid: String,
     pub model_name: String,
@@ -135,75 +128,52 @@ pub struct Description {
     /// The continuous states as (state value reference, derivative value reference), in
     /// the order of the state vector (the derivatives' order in the table).
     pub states: Vec<(u32, u32)>,
+    /// The whole document.
+    pub doc: fmi2_schema::ModelDescription,
 }
 
 impl Description {
-    #[allow(deprecated)]
     pub fn parse(xml: &str) -> Result<Self, String> {
-        use quick_xml::events::Event;
-        let mut r = quick_xml::Reader::from_str(xml);
-        let mut d = Description::default();
-        let mut current: Option<(String, u32, String)> = None;
-        loop {
-            match r
-                .read_event()
-                .map_err(|e| format!("modelDescription.xml: {e}"))?
-            {
-                Event::Eof => break,
-                Event::Start(e) | Event::Empty(e) => {
-                    let attr = |k: &str| -> Option<String> {
-                        e.attributes()
-                            .flatten()
-                            .find(|a| a.key.0 == k)
-                            .and_then(|a| a.unescape_value().ok().map(|v| v.into_owned()))
-                    };
-                    match e.name().0 {
-                        "fmiModelDescription" => {
-                            d.guid = attr("guid").unwrap_or_default();
-                            d.model_name = attr("modelName").unwrap_or_default();
-                        }
-                        "CoSimulation" => d.cs_identifier = attr("modelIdentifier"),
-                        "ModelExchange" => d.me_identifier = attr("modelIdentifier"),
-                        "ScalarVariable" => {
-                            let vr = attr("valueReference")
-                                .and_then(|v| v.parse().ok())
-                                .unwrap_or(u32::MAX);
-                            current = Some((
-                                attr("name").unwrap_or_default(),
-                                vr,
-                                attr("causality").unwrap_or("local".into()),
-                            ));
-                        }
-                        t @ ("Real" | "Integer" | "Boolean" | "String" | "Enumeration") => {
-                            if let Some((n, vr, c)) = current.take() {
-                                d.variables.push(ScalarVariable {
-                                    name: n,
-                                    value_reference: vr,
-                                    type_name: t.to_string(),
-                                    causality: c,
-                                });
-                                if let Some(of) =
-                                    attr("derivative").and_then(|v| v.parse::<usize>().ok())
-                                {
-                                    d.n_states += 1;
-                                    // 1-based index of the state variable; resolved below.
-                                    d.states.push((of as u32, vr));
-                                }
-                            }
-                        }
-                        _ => {}
-                    }
-                }
-                _ => {}
+        let doc = fmi2_schema::from_xml(xml)?;
+        let variables = doc.model_variables.scalar_variable.clone();
+        let mut states = Vec::new();
+        for v in &variables {
+            if let Some(of) = v.derivative() {
+                let state = of
+                    .checked_sub(1)
+                    .and_then(|i| variables.get(i))
+                    .ok_or(format!(
+                        "{} is the derivative of variable {of}, which does not exist",
+                        v.name
+                    ))?;
+                states.push((state.value_reference, v.value_reference));
             }
         }
-        for (state, _) in d.states.iter_mut() {
-            *state = (*state as usize)
-                .checked_sub(1)
-                .and_then(|i| d.variables.get(i))
-                .map_or(u32::MAX, |v| v.value_reference);
-        }
-        Ok(d)
+        Ok(Description {
+            guid: doc.guid.clone(),
+            model_name: doc.model_name.clone(),
+            cs_identifier: doc
+                .co_simulation
+                .as_ref()
+                .map(|c| c.model_identifier.clone()),
+            me_identifier: doc
+                .model_exchange
+                .as_ref()
+                .map(|m| m.model_identifier.clone()),
+            n_states: states.len(),
+            states,
+            variables,
+            doc,
+        })
+    }
+
+    /// The value references of the Reals of causality `c`, in table order.
+    pub fn reals(&self, c: Causality) -> Vec<u32> {
+        self.variables
+            .iter()
+            .filter(|v| v.real.is_some() && v.causality == c)
+            .map(|v| v.value_reference)
+            .collect()
     }
 
     /// The value reference of the variable called `name`.

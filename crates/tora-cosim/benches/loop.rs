@@ -7,7 +7,7 @@
 #![allow(clippy::unwrap_used)]
 
 use criterion::{BatchSize, Criterion};
-use fmi2_host::{Fmu, OK};
+use fmi2_host::{Causality, Fmu, OK};
 use std::path::Path;
 use tora_cosim::Loop;
 use tora_fmu::closed_loop::ClosedLoop;
@@ -121,8 +121,8 @@ fn main() {
         let mut g = c.benchmark_group("directional_derivative");
         let lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
         for (name, fmu, i) in [("plant", &plant, &lp.plant), ("ctrl", &ctrl, &lp.ctrl)] {
-            let ins: Vec<u32> = names(fmu, "input");
-            let outs: Vec<u32> = names(fmu, "output");
+            let ins: Vec<u32> = fmu.desc.reals(Causality::Input);
+            let outs: Vec<u32> = fmu.desc.reals(Causality::Output);
             let seed = vec![1.0; ins.len()];
             let mut out = vec![0.0; outs.len()];
             g.bench_function(name, |b| {
@@ -167,16 +167,6 @@ fn main() {
         );
     }
     let _ = std::fs::remove_dir_all(&tmp);
-}
-
-/// The value references of the Real variables of a causality.
-fn names(f: &Fmu, causality: &str) -> Vec<u32> {
-    f.desc
-        .variables
-        .iter()
-        .filter(|v| v.type_name == "Real" && v.causality == causality)
-        .map(|v| v.value_reference)
-        .collect()
 }
 
 fn fmi2_host_vr(f: &Fmu, name: &str) -> u32 {

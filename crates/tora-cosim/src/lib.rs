@@ -47,7 +47,7 @@ pub fn set_by_name(fmu: &Fmu, i: &Instance, name: &str, val: &str) -> Result<(),
         .iter()
         .find(|v| v.name == name)
         .ok_or(format!("{} has no variable {name:?}", fmu.desc.model_name))?;
-    let s = match v.type_name.as_str() {
+    let s = match v.type_name() {
         "Real" => i.set_real(
             &[v.value_reference],
             &[val
@@ -63,7 +63,7 @@ pub fn set_by_name(fmu: &Fmu, i: &Instance, name: &str, val: &str) -> Result<(),
         "Boolean" => i.set_boolean(&[v.value_reference], &[matches!(val, "1" | "true")]),
         t => return Err(format!("{name} has type {t}, which --set does not handle")),
     };
-    check(i, &format!("fmi2Set{}({name} = {val})", v.type_name), s)
+    check(i, &format!("fmi2Set{}({name} = {val})", v.type_name()), s)
 }
 
 /// Plant and controller instances, initialized and connected by name.

@@ -4,7 +4,7 @@
 //! reached by co-simulating the loop with the disturbance switched off.
 
 use crate::{Loop, check};
-use fmi2_host::{Fmu, Instance, Kind};
+use fmi2_host::{Causality, Fmu, Instance, Kind};
 use nalgebra::DMatrix;
 
 /// A, B, C, D of one FMU at a point: states x, Real inputs u, Real outputs y.
@@ -38,17 +38,8 @@ fn name_of(fmu: &Fmu, vr: u32) -> String {
     fmu.desc
         .variables
         .iter()
-        .find(|v| v.value_reference == vr && v.type_name == "Real")
+        .find(|v| v.value_reference == vr && v.real.is_some())
         .map_or(format!("#{vr}"), |v| v.name.clone())
-}
-
-fn reals(fmu: &Fmu, causality: &str) -> Vec<u32> {
-    fmu.desc
-        .variables
-        .iter()
-        .filter(|v| v.type_name == "Real" && v.causality == causality)
-        .map(|v| v.value_reference)
-        .collect()
 }
 
 /// The Jacobian of `unknowns` with respect to `knowns`, one directional derivative per
@@ -107,7 +98,10 @@ pub fn abcd(
     }
     let xs: Vec<u32> = fmu.desc.states.iter().map(|s| s.0).collect();
     let dxs: Vec<u32> = fmu.desc.states.iter().map(|s| s.1).collect();
-    let (ins, outs) = (reals(fmu, "input"), reals(fmu, "output"));
+    let (ins, outs) = (
+        fmu.desc.reals(Causality::Input),
+        fmu.desc.reals(Causality::Output),
+    );
     let mut y = vec![0.0; outs.len()];
     check(&i, "fmi2GetReal", i.get_real(&outs, &mut y))?;
     let lin = Abcd {
