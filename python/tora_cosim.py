@@ -13,12 +13,14 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import math
 import shutil
 import sys
 import tempfile
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -28,21 +30,26 @@ from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 PLANT_OUT = ["x1", "x2", "x3", "x4", "y", "F_d"]
 CTRL_OUT = ["u", "F_d_hat", "e_p", "y_p", "x_s[1]", "x_s[2]", "x_s[3]", "x_s[4]", "v_p", "v_s"]
-CONNECT = ["x1", "x2", "x3", "x4"]
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+# The loop's connections and the paper's cases, as the Rust side declares them
+# (tora_cosim::system(); a Rust test keeps this committed copy current).
+SYSTEM = json.loads((Path(__file__).resolve().parent.parent / "modelDescription" / "tora_loop.json").read_text())
+# Plant outputs that drive the controller inputs of the same names (the master below
+# relies on equal names); the controller's u drives the plant's u.
+CONNECT = [c["output"] for c in SYSTEM["connections"] if (c["from"], c["to"]) == ("plant", "ctrl")]
+assert all(c["output"] == c["input"] for c in SYSTEM["connections"]), "the master connects by equal names"
 
 
 def paper_case(n: int) -> tuple[dict, dict]:
     """Parameters (plant, controller) of the paper's simulation case 1 or 2 (Section 4)."""
-    if n == 1:
-        return {}, {}
-    if n == 2:
-        # NOTES.md item 11: omega = (2, 1.5), w(0) = [0, 0.02, 0, 0.02].
-        return (
-            {"n_freq": 2, "omega[2]": 1.5, "amp[2]": 0.02},
-            {"n_freq": 2, "omega[2]": 1.5},
-        )
-    raise ValueError(f"the paper has cases 1 and 2, not {n}")
+    for case in SYSTEM["cases"]:
+        if case["name"] == str(n):
+            sets: dict[str, dict] = {"plant": {}, "ctrl": {}}
+            for s in case["settings"]:
+                sets[s["component"]][s["variable"]] = s["value"]
+            return sets["plant"], sets["ctrl"]
+    raise ValueError(f"the paper has cases {', '.join(c['name'] for c in SYSTEM['cases'])}, not {n}")
 
 
 _LOGS: dict[str, list] = {}
@@ -123,7 +130,7 @@ class Slave:
         elif t == "Integer":
             self.call(f"fmi2SetInteger({name} = {value})", self.fmu.setInteger, vr, [int(value)])
         elif t == "Boolean":
-            self.call(f"fmi2SetBoolean({name} = {value})", self.fmu.setBoolean, vr, [bool(value)])
+            self.call(f"fmi2SetBoolean({name} = {value})", self.fmu.setBoolean, vr, [value in (True, 1, "1", "true")])
         else:
             raise CosimError(f"{self.label}: {name} has unsupported type {t}")
 

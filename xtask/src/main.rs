@@ -1,6 +1,6 @@
 //! `cargo xtask dist`: build the release cdylibs and write `dist/<id>.fmu` for each FMU
-//! (deterministic zips: sorted entries, fixed timestamps, no symlinks), plus the SSP
-//! system `dist/tora_loop.ssp` that connects plant and controller by name.
+//! (deterministic zips: sorted entries, fixed timestamps, no symlinks), plus an SSP file
+//! `dist/<name>.ssp` for each system a crate declares (`[package.metadata.ssp]`).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -17,9 +17,16 @@ struct FmuCrate {
     dist_dir: String,
 }
 
-/// Every workspace package with a `[package.metadata.fmu]` table, in the workspace order:
-/// adding a model never edits this tool.
-fn fmu_crates(cargo: &str) -> Result<Vec<FmuCrate>> {
+/// A system of FMUs, as its crate's `[package.metadata.ssp]` declares it: a binary that
+/// writes the system's JSON (`fmi2_host::system::System`).
+struct SspCrate {
+    package: String,
+    name: String,
+    describe: String,
+}
+
+/// The workspace's packages, from cargo metadata.
+fn workspace_packages(cargo: &str) -> Result<Vec<serde_json::Value>> {
     let out = Command::new(cargo)
         .current_dir(root())
         .args(["metadata", "--no-deps", "--format-version", "1"])
@@ -33,22 +40,46 @@ fn fmu_crates(cargo: &str) -> Result<Vec<FmuCrate>> {
     }
     let meta: serde_json::Value =
         serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata: {e}"))?;
+    Ok(meta["packages"].as_array().cloned().unwrap_or_default())
+}
+
+/// The string `k` of a metadata table of package `p`.
+fn meta_field(p: &serde_json::Value, table: &str, k: &str) -> Result<String> {
+    p["metadata"][table][k]
+        .as_str()
+        .map(str::to_string)
+        .ok_or(format!(
+            "{}: [package.metadata.{table}] needs a string {k}",
+            p["name"]
+        ))
+}
+
+/// Every workspace package with a `[package.metadata.ssp]` table.
+fn ssp_crates(packages: &[serde_json::Value]) -> Result<Vec<SspCrate>> {
+    let mut out = Vec::new();
+    for p in packages.iter().filter(|p| !p["metadata"]["ssp"].is_null()) {
+        out.push(SspCrate {
+            package: p["name"].as_str().unwrap_or_default().to_string(),
+            name: meta_field(p, "ssp", "name")?,
+            describe: meta_field(p, "ssp", "describe")?,
+        });
+    }
+    Ok(out)
+}
+
+/// Every workspace package with a `[package.metadata.fmu]` table, in the workspace order:
+/// adding a model never edits this tool.
+fn fmu_crates(packages: &[serde_json::Value]) -> Result<Vec<FmuCrate>> {
     let mut fmus = Vec::new();
-    for p in meta["packages"].as_array().into_iter().flatten() {
+    for p in packages {
         let m = &p["metadata"]["fmu"];
         if m.is_null() {
             continue;
         }
-        let field = |k: &str| -> Result<String> {
-            m[k].as_str().map(str::to_string).ok_or(format!(
-                "{}: [package.metadata.fmu] needs a string {k}",
-                p["name"]
-            ))
-        };
         fmus.push(FmuCrate {
             package: p["name"].as_str().unwrap_or_default().to_string(),
-            model_identifier: field("model-identifier")?,
-            describe: field("describe")?,
+            model_identifier: meta_field(p, "fmu", "model-identifier")?,
+            describe: meta_field(p, "fmu", "describe")?,
             dist_dir: m["dist-dir"].as_str().unwrap_or("").to_string(),
         });
     }
@@ -224,11 +255,17 @@ fn dist() -> Result<()> {
     let root = root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     // The describe tools run on this machine; the FMU binaries are never loaded here.
-    let fmus = fmu_crates(&cargo)?;
+    let packages = workspace_packages(&cargo)?;
+    let fmus = fmu_crates(&packages)?;
+    let systems = ssp_crates(&packages)?;
     let mut describe = Command::new(&cargo);
     describe.current_dir(&root).args(["build", "--release"]);
-    for f in &fmus {
-        describe.args(["-p", &f.package, "--bin", &f.describe]);
+    for (package, bin) in fmus
+        .iter()
+        .map(|f| (&f.package, &f.describe))
+        .chain(systems.iter().map(|s| (&s.package, &s.describe)))
+    {
+        describe.args(["-p", package, "--bin", bin]);
     }
     run(&mut describe)?;
     let mut built = Vec::new();
@@ -258,9 +295,16 @@ fn dist() -> Result<()> {
         write_zip(&stage, &out)?;
         println!("wrote {}", out.display());
     }
-    let ssp = dist.join("tora_loop.ssp");
-    write_ssp(&dist, &ssp)?;
-    println!("wrote {}", ssp.display());
+    for sys in &systems {
+        let json = target_dir().join(format!("{}.system.json", sys.name));
+        run(Command::new(release.join(&sys.describe)).arg(&json))?;
+        let text =
+            std::fs::read_to_string(&json).map_err(|e| format!("{}: {e}", json.display()))?;
+        let system = fmi2_host::system::System::from_json(&text)?;
+        let ssp = dist.join(format!("{}.ssp", sys.name));
+        write_ssp(&dist, &fmus, &system, &ssp)?;
+        println!("wrote {}", ssp.display());
+    }
     Ok(())
 }
 
@@ -371,7 +415,7 @@ fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// One ssd:Component for an FMU, with connectors for the variables in `connected`
+/// One ssd:Component for an FMU, with connectors for its variables in `connected`
 /// (declared with the causality of the FMU). Only connected ones are listed: an unconnected
 /// input connector invites a master to drive it (fmpy's SSP master does).
 fn component(name: &str, fmu: &Path, connected: &[&str]) -> Result<String> {
@@ -387,7 +431,8 @@ fn component(name: &str, fmu: &Path, connected: &[&str]) -> Result<String> {
     .map_err(|e| e.to_string())?;
     let d = fmi2_host::Description::parse(&xml)?;
     let mut c = format!(
-        "    <ssd:Component name=\"{name}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}\">\n      <ssd:Connectors>\n",
+        "    <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}\">\n      <ssd:Connectors>\n",
+        esc(name),
         fmu.file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default()
@@ -410,42 +455,70 @@ fn component(name: &str, fmu: &Path, connected: &[&str]) -> Result<String> {
     Ok(c)
 }
 
-/// The signals of the loop: plant x1..x4 to the controller, its u back.
-/// The loop's connections are the native runner's (one source): plant x1..x4 to the
-/// controller's inputs of the same names, the controller's u back.
-fn loop_signals() -> Vec<&'static str> {
-    tora_cosim::CONNECT.iter().copied().chain(["u"]).collect()
-}
-
-/// dist/tora_loop.ssp: SystemStructure.ssd with both FMUs, connected by name (SSP 1.0).
-fn write_ssp(dist: &Path, out: &Path) -> Result<()> {
-    let plant = dist.join("tora_plant.fmu");
-    let ctrl = dist.join("tora_ctrl.fmu");
+/// dist/<name>.ssp: SystemStructure.ssd with the system's FMUs (from dist/), connected
+/// by name (SSP 1.0).
+fn write_ssp(
+    dist: &Path,
+    fmus: &[FmuCrate],
+    system: &fmi2_host::system::System,
+    out: &Path,
+) -> Result<()> {
+    let mut elements = String::new();
+    let mut files = Vec::new();
+    for comp in &system.components {
+        let f = fmus
+            .iter()
+            .find(|f| f.model_identifier == comp.model_identifier)
+            .ok_or(format!(
+                "system {}: no workspace crate builds the FMU {}",
+                system.name, comp.model_identifier
+            ))?;
+        let path = dist
+            .join(&f.dist_dir)
+            .join(format!("{}.fmu", f.model_identifier));
+        let connected: Vec<&str> = system
+            .connections
+            .iter()
+            .flat_map(|c| {
+                [
+                    (c.from == comp.name).then_some(c.output.as_str()),
+                    (c.to == comp.name).then_some(c.input.as_str()),
+                ]
+            })
+            .flatten()
+            .collect();
+        elements.push_str(&component(&comp.name, &path, &connected)?);
+        files.push(path);
+    }
     let mut conns = String::new();
-    for x in tora_cosim::CONNECT {
+    for c in &system.connections {
         conns.push_str(&format!(
-            "      <ssd:Connection startElement=\"plant\" startConnector=\"{x}\" endElement=\"ctrl\" endConnector=\"{x}\"/>\n"
+            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
+            esc(&c.from),
+            esc(&c.output),
+            esc(&c.to),
+            esc(&c.input)
         ));
     }
-    conns.push_str("      <ssd:Connection startElement=\"ctrl\" startConnector=\"u\" endElement=\"plant\" endConnector=\"u\"/>\n");
     let ssd = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
-<ssd:SystemStructureDescription version=\"1.0\" name=\"tora_loop\" generationTool=\"tora-fmu xtask\"\n\
+<ssd:SystemStructureDescription version=\"1.0\" name=\"{}\" generationTool=\"tora-fmu xtask\"\n\
     xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\"\n\
     xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\">\n\
-  <ssd:System name=\"loop\" description=\"TORA plant under the ASD tracking controller (Quan &amp; Cai, Theorem 5)\">\n\
-    <ssd:Elements>\n{}{}    </ssd:Elements>\n    <ssd:Connections>\n{conns}    </ssd:Connections>\n  </ssd:System>\n\
-  <ssd:DefaultExperiment startTime=\"0\" stopTime=\"300\"/>\n\
+  <ssd:System name=\"loop\" description=\"{}\">\n\
+    <ssd:Elements>\n{elements}    </ssd:Elements>\n    <ssd:Connections>\n{conns}    </ssd:Connections>\n  </ssd:System>\n\
+  <ssd:DefaultExperiment startTime=\"0\" stopTime=\"{}\"/>\n\
 </ssd:SystemStructureDescription>\n",
-        component("plant", &plant, &loop_signals())?,
-        component("ctrl", &ctrl, &loop_signals())?
+        esc(&system.name),
+        esc(&system.description),
+        system.stop_time
     );
     let tmp = out.with_extension("part");
     let f = std::fs::File::create(&tmp).map_err(|e| e.to_string())?;
     let mut z = ZipWriter::new(f);
     let mut entries: Vec<(String, Vec<u8>)> =
         vec![("SystemStructure.ssd".into(), ssd.into_bytes())];
-    for p in [&ctrl, &plant] {
+    for p in &files {
         let name = p
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())

@@ -10,6 +10,8 @@ use std::sync::Mutex;
 
 pub use sys::Fmi2Binding;
 
+pub mod system;
+
 /// One message the FMU logged.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Message {

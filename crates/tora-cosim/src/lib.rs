@@ -4,6 +4,7 @@
 pub mod linearize;
 pub mod point;
 
+use fmi2_host::system::{Case, Component, Connection, Setting, System};
 use fmi2_host::{Fmu, Instance, Kind, WARNING};
 
 /// The paper's case 2 (Section 4; NOTES.md item 11) on top of the FMUs' defaults (case
@@ -18,6 +19,63 @@ pub const PAPER_CASE2: [(&str, &str, &str); 5] = [
 
 /// Plant outputs connected to the controller inputs of the same names.
 pub const CONNECT: [&str; 4] = ["x1", "x2", "x3", "x4"];
+
+/// The closed loop as a system of FMUs, the one description every master uses: the
+/// native runner (here), the Python master (its JSON form, committed as
+/// modelDescription/tora_loop.json) and the SSP writer of `cargo xtask dist`.
+pub fn system() -> System {
+    let link = |from: &str, output: &str, to: &str, input: &str| Connection {
+        from: from.into(),
+        output: output.into(),
+        to: to.into(),
+        input: input.into(),
+    };
+    let mut connections: Vec<Connection> = CONNECT
+        .iter()
+        .map(|x| link("plant", x, "ctrl", x))
+        .collect();
+    connections.push(link("ctrl", "u", "plant", "u"));
+    let setting = |(c, v, x): &(&str, &str, &str)| Setting {
+        component: c.to_string(),
+        variable: v.to_string(),
+        value: x.to_string(),
+    };
+    System {
+        name: "tora_loop".into(),
+        description: "TORA plant under the ASD tracking controller (Quan & Cai, Theorem 5)".into(),
+        components: [("plant", "tora_plant"), ("ctrl", "tora_ctrl")]
+            .iter()
+            .map(|(n, id)| Component {
+                name: n.to_string(),
+                model_identifier: id.to_string(),
+            })
+            .collect(),
+        connections,
+        stop_time: 300.0,
+        cases: vec![
+            Case {
+                name: "1".into(),
+                description: "one disturbance frequency: the FMUs' defaults".into(),
+                settings: Vec::new(),
+            },
+            Case {
+                name: "2".into(),
+                description: "two disturbance frequencies (Section 4; NOTES.md item 11)".into(),
+                settings: PAPER_CASE2.iter().map(setting).collect(),
+            },
+        ],
+    }
+}
+
+/// The settings of the paper's case `name` ("1" or "2") as (fmu, variable, value).
+pub fn paper_case(name: &str) -> Result<Vec<(String, String, String)>, String> {
+    Ok(system()
+        .case(name)?
+        .settings
+        .iter()
+        .map(|s| (s.component.clone(), s.variable.clone(), s.value.clone()))
+        .collect())
+}
 
 pub fn check(i: &Instance, what: &str, s: u32) -> Result<(), String> {
     if s <= WARNING {

@@ -66,15 +66,7 @@ fn parse() -> Result<Args, String> {
                     o => return Err(format!("--order {o}: gauss-seidel or jacobi")),
                 }
             }
-            "--case" => match v()?.as_str() {
-                "1" => {}
-                "2" => {
-                    for (fmu, n, val) in tora_cosim::PAPER_CASE2 {
-                        a.sets.push((fmu.into(), n.into(), val.into()));
-                    }
-                }
-                c => return Err(format!("--case {c}: the paper has cases 1 and 2")),
-            },
+            "--case" => a.sets.extend(tora_cosim::paper_case(&v()?)?),
             "--set" => {
                 let s = v()?;
                 let (lhs, val) = s

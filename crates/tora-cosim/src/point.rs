@@ -61,15 +61,7 @@ pub fn settings(p: &Point) -> Result<Vec<(String, String, String)>, String> {
         ("plant".into(), "omega[1]".into(), p.omega.to_string()),
         ("ctrl".into(), "omega[1]".into(), p.omega.to_string()),
     ];
-    match p.case {
-        1 => {}
-        2 => {
-            for (fmu, n, v) in crate::PAPER_CASE2 {
-                s.push((fmu.into(), n.into(), v.into()));
-            }
-        }
-        c => return Err(format!("case {c}: the paper has cases 1 and 2")),
-    }
+    s.extend(crate::paper_case(&p.case.to_string())?);
     Ok(s)
 }
 

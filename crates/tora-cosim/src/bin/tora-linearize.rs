@@ -84,23 +84,17 @@ fn run() -> Result<(), String> {
         p_sets.push((format!("amp[{k}]"), "0".into()));
     }
     let mut c_sets: Vec<(String, String)> = Vec::new();
-    match case {
-        1 => {}
-        2 => {
-            for (fmu, n, v) in tora_cosim::PAPER_CASE2 {
-                // The disturbance stays off: only the frequencies of case 2.
-                if n.starts_with("amp") {
-                    continue;
-                }
-                let sets = if fmu == "plant" {
-                    &mut p_sets
-                } else {
-                    &mut c_sets
-                };
-                sets.push((n.into(), v.into()));
-            }
+    for (fmu, n, v) in tora_cosim::paper_case(&case.to_string())? {
+        // The disturbance stays off: only the frequencies of the case.
+        if n.starts_with("amp") {
+            continue;
         }
-        c => return Err(format!("--case {c}: the paper has cases 1 and 2")),
+        let sets = if fmu == "plant" {
+            &mut p_sets
+        } else {
+            &mut c_sets
+        };
+        sets.push((n, v));
     }
     c_sets.push(("r".into(), r.to_string()));
     let loop_sets: Vec<(String, String, String)> = p_sets

@@ -1,0 +1,48 @@
+//! The committed modelDescription/tora_loop.json (read by the Python master) is exactly
+//! the loop tora_cosim::system() describes.
+#![allow(clippy::unwrap_used)]
+
+use fmi2_host::system::System;
+
+#[test]
+fn generated_system_matches_the_committed_copy() {
+    let sys = tora_cosim::system();
+    let json = sys.to_json().unwrap();
+    fmi2_export::build_support::check_committed("modelDescription/tora_loop.json", &json).unwrap();
+    // It reads back as the same system, and names only what the FMUs have.
+    assert_eq!(System::from_json(&json).unwrap(), sys);
+    for (fmu, var) in sys
+        .connections
+        .iter()
+        .flat_map(|c| [(&c.from, &c.output), (&c.to, &c.input)])
+        .chain(
+            sys.cases
+                .iter()
+                .flat_map(|c| c.settings.iter().map(|s| (&s.component, &s.variable))),
+        )
+    {
+        let id = &sys
+            .components
+            .iter()
+            .find(|c| &c.name == fmu)
+            .unwrap()
+            .model_identifier;
+        let xml = std::fs::read_to_string(format!(
+            "{}/../../modelDescription/{id}.xml",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
+        let d = fmi2_host::Description::parse(&xml).unwrap();
+        assert!(d.vr(var).is_some(), "{id} has no variable {var}");
+    }
+}
+
+#[test]
+fn a_system_that_names_an_unknown_component_is_refused() {
+    let mut sys = tora_cosim::system();
+    sys.connections[0].to = "controller".into();
+    let e = System::from_json(&sys.to_json().unwrap()).unwrap_err();
+    assert!(e.contains("no component \"controller\""), "{e}");
+    let e = tora_cosim::paper_case("3").unwrap_err();
+    assert_eq!(e, "case 3: tora_loop has cases 1, 2");
+}
