@@ -1,7 +1,7 @@
 //! Getting and setting variable values (FMI 2.0 sections 2.1.7, 3.2.3, 4.2.4): the lazy
 //! outputs, the per-variable set rules and the range checks of the variable table.
 use super::{Instance, Slot, Status, set};
-use crate::model::Check;
+use crate::model::{Check, Values};
 use crate::state_machine::State;
 use crate::sys;
 use crate::variables::{Causality, Initial, VarKind, Variability, Variable};
@@ -71,20 +71,20 @@ impl Instance {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.values.integer.get(*vr as usize) {
-                Some(v) => *o = *v,
-                None => return self.unknown_vr("Integer", *vr),
-            }
-        }
-        Status::Ok
+        self.get_values::<i32>(vrs, out)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [sys::fmi2Boolean]) -> Status {
+        self.get_values::<bool>(vrs, out)
+    }
+
+    /// The stored values of type `T` (Reals have their own path: states, derivatives and
+    /// lazily computed outputs).
+    fn get_values<T: ValueType>(&mut self, vrs: &[u32], out: &mut [T::C]) -> Status {
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.values.boolean.get(*vr as usize) {
-                Some(v) => *o = sys::fmi2Boolean::from(*v),
-                None => return self.unknown_vr("Boolean", *vr),
+            match T::stored(&self.values).get(*vr as usize) {
+                Some(v) => *o = T::to_c(*v),
+                None => return self.unknown_vr(T::NAME, *vr),
             }
         }
         Status::Ok
@@ -140,16 +140,6 @@ impl Instance {
         }
     }
 
-    /// Does `vrs` (of the type whose table is `table`) name a parameter?
-    pub(super) fn any_parameter(&self, table: &[usize], vrs: &[u32]) -> bool {
-        vrs.iter().any(|vr| {
-            table
-                .get(*vr as usize)
-                .and_then(|i| self.info.variables.get(*i))
-                .is_some_and(|v| v.causality == Causality::Parameter)
-        })
-    }
-
     pub(super) fn after_set(&mut self, param_changed: bool) -> Status {
         self.outputs_valid = false;
         self.derivs_valid = false;
@@ -165,119 +155,84 @@ impl Instance {
         Status::Ok
     }
 
-    /// The table index of the `ty` variable `vr`, if it exists and may be set now; the
+    /// The table index of the `T` variable `vr`, if it exists and may be set now; the
     /// one lookup and rule of every fmi2Set* call.
-    fn settable_index(&mut self, ty: Ty, vr: u32) -> Result<usize, Status> {
-        let table = match ty {
-            Ty::Real => &self.real_var,
-            Ty::Integer => &self.int_var,
-            Ty::Boolean => &self.bool_var,
-        };
-        let Some(var) = table
+    fn settable_index<T: ValueType>(&mut self, vr: u32) -> Result<usize, Status> {
+        let Some(var) = T::variables(self)
             .get(vr as usize)
             .copied()
             .and_then(|i| self.info.variables.get(i).map(|v| (i, v)))
         else {
-            return Err(self.unknown_vr(ty.name(), vr));
+            return Err(self.unknown_vr(T::NAME, vr));
         };
         let (idx, var) = var;
         match self.settable(var) {
             Ok(()) => Ok(idx),
-            Err(e) => Err(self.report(Status::Error, &format!("fmi2Set{}: {e}", ty.name()))),
+            Err(e) => Err(self.report(Status::Error, &format!("fmi2Set{}: {e}", T::NAME))),
         }
     }
 
-    fn refuse_value(
-        &mut self,
-        ty: Ty,
-        idx: usize,
-        val: impl core::fmt::Display,
-        why: &str,
-    ) -> Status {
-        let msg = format!(
-            "fmi2Set{}: {} = {val} refused: {why}",
-            ty.name(),
-            self.var_name(idx)
-        );
-        self.report(Status::Discard, &msg)
-    }
-
-    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
+    /// Every fmi2Set* call: check every value first (the variable may be set now, the
+    /// value is allowed, the model's cross-variable rule), so that a refused call changes
+    /// nothing; then store them all. `Err` if refused, else the status after the set.
+    fn set_values<T: ValueType>(&mut self, vrs: &[u32], vals: &[T::C]) -> Result<Status, Status> {
         let mut warning = None;
-        // Check everything first, so that a refused call changes nothing.
-        for (vr, val) in vrs.iter().zip(vals) {
-            let idx = match self.settable_index(Ty::Real, *vr) {
-                Ok(i) => i,
-                Err(s) => return s,
-            };
-            if !val.is_finite() {
-                return self.refuse_value(Ty::Real, idx, val, "the value must be finite");
-            }
-            let range = self.info.variables.get(idx).map(|v| v.check_range(*val));
-            if let Some(Err(range)) = range {
-                return self.refuse_value(
-                    Ty::Real,
-                    idx,
-                    val,
-                    &format!("outside its range {range}"),
+        for (vr, c) in vrs.iter().zip(vals) {
+            let idx = self.settable_index::<T>(*vr)?;
+            let val = T::from_c(*c);
+            let var = self.info.variables.get(idx);
+            if let Some(Err(why)) = var.map(|v| T::check(v, val)) {
+                let msg = format!(
+                    "fmi2Set{}: {} = {val} refused: {why}",
+                    T::NAME,
+                    self.var_name(idx)
                 );
+                return Err(self.report(Status::Discard, &msg));
             }
-            match self.factory.check_real(*vr, *val, &self.values) {
+            match T::model_check(self, *vr, val) {
                 Check::Ok => {}
                 Check::Warn(w) => warning = Some(w),
                 Check::Refuse(e) => {
-                    return self.report(Status::Discard, &format!("fmi2SetReal: {e}"));
+                    return Err(self.report(Status::Discard, &format!("fmi2Set{}: {e}", T::NAME)));
                 }
             }
         }
-        let param = self.any_parameter(&self.real_var, vrs);
-        for (vr, val) in vrs.iter().zip(vals) {
-            self.values.set_r(*vr, *val);
+        let param = vrs.iter().any(|vr| {
+            T::variables(self)
+                .get(*vr as usize)
+                .and_then(|i| self.info.variables.get(*i))
+                .is_some_and(|v| v.causality == Causality::Parameter)
+        });
+        for (vr, c) in vrs.iter().zip(vals) {
+            set(T::stored_mut(&mut self.values), *vr as usize, T::from_c(*c));
+        }
+        Ok(match (self.after_set(param), warning) {
+            (Status::Ok, Some(w)) => {
+                self.report(Status::Warning, &format!("fmi2Set{}: {w}", T::NAME))
+            }
+            (s, _) => s,
+        })
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
+        let status = self.set_values::<f64>(vrs, vals);
+        if status.is_ok() {
             // A new value without a new derivative is held over the next step.
-            if let Some(j) = self.input_index(*vr) {
-                set(&mut self.input_slopes, j, 0.0);
+            for vr in vrs {
+                if let Some(j) = self.input_index(*vr) {
+                    set(&mut self.input_slopes, j, 0.0);
+                }
             }
         }
-        match (self.after_set(param), warning) {
-            (Status::Ok, Some(w)) => self.report(Status::Warning, &format!("fmi2SetReal: {w}")),
-            (s, _) => s,
-        }
+        status.unwrap_or_else(|s| s)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
-        for (vr, val) in vrs.iter().zip(vals) {
-            let idx = match self.settable_index(Ty::Integer, *vr) {
-                Ok(i) => i,
-                Err(s) => return s,
-            };
-            if let Some(VarKind::Integer { min, max, .. }) =
-                self.info.variables.get(idx).map(|v| &v.kind)
-                && (min.is_some_and(|m| *val < m) || max.is_some_and(|m| *val > m))
-            {
-                let why = format!(
-                    "outside its range [{}, {}]",
-                    min.unwrap_or(i32::MIN),
-                    max.unwrap_or(i32::MAX)
-                );
-                return self.refuse_value(Ty::Integer, idx, val, &why);
-            }
-        }
-        for (vr, val) in vrs.iter().zip(vals) {
-            set(&mut self.values.integer, *vr as usize, *val);
-        }
-        self.after_set(self.any_parameter(&self.int_var, vrs))
+        self.set_values::<i32>(vrs, vals).unwrap_or_else(|s| s)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], vals: &[sys::fmi2Boolean]) -> Status {
-        for vr in vrs {
-            if let Err(s) = self.settable_index(Ty::Boolean, *vr) {
-                return s;
-            }
-        }
-        for (vr, val) in vrs.iter().zip(vals) {
-            set(&mut self.values.boolean, *vr as usize, *val != 0);
-        }
-        self.after_set(self.any_parameter(&self.bool_var, vrs))
+        self.set_values::<bool>(vrs, vals).unwrap_or_else(|s| s)
     }
 
     pub fn set_string(&mut self, vrs: &[u32]) -> Status {
@@ -288,20 +243,108 @@ impl Instance {
     }
 }
 
-/// The value types of the set calls.
-#[derive(Debug, Clone, Copy)]
-enum Ty {
-    Real,
-    Integer,
-    Boolean,
+/// A variable type of the get and set calls: where its values are stored, its C type,
+/// and what a set must check beyond the per-variable rule.
+trait ValueType: Copy + core::fmt::Display {
+    const NAME: &'static str;
+    /// The type the C ABI passes.
+    type C: Copy;
+    fn from_c(c: Self::C) -> Self;
+    fn to_c(self) -> Self::C;
+    fn stored(v: &Values) -> &[Self];
+    fn stored_mut(v: &mut Values) -> &mut [Self];
+    /// The table index of each value reference of this type.
+    fn variables(i: &Instance) -> &[usize];
+    /// The value's own rule (the variable's range): `Err` says why it is refused.
+    fn check(_v: &Variable, _value: Self) -> Result<(), String> {
+        Ok(())
+    }
+    /// The model's rule that joins variables (Reals only).
+    fn model_check(_i: &Instance, _vr: u32, _value: Self) -> Check {
+        Check::Ok
+    }
 }
 
-impl Ty {
-    fn name(self) -> &'static str {
-        match self {
-            Ty::Real => "Real",
-            Ty::Integer => "Integer",
-            Ty::Boolean => "Boolean",
+impl ValueType for f64 {
+    const NAME: &'static str = "Real";
+    type C = f64;
+    fn from_c(c: f64) -> f64 {
+        c
+    }
+    fn to_c(self) -> f64 {
+        self
+    }
+    fn stored(v: &Values) -> &[f64] {
+        &v.real
+    }
+    fn stored_mut(v: &mut Values) -> &mut [f64] {
+        &mut v.real
+    }
+    fn variables(i: &Instance) -> &[usize] {
+        &i.real_var
+    }
+    fn check(v: &Variable, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err("the value must be finite".into());
         }
+        v.check_range(value)
+            .map_err(|range| format!("outside its range {range}"))
+    }
+    fn model_check(i: &Instance, vr: u32, value: f64) -> Check {
+        i.factory.check_real(vr, value, &i.values)
+    }
+}
+
+impl ValueType for i32 {
+    const NAME: &'static str = "Integer";
+    type C = i32;
+    fn from_c(c: i32) -> i32 {
+        c
+    }
+    fn to_c(self) -> i32 {
+        self
+    }
+    fn stored(v: &Values) -> &[i32] {
+        &v.integer
+    }
+    fn stored_mut(v: &mut Values) -> &mut [i32] {
+        &mut v.integer
+    }
+    fn variables(i: &Instance) -> &[usize] {
+        &i.int_var
+    }
+    fn check(v: &Variable, value: i32) -> Result<(), String> {
+        match v.kind {
+            VarKind::Integer { min, max, .. }
+                if min.is_some_and(|m| value < m) || max.is_some_and(|m| value > m) =>
+            {
+                Err(format!(
+                    "outside its range [{}, {}]",
+                    min.unwrap_or(i32::MIN),
+                    max.unwrap_or(i32::MAX)
+                ))
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+impl ValueType for bool {
+    const NAME: &'static str = "Boolean";
+    type C = sys::fmi2Boolean;
+    fn from_c(c: sys::fmi2Boolean) -> bool {
+        c != 0
+    }
+    fn to_c(self) -> sys::fmi2Boolean {
+        sys::fmi2Boolean::from(self)
+    }
+    fn stored(v: &Values) -> &[bool] {
+        &v.boolean
+    }
+    fn stored_mut(v: &mut Values) -> &mut [bool] {
+        &mut v.boolean
+    }
+    fn variables(i: &Instance) -> &[usize] {
+        &i.bool_var
     }
 }
