@@ -98,6 +98,41 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c, fmi2StatusKind s, fmi2Boolean *
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, fmi2StatusKind s, fmi2String *value);
 
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
+                                        const fmi2ValueReference *vUnknown_ref,
+                                        size_t nUnknown,
+                                        const fmi2ValueReference *vKnown_ref,
+                                        size_t nKnown,
+                                        const fmi2Real *dvKnown,
+                                        fmi2Real *dvUnknown);
+
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c,
+                                       const fmi2ValueReference *vr,
+                                       size_t nvr,
+                                       const fmi2Integer *order,
+                                       const fmi2Real *value);
+
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c,
+                                        const fmi2ValueReference *vr,
+                                        size_t nvr,
+                                        const fmi2Integer *order,
+                                        fmi2Real *value);
+
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s);
+
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s);
+
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s);
+
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *size);
+
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte *bytes, size_t size);
+
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
+                                   const fmi2Byte *bytes,
+                                   size_t size,
+                                   fmi2FMUstate *s);
+
 fmi2Status fmi2EnterEventMode(fmi2Component c);
 
 fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *fmi2eventInfo);
@@ -120,41 +155,6 @@ fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real *x, size_t nx);
 fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real *x, size_t nx);
 
 fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real *_z, size_t ni);
-
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s);
-
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s);
-
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s);
-
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *size);
-
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte *bytes, size_t size);
-
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
-                                   const fmi2Byte *bytes,
-                                   size_t size,
-                                   fmi2FMUstate *s);
-
-fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
-                                        const fmi2ValueReference *vUnknown_ref,
-                                        size_t nUnknown,
-                                        const fmi2ValueReference *vKnown_ref,
-                                        size_t nKnown,
-                                        const fmi2Real *dvKnown,
-                                        fmi2Real *dvUnknown);
-
-fmi2Status fmi2SetRealInputDerivatives(fmi2Component c,
-                                       const fmi2ValueReference *vr,
-                                       size_t nvr,
-                                       const fmi2Integer *order,
-                                       const fmi2Real *value);
-
-fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c,
-                                        const fmi2ValueReference *vr,
-                                        size_t nvr,
-                                        const fmi2Integer *order,
-                                        fmi2Real *value);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -3,15 +3,7 @@
 #[test]
 fn generated_header_matches_the_committed_copy() {
     let generated = std::fs::read_to_string(env!("FMI2_EXPORTS_HEADER")).unwrap();
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/include/fmi2_exports.h");
-    if std::env::var_os("UPDATE_GENERATED").is_some() {
-        std::fs::write(path, &generated).unwrap();
-    }
-    let committed = std::fs::read_to_string(path).unwrap_or_default();
-    assert!(
-        committed == generated,
-        "include/fmi2_exports.h is stale: regenerate with `UPDATE_GENERATED=1 cargo test --workspace generated`"
-    );
+    fmi2_export::build_support::check_committed("include/fmi2_exports.h", &generated).unwrap();
     // Every function of both interfaces (FMI 2.0 sections 2.1, 3.2, 4.2) is declared.
     const ALL: [&str; 44] = [
         "GetTypesPlatform",
