@@ -16,15 +16,10 @@ pub mod plant;
 /// The largest number of disturbance frequencies a plant or controller accepts.
 pub const MAX_FREQ: usize = 8;
 
-/// The default experiment both FMUs declare (one place for both): 100 time units, long
-/// enough to see case 1 settle in Section 4's plots, sampled at 0.01 with a tolerance
-/// that keeps the integration error far below the tracking error.
-pub mod experiment {
-    pub const START: f64 = 0.0;
-    pub const STOP: f64 = 100.0;
-    pub const TOLERANCE: f64 = 1e-8;
-    pub const STEP: f64 = 0.01;
-}
+/// The default experiment both FMUs declare (one place for both), as [start time, stop
+/// time, tolerance, step size]: 100 time units sampled at 0.01, with a tolerance that
+/// keeps the integration error far below the tracking error.
+pub const DEFAULT_EXPERIMENT: [f64; 4] = [0.0, 100.0, 1e-8, 0.01];
 
 /// A parameter or design condition that does not hold, with the culprit named.
 #[derive(Debug, Clone, PartialEq)]

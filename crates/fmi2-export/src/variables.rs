@@ -362,6 +362,18 @@ pub struct DefaultExperiment {
     pub step: f64,
 }
 
+impl DefaultExperiment {
+    /// From [start time, stop time, tolerance, step size].
+    pub const fn from_array([start, stop, tolerance, step]: [f64; 4]) -> Self {
+        DefaultExperiment {
+            start,
+            stop,
+            tolerance,
+            step,
+        }
+    }
+}
+
 /// What a model says of itself besides its variables: the rest of modelDescription.xml.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct About {

@@ -4,7 +4,7 @@
 
 use fmi2_export::{About, Check, DefaultExperiment, Dual64, Model, Table, Values, Variable, units};
 use tora_fmu::controller::{self, Controller, ControllerParams, b_bound};
-use tora_fmu::{MAX_FREQ, experiment};
+use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
 
@@ -53,12 +53,7 @@ impl Model for CtrlFmu {
         model_identifier: "tora_ctrl",
         description: "Additive-state-decomposition tracking controller for the TORA (Quan & Cai, Theorem 5)",
         version: env!("CARGO_PKG_VERSION"),
-        experiment: DefaultExperiment {
-            start: experiment::START,
-            stop: experiment::STOP,
-            tolerance: experiment::TOLERANCE,
-            step: experiment::STEP,
-        },
+        experiment: DefaultExperiment::from_array(DEFAULT_EXPERIMENT),
         equations_html: EQUATIONS,
         exact_derivatives: true,
     };

@@ -3,7 +3,7 @@
 
 use fmi2_export::{About, DefaultExperiment, Dual64, Model, Table, Values, Variable, units};
 use tora_fmu::plant::{Exosystem, Plant, PlantParams};
-use tora_fmu::{MAX_FREQ, experiment};
+use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
 
 /// The value references the table hands out (declaration order).
 #[derive(Debug, Clone, Copy)]
@@ -53,12 +53,7 @@ impl Model for PlantFmu {
         model_identifier: "tora_plant",
         description: "TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan & Cai)",
         version: env!("CARGO_PKG_VERSION"),
-        experiment: DefaultExperiment {
-            start: experiment::START,
-            stop: experiment::STOP,
-            tolerance: experiment::TOLERANCE,
-            step: experiment::STEP,
-        },
+        experiment: DefaultExperiment::from_array(DEFAULT_EXPERIMENT),
         equations_html: EQUATIONS,
         exact_derivatives: true,
     };
