@@ -1,6 +1,7 @@
 """What real importers do to the FMUs (issue 10): fmpy's CVode with the states' nominals,
 tools that edit modelDescription.xml, and importers that pass odd resource locations."""
 
+import re
 import shutil
 import zipfile
 
@@ -52,8 +53,8 @@ def test_an_fmu_whose_model_description_a_tool_edited_still_simulates(fmus, tmp_
     def edit(xml):
         xml = xml.replace('name="x1"', 'name="cart_position"')
         xml = xml.replace("cart position (normalised)", "renamed by a tool")
-        xml = xml.replace('name="eps" valueReference="12" description="coupling 0 &lt; eps &lt; 1 between cart and rotor"',
-                          'name="eps" valueReference="12" description="edited"')
+        xml, n = re.subn(r'(name="eps" valueReference="\d+" description=)"[^"]*"', r'\1"edited"', xml)
+        assert n == 1
         return xml.replace("\n", "\r\n")
 
     dst = tmp_path / "edited_plant.fmu"
