@@ -17,6 +17,7 @@ pub mod logging;
 pub mod model;
 pub mod platforms;
 pub mod state_machine;
+pub mod table;
 pub mod uri;
 pub mod variables;
 pub mod xml;
@@ -26,9 +27,9 @@ pub use instance::{FmuType, Instance, Status};
 pub use model::{Bind, Check, DynModel, Factory, Model, Values};
 /// The dual number of [`Model::eval_dual`] (forward-mode automatic differentiation).
 pub use num_dual::Dual64;
+pub use table::{Table, units};
 pub use variables::{
-    About, Causality, DefaultExperiment, Initial, ModelInfo, Table, Unit, VarKind, Variability,
-    Variable, units,
+    About, Causality, DefaultExperiment, Initial, ModelInfo, Unit, VarKind, Variability, Variable,
 };
 
 /// Bind one model type to the exported fmi2* functions of this cdylib. Use once, in the

@@ -1,6 +1,7 @@
 //! What a model provides, and its type-erased form used behind the C ABI.
 
-use crate::variables::{About, ModelInfo, Table};
+use crate::table::Table;
+use crate::variables::{About, ModelInfo};
 use num_dual::Dual64;
 use std::marker::PhantomData;
 use std::sync::OnceLock;

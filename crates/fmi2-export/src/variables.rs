@@ -1,6 +1,8 @@
 //! The variable table: every variable declared once, with everything modelDescription.xml
 //! and the per-variable set rules need.
 
+use crate::table::{Table, UNASSIGNED};
+
 /// FMI 2.0 causality, variability and initial: the schema's types, shared with the importer.
 pub use fmi2_schema::{Causality, Initial, Variability};
 
@@ -244,115 +246,6 @@ pub struct Unit {
     pub s: i32,
 }
 
-/// The units models share, defined once.
-pub mod units {
-    use super::Unit;
-    /// Angle.
-    pub const RAD: Unit = Unit {
-        name: "rad",
-        rad: 1,
-        s: 0,
-    };
-    /// Angular velocity.
-    pub const RAD_PER_S: Unit = Unit {
-        name: "rad/s",
-        rad: 1,
-        s: -1,
-    };
-    /// Frequency.
-    pub const PER_S: Unit = Unit {
-        name: "1/s",
-        rad: 0,
-        s: -1,
-    };
-}
-
-/// The value reference of a variable not yet in a [`Table`].
-const UNASSIGNED: u32 = u32::MAX;
-
-/// The variable table under construction: it hands out each variable's value reference
-/// as the variable is declared (contiguous from 0 per type, in declaration order), so no
-/// model numbers its variables by hand.
-#[derive(Debug, Default)]
-pub struct Table {
-    variables: Vec<Variable>,
-    /// The next value reference of Real, Integer, Boolean.
-    next: [u32; 3],
-}
-
-impl Table {
-    pub fn new() -> Self {
-        Self::default()
-    }
-    /// Declare one variable; its value reference.
-    pub fn add(&mut self, mut v: Variable) -> u32 {
-        let slot = match v.kind {
-            VarKind::Real { .. } => 0,
-            VarKind::Integer { .. } => 1,
-            VarKind::Boolean { .. } => 2,
-        };
-        let vr = self.next.get(slot).copied().unwrap_or(UNASSIGNED);
-        if let Some(n) = self.next.get_mut(slot) {
-            *n += 1;
-        }
-        v.vr = vr;
-        self.variables.push(v);
-        vr
-    }
-    /// Declare `N` variables of one type, `declare(i)` the i-th; their value references.
-    pub fn array<const N: usize>(
-        &mut self,
-        mut declare: impl FnMut(usize) -> Variable,
-    ) -> [u32; N] {
-        let mut vrs = [UNASSIGNED; N];
-        for (i, vr) in vrs.iter_mut().enumerate() {
-            *vr = self.add(declare(i));
-        }
-        vrs
-    }
-    /// Declare the derivative of the Real state `state`, named "der(<state>)" per the
-    /// structured naming convention, described as its derivative; its value reference.
-    pub fn derivative(&mut self, state: u32) -> u32 {
-        let name = self
-            .variables
-            .iter()
-            .find(|v| v.is_real() && v.vr == state)
-            .map_or_else(|| format!("state {state}"), |v| v.name.clone());
-        self.add(Variable::derivative(
-            format!("der({name})"),
-            state,
-            &format!("derivative of {name}"),
-        ))
-    }
-    /// Declare that the output `output` (a Real) depends directly on the inputs `inputs`,
-    /// for an output declared before them.
-    pub fn depends_on(&mut self, output: u32, inputs: &[u32]) {
-        if let Some(v) = self
-            .variables
-            .iter_mut()
-            .find(|v| v.is_real() && v.vr == output)
-        {
-            v.depends_on_inputs.extend_from_slice(inputs);
-        }
-    }
-    /// The declared variables, in declaration order.
-    pub fn variables(&self) -> &[Variable] {
-        &self.variables
-    }
-    /// The variables and the units they use, in order of first use.
-    pub fn finish(self) -> (Vec<Variable>, Vec<Unit>) {
-        let mut units: Vec<Unit> = Vec::new();
-        for v in &self.variables {
-            if let VarKind::Real { unit: Some(u), .. } = v.kind
-                && !units.iter().any(|k| k.name == u.name)
-            {
-                units.push(u);
-            }
-        }
-        (self.variables, units)
-    }
-}
-
 /// `<DefaultExperiment>`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DefaultExperiment {
@@ -545,6 +438,7 @@ impl ModelInfo {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::table::units;
 
     fn info(vars: Vec<Variable>) -> ModelInfo {
         ModelInfo {
@@ -569,26 +463,6 @@ mod tests {
     fn at(mut v: Variable, vr: u32) -> Variable {
         v.vr = vr;
         v
-    }
-
-    #[test]
-    fn the_table_hands_out_references_per_type_in_declaration_order() {
-        let mut t = Table::new();
-        let x = t.add(Variable::output("x", ""));
-        let n = t.add(Variable::int_parameter("n", 1, 0, 3, ""));
-        let p: [u32; 3] =
-            t.array(|i| Variable::parameter(format!("p[{i}]"), 0.0, "").unit(units::RAD));
-        let b = t.add(Variable::bool_parameter("b", false, ""));
-        let d = t.add(Variable::derivative("der(x)", x, "").unit(units::PER_S));
-        assert_eq!((x, n, p, b, d), (0, 0, [1, 2, 3], 0, 4));
-        let names: Vec<&str> = t.variables().iter().map(|v| v.name.as_str()).collect();
-        assert_eq!(names, ["x", "n", "p[0]", "p[1]", "p[2]", "b", "der(x)"]);
-        let (vars, used) = t.finish();
-        assert_eq!(used, [units::RAD, units::PER_S]);
-        assert_eq!(
-            vars.iter().map(|v| v.vr).collect::<Vec<_>>(),
-            [0, 0, 1, 2, 3, 0, 4]
-        );
     }
 
     /// The packager writes no FMU whose table is inconsistent: model_description refuses.
