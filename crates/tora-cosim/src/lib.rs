@@ -6,16 +6,41 @@ pub mod point;
 
 use fmi2_host::system::{Case, Component, Connection, Setting, System};
 use fmi2_host::{Fmu, Instance, Kind, WARNING};
+use tora_fmu::MAX_FREQ;
+use tora_fmu::controller::ControllerParams;
+use tora_fmu::plant::Exosystem;
 
-/// The paper's case 2 (Section 4; NOTES.md item 11) on top of the FMUs' defaults (case
-/// 1): (fmu, variable, value).
-pub const PAPER_CASE2: [(&str, &str, &str); 5] = [
-    ("plant", "n_freq", "2"),
-    ("plant", "omega[2]", "1.5"),
-    ("plant", "amp[2]", "0.02"),
-    ("ctrl", "n_freq", "2"),
-    ("ctrl", "omega[2]", "1.5"),
-];
+/// The start values that turn the FMUs' defaults (the math crate's case 1) into the
+/// math crate's case 2 (`Exosystem::paper_case2`, `ControllerParams::paper_case2`;
+/// Section 4, NOTES.md item 11), named as the FMUs name them: the case is written once,
+/// in the math.
+fn case2_settings() -> Vec<Setting> {
+    let mut out = Vec::new();
+    let mut differ = |component: &str, variable: String, value: f64, default: f64| {
+        if value != default {
+            out.push(Setting {
+                component: component.into(),
+                variable,
+                value: value.to_string(),
+            });
+        }
+    };
+    let (e, e0) = (Exosystem::paper_case2(), Exosystem::default());
+    differ("plant", "bias".into(), e.bias, e0.bias);
+    differ("plant", "n_freq".into(), e.n_freq as f64, e0.n_freq as f64);
+    for i in 0..MAX_FREQ {
+        let n = i + 1;
+        differ("plant", format!("omega[{n}]"), e.omega[i], e0.omega[i]);
+        differ("plant", format!("amp[{n}]"), e.amp[i], e0.amp[i]);
+        differ("plant", format!("phase[{n}]"), e.phase[i], e0.phase[i]);
+    }
+    let (c, c0) = (ControllerParams::paper_case2(), ControllerParams::default());
+    differ("ctrl", "n_freq".into(), c.n_freq as f64, c0.n_freq as f64);
+    for i in 0..MAX_FREQ {
+        differ("ctrl", format!("omega[{}]", i + 1), c.omega[i], c0.omega[i]);
+    }
+    out
+}
 
 /// Plant outputs connected to the controller inputs of the same names.
 pub const CONNECT: [&str; 4] = ["x1", "x2", "x3", "x4"];
@@ -35,11 +60,6 @@ pub fn system() -> System {
         .map(|x| link("plant", x, "ctrl", x))
         .collect();
     connections.push(link("ctrl", "u", "plant", "u"));
-    let setting = |(c, v, x): &(&str, &str, &str)| Setting {
-        component: c.to_string(),
-        variable: v.to_string(),
-        value: x.to_string(),
-    };
     System {
         name: "tora_loop".into(),
         description: "TORA plant under the ASD tracking controller (Quan & Cai, Theorem 5)".into(),
@@ -61,7 +81,7 @@ pub fn system() -> System {
             Case {
                 name: "2".into(),
                 description: "two disturbance frequencies (Section 4; NOTES.md item 11)".into(),
-                settings: PAPER_CASE2.iter().map(setting).collect(),
+                settings: case2_settings(),
             },
         ],
     }
