@@ -202,6 +202,13 @@ impl Variable {
         }
         self
     }
+    /// Set the unit if there is one (Real): for arrays whose elements differ.
+    pub fn unit_if(self, u: Option<Unit>) -> Self {
+        match u {
+            Some(u) => self.unit(u),
+            None => self,
+        }
+    }
     /// Declare the direct feedthrough of an output: the inputs it depends on.
     pub fn depends_on(mut self, inputs: &[u32]) -> Self {
         self.depends_on_inputs = inputs.to_vec();

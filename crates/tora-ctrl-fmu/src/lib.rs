@@ -67,13 +67,8 @@ impl Model for CtrlFmu {
             "measured rotor rate x4",
         ];
         let xu = [None, None, Some(units::RAD), Some(units::RAD_PER_S)];
-        let x: [u32; 4] = t.array(|i| {
-            let p = Variable::input(format!("x{}", i + 1), 0.0, xd[i]);
-            match xu[i] {
-                Some(u) => p.unit(u),
-                None => p,
-            }
-        });
+        let x: [u32; 4] =
+            t.array(|i| Variable::input(format!("x{}", i + 1), 0.0, xd[i]).unit_if(xu[i]));
         let r = t.add(
             Variable::input("r", 0.5, "reference for y = x3, |r| < pi/2")
                 .open_range(-HALF_PI, HALF_PI)

@@ -38,13 +38,6 @@ const EQUATIONS: &str = include_str!("../equations.html");
 const X_UNITS: [Option<fmi2_export::Unit>; 4] =
     [None, None, Some(units::RAD), Some(units::RAD_PER_S)];
 
-fn with_unit(v: Variable, unit: Option<fmi2_export::Unit>) -> Variable {
-    match unit {
-        Some(u) => v.unit(u),
-        None => v,
-    }
-}
-
 impl Model for PlantFmu {
     type Refs = Refs;
 
@@ -66,7 +59,7 @@ impl Model for PlantFmu {
             "rotor angular velocity",
         ];
         let x: [u32; 4] =
-            t.array(|i| with_unit(Variable::output(format!("x{}", i + 1), xd[i]), X_UNITS[i]));
+            t.array(|i| Variable::output(format!("x{}", i + 1), xd[i]).unit_if(X_UNITS[i]));
         for s in x {
             t.derivative(s);
         }
@@ -89,14 +82,12 @@ impl Model for PlantFmu {
                 .open_range(0.0, 1.0),
         );
         let x0: [u32; 4] = t.array(|i| {
-            with_unit(
-                Variable::parameter(
-                    format!("x0[{}]", i + 1),
-                    0.0,
-                    &format!("initial x{}", i + 1),
-                ),
-                X_UNITS[i],
+            Variable::parameter(
+                format!("x0[{}]", i + 1),
+                0.0,
+                &format!("initial x{}", i + 1),
             )
+            .unit_if(X_UNITS[i])
         });
         let bias = t.add(Variable::parameter(
             "bias",
