@@ -35,10 +35,9 @@ STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 # The loop's connections and the paper's cases, as the Rust side declares them
 # (tora_cosim::system(); a Rust test keeps this committed copy current).
 SYSTEM = json.loads((Path(__file__).resolve().parent.parent / "modelDescription" / "tora_loop.json").read_text())
-# Plant outputs that drive the controller inputs of the same names (the master below
-# relies on equal names); the controller's u drives the plant's u.
-CONNECT = [c["output"] for c in SYSTEM["connections"] if (c["from"], c["to"]) == ("plant", "ctrl")]
-assert all(c["output"] == c["input"] for c in SYSTEM["connections"]), "the master connects by equal names"
+# (output, input) pairs: plant outputs to controller inputs, controller outputs to plant inputs.
+P2C = [(c["output"], c["input"]) for c in SYSTEM["connections"] if (c["from"], c["to"]) == ("plant", "ctrl")]
+C2P = [(c["output"], c["input"]) for c in SYSTEM["connections"] if (c["from"], c["to"]) == ("ctrl", "plant")]
 
 
 def paper_case(n: int) -> tuple[dict, dict]:
@@ -192,8 +191,13 @@ def run_loop(
             s.call("fmi2ExitInitializationMode", s.fmu.exitInitializationMode)
 
         p_out, c_out = plant.refs(PLANT_OUT), ctrl.refs(CTRL_OUT)
-        c_in, p_u, c_r = ctrl.refs(CONNECT), plant.refs(["u"]), ctrl.refs(["r"])
-        p_x, c_u, ones4 = plant.refs(CONNECT), ctrl.refs(["u"]), [1, 1, 1, 1]
+        # The connections by name (modelDescription/tora_loop.json), as positions in the
+        # recorded outputs, so that no extra fmi2GetReal is needed per step.
+        p_x, c_in = plant.refs([o for o, _ in P2C]), ctrl.refs([i for _, i in P2C])
+        c_u, p_u = ctrl.refs([o for o, _ in C2P]), plant.refs([i for _, i in C2P])
+        at_p = [PLANT_OUT.index(o) for o, _ in P2C]
+        at_c = [CTRL_OUT.index(o) for o, _ in C2P]
+        c_r, ones_x, ones_u = ctrl.refs(["r"]), [1] * len(p_x), [1] * len(c_u)
         n = int(round(stop / step))
         if abs(n * step - stop) > 1e-9 * max(1.0, stop):
             raise ValueError(f"stop {stop} is not a multiple of step {step}")
@@ -208,19 +212,19 @@ def run_loop(
                 ctrl.call(f"fmi2SetReal(r = {r})", ctrl.fmu.setReal, c_r, [r])
             if order == "gauss-seidel":
                 y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
-                ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, y[:4])
+                ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, [y[i] for i in at_p])
                 if derivatives:
-                    dx = plant.call("fmi2GetRealOutputDerivatives", plant.fmu.getRealOutputDerivatives, p_x, ones4)
-                    ctrl.call("fmi2SetRealInputDerivatives", ctrl.fmu.setRealInputDerivatives, c_in, ones4, dx)
+                    dx = plant.call("fmi2GetRealOutputDerivatives", plant.fmu.getRealOutputDerivatives, p_x, ones_x)
+                    ctrl.call("fmi2SetRealInputDerivatives", ctrl.fmu.setRealInputDerivatives, c_in, ones_x, dx)
                 c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
             else:
                 y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
                 c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
-                ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, y[:4])
-            plant.call("fmi2SetReal", plant.fmu.setReal, p_u, [c[0]])
+                ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, [y[i] for i in at_p])
+            plant.call("fmi2SetReal", plant.fmu.setReal, p_u, [c[i] for i in at_c])
             if derivatives:
-                du = ctrl.call("fmi2GetRealOutputDerivatives", ctrl.fmu.getRealOutputDerivatives, c_u, [1])
-                plant.call("fmi2SetRealInputDerivatives", plant.fmu.setRealInputDerivatives, p_u, [1], du)
+                du = ctrl.call("fmi2GetRealOutputDerivatives", ctrl.fmu.getRealOutputDerivatives, c_u, ones_u)
+                plant.call("fmi2SetRealInputDerivatives", plant.fmu.setRealInputDerivatives, p_u, ones_u, du)
             if k % record_every == 0:
                 rows.append([t, r, *y, *c])
             if k == n:

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "python"))
-from tora_cosim import CONNECT, Slave  # noqa: E402
+from tora_cosim import C2P, P2C, Slave  # noqa: E402
 
 
 def open_loop(plant_fmu, ctrl_fmu, plant_sets=None, init=True):
@@ -28,8 +28,8 @@ def open_loop(plant_fmu, ctrl_fmu, plant_sets=None, init=True):
 
 def steps(p, c, t0, n, h):
     """n Gauss-Seidel steps from t0; y and u after each, as float64 (compared bitwise)."""
-    px, cx = p.refs(CONNECT), c.refs(CONNECT)
-    pu, cu, py = p.refs(["u"]), c.refs(["u"]), p.refs(["y"])
+    px, cx = p.refs([o for o, _ in P2C]), c.refs([i for _, i in P2C])
+    pu, cu, py = p.refs([i for _, i in C2P]), c.refs([o for o, _ in C2P]), p.refs(["y"])
     out = np.empty((n, 2))
     for k in range(n):
         t = t0 + k * h
