@@ -126,18 +126,15 @@ pub struct Description {
     pub cs_identifier: Option<String>,
     pub me_identifier: Option<String>,
     pub variables: Vec<ScalarVariable>,
-    pub n_states: usize,
     /// The continuous states as (state value reference, derivative value reference), in
     /// the order of the state vector (the derivatives' order in the table).
     pub states: Vec<(u32, u32)>,
-    /// The whole document.
-    pub doc: fmi2_schema::ModelDescription,
 }
 
 impl Description {
     pub fn parse(xml: &str) -> Result<Self, String> {
         let doc = fmi2_schema::from_xml(xml)?;
-        let variables = doc.model_variables.scalar_variable.clone();
+        let variables = doc.model_variables.scalar_variable;
         let mut states = Vec::new();
         for v in &variables {
             if let Some(of) = v.derivative() {
@@ -152,20 +149,12 @@ impl Description {
             }
         }
         Ok(Description {
-            guid: doc.guid.clone(),
-            model_name: doc.model_name.clone(),
-            cs_identifier: doc
-                .co_simulation
-                .as_ref()
-                .map(|c| c.model_identifier.clone()),
-            me_identifier: doc
-                .model_exchange
-                .as_ref()
-                .map(|m| m.model_identifier.clone()),
-            n_states: states.len(),
+            guid: doc.guid,
+            model_name: doc.model_name,
+            cs_identifier: doc.co_simulation.map(|c| c.model_identifier),
+            me_identifier: doc.model_exchange.map(|m| m.model_identifier),
             states,
             variables,
-            doc,
         })
     }
 
