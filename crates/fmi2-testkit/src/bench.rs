@@ -35,14 +35,10 @@ pub fn report_ratio(group: &str, a: &str, b: &str) -> Option<f64> {
 }
 
 /// Bench fmi2DoStep (step `h`, the model's default tolerance) of model `M` through the
-/// C ABI of its cdylib `lib<lib_name>.so`, loaded as an importer does, against stepping
-/// the same model directly in Rust with the same integrator and tolerance; print the
-/// ratio measured in this run.
-pub fn do_step_vs_direct<M: fmi2_export::Model>(
-    lib_name: &str,
-    tag: &str,
-    h: f64,
-) -> Result<(), String> {
+/// C ABI of its cdylib, loaded as an importer does ([`crate::load`]), against stepping the
+/// same model directly in Rust with the same integrator and tolerance; print the ratio
+/// measured in this run.
+pub fn do_step_vs_direct<M: fmi2_export::Model>(tag: &str, h: f64) -> Result<(), String> {
     use criterion::Criterion;
     use fmi2_host::{Kind, OK};
     use std::hint::black_box;
@@ -88,8 +84,7 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(
             black_box(&x);
         })
     });
-    let xml = fmi2_export::xml::model_description(&info)?;
-    let fmu = fmi2_host::load_test_build(lib_name, &xml, "bench")?;
+    let fmu = crate::load::<M>("bench")?;
     let i = fmu
         .instantiate("bench", Kind::CoSimulation, false)
         .map_err(|e| e.0)?;

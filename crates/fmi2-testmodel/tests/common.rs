@@ -10,5 +10,5 @@ pub fn xml() -> String {
 }
 
 pub fn load(name: &str) -> Fmu {
-    fmi2_host::load_test_build("fmi2_testmodel", &xml(), name).unwrap()
+    fmi2_testkit::load::<fmi2_testmodel::Oscillator>(name).unwrap()
 }

@@ -13,8 +13,7 @@ static V: std::sync::LazyLock<tora_ctrl::Refs> =
     std::sync::LazyLock::new(<CtrlFmu as fmi2_export::Model>::refs);
 
 fn load(tag: &str) -> Fmu {
-    let xml = fmi2_export::xml::model_description(&CtrlFmu::info()).unwrap();
-    fmi2_host::load_test_build("tora_ctrl", &xml, tag).unwrap()
+    fmi2_testkit::load::<CtrlFmu>(tag).unwrap()
 }
 
 fn fail_step(i: &Instance) -> u32 {

@@ -5,7 +5,6 @@
 
 #![allow(clippy::unwrap_used)]
 
-use fmi2_export::Model;
 use fmi2_host::{Kind, OK};
 use tora_fmu::plant::{Plant, PlantParams};
 use tora_plant::PlantFmu;
@@ -79,8 +78,7 @@ fn rk4_reference(steps: &[f64], u: impl Fn(f64) -> f64) -> Vec<[f64; 4]> {
 }
 
 fn max_error(tag: &str, steps: &[f64]) -> f64 {
-    let xml = fmi2_export::xml::model_description(&PlantFmu::info()).unwrap();
-    let fmu = fmi2_host::load_test_build("tora_plant", &xml, tag).unwrap();
+    let fmu = fmi2_testkit::load::<PlantFmu>(tag).unwrap();
     let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(Some(1e-10), None), OK);
     let u = |t: f64| 0.1 * (0.7 * t).sin();

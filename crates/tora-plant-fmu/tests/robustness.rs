@@ -13,8 +13,7 @@ static R: std::sync::LazyLock<tora_plant::Refs> =
     std::sync::LazyLock::new(<PlantFmu as fmi2_export::Model>::refs);
 
 fn load(tag: &str) -> Fmu {
-    let xml = fmi2_export::xml::model_description(&PlantFmu::info()).unwrap();
-    fmi2_host::load_test_build("tora_plant", &xml, tag).unwrap()
+    fmi2_testkit::load::<PlantFmu>(tag).unwrap()
 }
 
 fn fail_step(i: &Instance) -> u32 {
