@@ -188,6 +188,21 @@ impl Variable {
             Ok(())
         }
     }
+    /// The range rule of an Integer: `Err` with the interval when `value` is outside it.
+    pub fn check_integer_range(&self, value: i32) -> Result<(), String> {
+        match self.kind {
+            VarKind::Integer { min, max, .. }
+                if min.is_some_and(|m| value < m) || max.is_some_and(|m| value > m) =>
+            {
+                Err(format!(
+                    "[{}, {}]",
+                    min.unwrap_or(i32::MIN),
+                    max.unwrap_or(i32::MAX)
+                ))
+            }
+            _ => Ok(()),
+        }
+    }
     /// Set min (Real).
     pub fn min(mut self, lo: f64) -> Self {
         if let VarKind::Real { min, .. } = &mut self.kind {

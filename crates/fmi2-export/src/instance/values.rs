@@ -4,7 +4,7 @@ use super::{Instance, Slot, Status, set};
 use crate::model::{Check, Values};
 use crate::state_machine::State;
 use crate::sys;
-use crate::variables::{Causality, Initial, VarKind, Variability, Variable};
+use crate::variables::{Causality, Initial, Variability, Variable};
 
 impl Instance {
     // ---- getters --------------------------------------------------------------------
@@ -314,18 +314,8 @@ impl ValueType for i32 {
         &i.int_var
     }
     fn check(v: &Variable, value: i32) -> Result<(), String> {
-        match v.kind {
-            VarKind::Integer { min, max, .. }
-                if min.is_some_and(|m| value < m) || max.is_some_and(|m| value > m) =>
-            {
-                Err(format!(
-                    "outside its range [{}, {}]",
-                    min.unwrap_or(i32::MIN),
-                    max.unwrap_or(i32::MAX)
-                ))
-            }
-            _ => Ok(()),
-        }
+        v.check_integer_range(value)
+            .map_err(|range| format!("outside its range {range}"))
     }
 }
 
