@@ -69,13 +69,17 @@ impl Table {
         }
         vrs
     }
+    /// The declared Real with value reference `vr`.
+    fn real_mut(&mut self, vr: u32) -> Option<&mut Variable> {
+        self.variables
+            .iter_mut()
+            .find(|v| v.is_real() && v.vr == vr)
+    }
     /// Declare the derivative of the Real state `state`, named "der(<state>)" per the
     /// structured naming convention, described as its derivative; its value reference.
     pub fn derivative(&mut self, state: u32) -> u32 {
         let name = self
-            .variables
-            .iter()
-            .find(|v| v.is_real() && v.vr == state)
+            .real_mut(state)
             .map_or_else(|| format!("state {state}"), |v| v.name.clone());
         self.add(Variable::derivative(
             format!("der({name})"),
@@ -86,17 +90,9 @@ impl Table {
     /// Declare that the output `output` (a Real) depends directly on the inputs `inputs`,
     /// for an output declared before them.
     pub fn depends_on(&mut self, output: u32, inputs: &[u32]) {
-        if let Some(v) = self
-            .variables
-            .iter_mut()
-            .find(|v| v.is_real() && v.vr == output)
-        {
+        if let Some(v) = self.real_mut(output) {
             v.depends_on_inputs.extend_from_slice(inputs);
         }
-    }
-    /// The declared variables, in declaration order.
-    pub fn variables(&self) -> &[Variable] {
-        &self.variables
     }
     /// The variables and the units they use, in order of first use.
     pub fn finish(self) -> (Vec<Variable>, Vec<Unit>) {
@@ -126,9 +122,9 @@ mod tests {
         let b = t.add(Variable::bool_parameter("b", false, ""));
         let d = t.add(Variable::derivative("der(x)", x, "").unit(units::PER_S));
         assert_eq!((x, n, p, b, d), (0, 0, [1, 2, 3], 0, 4));
-        let names: Vec<&str> = t.variables().iter().map(|v| v.name.as_str()).collect();
-        assert_eq!(names, ["x", "n", "p[0]", "p[1]", "p[2]", "b", "der(x)"]);
         let (vars, used) = t.finish();
+        let names: Vec<&str> = vars.iter().map(|v| v.name.as_str()).collect();
+        assert_eq!(names, ["x", "n", "p[0]", "p[1]", "p[2]", "b", "der(x)"]);
         assert_eq!(used, [units::RAD, units::PER_S]);
         assert_eq!(
             vars.iter().map(|v| v.vr).collect::<Vec<_>>(),
