@@ -3,10 +3,10 @@
 //! methods; everything here is safe Rust and callable from tests.
 
 use crate::logging::{Category, Logger};
-use crate::model::{DynModel, Factory, Values};
+use crate::model::Factory;
 use crate::state_machine::{self, Call, State};
 use crate::sys;
-use crate::variables::{Causality, ModelInfo, VarKind};
+use crate::variables::ModelInfo;
 use ode::Dopri5;
 
 mod cosim;
@@ -14,8 +14,12 @@ mod derivatives;
 mod fmu_state;
 mod lifecycle;
 mod modex;
+mod parts;
+mod persist;
 mod values;
 pub use fmu_state::{FmuState, STATE_FORMAT_VERSION};
+pub use parts::Restorable;
+use parts::{Built, Cache, Layout, Slot};
 
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -39,14 +43,6 @@ impl Status {
 pub enum FmuType {
     ModelExchange,
     CoSimulation,
-}
-
-/// Where a Real value lives.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Slot {
-    Stored,
-    State(usize),
-    Derivative(usize),
 }
 
 /// "fmi2inst": the first word of every instance of this layer, checked on every call.
@@ -82,53 +78,16 @@ pub struct Instance {
     name: String,
     log: Logger,
     fmu_type: FmuType,
-    /// Written only by the call table's transitions (`finish`, `fail`) and by
-    /// fmi2SetFMUstate's restore.
-    state: State,
     factory: &'static dyn Factory,
     info: ModelInfo,
-    start: Values,
-    values: Values,
-    slots: Vec<Slot>,
-    /// Index into info.variables, per Real / Integer / Boolean value reference.
-    real_var: Vec<usize>,
-    int_var: Vec<usize>,
-    bool_var: Vec<usize>,
-    model: Option<Box<dyn DynModel>>,
-    /// Parameters changed since the model was built.
-    model_dirty: bool,
-    x: Vec<f64>,
-    dx: Vec<f64>,
-    nominals: Vec<f64>,
-    /// The nominals of the table, before the model refines them.
-    table_nominals: Vec<f64>,
-    /// The states the model advances by their exact flow in Co-Simulation.
-    exact: Vec<bool>,
-    /// Work array for the exact flow (None when the model has no exact states).
-    exact_scratch: Option<Vec<f64>>,
-    t: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    tolerance: f64,
-    outputs_valid: bool,
-    derivs_valid: bool,
+    /// Fixed by the declarations.
+    layout: Layout,
+    /// What an FMU state restores (with the integrator's memory).
+    live: Restorable,
     solver: Dopri5,
-    last_successful_time: f64,
-    warnings: Vec<String>,
-    /// Indices into info.variables of the parameters (what a model build depends on).
-    params: Vec<usize>,
-    /// Value references of the Real inputs and outputs, in table order.
-    real_inputs: Vec<u32>,
-    real_outputs: Vec<u32>,
-    /// Per Real value reference: its position in real_inputs / real_outputs.
-    input_of: Vec<Option<usize>>,
-    output_of: Vec<Option<usize>>,
-    /// d/dt of each Real input over the next steps (fmi2SetRealInputDerivatives).
-    input_slopes: Vec<f64>,
-    /// The values with interpolated inputs, during a step.
-    interp_scratch: Values,
-    /// Work arrays of the dual-number evaluations (derivatives.rs).
-    dual: derivatives::DualWork,
+    /// The model built from the parameters.
+    built: Built,
+    cache: Cache,
 }
 
 impl Instance {
@@ -160,88 +119,22 @@ impl Instance {
         // The GUID is the whole consistency check: tools edit modelDescription.xml
         // (line ends, descriptions, start values, renamed variables) and must still load.
         // fmuResourceLocation is not parsed: importers pass NULL, "", plain paths or other
-        // schemes, and no model of this layer reads resources (uri.rs parses a file URI for
-        // one that will).
+        // schemes, and no model of this layer reads resources.
         let info = factory.info();
-        // Value reference -> index into the table, per type.
-        let index = |ty: &str| {
-            let mut m = Vec::new();
-            for (i, v) in info.variables.iter().enumerate() {
-                if v.type_name() == ty {
-                    grow(&mut m, v.vr as usize, usize::MAX);
-                    set(&mut m, v.vr as usize, i);
-                }
-            }
-            m
-        };
-        let (real_var, int_var, bool_var) = (index("Real"), index("Integer"), index("Boolean"));
-        let n_real = real_var.len();
-        let start = Values::start(&info);
-        let states = info.states();
-        let n = states.len();
-        let mut slots = vec![Slot::Stored; real_var.len()];
-        let mut nominals = vec![1.0; n];
-        for (k, (si, di)) in states.iter().enumerate() {
-            if let Some(v) = info.variables.get(*si) {
-                set(&mut slots, v.vr as usize, Slot::State(k));
-                if let VarKind::Real {
-                    nominal: Some(nom), ..
-                } = v.kind
-                {
-                    set(&mut nominals, k, nom);
-                }
-            }
-            if let Some(v) = info.variables.get(*di) {
-                set(&mut slots, v.vr as usize, Slot::Derivative(k));
-            }
-        }
-        let tolerance = info.experiment.tolerance;
-        let start_time = info.experiment.start;
-        let (real_inputs, real_outputs) = (info.real_inputs(), info.real_outputs());
-        let start_values = Values::start(&info);
-        let info_params = (info.variables.iter().enumerate())
-            .filter(|(_, v)| v.causality == Causality::Parameter)
-            .map(|(i, _)| i)
-            .collect();
+        let layout = Layout::new(&info);
+        let live = Restorable::fresh(&info, &layout);
         Ok(Box::new(Instance {
             magic: MAGIC,
             name: instance_name.to_string(),
             log,
             fmu_type,
-            state: State::Instantiated,
             factory,
+            solver: Dopri5::new(layout.n_states(), live.tolerance, live.tolerance),
+            built: Built::none(&layout),
+            cache: Cache::new(&layout),
             info,
-            values: start.clone(),
-            start,
-            slots,
-            real_var,
-            int_var,
-            bool_var,
-            model: None,
-            model_dirty: true,
-            x: vec![0.0; n],
-            dx: vec![0.0; n],
-            table_nominals: nominals.clone(),
-            nominals,
-            exact: vec![false; n],
-            exact_scratch: None,
-            t: start_time,
-            start_time,
-            stop_time: None,
-            tolerance,
-            outputs_valid: false,
-            derivs_valid: false,
-            solver: Dopri5::new(n, tolerance, tolerance),
-            last_successful_time: start_time,
-            warnings: Vec::new(),
-            params: info_params,
-            input_slopes: vec![0.0; real_inputs.len()],
-            dual: derivatives::DualWork::new(n, real_inputs.len(), real_outputs.len()),
-            input_of: position_of(&real_inputs, n_real),
-            output_of: position_of(&real_outputs, n_real),
-            real_inputs,
-            real_outputs,
-            interp_scratch: start_values,
+            layout,
+            live,
         }))
     }
 
@@ -272,12 +165,12 @@ impl Instance {
     /// The position of Real `vr` among the Real inputs (the order of
     /// `ModelInfo::real_inputs`), if it is one.
     fn input_index(&self, vr: u32) -> Option<usize> {
-        self.input_of.get(vr as usize).copied().flatten()
+        self.layout.input_of.get(vr as usize).copied().flatten()
     }
 
     /// The position of Real `vr` among the Real outputs, if it is one.
     fn output_index(&self, vr: u32) -> Option<usize> {
-        self.output_of.get(vr as usize).copied().flatten()
+        self.layout.output_of.get(vr as usize).copied().flatten()
     }
 
     pub fn is_model_exchange(&self) -> bool {
@@ -301,15 +194,15 @@ impl Instance {
     /// The end of an fmi2* call: the state the call table gives for `call` and `status`.
     pub fn finish(&mut self, call: Call, status: Status) -> Status {
         if let Some(rule) = state_machine::rule(call) {
-            self.state = rule.after(self.state, status, self.is_model_exchange());
+            self.live.state = rule.after(self.live.state, status, self.is_model_exchange());
         }
         status
     }
 
     /// An illegal call or a panic: the error state (unless already fatal), whatever the row.
     pub fn fail(&mut self) {
-        if self.state != State::Fatal {
-            self.state = State::Error;
+        if self.live.state != State::Fatal {
+            self.live.state = State::Error;
         }
     }
 
@@ -322,7 +215,7 @@ impl Instance {
     /// The state-machine guard: is `call` legal now? If not, log which rule it breaks.
     pub fn enter(&mut self, call: Call) -> Result<(), Status> {
         let me = self.is_model_exchange();
-        if state_machine::allowed(call, self.state, me) {
+        if state_machine::allowed(call, self.live.state, me) {
             return Ok(());
         }
         let section = if me { "3.2.3" } else { "4.2.4" };
@@ -343,10 +236,10 @@ impl Instance {
             format!(
                 "{} is not allowed in state {:?} (FMI 2.0 section {section})",
                 call.name(),
-                self.state
+                self.live.state
             )
         };
-        Err(if self.state == State::Fatal {
+        Err(if self.live.state == State::Fatal {
             Status::Fatal
         } else {
             self.report(Status::Error, &why)
@@ -396,25 +289,4 @@ pub type Refusal = Box<(Logger, String)>;
 
 fn refuse(log: Logger, msg: String) -> Result<Box<Instance>, Refusal> {
     Err(Box::new((log, msg)))
-}
-
-/// For each value reference below `n`: its position in `vrs`.
-fn position_of(vrs: &[u32], n: usize) -> Vec<Option<usize>> {
-    let mut m = vec![None; n];
-    for (j, vr) in vrs.iter().enumerate() {
-        set(&mut m, *vr as usize, Some(j));
-    }
-    m
-}
-
-fn grow<T: Clone>(v: &mut Vec<T>, at: usize, fill: T) {
-    if v.len() <= at {
-        v.resize(at + 1, fill);
-    }
-}
-
-fn set<T>(v: &mut [T], at: usize, val: T) {
-    if let Some(s) = v.get_mut(at) {
-        *s = val;
-    }
 }

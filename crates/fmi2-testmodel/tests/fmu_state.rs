@@ -197,8 +197,8 @@ fn bad_blobs_are_refused_with_the_failed_check_and_change_nothing() {
         ("magic", patched(&blob, 0, b"XXXXXXXX"), "wrong magic"),
         (
             "newer",
-            patched(&blob, 8, &2u32.to_le_bytes()),
-            "format version 2 is newer",
+            patched(&blob, 8, &3u32.to_le_bytes()),
+            "format version 3 is newer",
         ),
         (
             "model",

@@ -16,25 +16,25 @@ impl Instance {
                 &format!("fmi2DoStep: communicationStepSize = {h} must be a finite number > 0 (FMI 2.0 section 4.2.2)"),
             );
         }
-        let scale = self.t.abs().max(ccp.abs()).max(1.0);
-        if !ccp.is_finite() || (ccp - self.t).abs() > 1e-9 * scale {
+        let scale = self.live.t.abs().max(ccp.abs()).max(1.0);
+        if !ccp.is_finite() || (ccp - self.live.t).abs() > 1e-9 * scale {
             let msg = format!(
                 "fmi2DoStep: currentCommunicationPoint = {ccp} is not the FMU's time {}: steps must follow each other",
-                self.t
+                self.live.t
             );
             return self.report(Status::Error, &msg);
         }
         // The master's clock ends the step; the FMU's own (a rounding away) starts it, and
         // time never runs backwards.
         let t_end = ccp + h;
-        if t_end <= self.t {
+        if t_end <= self.live.t {
             let msg = format!(
                 "fmi2DoStep: the step from {ccp} over {h} would end at {t_end}, not after the FMU's time {}: time cannot run backwards",
-                self.t
+                self.live.t
             );
             return self.report(Status::Error, &msg);
         }
-        if let Some(stop) = self.stop_time
+        if let Some(stop) = self.live.stop_time
             && t_end > stop + 1e-9 * stop.abs().max(1.0)
         {
             let msg = format!(
@@ -45,48 +45,48 @@ impl Instance {
         if let Err(s) = self.ensure_model() {
             return s;
         }
-        let Some(model) = self.model.as_deref() else {
+        let Some(model) = self.built.model.as_deref() else {
             return self.report(Status::Error, "no model");
         };
-        let values = &self.values;
-        if self.solver.rtol != self.tolerance {
-            self.solver.rtol = self.tolerance;
-            self.solver.atol = self.tolerance;
+        let values = &self.live.values;
+        if self.solver.rtol != self.live.tolerance {
+            self.solver.rtol = self.live.tolerance;
+            self.solver.atol = self.live.tolerance;
         }
         // Inputs with derivatives (fmi2SetRealInputDerivatives) are interpolated.
         let interp =
-            self.input_slopes
+            self.live
+                .input_slopes
                 .iter()
                 .any(|s| *s != 0.0)
                 .then(|| crate::model::Interpolation {
-                    vrs: &self.real_inputs,
-                    slopes: &self.input_slopes,
-                    scratch: &mut self.interp_scratch,
+                    vrs: &self.layout.real_inputs,
+                    slopes: &self.live.input_slopes,
+                    scratch: &mut self.cache.interp_scratch,
                 });
         let result = model.integrate(
             &mut self.solver,
-            self.t,
+            self.live.t,
             t_end,
-            &mut self.x,
+            &mut self.live.x,
             values,
-            self.exact_scratch.as_deref_mut(),
+            self.built.exact_scratch.as_deref_mut(),
             interp,
         );
-        self.outputs_valid = false;
-        self.derivs_valid = false;
+        self.cache.invalidate();
         match result {
             Ok(()) => {
-                self.t = t_end;
-                self.last_successful_time = t_end;
+                self.live.t = t_end;
+                self.live.last_successful_time = t_end;
                 Status::Ok
             }
             Err(f) => {
-                self.t = f.last_good_time();
-                self.last_successful_time = self.t;
+                self.live.t = f.last_good_time();
+                self.live.last_successful_time = self.live.t;
                 self.solver.restart();
                 let msg = format!(
                     "fmi2DoStep from {ccp} over {h} failed: {f}; fmi2LastSuccessfulTime = {}",
-                    self.t
+                    self.live.t
                 );
                 self.report(Status::Discard, &msg)
             }
@@ -96,7 +96,7 @@ impl Instance {
     pub fn get_real_status(&mut self, kind: StatusKind, out: &mut f64) -> Status {
         match kind {
             StatusKind::LastSuccessfulTime => {
-                *out = self.last_successful_time;
+                *out = self.live.last_successful_time;
                 Status::Ok
             }
             k => self.report(

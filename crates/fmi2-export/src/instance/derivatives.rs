@@ -46,18 +46,18 @@ impl Instance {
 
     /// Load the current point into the dual work arrays, with zero dual parts.
     fn load_point(&mut self) {
-        for (d, v) in self.dual.x.iter_mut().zip(&self.x) {
+        for (d, v) in self.cache.dual.x.iter_mut().zip(&self.live.x) {
             *d = Dual64::new(*v, 0.0);
         }
-        for (d, vr) in self.dual.u.iter_mut().zip(&self.real_inputs) {
-            *d = Dual64::new(self.values.r(*vr), 0.0);
+        for (d, vr) in self.cache.dual.u.iter_mut().zip(&self.layout.real_inputs) {
+            *d = Dual64::new(self.live.values.r(*vr), 0.0);
         }
     }
 
     fn eval_dual(&mut self, t: Dual64) {
-        if let Some(m) = self.model.as_deref() {
-            let w = &mut self.dual;
-            m.eval_dual(t, &w.x, &w.u, &self.values, &mut w.dx, &mut w.y);
+        if let Some(m) = self.built.model.as_deref() {
+            let w = &mut self.cache.dual;
+            m.eval_dual(t, &w.x, &w.u, &self.live.values, &mut w.dx, &mut w.y);
         }
     }
 
@@ -79,14 +79,14 @@ impl Instance {
         let me = self.is_model_exchange();
         for (vr, seed) in knowns.iter().zip(dv_known) {
             let j = self.input_index(*vr);
-            match (j, self.slots.get(*vr as usize)) {
+            match (j, self.layout.slots.get(*vr as usize)) {
                 (Some(j), _) => {
-                    if let Some(d) = self.dual.u.get_mut(j) {
+                    if let Some(d) = self.cache.dual.u.get_mut(j) {
                         d.eps += *seed;
                     }
                 }
                 (None, Some(Slot::State(k))) if me => {
-                    if let Some(d) = self.dual.x.get_mut(*k) {
+                    if let Some(d) = self.cache.dual.x.get_mut(*k) {
                         d.eps += *seed;
                     }
                 }
@@ -99,13 +99,13 @@ impl Instance {
                 }
             }
         }
-        self.eval_dual(Dual64::new(self.t, 0.0));
+        self.eval_dual(Dual64::new(self.live.t, 0.0));
         for (vr, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
             let j = self.output_index(*vr);
-            *out = match (j, self.slots.get(*vr as usize)) {
-                (Some(j), _) => self.dual.y.get(j).map_or(f64::NAN, |d| d.eps),
+            *out = match (j, self.layout.slots.get(*vr as usize)) {
+                (Some(j), _) => self.cache.dual.y.get(j).map_or(f64::NAN, |d| d.eps),
                 (None, Some(Slot::Derivative(k))) if me => {
-                    self.dual.dx.get(*k).map_or(f64::NAN, |d| d.eps)
+                    self.cache.dual.dx.get(*k).map_or(f64::NAN, |d| d.eps)
                 }
                 _ => {
                     let msg = format!(
@@ -152,7 +152,7 @@ impl Instance {
         }
         for (vr, v) in vrs.iter().zip(values) {
             if let Some(j) = self.input_index(*vr)
-                && let Some(s) = self.input_slopes.get_mut(j)
+                && let Some(s) = self.live.input_slopes.get_mut(j)
             {
                 *s = *v;
             }
@@ -161,8 +161,9 @@ impl Instance {
     }
 
     fn input_name(&self, j: usize) -> String {
-        let vr = self.real_inputs.get(j).copied().unwrap_or(u32::MAX);
-        self.real_var
+        let vr = self.layout.real_inputs.get(j).copied().unwrap_or(u32::MAX);
+        self.layout
+            .real_var
             .get(vr as usize)
             .and_then(|i| self.info.variables.get(*i))
             .map_or(format!("#{vr}"), |v| v.name.clone())
@@ -190,13 +191,13 @@ impl Instance {
             return self.report(Status::Error, &msg);
         }
         self.load_point();
-        for (d, dxi) in self.dual.x.iter_mut().zip(&self.dx) {
+        for (d, dxi) in self.cache.dual.x.iter_mut().zip(&self.cache.dx) {
             d.eps = *dxi;
         }
-        for (d, s) in self.dual.u.iter_mut().zip(&self.input_slopes) {
+        for (d, s) in self.cache.dual.u.iter_mut().zip(&self.live.input_slopes) {
             d.eps = *s;
         }
-        self.eval_dual(Dual64::new(self.t, 1.0));
+        self.eval_dual(Dual64::new(self.live.t, 1.0));
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let Some(j) = self.output_index(*vr) else {
                 let msg = format!(
@@ -204,7 +205,7 @@ impl Instance {
                 );
                 return self.report(Status::Error, &msg);
             };
-            *o = self.dual.y.get(j).map_or(f64::NAN, |d| d.eps);
+            *o = self.cache.dual.y.get(j).map_or(f64::NAN, |d| d.eps);
             if !o.is_finite() {
                 let msg = format!(
                     "fmi2GetRealOutputDerivatives: the derivative of output {vr} is not finite"

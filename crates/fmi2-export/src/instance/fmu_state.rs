@@ -20,18 +20,32 @@
 //! checksum    32 bytes   SHA-256 of everything before it
 //! ```
 
-use super::{FmuType, Instance, Status};
+use super::persist::{Persist, Reader, Writer, restorable, size_of};
+use super::{FmuType, Instance, Restorable, Status};
 use crate::model::Values;
-use crate::state_machine::State;
 use crate::variables::VarKind;
 use sha2::{Digest, Sha256};
 
-/// The version of the byte form written; blobs of a newer version are refused.
-pub const STATE_FORMAT_VERSION: u32 = 1;
+/// The version of the byte form written; blobs of another version are refused. Version 2:
+/// the payload is [`Saved`] in its field order (version 1, before the state was declared
+/// once, ordered the same values differently).
+pub const STATE_FORMAT_VERSION: u32 = 2;
 const MAGIC: &[u8; 8] = b"FMI2STAT";
 const CHECKSUM_LEN: usize = 32;
 /// "fmi2stat": the first word of every state object of this layer.
 const HANDLE_MAGIC: u64 = u64::from_be_bytes(*b"fmi2stat");
+
+restorable! {
+    /// What a snapshot holds: the payload of the byte form, in this order.
+    struct Saved {
+        fmu_type: FmuType,
+        /// The model was built from `live.values` (false: it will be built when needed).
+        model_built: bool,
+        live: Restorable,
+        /// The integrator's memory: step proposal, controller error, statistics.
+        solver: ode::Memory,
+    }
+}
 
 /// A snapshot of an instance (the object behind an fmi2FMUstate).
 #[repr(C)]
@@ -40,20 +54,7 @@ pub struct FmuState {
     magic: u64,
     /// Which model type took it (the bound factory), so another FMU's state is refused.
     factory: *const (),
-    fmu_type: FmuType,
-    state: State,
-    t: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    tolerance: f64,
-    last_successful_time: f64,
-    /// The model was built from `values` (false: it will be built when needed).
-    model_built: bool,
-    values: Values,
-    x: Vec<f64>,
-    /// The input derivatives for the next steps (fmi2SetRealInputDerivatives).
-    input_slopes: Vec<f64>,
-    solver: ode::Memory,
+    saved: Saved,
 }
 
 // A plain data snapshot; the factory pointer is only compared, never dereferenced.
@@ -85,59 +86,42 @@ impl FmuState {
     }
 }
 
-fn state_code(s: State) -> u8 {
-    State::ALL.iter().position(|x| *x == s).unwrap_or(0) as u8
-}
-
-fn type_code(t: FmuType) -> u8 {
-    match t {
-        FmuType::ModelExchange => 0,
-        FmuType::CoSimulation => 1,
-    }
-}
-
 impl Instance {
     fn factory_id(&self) -> *const () {
         self.factory as *const dyn crate::model::Factory as *const ()
     }
 
+    fn saved(&self) -> Saved {
+        Saved {
+            fmu_type: self.fmu_type,
+            model_built: self.built.current(),
+            live: self.live.clone(),
+            solver: self.solver.memory(),
+        }
+    }
+
     /// fmi2GetFMUstate: a new snapshot (allocates once).
     pub fn get_fmu_state(&self) -> Box<FmuState> {
-        let mut s = Box::new(FmuState {
+        Box::new(FmuState {
             magic: HANDLE_MAGIC,
             factory: self.factory_id(),
-            fmu_type: self.fmu_type,
-            state: self.state,
-            t: 0.0,
-            start_time: 0.0,
-            stop_time: None,
-            tolerance: 0.0,
-            last_successful_time: 0.0,
-            model_built: false,
-            values: Values::default(),
-            x: Vec::new(),
-            input_slopes: Vec::new(),
-            solver: ode::Memory::default(),
-        });
-        self.snapshot_into(&mut s);
-        s
+            saved: self.saved(),
+        })
     }
 
     /// fmi2GetFMUstate into an existing snapshot of this FMU: no allocation.
     pub fn snapshot_into(&self, s: &mut FmuState) {
         s.factory = self.factory_id();
-        s.fmu_type = self.fmu_type;
-        s.state = self.state;
-        s.t = self.t;
-        s.start_time = self.start_time;
-        s.stop_time = self.stop_time;
-        s.tolerance = self.tolerance;
-        s.last_successful_time = self.last_successful_time;
-        s.model_built = self.model.is_some() && !self.model_dirty;
-        s.values.clone_from(&self.values);
-        s.x.clone_from(&self.x);
-        s.input_slopes.clone_from(&self.input_slopes);
-        s.solver = self.solver.memory();
+        let Saved {
+            fmu_type,
+            model_built,
+            live,
+            solver,
+        } = &mut s.saved;
+        *fmu_type = self.fmu_type;
+        *model_built = self.built.current();
+        live.clone_from(&self.live);
+        *solver = self.solver.memory();
     }
 
     /// Why `s` cannot be set into this instance, if it cannot.
@@ -148,10 +132,10 @@ impl Instance {
                 self.info.model_identifier
             ));
         }
-        if s.fmu_type != self.fmu_type {
+        if s.saved.fmu_type != self.fmu_type {
             return Some(format!(
                 "the FMU state was taken from a {:?} instance; this one is {:?}",
-                s.fmu_type, self.fmu_type
+                s.saved.fmu_type, self.fmu_type
             ));
         }
         let dims = |v: &Values, x: &[f64], d: &[f64]| {
@@ -163,7 +147,9 @@ impl Instance {
                 d.len(),
             )
         };
-        if dims(&s.values, &s.x, &s.input_slopes) != dims(&self.values, &self.x, &self.input_slopes)
+        let (theirs, ours) = (&s.saved.live, &self.live);
+        if dims(&theirs.values, &theirs.x, &theirs.input_slopes)
+            != dims(&ours.values, &ours.x, &ours.input_slopes)
         {
             return Some("the FMU state has other dimensions than this FMU".into());
         }
@@ -171,18 +157,18 @@ impl Instance {
     }
 
     fn same_parameters(&self, v: &Values) -> bool {
-        self.params.iter().all(|&i| {
+        self.layout.params.iter().all(|&i| {
             let Some(var) = self.info.variables.get(i) else {
                 return true;
             };
             let at = var.vr as usize;
             match var.kind {
                 VarKind::Real { .. } => {
-                    self.values.real.get(at).map(|a| a.to_bits())
+                    self.live.values.real.get(at).map(|a| a.to_bits())
                         == v.real.get(at).map(|b| b.to_bits())
                 }
-                VarKind::Integer { .. } => self.values.integer.get(at) == v.integer.get(at),
-                VarKind::Boolean { .. } => self.values.boolean.get(at) == v.boolean.get(at),
+                VarKind::Integer { .. } => self.live.values.integer.get(at) == v.integer.get(at),
+                VarKind::Boolean { .. } => self.live.values.boolean.get(at) == v.boolean.get(at),
             }
         })
     }
@@ -193,18 +179,11 @@ impl Instance {
         if let Some(why) = self.incompatible(s) {
             return self.report(Status::Error, &format!("fmi2SetFMUstate: {why}"));
         }
-        let rebuild = s.model_built
-            && !(self.model.is_some() && !self.model_dirty && self.same_parameters(&s.values));
-        self.values.clone_from(&s.values);
-        self.x.clone_from(&s.x);
-        self.input_slopes.clone_from(&s.input_slopes);
-        self.t = s.t;
-        self.start_time = s.start_time;
-        self.stop_time = s.stop_time;
-        self.tolerance = s.tolerance;
-        self.last_successful_time = s.last_successful_time;
-        self.outputs_valid = false;
-        self.derivs_valid = false;
+        let saved = &s.saved;
+        let rebuild = saved.model_built
+            && !(self.built.current() && self.same_parameters(&saved.live.values));
+        self.live.clone_from(&saved.live);
+        self.cache.invalidate();
         if rebuild {
             if let Err(e) = self.build_model(false) {
                 return self.report(
@@ -212,25 +191,24 @@ impl Instance {
                     &format!("fmi2SetFMUstate: the model cannot be built from the state's parameters: {e}"),
                 );
             }
-            self.warnings.clear();
-            if !matches!(s.state, State::Instantiated | State::InitializationMode)
+            self.built.warnings.clear();
+            if !self.initializing()
                 && let Err(st) = self.freeze_inactive_states()
             {
                 return st;
             }
-        } else if !s.model_built {
-            self.model_dirty = true;
+        } else if !saved.model_built {
+            self.built.dirty = true;
         }
-        self.solver.rtol = self.tolerance;
-        self.solver.atol = self.tolerance;
-        self.solver.set_memory(s.solver);
-        self.state = s.state;
+        self.solver.rtol = self.live.tolerance;
+        self.solver.atol = self.live.tolerance;
+        self.solver.set_memory(saved.solver);
         Status::Ok
     }
 
     /// fmi2SerializedFMUstateSize.
     pub fn serialized_size(&self, s: &FmuState) -> usize {
-        header_len(self.info.model_identifier, self.guid()) + payload_len(s) + CHECKSUM_LEN
+        header_len(self.info.model_identifier, self.guid()) + size_of(&s.saved) + CHECKSUM_LEN
     }
 
     fn guid(&self) -> &str {
@@ -252,11 +230,11 @@ impl Instance {
         };
         let mut w = Writer { out, at: 0 };
         w.bytes(MAGIC);
-        w.u32(STATE_FORMAT_VERSION);
+        STATE_FORMAT_VERSION.put(&mut w);
         w.str16(self.info.model_identifier);
         w.str16(self.guid());
-        w.u64(payload_len(s) as u64);
-        write_payload(&mut w, s);
+        (size_of(&s.saved) as u64).put(&mut w);
+        s.saved.put(&mut w);
         let end = w.at;
         let digest = Sha256::digest(w.out.get(..end).unwrap_or(&[]));
         w.bytes(&digest);
@@ -279,14 +257,17 @@ impl Instance {
         if magic != Some(MAGIC.as_slice()) {
             return Err("not a serialized FMU state of this layer (wrong magic)".into());
         }
-        let version = r.u32().ok_or("truncated before the format version")?;
+        let version = u32::get(&mut r).ok_or("truncated before the format version")?;
         if version > STATE_FORMAT_VERSION {
             return Err(format!(
                 "format version {version} is newer than this FMU reads ({STATE_FORMAT_VERSION})"
             ));
         }
-        if version == 0 {
-            return Err("format version 0 does not exist".into());
+        if version < STATE_FORMAT_VERSION {
+            return Err(format!(
+                "format version {version} is older than this FMU reads ({STATE_FORMAT_VERSION}): \
+                 the state was saved by an earlier build"
+            ));
         }
         let id = r.str16().ok_or("truncated in the model identifier")?;
         if id != self.info.model_identifier {
@@ -302,7 +283,7 @@ impl Instance {
                 self.guid()
             ));
         }
-        let len = r.u64().ok_or("truncated before the payload length")? as usize;
+        let len = u64::get(&mut r).ok_or("truncated before the payload length")? as usize;
         let body_end = r.at.checked_add(len).ok_or("payload length overflows")?;
         let expected = body_end
             .checked_add(CHECKSUM_LEN)
@@ -317,8 +298,12 @@ impl Instance {
         if body.map(|b| Sha256::digest(b).to_vec()) != sum.map(<[u8]>::to_vec) {
             return Err("the checksum does not match: the blob is corrupted".into());
         }
-        let mut s = self.get_fmu_state();
-        read_payload(&mut r, &mut s).ok_or("the payload is malformed")?;
+        let saved = Saved::get(&mut r).ok_or("the payload is malformed")?;
+        let s = Box::new(FmuState {
+            magic: HANDLE_MAGIC,
+            factory: self.factory_id(),
+            saved,
+        });
         if r.at != body_end {
             return Err("the payload is longer than its content".into());
         }
@@ -333,175 +318,105 @@ fn header_len(id: &str, guid: &str) -> usize {
     MAGIC.len() + 4 + 2 + id.len() + 2 + guid.len() + 8
 }
 
-fn payload_len(s: &FmuState) -> usize {
-    let counted = |n: usize, size: usize| 4 + n * size;
-    4 + 8 * 5
-        + 8 * 2
-        + 8 * 3
-        + counted(s.values.real.len(), 8)
-        + counted(s.values.integer.len(), 4)
-        + counted(s.values.boolean.len(), 1)
-        + counted(s.x.len(), 8)
-        + counted(s.input_slopes.len(), 8)
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state_machine::State;
 
-/// The payload, in this order: fmu type, FSM state, model built, stop time defined (u8
-/// each); t, start time, stop time, tolerance, last successful time; the integrator's
-/// proposed step and last error (f64); its accepted, rejected steps and evaluations (u64);
-/// then Reals, Integers, Booleans (u8), continuous states and input derivatives, each a
-/// u32 count + values.
-fn write_payload(w: &mut Writer<'_>, s: &FmuState) {
-    w.bytes(&[
-        type_code(s.fmu_type),
-        state_code(s.state),
-        u8::from(s.model_built),
-        u8::from(s.stop_time.is_some()),
-    ]);
-    for v in [
-        s.t,
-        s.start_time,
-        s.stop_time.unwrap_or(0.0),
-        s.tolerance,
-        s.last_successful_time,
-        s.solver.h_next,
-        s.solver.err_old,
-    ] {
-        w.f64(v);
-    }
-    for v in [
-        s.solver.stats.accepted,
-        s.solver.stats.rejected,
-        s.solver.stats.rhs_evals,
-    ] {
-        w.u64(v);
-    }
-    w.u32(s.values.real.len() as u32);
-    s.values.real.iter().for_each(|v| w.f64(*v));
-    w.u32(s.values.integer.len() as u32);
-    s.values
-        .integer
-        .iter()
-        .for_each(|v| w.bytes(&v.to_le_bytes()));
-    w.u32(s.values.boolean.len() as u32);
-    s.values
-        .boolean
-        .iter()
-        .for_each(|v| w.bytes(&[u8::from(*v)]));
-    w.u32(s.x.len() as u32);
-    s.x.iter().for_each(|v| w.f64(*v));
-    w.u32(s.input_slopes.len() as u32);
-    s.input_slopes.iter().for_each(|v| w.f64(*v));
-}
-
-fn read_payload(r: &mut Reader<'_>, s: &mut FmuState) -> Option<()> {
-    let flags = r.take(4)?;
-    let (ty, st, built, stop) = (
-        *flags.first()?,
-        *flags.get(1)?,
-        *flags.get(2)?,
-        *flags.get(3)?,
-    );
-    s.fmu_type = match ty {
-        0 => FmuType::ModelExchange,
-        1 => FmuType::CoSimulation,
-        _ => return None,
-    };
-    s.state = *State::ALL.get(st as usize)?;
-    s.model_built = match built {
-        0 => false,
-        1 => true,
-        _ => return None,
-    };
-    s.t = r.f64()?;
-    s.start_time = r.f64()?;
-    let stop_time = r.f64()?;
-    s.stop_time = match stop {
-        0 => None,
-        1 => Some(stop_time),
-        _ => return None,
-    };
-    s.tolerance = r.f64()?;
-    s.last_successful_time = r.f64()?;
-    s.solver.h_next = r.f64()?;
-    s.solver.err_old = r.f64()?;
-    s.solver.stats.accepted = r.u64()?;
-    s.solver.stats.rejected = r.u64()?;
-    s.solver.stats.rhs_evals = r.u64()?;
-    let n = r.u32()? as usize;
-    s.values.real = (0..n).map(|_| r.f64()).collect::<Option<_>>()?;
-    let n = r.u32()? as usize;
-    s.values.integer = (0..n)
-        .map(|_| {
-            r.take(4)
-                .and_then(|b| b.try_into().ok())
-                .map(i32::from_le_bytes)
-        })
-        .collect::<Option<_>>()?;
-    let n = r.u32()? as usize;
-    s.values.boolean = (0..n)
-        .map(|_| match r.take(1)?.first()? {
-            0 => Some(false),
-            1 => Some(true),
-            _ => None,
-        })
-        .collect::<Option<_>>()?;
-    let n = r.u32()? as usize;
-    s.x = (0..n).map(|_| r.f64()).collect::<Option<_>>()?;
-    let n = r.u32()? as usize;
-    s.input_slopes = (0..n).map(|_| r.f64()).collect::<Option<_>>()?;
-    Some(())
-}
-
-struct Writer<'a> {
-    out: &'a mut [u8],
-    at: usize,
-}
-
-impl Writer<'_> {
-    fn bytes(&mut self, b: &[u8]) {
-        let end = self.at + b.len();
-        if let Some(dst) = self.out.get_mut(self.at..end) {
-            dst.copy_from_slice(b);
+    fn sample() -> Saved {
+        Saved {
+            fmu_type: FmuType::CoSimulation,
+            model_built: true,
+            live: Restorable {
+                state: State::StepComplete,
+                t: 1.5,
+                start_time: 0.5,
+                stop_time: Some(9.0),
+                tolerance: 1e-6,
+                last_successful_time: 1.25,
+                values: Values {
+                    real: vec![1.0, -2.0, 3.5],
+                    integer: vec![7],
+                    boolean: vec![true, false],
+                },
+                x: vec![0.1, 0.2],
+                input_slopes: vec![0.0, 4.0],
+            },
+            solver: ode::Memory {
+                h_next: 0.01,
+                err_old: 0.3,
+                stats: ode::Stats {
+                    accepted: 10,
+                    rejected: 2,
+                    rhs_evals: 70,
+                },
+            },
         }
-        self.at = end;
     }
-    fn u32(&mut self, v: u32) {
-        self.bytes(&v.to_le_bytes());
-    }
-    fn u64(&mut self, v: u64) {
-        self.bytes(&v.to_le_bytes());
-    }
-    fn f64(&mut self, v: f64) {
-        self.bytes(&v.to_le_bytes());
-    }
-    fn str16(&mut self, s: &str) {
-        self.bytes(&(s.len() as u16).to_le_bytes());
-        self.bytes(s.as_bytes());
-    }
-}
 
-struct Reader<'a> {
-    b: &'a [u8],
-    at: usize,
-}
+    fn round_trip(s: &Saved) -> Option<Saved> {
+        let mut buf = vec![0u8; size_of(s)];
+        let mut w = Writer {
+            out: &mut buf,
+            at: 0,
+        };
+        s.put(&mut w);
+        let mut r = Reader { b: &buf, at: 0 };
+        let back = Saved::get(&mut r)?;
+        (r.at == buf.len()).then_some(back)
+    }
 
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
-        let s = self.b.get(self.at..self.at.checked_add(n)?)?;
-        self.at += n;
-        Some(s)
+    /// Every field of the restorable state, alone, survives the copy of a rollback and
+    /// the byte form, and is seen by the comparison (so no field can be left out).
+    #[test]
+    fn every_field_of_the_restorable_state_is_rolled_back_and_serialized() {
+        let base = sample();
+        assert_eq!(round_trip(&base).as_ref(), Some(&base));
+        let n_live = Restorable::FIELDS.len();
+        assert_eq!(n_live, 9, "a new field: this test covers it by itself");
+        let mut covered = 0;
+        for i in 0..Saved::FIELDS.len() + n_live {
+            let mut s = base.clone();
+            let field = if i < Saved::FIELDS.len() {
+                assert!(s.perturb_field(i));
+                Saved::FIELDS[i]
+            } else {
+                assert!(s.live.perturb_field(i - Saved::FIELDS.len()));
+                Restorable::FIELDS[i - Saved::FIELDS.len()]
+            };
+            assert_ne!(s, base, "{field}: a change is not seen by the comparison");
+            let mut rolled_back = base.clone();
+            rolled_back.clone_from(&s);
+            assert_eq!(rolled_back, s, "{field}: not copied by a rollback");
+            assert_eq!(round_trip(&s).as_ref(), Some(&s), "{field}: not serialized");
+            covered += 1;
+        }
+        assert_eq!(covered, Saved::FIELDS.len() + n_live);
+        assert!(!base.clone().perturb_field(Saved::FIELDS.len()));
     }
-    fn u32(&mut self) -> Option<u32> {
-        self.take(4)?.try_into().ok().map(u32::from_le_bytes)
-    }
-    fn u64(&mut self) -> Option<u64> {
-        self.take(8)?.try_into().ok().map(u64::from_le_bytes)
-    }
-    fn f64(&mut self) -> Option<f64> {
-        self.take(8)?.try_into().ok().map(f64::from_le_bytes)
-    }
-    fn str16(&mut self) -> Option<&'a str> {
-        let n = u16::from_le_bytes(self.take(2)?.try_into().ok()?) as usize;
-        core::str::from_utf8(self.take(n)?).ok()
+
+    #[test]
+    fn a_truncated_or_inflated_payload_is_refused() {
+        let s = sample();
+        let mut buf = vec![0u8; size_of(&s)];
+        s.put(&mut Writer {
+            out: &mut buf,
+            at: 0,
+        });
+        for cut in [1, 8, buf.len() / 2, buf.len() - 1] {
+            let mut r = Reader {
+                b: buf.get(..cut).unwrap_or(&[]),
+                at: 0,
+            };
+            assert!(Saved::get(&mut r).is_none(), "cut at {cut}");
+        }
+        // A count far beyond the bytes left allocates nothing and is refused.
+        // fmu type, model built, FSM state; t, start; stop (flag + value); tolerance, last.
+        let at_reals = 3 + 8 * 2 + 9 + 8 * 2;
+        let mut big = buf.clone();
+        if let Some(c) = big.get_mut(at_reals..at_reals + 4) {
+            c.copy_from_slice(&u32::MAX.to_le_bytes());
+        }
+        assert!(Saved::get(&mut Reader { b: &big, at: 0 }).is_none());
     }
 }

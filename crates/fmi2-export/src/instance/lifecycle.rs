@@ -1,6 +1,6 @@
 //! The lifecycle of an instance (FMI 2.0 sections 2.1.6, 2.1.7): experiment setup,
 //! initialization (building the model from its parameters), termination and reset.
-use super::{Instance, Status};
+use super::{Instance, Restorable, Status};
 use crate::state_machine::State;
 use ode::Dopri5;
 
@@ -13,7 +13,7 @@ impl Instance {
                     &format!("fmi2SetupExperiment: tolerance {tol} is not in (0, 1)"),
                 );
             }
-            self.tolerance = tol;
+            self.live.tolerance = tol;
         }
         if !start.is_finite() {
             return self.report(
@@ -31,9 +31,9 @@ impl Instance {
                 ),
             );
         }
-        self.start_time = start;
-        self.t = start;
-        self.stop_time = stop;
+        self.live.start_time = start;
+        self.live.t = start;
+        self.live.stop_time = stop;
         Status::Ok
     }
 
@@ -47,7 +47,7 @@ impl Instance {
     /// ends a refused design is fmi2Discard and changes no state, so that the importer can
     /// still correct the parameter (fmi2ExitInitializationMode then refuses it for good).
     pub(super) fn ensure_model(&mut self) -> Result<(), Status> {
-        if self.model.is_some() && !self.model_dirty {
+        if self.built.current() {
             return Ok(());
         }
         match self.build_model(self.initializing()) {
@@ -63,23 +63,27 @@ impl Instance {
     }
 
     pub(super) fn initializing(&self) -> bool {
-        matches!(self.state, State::Instantiated | State::InitializationMode)
+        matches!(
+            self.live.state,
+            State::Instantiated | State::InitializationMode
+        )
     }
 
     /// Build the model from the current values; with `initial_state`, the states become
     /// the model's initial state at the current time.
     pub(super) fn build_model(&mut self, initial_state: bool) -> Result<(), String> {
-        self.warnings.clear();
-        let m = self.factory.build(&self.values, &mut self.warnings)?;
+        self.built.warnings.clear();
+        let m = self
+            .factory
+            .build(&self.live.values, &mut self.built.warnings)?;
         if initial_state {
-            m.initial_state(self.t, &self.values, &mut self.x);
+            m.initial_state(self.live.t, &self.live.values, &mut self.live.x);
         }
-        self.nominals.clone_from(&self.table_nominals);
-        m.nominals(&mut self.nominals);
-        self.model = Some(m);
-        self.model_dirty = false;
-        self.outputs_valid = false;
-        self.derivs_valid = false;
+        self.built.nominals.clone_from(&self.layout.table_nominals);
+        m.nominals(&mut self.built.nominals);
+        self.built.model = Some(m);
+        self.built.dirty = false;
+        self.cache.invalidate();
         Ok(())
     }
 
@@ -88,21 +92,21 @@ impl Instance {
             return self.report(Status::Error, &e);
         }
         let mut status = Status::Ok;
-        for w in core::mem::take(&mut self.warnings) {
+        for w in core::mem::take(&mut self.built.warnings) {
             status = self.report(Status::Warning, &w);
         }
-        if let Some(i) = self.x.iter().position(|v| !v.is_finite()) {
+        if let Some(i) = self.live.x.iter().position(|v| !v.is_finite()) {
             return self.report(
                 Status::Error,
                 &format!("initial state {} is not finite", self.state_name(i)),
             );
         }
-        self.solver = Dopri5::new(self.x.len(), self.tolerance, self.tolerance);
+        self.solver = Dopri5::new(self.live.x.len(), self.live.tolerance, self.live.tolerance);
         if let Err(s) = self.freeze_inactive_states() {
             return s;
         }
-        self.last_successful_time = self.t;
-        self.event(&format!("initialization done at t = {}", self.t));
+        self.live.last_successful_time = self.live.t;
+        self.event(&format!("initialization done at t = {}", self.live.t));
         status
     }
 
@@ -110,28 +114,31 @@ impl Instance {
     /// their derivatives are indeed zero at the initial state, and those it advances by
     /// their exact flow (Co-Simulation only).
     pub(super) fn freeze_inactive_states(&mut self) -> Result<(), Status> {
-        let Some(m) = self.model.as_deref() else {
+        let Some(m) = self.built.model.as_deref() else {
             return Ok(());
         };
-        let mut active = vec![true; self.x.len()];
+        let mut active = vec![true; self.live.x.len()];
         m.active_states(&mut active);
-        self.exact.fill(false);
+        self.built.exact.fill(false);
         if !self.is_model_exchange() {
-            m.exact_states(&mut self.exact);
+            m.exact_states(&mut self.built.exact);
         }
-        self.exact_scratch = self
-            .exact
-            .iter()
+        self.built.exact_scratch = (self.built.exact.iter())
             .any(|e| *e)
-            .then(|| vec![0.0; self.x.len()]);
-        if active.iter().all(|a| *a) && self.exact_scratch.is_none() {
+            .then(|| vec![0.0; self.live.x.len()]);
+        if active.iter().all(|a| *a) && self.built.exact_scratch.is_none() {
             return Ok(());
         }
-        m.derivatives(self.t, &self.x, &self.values, &mut self.dx);
-        self.derivs_valid = false;
+        m.derivatives(
+            self.live.t,
+            &self.live.x,
+            &self.live.values,
+            &mut self.cache.dx,
+        );
+        self.cache.derivs_valid = false;
         if let Some(k) = active
             .iter()
-            .zip(&self.dx)
+            .zip(&self.cache.dx)
             .position(|(a, d)| !*a && *d != 0.0)
         {
             let msg = format!(
@@ -140,7 +147,7 @@ impl Instance {
             );
             return Err(self.report(Status::Error, &msg));
         }
-        for (a, e) in active.iter_mut().zip(&self.exact) {
+        for (a, e) in active.iter_mut().zip(&self.built.exact) {
             *a = *a && !*e;
         }
         self.solver.set_active(&active);
@@ -148,26 +155,17 @@ impl Instance {
     }
 
     pub fn terminate(&mut self) -> Status {
-        self.event(&format!("terminated at t = {}", self.t));
+        self.event(&format!("terminated at t = {}", self.live.t));
         Status::Ok
     }
 
     pub fn reset(&mut self) -> Status {
-        self.values.clone_from(&self.start);
-        self.model = None;
-        self.model_dirty = true;
-        self.x.fill(0.0);
-        self.nominals.clone_from(&self.table_nominals);
-        self.input_slopes.fill(0.0);
-        self.exact.fill(false);
-        self.exact_scratch = None;
-        self.start_time = self.info.experiment.start;
-        self.t = self.start_time;
-        self.stop_time = None;
-        self.tolerance = self.info.experiment.tolerance;
-        self.outputs_valid = false;
-        self.derivs_valid = false;
-        self.last_successful_time = self.t;
+        // The FSM state moves by the call table (to Instantiated).
+        let state = self.live.state;
+        self.live = Restorable::fresh(&self.info, &self.layout);
+        self.live.state = state;
+        self.built.clear(&self.layout);
+        self.cache.invalidate();
         self.event("reset to the start values");
         Status::Ok
     }

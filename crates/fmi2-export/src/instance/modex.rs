@@ -13,14 +13,13 @@ impl Instance {
                 &format!("fmi2SetTime: time {t} is not finite"),
             );
         }
-        self.t = t;
-        self.outputs_valid = false;
-        self.derivs_valid = false;
+        self.live.t = t;
+        self.cache.invalidate();
         Status::Ok
     }
 
     pub(super) fn check_n(&mut self, call: Call, n: usize) -> Result<(), Status> {
-        if n == self.x.len() {
+        if n == self.live.x.len() {
             Ok(())
         } else {
             Err(self.report(
@@ -28,7 +27,7 @@ impl Instance {
                 &format!(
                     "{}: nx = {n}, but the FMU has {} continuous states",
                     call.name(),
-                    self.x.len()
+                    self.live.x.len()
                 ),
             ))
         }
@@ -46,9 +45,8 @@ impl Instance {
             );
             return self.report(Status::Error, &msg);
         }
-        self.x.copy_from_slice(x);
-        self.outputs_valid = false;
-        self.derivs_valid = false;
+        self.live.x.copy_from_slice(x);
+        self.cache.invalidate();
         Status::Ok
     }
 
@@ -59,7 +57,7 @@ impl Instance {
         {
             return s;
         }
-        out.copy_from_slice(&self.x);
+        out.copy_from_slice(&self.live.x);
         Status::Ok
     }
 
@@ -70,16 +68,16 @@ impl Instance {
         {
             return s;
         }
-        if let Some(i) = self.dx.iter().position(|v| !v.is_finite()) {
+        if let Some(i) = self.cache.dx.iter().position(|v| !v.is_finite()) {
             // Discard, not Error: a variable-step solver retries with a smaller step.
             let msg = format!(
                 "fmi2GetDerivatives: the derivative of {} is not finite at t = {}",
                 self.state_name(i),
-                self.t
+                self.live.t
             );
             return self.report(Status::Discard, &msg);
         }
-        out.copy_from_slice(&self.dx);
+        out.copy_from_slice(&self.cache.dx);
         Status::Ok
     }
 
@@ -89,7 +87,7 @@ impl Instance {
         }
         // The model's own scales once it is built (at the latest when initialization
         // ends), the table's before.
-        out.copy_from_slice(&self.nominals);
+        out.copy_from_slice(&self.built.nominals);
         Status::Ok
     }
 

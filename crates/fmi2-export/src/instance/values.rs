@@ -1,6 +1,7 @@
 //! Getting and setting variable values (FMI 2.0 sections 2.1.7, 3.2.3, 4.2.4): the lazy
 //! outputs, the per-variable set rules and the range checks of the variable table.
-use super::{Instance, Slot, Status, set};
+use super::parts::set;
+use super::{Instance, Slot, Status};
 use crate::model::{Check, Values};
 use crate::state_machine::State;
 use crate::sys;
@@ -11,22 +12,27 @@ impl Instance {
 
     pub(super) fn refresh_outputs(&mut self) -> Result<(), Status> {
         self.ensure_model()?;
-        if !self.outputs_valid {
-            if let Some(m) = self.model.as_deref() {
-                m.outputs(self.t, &self.x, &mut self.values);
+        if !self.cache.outputs_valid {
+            if let Some(m) = self.built.model.as_deref() {
+                m.outputs(self.live.t, &self.live.x, &mut self.live.values);
             }
-            self.outputs_valid = true;
+            self.cache.outputs_valid = true;
         }
         Ok(())
     }
 
     pub(super) fn refresh_derivatives(&mut self) -> Result<(), Status> {
         self.ensure_model()?;
-        if !self.derivs_valid {
-            if let Some(m) = self.model.as_deref() {
-                m.derivatives(self.t, &self.x, &self.values, &mut self.dx);
+        if !self.cache.derivs_valid {
+            if let Some(m) = self.built.model.as_deref() {
+                m.derivatives(
+                    self.live.t,
+                    &self.live.x,
+                    &self.live.values,
+                    &mut self.cache.dx,
+                );
             }
-            self.derivs_valid = true;
+            self.cache.derivs_valid = true;
         }
         Ok(())
     }
@@ -51,7 +57,7 @@ impl Instance {
         }
         let mut need_der = false;
         for vr in vrs {
-            match self.slots.get(*vr as usize) {
+            match self.layout.slots.get(*vr as usize) {
                 None => return self.unknown_vr("Real", *vr),
                 Some(Slot::Derivative(_)) => need_der = true,
                 _ => {}
@@ -61,10 +67,10 @@ impl Instance {
             return s;
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = match self.slots.get(*vr as usize) {
-                Some(Slot::State(k)) => self.x.get(*k).copied().unwrap_or(f64::NAN),
-                Some(Slot::Derivative(k)) => self.dx.get(*k).copied().unwrap_or(f64::NAN),
-                _ => self.values.r(*vr),
+            *o = match self.layout.slots.get(*vr as usize) {
+                Some(Slot::State(k)) => self.live.x.get(*k).copied().unwrap_or(f64::NAN),
+                Some(Slot::Derivative(k)) => self.cache.dx.get(*k).copied().unwrap_or(f64::NAN),
+                _ => self.live.values.r(*vr),
             };
         }
         Status::Ok
@@ -82,7 +88,7 @@ impl Instance {
     /// lazily computed outputs).
     fn get_values<T: ValueType>(&mut self, vrs: &[u32], out: &mut [T::C]) -> Status {
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match T::stored(&self.values).get(*vr as usize) {
+            match T::stored(&self.live.values).get(*vr as usize) {
                 Some(v) => *o = T::to_c(*v),
                 None => return self.unknown_vr(T::NAME, *vr),
             }
@@ -115,7 +121,7 @@ impl Instance {
                 v.causality
             ));
         }
-        match self.state {
+        match self.live.state {
             State::Instantiated | State::InitializationMode => Ok(()),
             State::StepComplete | State::EventMode => {
                 if is_input || v.variability == Variability::Tunable {
@@ -141,10 +147,9 @@ impl Instance {
     }
 
     pub(super) fn after_set(&mut self, param_changed: bool) -> Status {
-        self.outputs_valid = false;
-        self.derivs_valid = false;
+        self.cache.invalidate();
         if param_changed {
-            self.model_dirty = true;
+            self.built.dirty = true;
             if !self.initializing() {
                 // A tunable parameter changed while simulating: check it now.
                 if let Err(s) = self.ensure_model() {
@@ -204,7 +209,11 @@ impl Instance {
                 .is_some_and(|v| v.causality == Causality::Parameter)
         });
         for (vr, c) in vrs.iter().zip(vals) {
-            set(T::stored_mut(&mut self.values), *vr as usize, T::from_c(*c));
+            set(
+                T::stored_mut(&mut self.live.values),
+                *vr as usize,
+                T::from_c(*c),
+            );
         }
         Ok(match (self.after_set(param), warning) {
             (Status::Ok, Some(w)) => {
@@ -220,7 +229,7 @@ impl Instance {
             // A new value without a new derivative is held over the next step.
             for vr in vrs {
                 if let Some(j) = self.input_index(*vr) {
-                    set(&mut self.input_slopes, j, 0.0);
+                    set(&mut self.live.input_slopes, j, 0.0);
                 }
             }
         }
@@ -281,7 +290,7 @@ impl ValueType for f64 {
         &mut v.real
     }
     fn variables(i: &Instance) -> &[usize] {
-        &i.real_var
+        &i.layout.real_var
     }
     fn check(v: &Variable, value: f64) -> Result<(), String> {
         if !value.is_finite() {
@@ -291,7 +300,7 @@ impl ValueType for f64 {
             .map_err(|range| format!("outside its range {range}"))
     }
     fn model_check(i: &Instance, vr: u32, value: f64) -> Check {
-        i.factory.check_real(vr, value, &i.values)
+        i.factory.check_real(vr, value, &i.live.values)
     }
 }
 
@@ -311,7 +320,7 @@ impl ValueType for i32 {
         &mut v.integer
     }
     fn variables(i: &Instance) -> &[usize] {
-        &i.int_var
+        &i.layout.int_var
     }
     fn check(v: &Variable, value: i32) -> Result<(), String> {
         v.check_integer_range(value)
@@ -335,6 +344,6 @@ impl ValueType for bool {
         &mut v.boolean
     }
     fn variables(i: &Instance) -> &[usize] {
-        &i.bool_var
+        &i.layout.bool_var
     }
 }

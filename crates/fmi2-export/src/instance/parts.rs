@@ -1,0 +1,227 @@
+//! An instance in parts: the layout built once from the model's declarations, the
+//! restorable state (what an FMU state snapshot holds), the built model with what is
+//! derived from it, and the caches. A new piece of state is one field in one of them.
+
+use super::derivatives::DualWork;
+use super::persist::restorable;
+use crate::model::{DynModel, Values};
+use crate::state_machine::State;
+use crate::variables::{Causality, ModelInfo, VarKind};
+
+/// Where a Real value lives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Slot {
+    Stored,
+    State(usize),
+    Derivative(usize),
+}
+
+/// What the declarations fix for every instance of a model: maps from value references
+/// to table entries, states and input/output positions, and the start values.
+pub(super) struct Layout {
+    /// The start values of the table (what fmi2Reset returns to).
+    pub start: Values,
+    pub slots: Vec<Slot>,
+    /// Index into info.variables, per Real / Integer / Boolean value reference.
+    pub real_var: Vec<usize>,
+    pub int_var: Vec<usize>,
+    pub bool_var: Vec<usize>,
+    /// Indices into info.variables of the parameters (what a model build depends on).
+    pub params: Vec<usize>,
+    /// Value references of the Real inputs and outputs, in table order.
+    pub real_inputs: Vec<u32>,
+    pub real_outputs: Vec<u32>,
+    /// Per Real value reference: its position in real_inputs / real_outputs.
+    pub input_of: Vec<Option<usize>>,
+    pub output_of: Vec<Option<usize>>,
+    /// The nominals of the table, before the model refines them.
+    pub table_nominals: Vec<f64>,
+}
+
+impl Layout {
+    pub fn new(info: &ModelInfo) -> Layout {
+        let index = |ty: &str| {
+            let mut m = Vec::new();
+            for (i, v) in info.variables.iter().enumerate() {
+                if v.type_name() == ty {
+                    grow(&mut m, v.vr as usize, usize::MAX);
+                    set(&mut m, v.vr as usize, i);
+                }
+            }
+            m
+        };
+        let (real_var, int_var, bool_var) = (index("Real"), index("Integer"), index("Boolean"));
+        let n_real = real_var.len();
+        let states = info.states();
+        let mut slots = vec![Slot::Stored; n_real];
+        let mut table_nominals = vec![1.0; states.len()];
+        for (k, (si, di)) in states.iter().enumerate() {
+            if let Some(v) = info.variables.get(*si) {
+                set(&mut slots, v.vr as usize, Slot::State(k));
+                if let VarKind::Real {
+                    nominal: Some(nom), ..
+                } = v.kind
+                {
+                    set(&mut table_nominals, k, nom);
+                }
+            }
+            if let Some(v) = info.variables.get(*di) {
+                set(&mut slots, v.vr as usize, Slot::Derivative(k));
+            }
+        }
+        let (real_inputs, real_outputs) = (info.real_inputs(), info.real_outputs());
+        Layout {
+            start: Values::start(info),
+            slots,
+            params: (info.variables.iter().enumerate())
+                .filter(|(_, v)| v.causality == Causality::Parameter)
+                .map(|(i, _)| i)
+                .collect(),
+            input_of: position_of(&real_inputs, n_real),
+            output_of: position_of(&real_outputs, n_real),
+            real_inputs,
+            real_outputs,
+            real_var,
+            int_var,
+            bool_var,
+            table_nominals,
+        }
+    }
+
+    pub fn n_states(&self) -> usize {
+        self.table_nominals.len()
+    }
+}
+
+restorable! {
+    /// Everything an FMU state restores besides the integrator's memory, declared once:
+    /// the macro derives its copy, comparison and byte form from this list.
+    pub struct Restorable {
+        /// Written only by the call table's transitions (`finish`, `fail`) and by
+        /// fmi2SetFMUstate's restore.
+        pub state: State,
+        pub t: f64,
+        pub start_time: f64,
+        pub stop_time: Option<f64>,
+        pub tolerance: f64,
+        pub last_successful_time: f64,
+        /// Every variable value (parameters, inputs, outputs), by value reference.
+        pub values: Values,
+        /// The continuous states.
+        pub x: Vec<f64>,
+        /// d/dt of each Real input over the next steps (fmi2SetRealInputDerivatives).
+        pub input_slopes: Vec<f64>,
+    }
+}
+
+impl Restorable {
+    /// A fresh instance (fmi2Instantiate, fmi2Reset).
+    pub(super) fn fresh(info: &ModelInfo, layout: &Layout) -> Restorable {
+        let start = info.experiment.start;
+        Restorable {
+            state: State::Instantiated,
+            t: start,
+            start_time: start,
+            stop_time: None,
+            tolerance: info.experiment.tolerance,
+            last_successful_time: start,
+            values: layout.start.clone(),
+            x: vec![0.0; layout.n_states()],
+            input_slopes: vec![0.0; layout.real_inputs.len()],
+        }
+    }
+}
+
+/// The model built from the parameters, and what is derived from that build.
+pub(super) struct Built {
+    pub model: Option<Box<dyn DynModel>>,
+    /// Parameters changed since the model was built.
+    pub dirty: bool,
+    pub nominals: Vec<f64>,
+    /// The states the model advances by their exact flow in Co-Simulation.
+    pub exact: Vec<bool>,
+    /// Work array for the exact flow (None when the model has no exact states).
+    pub exact_scratch: Option<Vec<f64>>,
+    /// Warnings of the last build, reported when initialization ends.
+    pub warnings: Vec<String>,
+}
+
+impl Built {
+    pub fn none(layout: &Layout) -> Built {
+        Built {
+            model: None,
+            dirty: true,
+            nominals: layout.table_nominals.clone(),
+            exact: vec![false; layout.n_states()],
+            exact_scratch: None,
+            warnings: Vec::new(),
+        }
+    }
+
+    /// Forget the model (fmi2Reset), reusing the allocations.
+    pub fn clear(&mut self, layout: &Layout) {
+        self.model = None;
+        self.dirty = true;
+        self.nominals.clone_from(&layout.table_nominals);
+        self.exact.fill(false);
+        self.exact_scratch = None;
+        self.warnings.clear();
+    }
+
+    /// The model, if it is built from the current parameters.
+    pub fn current(&self) -> bool {
+        self.model.is_some() && !self.dirty
+    }
+}
+
+/// What is recomputed from the restorable state on demand.
+pub(super) struct Cache {
+    pub dx: Vec<f64>,
+    /// The outputs in `values` and `dx` are those of the current point.
+    pub outputs_valid: bool,
+    pub derivs_valid: bool,
+    /// The values with interpolated inputs, during a step.
+    pub interp_scratch: Values,
+    /// Work arrays of the dual-number evaluations (derivatives.rs).
+    pub dual: DualWork,
+}
+
+impl Cache {
+    pub fn new(layout: &Layout) -> Cache {
+        let n = layout.n_states();
+        Cache {
+            dx: vec![0.0; n],
+            outputs_valid: false,
+            derivs_valid: false,
+            interp_scratch: layout.start.clone(),
+            dual: DualWork::new(n, layout.real_inputs.len(), layout.real_outputs.len()),
+        }
+    }
+
+    /// The point changed: outputs and derivatives are recomputed when next read.
+    pub fn invalidate(&mut self) {
+        self.outputs_valid = false;
+        self.derivs_valid = false;
+    }
+}
+
+/// For each value reference below `n`: its position in `vrs`.
+fn position_of(vrs: &[u32], n: usize) -> Vec<Option<usize>> {
+    let mut m = vec![None; n];
+    for (j, vr) in vrs.iter().enumerate() {
+        set(&mut m, *vr as usize, Some(j));
+    }
+    m
+}
+
+fn grow<T: Clone>(v: &mut Vec<T>, at: usize, fill: T) {
+    if v.len() <= at {
+        v.resize(at + 1, fill);
+    }
+}
+
+pub(super) fn set<T>(v: &mut [T], at: usize, val: T) {
+    if let Some(s) = v.get_mut(at) {
+        *s = val;
+    }
+}
