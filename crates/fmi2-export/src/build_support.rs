@@ -29,7 +29,7 @@ pub fn export_only_fmi2_symbols() {
 /// The body of an FMU crate's `describe` binary: write `modelDescription.xml` and
 /// `documentation/index.html` of model `M` into the directory given as first argument.
 /// The packager runs it; it exits with status 1 and a message when the table is invalid.
-pub fn describe_main<M: crate::Model>() {
+pub fn describe_main<M: fmu_core::Model>() {
     let info = M::info();
     let Some(dir) = std::env::args_os().nth(1).map(std::path::PathBuf::from) else {
         eprintln!("usage: describe <output directory>");
@@ -83,7 +83,7 @@ pub fn check_committed(committed: &str, generated: &str) -> Result<(), String> {
 
 /// The model description of `M`, checked against its committed copy
 /// `modelDescription/<modelIdentifier>.xml`.
-pub fn check_committed_description<M: crate::Model>() -> Result<(), String> {
+pub fn check_committed_description<M: fmu_core::Model>() -> Result<(), String> {
     let info = M::info();
     let xml = crate::xml::model_description(&info)?;
     check_committed(

@@ -1,6 +1,6 @@
 //! documentation/index.html: the variable table and the model's equations.
 
-use crate::variables::{ModelInfo, VarKind};
+use fmu_core::{ModelInfo, VarKind};
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -25,7 +25,7 @@ pub fn index_html(info: &ModelInfo) -> String {
                 start.map(|s| format!("{s}")).unwrap_or_default(),
                 match (min, max) {
                     (None, None) => String::new(),
-                    (a, b) => crate::variables::range_text(*a, *b, *open),
+                    (a, b) => fmu_core::variables::range_text(*a, *b, *open),
                 },
                 unit.map_or("", |u| u.name),
             ),

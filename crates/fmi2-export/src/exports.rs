@@ -4,18 +4,19 @@
 //! safe method of [`Instance`].
 #![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
 
-use crate::instance::{FmuState, FmuType, Instance, Status, StatusKind};
-use crate::logging::Logger;
-use crate::model::Factory;
+use crate::instance::{Instance, Raw, StatusKind};
+use crate::model::Exported;
 use crate::state_machine::Call;
 use crate::sys::*;
 use core::ffi::{CStr, c_char};
+use fmu_core::Instance as Core;
+use fmu_core::{Category, FmuState, FmuType, Logger, Status};
 use std::cell::Cell;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 unsafe extern "Rust" {
     /// Defined by the FMU crate with `fmi2_export::bind_model!`.
-    safe fn bound_model_factory() -> &'static dyn Factory;
+    safe fn bound_model_factory() -> &'static dyn Exported;
 }
 
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
@@ -207,16 +208,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         // SAFETY: NUL-terminated strings from the importer, or NULL.
         let name = unsafe { opt_str(instanceName) };
-        let log = Logger::new(callbacks, name.unwrap_or("?"), loggingOn != 0);
+        let log = crate::logging::logger(callbacks, name.unwrap_or("?"), loggingOn != 0);
         let fail = |log: Logger, msg: &str| {
             log.log(
-                fmi2Status_fmi2Error,
-                crate::logging::Category::Error,
+                Status::Error,
+                Category::Error,
                 &format!("fmi2Instantiate: {msg}"),
             );
             core::ptr::null_mut()
         };
-        let Some(name) = name.filter(|n| !n.is_empty()) else {
+        let Some(_name) = name.filter(|n| !n.is_empty()) else {
             return fail(log, "instanceName is NULL, empty or not UTF-8");
         };
         let ty = match fmuType {
@@ -235,17 +236,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(guid) = (unsafe { opt_str(fmuGUID) }) else {
             return fail(log, "fmuGUID is NULL");
         };
-        // SAFETY: as above.
-        let loc = unsafe { opt_str(fmuResourceLocation) };
-        match Instance::new(
-            bound_model_factory(),
-            name,
-            ty,
-            guid,
-            loc,
-            log,
-            visible != 0,
-        ) {
+        // fmuResourceLocation and visible are not used: no model of this layer reads
+        // resources or has a window.
+        let _ = (fmuResourceLocation, visible);
+        match Instance::new(bound_model_factory(), ty, guid, log) {
             Ok(inst) => Box::into_raw(inst) as fmi2Component,
             Err(r) => {
                 let (log, msg) = *r;
@@ -314,30 +308,26 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(
-        c,
-        Call::EnterInitializationMode,
-        Instance::enter_initialization_mode,
-    )
+    guarded(c, Call::EnterInitializationMode, |i| {
+        i.enter_initialization_mode()
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(
-        c,
-        Call::ExitInitializationMode,
-        Instance::exit_initialization_mode,
-    )
+    guarded(c, Call::ExitInitializationMode, |i| {
+        i.exit_initialization_mode()
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    guarded(c, Call::Terminate, Instance::terminate)
+    guarded(c, Call::Terminate, |i| i.terminate())
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    guarded(c, Call::Reset, Instance::reset)
+    guarded(c, Call::Reset, |i| i.reset())
 }
 
 fn get_values<T>(
@@ -346,7 +336,7 @@ fn get_values<T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
-    f: fn(&mut Instance, &[u32], &mut [T]) -> Status,
+    f: fn(&mut Core, &[u32], &mut [T]) -> Status,
 ) -> fmi2Status {
     guarded(c, call, |inst| {
         // SAFETY: importer-provided arrays of nvr elements.
@@ -364,7 +354,7 @@ fn set_values<T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
-    f: fn(&mut Instance, &[u32], &[T]) -> Status,
+    f: fn(&mut Core, &[u32], &[T]) -> Status,
 ) -> fmi2Status {
     guarded(c, call, |inst| {
         // SAFETY: importer-provided arrays of nvr elements.
@@ -382,7 +372,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get_values(c, Call::GetReal, vr, nvr, value, Instance::get_real)
+    get_values(c, Call::GetReal, vr, nvr, value, Core::get_real)
 }
 
 #[unsafe(no_mangle)]
@@ -392,7 +382,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get_values(c, Call::GetInteger, vr, nvr, value, Instance::get_integer)
+    get_values(c, Call::GetInteger, vr, nvr, value, Core::get_integer)
 }
 
 #[unsafe(no_mangle)]
@@ -402,7 +392,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get_values(c, Call::GetBoolean, vr, nvr, value, Instance::get_boolean)
+    get_values(c, Call::GetBoolean, vr, nvr, value, Core::get_boolean)
 }
 
 #[unsafe(no_mangle)]
@@ -428,7 +418,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set_values(c, Call::SetReal, vr, nvr, value, Instance::set_real)
+    set_values(c, Call::SetReal, vr, nvr, value, Core::set_real)
 }
 
 #[unsafe(no_mangle)]
@@ -438,7 +428,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set_values(c, Call::SetInteger, vr, nvr, value, Instance::set_integer)
+    set_values(c, Call::SetInteger, vr, nvr, value, Core::set_integer)
 }
 
 #[unsafe(no_mangle)]
@@ -448,7 +438,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set_values(c, Call::SetBoolean, vr, nvr, value, Instance::set_boolean)
+    set_values(c, Call::SetBoolean, vr, nvr, value, Core::set_boolean)
 }
 
 #[unsafe(no_mangle)]

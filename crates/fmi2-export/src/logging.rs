@@ -1,113 +1,37 @@
-//! Logging through the importer's callback, as sections 2.1.5 and 2.2.4 prescribe: the
-//! callback struct is copied at fmi2Instantiate, the logger is called only for enabled
-//! categories, every message goes through "%s", and the importer's componentEnvironment
-//! is passed back.
+//! Logging through the importer's callback, as FMI 2.0 sections 2.1.5 and 2.2.4 prescribe:
+//! the callback struct is copied at fmi2Instantiate, the logger is called only for enabled
+//! categories (the core's [`fmu_core::Logger`] decides), every message goes through "%s",
+//! and the importer's componentEnvironment is passed back.
 
 use crate::sys;
+use fmu_core::logging::CATEGORIES;
+use fmu_core::{Category, Logger, Sink, Status};
 use std::ffi::CString;
 
-/// The log categories declared in `<LogCategories>`, with their descriptions.
-pub const CATEGORIES: [(&str, &str); 6] = [
-    (
-        "logEvents",
-        "Model events and mode changes (initialization, termination, reset)",
-    ),
-    ("logStatusWarning", "Calls that returned fmi2Warning"),
-    ("logStatusDiscard", "Calls that returned fmi2Discard"),
-    ("logStatusError", "Calls that returned fmi2Error"),
-    ("logStatusFatal", "Calls that returned fmi2Fatal"),
-    ("logAll", "Every message"),
-];
-
-/// Index into [`CATEGORIES`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Category {
-    Events = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
+/// fmi2Status of a core status.
+pub fn raw(s: Status) -> sys::fmi2Status {
+    match s {
+        Status::Ok => sys::fmi2Status_fmi2OK,
+        Status::Warning => sys::fmi2Status_fmi2Warning,
+        Status::Discard => sys::fmi2Status_fmi2Discard,
+        Status::Error => sys::fmi2Status_fmi2Error,
+        Status::Fatal => sys::fmi2Status_fmi2Fatal,
+    }
 }
 
-const LOG_ALL: usize = 5;
-
-/// The instance's logger.
-pub struct Logger {
+/// The importer's fmi2CallbackLogger, with the instance name and category names as C strings.
+pub struct CallbackSink {
     callbacks: sys::fmi2CallbackFunctions,
     instance_name: CString,
-    enabled: [bool; CATEGORIES.len()],
     category_names: [CString; CATEGORIES.len()],
 }
 
 // The callbacks are plain function pointers and an opaque environment pointer owned by
 // the importer; the standard lets an instance be used from any one thread at a time.
-unsafe impl Send for Logger {}
+unsafe impl Send for CallbackSink {}
 
-impl Logger {
-    /// A logger with the copied callbacks. With `logging_on`, every category is enabled;
-    /// without, only the status categories (warning, discard, error, fatal), so that a
-    /// failing call is never silent (as the Reference-FMUs do).
-    pub fn new(
-        callbacks: sys::fmi2CallbackFunctions,
-        instance_name: &str,
-        logging_on: bool,
-    ) -> Self {
-        let category_names = CATEGORIES.map(|(n, _)| CString::new(n).unwrap_or_default());
-        let mut l = Logger {
-            callbacks,
-            instance_name: to_cstring(instance_name),
-            enabled: [false; CATEGORIES.len()],
-            category_names,
-        };
-        l.set_all(logging_on);
-        l
-    }
-
-    /// fmi2SetDebugLogging with nCategories == 0: switch all categories.
-    pub fn set_all(&mut self, on: bool) {
-        self.enabled = [on; CATEGORIES.len()];
-        if !on {
-            for c in [
-                Category::Warning,
-                Category::Discard,
-                Category::Error,
-                Category::Fatal,
-            ] {
-                if let Some(e) = self.enabled.get_mut(c as usize) {
-                    *e = true;
-                }
-            }
-        }
-    }
-
-    /// Switch every category off (before enabling a listed few).
-    pub fn set_none(&mut self) {
-        self.enabled = [false; CATEGORIES.len()];
-    }
-
-    /// fmi2SetDebugLogging for one named category; false if the name is unknown.
-    pub fn set(&mut self, name: &str, on: bool) -> bool {
-        match CATEGORIES.iter().position(|(n, _)| *n == name) {
-            Some(i) => {
-                if let Some(e) = self.enabled.get_mut(i) {
-                    *e = on;
-                }
-                true
-            }
-            None => false,
-        }
-    }
-
-    pub fn enabled(&self, c: Category) -> bool {
-        self.enabled.get(c as usize).copied().unwrap_or(false)
-            || self.enabled.get(LOG_ALL).copied().unwrap_or(false)
-    }
-
-    /// Log `msg` under category `c` with status `status`, if the category is enabled.
-    pub fn log(&self, status: sys::fmi2Status, c: Category, msg: &str) {
-        if !self.enabled(c) {
-            return;
-        }
+impl Sink for CallbackSink {
+    fn emit(&self, status: Status, c: Category, msg: &str) {
         let Some(logger) = self.callbacks.logger else {
             return;
         };
@@ -122,7 +46,7 @@ impl Logger {
             logger(
                 self.callbacks.componentEnvironment,
                 self.instance_name.as_ptr(),
-                status,
+                raw(status),
                 cat,
                 c"%s".as_ptr(),
                 msg.as_ptr(),
@@ -131,9 +55,18 @@ impl Logger {
     }
 }
 
-/// Is `name` one of [`CATEGORIES`]?
-pub fn is_category(name: &str) -> bool {
-    CATEGORIES.iter().any(|(n, _)| *n == name)
+/// A logger over the copied callbacks (see [`Logger::new`] for `logging_on`).
+pub fn logger(
+    callbacks: sys::fmi2CallbackFunctions,
+    instance_name: &str,
+    logging_on: bool,
+) -> Logger {
+    let sink = CallbackSink {
+        callbacks,
+        instance_name: to_cstring(instance_name),
+        category_names: CATEGORIES.map(|(n, _)| CString::new(n).unwrap_or_default()),
+    };
+    Logger::new(Box::new(sink), logging_on)
 }
 
 /// A C string from `s`, with interior NULs replaced so that nothing is lost silently.

@@ -2,43 +2,11 @@
 //! Co-Simulation) as one table: which function may be called in which state. The runtime
 //! guard of every exported function and the conformance tests read this table.
 
-/// The states of an FMU instance. `StepInProgress` and `StepCanceled` exist in the
-/// standard but are never entered: fmi2DoStep here always completes synchronously.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    // Model Exchange
-    EventMode,
-    ContinuousTimeMode,
-    // Co-Simulation
-    StepComplete,
-    StepInProgress,
-    StepFailed,
-    StepCanceled,
-    // Both
-    Terminated,
-    Error,
-    Fatal,
-}
+pub use fmu_core::State;
 
-impl State {
-    pub const ALL: [State; 11] = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::EventMode,
-        State::ContinuousTimeMode,
-        State::StepComplete,
-        State::StepInProgress,
-        State::StepFailed,
-        State::StepCanceled,
-        State::Terminated,
-        State::Error,
-        State::Fatal,
-    ];
-    const fn bit(self) -> u16 {
-        1 << self as u16
-    }
+// Evaluated at compile time only.
+const fn bit(s: State) -> u16 {
+    1 << s as u16
 }
 
 /// Every function that takes an instance (fmi2GetTypesPlatform, fmi2GetVersion and
@@ -131,8 +99,8 @@ pub enum Next {
 
 impl Rule {
     /// The state after this call returned `status` in `state`.
-    pub fn after(&self, state: State, status: crate::Status, model_exchange: bool) -> State {
-        use crate::Status as S;
+    pub fn after(&self, state: State, status: fmu_core::Status, model_exchange: bool) -> State {
+        use fmu_core::Status as S;
         match status {
             S::Ok | S::Warning => match self.then {
                 Next::Stay | Next::Restored => state,
@@ -154,7 +122,7 @@ const fn mask(states: &[State]) -> u16 {
     let mut m = 0;
     let mut i = 0;
     while i < states.len() {
-        m |= states[i].bit();
+        m |= bit(states[i]);
         i += 1;
     }
     m
@@ -162,8 +130,8 @@ const fn mask(states: &[State]) -> u16 {
 
 use State::*;
 
-const ALL_BUT_FATAL: u16 = mask(&State::ALL) & !Fatal.bit();
-const FREE_RESET: u16 = ALL_BUT_FATAL & !StepInProgress.bit();
+const ALL_BUT_FATAL: u16 = mask(&State::ALL) & !bit(Fatal);
+const FREE_RESET: u16 = ALL_BUT_FATAL & !bit(StepInProgress);
 const ME_GET: u16 = mask(&[
     InitializationMode,
     EventMode,
@@ -315,7 +283,7 @@ pub const RULES: &[Rule] = &[
 /// Is `call` allowed in `state` for an instance of this interface?
 pub fn allowed(call: Call, state: State, model_exchange: bool) -> bool {
     // RULES is in the order of `Call` (a test checks it): a direct index, not a search.
-    rule(call).is_some_and(|r| (if model_exchange { r.me } else { r.cs }) & state.bit() != 0)
+    rule(call).is_some_and(|r| (if model_exchange { r.me } else { r.cs }) & bit(state) != 0)
 }
 
 /// The row of `call`.

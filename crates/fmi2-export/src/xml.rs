@@ -5,9 +5,9 @@
 //! the table changes it, so a stale binary is caught at fmi2Instantiate (and a file that
 //! a tool edited keeps its GUID and still loads).
 
-use crate::logging::CATEGORIES;
-use crate::variables::{Causality, Initial, ModelInfo, VarKind};
 use fmi2_schema as schema;
+use fmu_core::logging::CATEGORIES;
+use fmu_core::{Causality, Initial, ModelInfo, VarKind, Variability};
 use schema::{Unknown, Unknowns};
 use sha2::{Digest, Sha256};
 
@@ -123,9 +123,9 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
                 name: v.name.clone(),
                 value_reference: v.vr,
                 description: v.description.clone(),
-                causality: v.causality,
-                variability: v.variability,
-                initial: v.initial,
+                causality: causality(v.causality),
+                variability: variability(v.variability),
+                initial: v.initial.map(initial),
                 real: None,
                 integer: None,
                 boolean: None,
@@ -214,7 +214,7 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
                 .iter()
                 .map(|(n, d)| schema::Category {
                     name: (*n).into(),
-                    description: Some((*d).into()),
+                    description: Some(category_description(n, d)),
                 })
                 .collect(),
         }),
@@ -252,4 +252,89 @@ pub fn guid(info: &ModelInfo) -> Result<String, String> {
 pub fn model_description(info: &ModelInfo) -> Result<String, String> {
     info.validate()?;
     document(info, &guid(info)?)
+}
+
+/// The core's category descriptions in FMI 2.0's words (the status names).
+fn category_description(name: &str, core: &str) -> String {
+    match name.strip_prefix("logStatus") {
+        Some(status) => format!("Calls that returned fmi2{status}"),
+        None => core.into(),
+    }
+}
+
+fn causality(c: Causality) -> schema::Causality {
+    match c {
+        Causality::Parameter => schema::Causality::Parameter,
+        Causality::CalculatedParameter => schema::Causality::CalculatedParameter,
+        Causality::Input => schema::Causality::Input,
+        Causality::Output => schema::Causality::Output,
+        Causality::Local => schema::Causality::Local,
+        Causality::Independent => schema::Causality::Independent,
+    }
+}
+
+fn variability(v: Variability) -> schema::Variability {
+    match v {
+        Variability::Constant => schema::Variability::Constant,
+        Variability::Fixed => schema::Variability::Fixed,
+        Variability::Tunable => schema::Variability::Tunable,
+        Variability::Discrete => schema::Variability::Discrete,
+        Variability::Continuous => schema::Variability::Continuous,
+    }
+}
+
+fn initial(i: Initial) -> schema::Initial {
+    match i {
+        Initial::Exact => schema::Initial::Exact,
+        Initial::Approx => schema::Initial::Approx,
+        Initial::Calculated => schema::Initial::Calculated,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use fmu_core::table::units;
+    use fmu_core::{DefaultExperiment, ModelInfo, Variable};
+
+    fn info(vars: Vec<Variable>) -> ModelInfo {
+        ModelInfo {
+            model_name: "m",
+            model_identifier: "m",
+            description: "",
+            version: "0",
+            units: vec![units::RAD],
+            experiment: DefaultExperiment {
+                start: 0.0,
+                stop: 1.0,
+                tolerance: 1e-6,
+                step: 0.1,
+            },
+            variables: vars,
+            equations_html: "",
+            exact_derivatives: false,
+        }
+    }
+
+    fn at(mut v: Variable, vr: u32) -> Variable {
+        v.vr = vr;
+        v
+    }
+
+    #[test]
+    fn an_inconsistent_table_gets_no_xml() {
+        let bad = vec![
+            at(Variable::output("x", ""), 0),
+            at(Variable::input("x", 0.0, ""), 1),
+        ];
+        let e = super::model_description(&info(bad)).unwrap_err();
+        assert!(e.contains("used twice"), "{e}");
+    }
+
+    #[test]
+    fn the_guid_changes_with_the_table() {
+        let a = info(vec![at(Variable::input("u", 0.0, "one"), 0)]);
+        let b = info(vec![at(Variable::input("u", 0.0, "two"), 0)]);
+        assert_ne!(super::guid(&a).unwrap(), super::guid(&b).unwrap());
+        assert_eq!(super::guid(&a).unwrap(), super::guid(&a.clone()).unwrap());
+    }
 }

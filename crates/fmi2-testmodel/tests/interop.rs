@@ -221,10 +221,10 @@ fn a_caught_panic_reaches_the_logger_and_not_the_host_stderr() {
 /// on every fmi2Instantiate.
 #[test]
 fn the_guid_is_computed_once_and_kept() {
-    use fmi2_export::Factory;
-    let f = fmi2_export::Bind::<fmi2_testmodel::Oscillator>::new();
-    let a = f.guid().unwrap();
-    let b = f.guid().unwrap();
+    use fmi2_export::Exported;
+    static F: fmi2_export::Export<fmi2_testmodel::Oscillator> = fmi2_export::Export::new();
+    let a = F.guid().unwrap();
+    let b = F.guid().unwrap();
     assert_eq!(a.as_ptr(), b.as_ptr(), "the second call built a new string");
     assert_eq!(a, common::load("guid").desc.guid);
 }

@@ -46,7 +46,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     value: *mut fmi2Status,
 ) -> fmi2Status {
     status_value(c, Call::GetStatus, s, value, |i, k, _| {
-        i.get_other_status(Call::GetStatus, k)
+        i.get_other_status(k)
     })
 }
 
@@ -68,7 +68,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     status_value(c, Call::GetIntegerStatus, s, value, |i, k, _| {
-        i.get_other_status(Call::GetIntegerStatus, k)
+        i.get_other_status(k)
     })
 }
 
@@ -90,6 +90,6 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut fmi2String,
 ) -> fmi2Status {
     status_value(c, Call::GetStringStatus, s, value, |i, k, _| {
-        i.get_other_status(Call::GetStringStatus, k)
+        i.get_other_status(k)
     })
 }

@@ -7,7 +7,7 @@ use super::*;
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-    guarded(c, Call::EnterEventMode, Instance::enter_event_mode)
+    guarded(c, Call::EnterEventMode, |i| i.enter_event_mode())
 }
 
 #[unsafe(no_mangle)]
@@ -28,11 +28,9 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-    guarded(
-        c,
-        Call::EnterContinuousTimeMode,
-        Instance::enter_continuous_time_mode,
-    )
+    guarded(c, Call::EnterContinuousTimeMode, |i| {
+        i.enter_continuous_time_mode()
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -85,7 +83,7 @@ fn state_array(
     call: Call,
     x: *mut fmi2Real,
     nx: usize,
-    f: fn(&mut Instance, &mut [f64]) -> Status,
+    f: fn(&mut Core, &mut [f64]) -> Status,
 ) -> fmi2Status {
     guarded(c, call, |inst| {
         // SAFETY: importer-provided array of nx elements.
@@ -107,7 +105,7 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
         Call::GetDerivatives,
         derivatives,
         nx,
-        Instance::get_derivatives,
+        Core::get_derivatives,
     )
 }
 
@@ -122,7 +120,7 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
         Call::GetContinuousStates,
         x,
         nx,
-        Instance::get_continuous_states,
+        Core::get_continuous_states,
     )
 }
 
@@ -137,7 +135,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
         Call::GetNominalsOfContinuousStates,
         x,
         nx,
-        Instance::get_nominals,
+        Core::get_nominals,
     )
 }
 

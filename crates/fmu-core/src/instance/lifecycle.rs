@@ -1,34 +1,26 @@
 //! The lifecycle of an instance (FMI 2.0 sections 2.1.6, 2.1.7): experiment setup,
 //! initialization (building the model from its parameters), termination and reset.
 use super::{Instance, Restorable, Status};
-use crate::state_machine::State;
+use crate::state::State;
 use ode::Dopri5;
 
 impl Instance {
     pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Status {
         if let Some(tol) = tol {
             if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
-                return self.report(
-                    Status::Error,
-                    &format!("fmi2SetupExperiment: tolerance {tol} is not in (0, 1)"),
-                );
+                return self.report(Status::Error, &format!("tolerance {tol} is not in (0, 1)"));
             }
             self.live.tolerance = tol;
         }
         if !start.is_finite() {
-            return self.report(
-                Status::Error,
-                &format!("fmi2SetupExperiment: startTime {start} is not finite"),
-            );
+            return self.report(Status::Error, &format!("startTime {start} is not finite"));
         }
         if let Some(stop) = stop
             && !(stop.is_finite() && stop >= start)
         {
             return self.report(
                 Status::Error,
-                &format!(
-                    "fmi2SetupExperiment: stopTime {stop} is not a finite time >= startTime {start}"
-                ),
+                &format!("stopTime {stop} is not a finite time >= startTime {start}"),
             );
         }
         self.live.start_time = start;
@@ -55,7 +47,8 @@ impl Instance {
             Err(e) if self.initializing() => Err(self.report(
                 Status::Discard,
                 &format!(
-                    "{e} (not computed; fmi2ExitInitializationMode refuses it unless corrected)"
+                    "{e} (not computed; {} refuses it unless corrected)",
+                    self.dialect.exit_initialization
                 ),
             )),
             Err(e) => Err(self.report(Status::Error, &e)),

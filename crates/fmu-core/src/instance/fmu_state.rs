@@ -30,10 +30,10 @@ use sha2::{Digest, Sha256};
 /// the payload is [`Saved`] in its field order (version 1, before the state was declared
 /// once, ordered the same values differently).
 pub const STATE_FORMAT_VERSION: u32 = 2;
-const MAGIC: &[u8; 8] = b"FMI2STAT";
+const MAGIC: &[u8; 8] = b"FMUSTATE";
 const CHECKSUM_LEN: usize = 32;
 /// "fmi2stat": the first word of every state object of this layer.
-const HANDLE_MAGIC: u64 = u64::from_be_bytes(*b"fmi2stat");
+const HANDLE_MAGIC: u64 = u64::from_be_bytes(*b"fmustate");
 
 restorable! {
     /// What a snapshot holds: the payload of the byte form, in this order.
@@ -177,7 +177,7 @@ impl Instance {
     /// parameters differ and the model must be rebuilt.
     pub fn set_fmu_state(&mut self, s: &FmuState) -> Status {
         if let Some(why) = self.incompatible(s) {
-            return self.report(Status::Error, &format!("fmi2SetFMUstate: {why}"));
+            return self.report(Status::Error, &why);
         }
         let saved = &s.saved;
         let rebuild = saved.model_built
@@ -188,7 +188,7 @@ impl Instance {
             if let Err(e) = self.build_model(false) {
                 return self.report(
                     Status::Error,
-                    &format!("fmi2SetFMUstate: the model cannot be built from the state's parameters: {e}"),
+                    &format!("the model cannot be built from the state's parameters: {e}"),
                 );
             }
             self.built.warnings.clear();
@@ -212,18 +212,18 @@ impl Instance {
     }
 
     fn guid(&self) -> &str {
-        self.factory.guid().unwrap_or("")
+        self.token
     }
 
     /// fmi2SerializeFMUstate into `out` (at least [`Instance::serialized_size`] bytes).
     pub fn serialize_fmu_state(&self, s: &FmuState, out: &mut [u8]) -> Status {
         if let Some(why) = self.incompatible(s) {
-            return self.report(Status::Error, &format!("fmi2SerializeFMUstate: {why}"));
+            return self.report(Status::Error, &why);
         }
         let need = self.serialized_size(s);
         let Some(out) = out.get_mut(..need) else {
             let msg = format!(
-                "fmi2SerializeFMUstate: size = {} is too small: fmi2SerializedFMUstateSize gives {need}",
+                "size = {} is too small: the serialized size is {need}",
                 out.len()
             );
             return self.report(Status::Error, &msg);
@@ -245,7 +245,7 @@ impl Instance {
     /// blob changes nothing (the message says which check failed).
     pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<Box<FmuState>, Status> {
         self.parse(bytes)
-            .map_err(|why| self.report(Status::Error, &format!("fmi2DeSerializeFMUstate: {why}")))
+            .map_err(|why| self.report(Status::Error, &why))
     }
 
     fn parse(&self, bytes: &[u8]) -> Result<Box<FmuState>, String> {
@@ -321,7 +321,7 @@ fn header_len(id: &str, guid: &str) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::state_machine::State;
+    use crate::state::State;
 
     fn sample() -> Saved {
         Saved {

@@ -6,7 +6,7 @@
 
 use crate::FmuType;
 use crate::model::Values;
-use crate::state_machine::State;
+use crate::state::State;
 
 /// A value of the FMU state's byte form (little-endian).
 pub(crate) trait Persist: Sized {

@@ -1,32 +1,27 @@
 //! The Model Exchange interface (FMI 2.0 chapter 3): time, continuous states, derivatives,
 //! nominals, event indicators and the mode changes.
 use super::{Instance, Status};
-use crate::state_machine::Call;
 
 impl Instance {
     // ---- Model Exchange -------------------------------------------------------------
 
     pub fn set_time(&mut self, t: f64) -> Status {
         if !t.is_finite() {
-            return self.report(
-                Status::Error,
-                &format!("fmi2SetTime: time {t} is not finite"),
-            );
+            return self.report(Status::Error, &format!("time {t} is not finite"));
         }
         self.live.t = t;
         self.cache.invalidate();
         Status::Ok
     }
 
-    pub(super) fn check_n(&mut self, call: Call, n: usize) -> Result<(), Status> {
+    pub(super) fn check_n(&mut self, n: usize) -> Result<(), Status> {
         if n == self.live.x.len() {
             Ok(())
         } else {
             Err(self.report(
                 Status::Error,
                 &format!(
-                    "{}: nx = {n}, but the FMU has {} continuous states",
-                    call.name(),
+                    "nx = {n}, but the FMU has {} continuous states",
                     self.live.x.len()
                 ),
             ))
@@ -34,12 +29,12 @@ impl Instance {
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
-        if let Err(s) = self.check_n(Call::SetContinuousStates, x.len()) {
+        if let Err(s) = self.check_n(x.len()) {
             return s;
         }
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             let msg = format!(
-                "fmi2SetContinuousStates: {} = {} is not finite",
+                "{} = {} is not finite",
                 self.state_name(i),
                 x.get(i).copied().unwrap_or(0.0)
             );
@@ -51,10 +46,7 @@ impl Instance {
     }
 
     pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Status {
-        if let Err(s) = self
-            .check_n(Call::GetContinuousStates, out.len())
-            .and_then(|_| self.ensure_model())
-        {
+        if let Err(s) = self.check_n(out.len()).and_then(|_| self.ensure_model()) {
             return s;
         }
         out.copy_from_slice(&self.live.x);
@@ -63,7 +55,7 @@ impl Instance {
 
     pub fn get_derivatives(&mut self, out: &mut [f64]) -> Status {
         if let Err(s) = self
-            .check_n(Call::GetDerivatives, out.len())
+            .check_n(out.len())
             .and_then(|_| self.refresh_derivatives())
         {
             return s;
@@ -71,7 +63,7 @@ impl Instance {
         if let Some(i) = self.cache.dx.iter().position(|v| !v.is_finite()) {
             // Discard, not Error: a variable-step solver retries with a smaller step.
             let msg = format!(
-                "fmi2GetDerivatives: the derivative of {} is not finite at t = {}",
+                "the derivative of {} is not finite at t = {}",
                 self.state_name(i),
                 self.live.t
             );
@@ -82,7 +74,7 @@ impl Instance {
     }
 
     pub fn get_nominals(&mut self, out: &mut [f64]) -> Status {
-        if let Err(s) = self.check_n(Call::GetNominalsOfContinuousStates, out.len()) {
+        if let Err(s) = self.check_n(out.len()) {
             return s;
         }
         // The model's own scales once it is built (at the latest when initialization
@@ -95,7 +87,7 @@ impl Instance {
         if n != 0 {
             return self.report(
                 Status::Error,
-                &format!("fmi2GetEventIndicators: ni = {n}, but the FMU has 0 event indicators"),
+                &format!("ni = {n}, but the FMU has 0 event indicators"),
             );
         }
         Status::Ok

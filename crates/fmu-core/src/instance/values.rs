@@ -3,8 +3,7 @@
 use super::parts::set;
 use super::{Instance, Slot, Status};
 use crate::model::{Check, Values};
-use crate::state_machine::State;
-use crate::sys;
+use crate::state::State;
 use crate::variables::{Causality, Initial, Variability, Variable};
 
 impl Instance {
@@ -77,19 +76,20 @@ impl Instance {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.get_values::<i32>(vrs, out)
+        self.get_values::<i32, i32>(vrs, out)
     }
 
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [sys::fmi2Boolean]) -> Status {
-        self.get_values::<bool>(vrs, out)
+    /// Booleans in the C type of the FMI version (fmi2Boolean is an int, fmi3Boolean a bool).
+    pub fn get_boolean<C: Repr<bool>>(&mut self, vrs: &[u32], out: &mut [C]) -> Status {
+        self.get_values::<bool, C>(vrs, out)
     }
 
     /// The stored values of type `T` (Reals have their own path: states, derivatives and
     /// lazily computed outputs).
-    fn get_values<T: ValueType>(&mut self, vrs: &[u32], out: &mut [T::C]) -> Status {
+    fn get_values<T: ValueType, C: Repr<T>>(&mut self, vrs: &[u32], out: &mut [C]) -> Status {
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             match T::stored(&self.live.values).get(*vr as usize) {
-                Some(v) => *o = T::to_c(*v),
+                Some(v) => *o = C::from_value(*v),
                 None => return self.unknown_vr(T::NAME, *vr),
             }
         }
@@ -128,8 +128,9 @@ impl Instance {
                     Ok(())
                 } else {
                     Err(format!(
-                        "{name} is a fixed parameter: it can only be set before fmi2ExitInitializationMode \
-                         (FMI 2.0 sections 3.2.3 and 4.2.4); only inputs and tunable parameters can be set now"
+                        "{name} is a fixed parameter: it can only be set before {} \
+                         ({}); only inputs and tunable parameters can be set now",
+                        self.dialect.exit_initialization, self.dialect.standard
                     ))
                 }
             }
@@ -138,7 +139,8 @@ impl Instance {
                     Ok(())
                 } else {
                     Err(format!(
-                        "{name}: only continuous inputs can be set in continuous-time mode (FMI 2.0 section 3.2.3)"
+                        "{name}: only continuous inputs can be set in Continuous-Time Mode ({})",
+                        self.dialect.standard
                     ))
                 }
             }
@@ -173,32 +175,32 @@ impl Instance {
         let (idx, var) = var;
         match self.settable(var) {
             Ok(()) => Ok(idx),
-            Err(e) => Err(self.report(Status::Error, &format!("fmi2Set{}: {e}", T::NAME))),
+            Err(e) => Err(self.report(Status::Error, &e)),
         }
     }
 
     /// Every fmi2Set* call: check every value first (the variable may be set now, the
     /// value is allowed, the model's cross-variable rule), so that a refused call changes
     /// nothing; then store them all. `Err` if refused, else the status after the set.
-    fn set_values<T: ValueType>(&mut self, vrs: &[u32], vals: &[T::C]) -> Result<Status, Status> {
+    fn set_values<T: ValueType, C: Repr<T>>(
+        &mut self,
+        vrs: &[u32],
+        vals: &[C],
+    ) -> Result<Status, Status> {
         let mut warning = None;
         for (vr, c) in vrs.iter().zip(vals) {
             let idx = self.settable_index::<T>(*vr)?;
-            let val = T::from_c(*c);
+            let val = C::value(*c);
             let var = self.info.variables.get(idx);
             if let Some(Err(why)) = var.map(|v| T::check(v, val)) {
-                let msg = format!(
-                    "fmi2Set{}: {} = {val} refused: {why}",
-                    T::NAME,
-                    self.var_name(idx)
-                );
+                let msg = format!("{} = {val} refused: {why}", self.var_name(idx));
                 return Err(self.report(Status::Discard, &msg));
             }
             match T::model_check(self, *vr, val) {
                 Check::Ok => {}
                 Check::Warn(w) => warning = Some(w),
                 Check::Refuse(e) => {
-                    return Err(self.report(Status::Discard, &format!("fmi2Set{}: {e}", T::NAME)));
+                    return Err(self.report(Status::Discard, &e));
                 }
             }
         }
@@ -212,19 +214,17 @@ impl Instance {
             set(
                 T::stored_mut(&mut self.live.values),
                 *vr as usize,
-                T::from_c(*c),
+                C::value(*c),
             );
         }
         Ok(match (self.after_set(param), warning) {
-            (Status::Ok, Some(w)) => {
-                self.report(Status::Warning, &format!("fmi2Set{}: {w}", T::NAME))
-            }
+            (Status::Ok, Some(w)) => self.report(Status::Warning, &w),
             (s, _) => s,
         })
     }
 
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
-        let status = self.set_values::<f64>(vrs, vals);
+        let status = self.set_values::<f64, f64>(vrs, vals);
         if status.is_ok() {
             // A new value without a new derivative is held over the next step.
             for vr in vrs {
@@ -237,11 +237,11 @@ impl Instance {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
-        self.set_values::<i32>(vrs, vals).unwrap_or_else(|s| s)
+        self.set_values::<i32, i32>(vrs, vals).unwrap_or_else(|s| s)
     }
 
-    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[sys::fmi2Boolean]) -> Status {
-        self.set_values::<bool>(vrs, vals).unwrap_or_else(|s| s)
+    pub fn set_boolean<C: Repr<bool>>(&mut self, vrs: &[u32], vals: &[C]) -> Status {
+        self.set_values::<bool, C>(vrs, vals).unwrap_or_else(|s| s)
     }
 
     pub fn set_string(&mut self, vrs: &[u32]) -> Status {
@@ -252,14 +252,34 @@ impl Instance {
     }
 }
 
-/// A variable type of the get and set calls: where its values are stored, its C type,
-/// and what a set must check beyond the per-variable rule.
+/// How a C ABI passes a value of type `T` (fmi2Boolean is an int, fmi3Boolean a bool).
+pub trait Repr<T>: Copy {
+    fn value(self) -> T;
+    fn from_value(v: T) -> Self;
+}
+
+impl<T: Copy> Repr<T> for T {
+    fn value(self) -> T {
+        self
+    }
+    fn from_value(v: T) -> T {
+        v
+    }
+}
+
+impl Repr<bool> for i32 {
+    fn value(self) -> bool {
+        self != 0
+    }
+    fn from_value(v: bool) -> i32 {
+        i32::from(v)
+    }
+}
+
+/// A variable type of the get and set calls: where its values are stored and what a set
+/// must check beyond the per-variable rule.
 trait ValueType: Copy + core::fmt::Display {
     const NAME: &'static str;
-    /// The type the C ABI passes.
-    type C: Copy;
-    fn from_c(c: Self::C) -> Self;
-    fn to_c(self) -> Self::C;
     fn stored(v: &Values) -> &[Self];
     fn stored_mut(v: &mut Values) -> &mut [Self];
     /// The table index of each value reference of this type.
@@ -276,13 +296,6 @@ trait ValueType: Copy + core::fmt::Display {
 
 impl ValueType for f64 {
     const NAME: &'static str = "Real";
-    type C = f64;
-    fn from_c(c: f64) -> f64 {
-        c
-    }
-    fn to_c(self) -> f64 {
-        self
-    }
     fn stored(v: &Values) -> &[f64] {
         &v.real
     }
@@ -306,13 +319,6 @@ impl ValueType for f64 {
 
 impl ValueType for i32 {
     const NAME: &'static str = "Integer";
-    type C = i32;
-    fn from_c(c: i32) -> i32 {
-        c
-    }
-    fn to_c(self) -> i32 {
-        self
-    }
     fn stored(v: &Values) -> &[i32] {
         &v.integer
     }
@@ -330,13 +336,6 @@ impl ValueType for i32 {
 
 impl ValueType for bool {
     const NAME: &'static str = "Boolean";
-    type C = sys::fmi2Boolean;
-    fn from_c(c: sys::fmi2Boolean) -> bool {
-        c != 0
-    }
-    fn to_c(self) -> sys::fmi2Boolean {
-        sys::fmi2Boolean::from(self)
-    }
     fn stored(v: &Values) -> &[bool] {
         &v.boolean
     }

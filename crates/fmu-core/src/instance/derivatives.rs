@@ -5,7 +5,6 @@
 //! differentiation), never from finite differences.
 
 use super::{Instance, Slot, Status};
-use crate::state_machine::Call;
 use num_dual::Dual64;
 
 /// Preallocated dual-number work arrays: states, Real inputs, state derivatives, Real
@@ -30,17 +29,14 @@ impl DualWork {
 }
 
 impl Instance {
-    fn require_exact(&mut self, call: Call) -> Result<(), Status> {
+    fn require_exact(&mut self) -> Result<(), Status> {
         if self.info.exact_derivatives {
             return Ok(());
         }
         Err(self.report(
             Status::Error,
-            &format!(
-                "{} is not supported: modelDescription.xml declares providesDirectionalDerivative=\"false\" \
-                 and maxOutputDerivativeOrder=\"0\"",
-                call.name()
-            ),
+            "not supported: modelDescription.xml declares providesDirectionalDerivative=\"false\" \
+             and maxOutputDerivativeOrder=\"0\"",
         ))
     }
 
@@ -71,8 +67,7 @@ impl Instance {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Status {
-        const CALL: Call = Call::GetDirectionalDerivative;
-        if let Err(s) = self.require_exact(CALL).and_then(|_| self.ensure_model()) {
+        if let Err(s) = self.require_exact().and_then(|_| self.ensure_model()) {
             return s;
         }
         self.load_point();
@@ -92,7 +87,7 @@ impl Instance {
                 }
                 _ => {
                     let msg = format!(
-                        "fmi2GetDirectionalDerivative: vKnown_ref {vr} is not a Real input{} (FMI 2.0 section 2.1.9)",
+                        "vKnown_ref {vr} is not a Real input{}",
                         if me { " or a continuous state" } else { "" }
                     );
                     return self.report(Status::Error, &msg);
@@ -109,7 +104,7 @@ impl Instance {
                 }
                 _ => {
                     let msg = format!(
-                        "fmi2GetDirectionalDerivative: vUnknown_ref {vr} is not a Real output{} (FMI 2.0 section 2.1.9)",
+                        "vUnknown_ref {vr} is not a Real output{}",
                         if me { " or a state derivative" } else { "" }
                     );
                     return self.report(Status::Error, &msg);
@@ -129,14 +124,12 @@ impl Instance {
     ) -> Status {
         for ((vr, order), v) in vrs.iter().zip(orders).zip(values) {
             let Some(j) = self.input_index(*vr) else {
-                let msg = format!(
-                    "fmi2SetRealInputDerivatives: value reference {vr} is not a Real input"
-                );
+                let msg = format!("value reference {vr} is not a Real input");
                 return self.report(Status::Error, &msg);
             };
             if *order != 1 {
                 let msg = format!(
-                    "fmi2SetRealInputDerivatives: order {order} for {}: only order 1 is supported \
+                    "order {order} for {}: only order 1 is supported \
                      (inputs are interpolated linearly)",
                     self.input_name(j)
                 );
@@ -144,7 +137,7 @@ impl Instance {
             }
             if !v.is_finite() {
                 let msg = format!(
-                    "fmi2SetRealInputDerivatives: der({}) = {v} refused: it must be finite",
+                    "der({}) = {v} refused: it must be finite",
                     self.input_name(j)
                 );
                 return self.report(Status::Discard, &msg);
@@ -177,17 +170,15 @@ impl Instance {
         orders: &[i32],
         out: &mut [f64],
     ) -> Status {
-        const CALL: Call = Call::GetRealOutputDerivatives;
         if let Err(s) = self
-            .require_exact(CALL)
+            .require_exact()
             .and_then(|_| self.refresh_derivatives())
         {
             return s;
         }
         if let Some(o) = orders.iter().find(|o| **o != 1) {
-            let msg = format!(
-                "fmi2GetRealOutputDerivatives: order {o}: modelDescription.xml declares maxOutputDerivativeOrder=\"1\""
-            );
+            let msg =
+                format!("order {o}: modelDescription.xml declares maxOutputDerivativeOrder=\"1\"");
             return self.report(Status::Error, &msg);
         }
         self.load_point();
@@ -200,16 +191,12 @@ impl Instance {
         self.eval_dual(Dual64::new(self.live.t, 1.0));
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let Some(j) = self.output_index(*vr) else {
-                let msg = format!(
-                    "fmi2GetRealOutputDerivatives: value reference {vr} is not a Real output"
-                );
+                let msg = format!("value reference {vr} is not a Real output");
                 return self.report(Status::Error, &msg);
             };
             *o = self.cache.dual.y.get(j).map_or(f64::NAN, |d| d.eps);
             if !o.is_finite() {
-                let msg = format!(
-                    "fmi2GetRealOutputDerivatives: the derivative of output {vr} is not finite"
-                );
+                let msg = format!("the derivative of output {vr} is not finite");
                 return self.report(Status::Discard, &msg);
             }
         }

@@ -1,8 +1,5 @@
-//! The Co-Simulation interface (FMI 2.0 chapter 4): stepping with the embedded integrator
-//! and the status queries.
-use super::{Instance, Status, StatusKind};
-use crate::state_machine::Call;
-use crate::sys;
+//! Co-Simulation: stepping with the embedded integrator.
+use super::{Instance, Status};
 
 impl Instance {
     // ---- Co-Simulation --------------------------------------------------------------
@@ -13,13 +10,13 @@ impl Instance {
         if !(h > 0.0 && h.is_finite()) {
             return self.report(
                 Status::Error,
-                &format!("fmi2DoStep: communicationStepSize = {h} must be a finite number > 0 (FMI 2.0 section 4.2.2)"),
+                &format!("communicationStepSize = {h} must be a finite number > 0"),
             );
         }
         let scale = self.live.t.abs().max(ccp.abs()).max(1.0);
         if !ccp.is_finite() || (ccp - self.live.t).abs() > 1e-9 * scale {
             let msg = format!(
-                "fmi2DoStep: currentCommunicationPoint = {ccp} is not the FMU's time {}: steps must follow each other",
+                "currentCommunicationPoint = {ccp} is not the FMU's time {}: steps must follow each other",
                 self.live.t
             );
             return self.report(Status::Error, &msg);
@@ -29,7 +26,7 @@ impl Instance {
         let t_end = ccp + h;
         if t_end <= self.live.t {
             let msg = format!(
-                "fmi2DoStep: the step from {ccp} over {h} would end at {t_end}, not after the FMU's time {}: time cannot run backwards",
+                "the step from {ccp} over {h} would end at {t_end}, not after the FMU's time {}: time cannot run backwards",
                 self.live.t
             );
             return self.report(Status::Error, &msg);
@@ -37,9 +34,8 @@ impl Instance {
         if let Some(stop) = self.live.stop_time
             && t_end > stop + 1e-9 * stop.abs().max(1.0)
         {
-            let msg = format!(
-                "fmi2DoStep: the step would end at {t_end}, past stopTime = {stop} of fmi2SetupExperiment"
-            );
+            let msg =
+                format!("the step would end at {t_end}, past stopTime = {stop} of the experiment");
             return self.report(Status::Error, &msg);
         }
         if let Err(s) = self.ensure_model() {
@@ -85,46 +81,17 @@ impl Instance {
                 self.live.last_successful_time = self.live.t;
                 self.solver.restart();
                 let msg = format!(
-                    "fmi2DoStep from {ccp} over {h} failed: {f}; fmi2LastSuccessfulTime = {}",
-                    self.live.t
+                    "the step from {ccp} over {h} failed: {f}; {} = {}",
+                    self.dialect.last_successful_time, self.live.t
                 );
                 self.report(Status::Discard, &msg)
             }
         }
     }
 
-    pub fn get_real_status(&mut self, kind: StatusKind, out: &mut f64) -> Status {
-        match kind {
-            StatusKind::LastSuccessfulTime => {
-                *out = self.live.last_successful_time;
-                Status::Ok
-            }
-            k => self.report(
-                Status::Discard,
-                &format!("fmi2GetRealStatus: no Real status of kind {k:?}"),
-            ),
-        }
-    }
-
-    pub fn get_boolean_status(&mut self, kind: StatusKind, out: &mut sys::fmi2Boolean) -> Status {
-        match kind {
-            StatusKind::Terminated => {
-                *out = 0;
-                Status::Ok
-            }
-            k => self.report(
-                Status::Discard,
-                &format!("fmi2GetBooleanStatus: no Boolean status of kind {k:?}"),
-            ),
-        }
-    }
-
-    /// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: steps never pend here.
-    pub fn get_other_status(&mut self, call: Call, kind: StatusKind) -> Status {
-        let msg = format!(
-            "{}: no status of kind {kind:?}: fmi2DoStep never returns fmi2Pending",
-            call.name()
-        );
-        self.report(Status::Discard, &msg)
+    /// The time the last step reached (fmi2LastSuccessfulTime, fmi3DoStep's
+    /// lastSuccessfulTime).
+    pub fn last_successful_time(&self) -> f64 {
+        self.live.last_successful_time
     }
 }

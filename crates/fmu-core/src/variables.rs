@@ -3,8 +3,36 @@
 
 use crate::table::{Table, UNASSIGNED};
 
-/// FMI 2.0 causality, variability and initial: the schema's types, shared with the importer.
-pub use fmi2_schema::{Causality, Initial, Variability};
+/// Causality (FMI 2.0 section 2.2.7, FMI 3.0 section 2.4.7.4); absent means local.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    #[default]
+    Local,
+    Independent,
+}
+
+/// Variability; absent means continuous.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    #[default]
+    Continuous,
+}
+
+/// Initial.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
 
 /// The type of a variable with its type-specific attributes.
 #[derive(Debug, Clone, PartialEq)]
@@ -462,7 +490,7 @@ mod tests {
     use super::*;
     use crate::table::units;
 
-    fn info(vars: Vec<Variable>) -> ModelInfo {
+    pub(crate) fn info(vars: Vec<Variable>) -> ModelInfo {
         ModelInfo {
             model_name: "m",
             model_identifier: "m",
@@ -487,7 +515,8 @@ mod tests {
         v
     }
 
-    /// The packager writes no FMU whose table is inconsistent: model_description refuses.
+    /// The packager writes no FMU whose table is inconsistent: validate (which every XML
+    /// writer calls first) refuses.
     #[test]
     fn inconsistent_tables_are_refused_with_the_reason() {
         let ok = || {
@@ -496,7 +525,7 @@ mod tests {
                 at(Variable::derivative("der(x)", 0, ""), 1),
             ]
         };
-        assert!(crate::xml::model_description(&info(ok())).is_ok());
+        assert!(info(ok()).validate().is_ok());
         let cases: Vec<(Vec<Variable>, &str)> = vec![
             (
                 {
@@ -551,19 +580,8 @@ mod tests {
             ),
         ];
         for (vars, want) in cases {
-            let e = crate::xml::model_description(&info(vars)).unwrap_err();
+            let e = info(vars).validate().unwrap_err();
             assert!(e.contains(want), "{e}");
         }
-    }
-
-    #[test]
-    fn the_guid_changes_with_the_table() {
-        let a = info(vec![at(Variable::input("u", 0.0, "one"), 0)]);
-        let b = info(vec![at(Variable::input("u", 0.0, "two"), 0)]);
-        assert_ne!(crate::xml::guid(&a).unwrap(), crate::xml::guid(&b).unwrap());
-        assert_eq!(
-            crate::xml::guid(&a).unwrap(),
-            crate::xml::guid(&a.clone()).unwrap()
-        );
     }
 }

@@ -5,7 +5,7 @@
 use super::derivatives::DualWork;
 use super::persist::restorable;
 use crate::model::{DynModel, Values};
-use crate::state_machine::State;
+use crate::state::State;
 use crate::variables::{Causality, ModelInfo, VarKind};
 
 /// Where a Real value lives.

@@ -1,0 +1,159 @@
+//! One FMU instance, whatever the FMI version: values, per-variable set rules, the
+//! lifecycle, Co-Simulation stepping, Model Exchange evaluation, FMU state and exact
+//! derivatives. An FMI shell wraps it with its C ABI and call table: the shell checks that
+//! a call is legal, names it ([`Instance::enter_call`]) and moves the state
+//! ([`Instance::set_state`]); everything here is safe Rust and callable from tests.
+
+use crate::logging::{Category, Logger};
+use crate::model::Factory;
+use crate::state::{Dialect, State, Status};
+use crate::variables::ModelInfo;
+use ode::Dopri5;
+
+mod cosim;
+mod derivatives;
+mod fmu_state;
+mod lifecycle;
+mod modex;
+mod parts;
+pub(crate) mod persist;
+mod values;
+pub use fmu_state::{FmuState, STATE_FORMAT_VERSION};
+pub use parts::Restorable;
+use parts::{Built, Cache, Layout, Slot};
+
+/// The interface an instance was created for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmuType {
+    ModelExchange,
+    CoSimulation,
+}
+
+/// An FMU instance.
+pub struct Instance {
+    log: Logger,
+    /// The name of the call being served, which prefixes its messages ("" outside calls).
+    call: &'static str,
+    fmu_type: FmuType,
+    factory: &'static dyn Factory,
+    /// The modelDescription.xml's GUID or instantiation token (FMU state blobs carry it).
+    token: &'static str,
+    dialect: &'static Dialect,
+    info: ModelInfo,
+    /// Fixed by the declarations.
+    layout: Layout,
+    /// What an FMU state restores (with the integrator's memory).
+    live: Restorable,
+    solver: Dopri5,
+    /// The model built from the parameters.
+    built: Built,
+    cache: Cache,
+}
+
+impl Instance {
+    /// A fresh instance of the model of `factory`. The shell has checked `token` against
+    /// the one of its own modelDescription.xml.
+    pub fn new(
+        factory: &'static dyn Factory,
+        fmu_type: FmuType,
+        token: &'static str,
+        dialect: &'static Dialect,
+        log: Logger,
+    ) -> Instance {
+        let info = factory.info();
+        let layout = Layout::new(&info);
+        let live = Restorable::fresh(&info, &layout);
+        Instance {
+            log,
+            call: "",
+            fmu_type,
+            factory,
+            token,
+            dialect,
+            solver: Dopri5::new(layout.n_states(), live.tolerance, live.tolerance),
+            built: Built::none(&layout),
+            cache: Cache::new(&layout),
+            info,
+            layout,
+            live,
+        }
+    }
+
+    /// The position of Real `vr` among the Real inputs (the order of
+    /// `ModelInfo::real_inputs`), if it is one.
+    fn input_index(&self, vr: u32) -> Option<usize> {
+        self.layout.input_of.get(vr as usize).copied().flatten()
+    }
+
+    /// The position of Real `vr` among the Real outputs, if it is one.
+    fn output_index(&self, vr: u32) -> Option<usize> {
+        self.layout.output_of.get(vr as usize).copied().flatten()
+    }
+
+    pub fn is_model_exchange(&self) -> bool {
+        self.fmu_type == FmuType::ModelExchange
+    }
+
+    pub fn info(&self) -> &ModelInfo {
+        &self.info
+    }
+
+    /// The FSM state (the shell's call table reads it).
+    pub fn state(&self) -> State {
+        self.live.state
+    }
+
+    /// Move to `state`: only the shell's call table does (and fmi2SetFMUstate's restore).
+    pub fn set_state(&mut self, state: State) {
+        self.live.state = state;
+    }
+
+    /// The shell serves call `name` now: its messages are prefixed with it.
+    pub fn enter_call(&mut self, name: &'static str) {
+        self.call = name;
+    }
+
+    /// Log `msg` with `status`, prefixed with the call's name unless it starts with it,
+    /// and return the status. The state changes, if at all, when the call returns.
+    pub fn report(&self, status: Status, msg: &str) -> Status {
+        let cat = Category::of(status);
+        if self.log.enabled(cat) {
+            if self.call.is_empty() || msg.starts_with(self.call) {
+                self.log.log(status, cat, msg);
+            } else {
+                self.log.log(status, cat, &format!("{}: {msg}", self.call));
+            }
+        }
+        status
+    }
+
+    fn event(&self, msg: &str) {
+        self.log.log(Status::Ok, Category::Events, msg);
+    }
+
+    // ---- common functions ------------------------------------------------------------
+
+    /// Section 2.1.5: with no categories, `on` applies to all of them; with a list and
+    /// `on`, exactly the listed ones are logged; with a list and not `on`, the listed ones
+    /// are switched off. An unknown name changes nothing and is reported.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        if categories.is_empty() {
+            self.log.set_all(on);
+            return Status::Ok;
+        }
+        if let Some(c) = categories.iter().find(|c| !crate::logging::is_category(c)) {
+            let msg = format!(
+                "unknown log category {c:?}; the categories are those of <LogCategories>: {}",
+                crate::logging::CATEGORIES.map(|(n, _)| n).join(", ")
+            );
+            return self.report(Status::Warning, &msg);
+        }
+        if on {
+            self.log.set_none();
+        }
+        for c in categories {
+            self.log.set(c, on);
+        }
+        Status::Ok
+    }
+}

@@ -1,0 +1,25 @@
+//! The version-independent core of an FMU. A model is declared once as plain Rust (a
+//! variable table and a few functions, see [`Model`]); an [`Instance`] of it holds the
+//! values, the continuous states, time, the embedded integrator, the FMU state and the
+//! exact derivatives, and applies the per-variable set rules. It knows no C ABI, no call
+//! table and no XML: an FMI shell (the `fmi2-export` crate for FMI 2.0) adds those, and
+//! prefixes the core's messages with the name of the call it is in.
+#![deny(clippy::indexing_slicing)]
+
+pub mod instance;
+pub mod logging;
+pub mod model;
+pub mod state;
+pub mod table;
+pub mod variables;
+
+pub use instance::{FmuState, FmuType, Instance, Restorable, STATE_FORMAT_VERSION};
+pub use logging::{Category, Logger, Sink};
+pub use model::{Bind, Check, DynModel, Factory, Interpolation, Model, Values};
+/// The dual number of [`Model::eval_dual`] (forward-mode automatic differentiation).
+pub use num_dual::Dual64;
+pub use state::{Dialect, State, Status};
+pub use table::{Table, units};
+pub use variables::{
+    About, Causality, DefaultExperiment, Initial, ModelInfo, Unit, VarKind, Variability, Variable,
+};

@@ -1,0 +1,124 @@
+//! The log categories and which of them are enabled; the message goes to a [`Sink`], the
+//! FMI version's logger callback (the shell copies the importer's callbacks into one).
+
+use crate::state::Status;
+
+/// The log categories declared in `<LogCategories>`, with their descriptions.
+pub const CATEGORIES: [(&str, &str); 6] = [
+    (
+        "logEvents",
+        "Model events and mode changes (initialization, termination, reset)",
+    ),
+    ("logStatusWarning", "Calls that returned a warning"),
+    ("logStatusDiscard", "Calls that returned discard"),
+    ("logStatusError", "Calls that returned an error"),
+    ("logStatusFatal", "Calls that returned fatal"),
+    ("logAll", "Every message"),
+];
+
+/// Index into [`CATEGORIES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    Events = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}
+
+impl Category {
+    /// The category of a message reported with `status`.
+    pub fn of(status: Status) -> Category {
+        match status {
+            Status::Ok => Category::Events,
+            Status::Warning => Category::Warning,
+            Status::Discard => Category::Discard,
+            Status::Error => Category::Error,
+            Status::Fatal => Category::Fatal,
+        }
+    }
+
+    /// The category's name in `<LogCategories>`.
+    pub fn name(self) -> &'static str {
+        CATEGORIES.get(self as usize).map_or("logAll", |(n, _)| n)
+    }
+}
+
+const LOG_ALL: usize = 5;
+
+/// Where enabled messages go: the importer's logger callback, as the FMI version calls it.
+pub trait Sink: Send {
+    fn emit(&self, status: Status, category: Category, msg: &str);
+}
+
+/// The instance's logger: the enabled categories and the sink.
+pub struct Logger {
+    sink: Box<dyn Sink>,
+    enabled: [bool; CATEGORIES.len()],
+}
+
+impl Logger {
+    /// With `logging_on`, every category is enabled; without, only the status categories
+    /// (warning, discard, error, fatal), so that a failing call is never silent (as the
+    /// Reference-FMUs do).
+    pub fn new(sink: Box<dyn Sink>, logging_on: bool) -> Self {
+        let mut l = Logger {
+            sink,
+            enabled: [false; CATEGORIES.len()],
+        };
+        l.set_all(logging_on);
+        l
+    }
+
+    /// Debug logging with no categories listed: switch all of them.
+    pub fn set_all(&mut self, on: bool) {
+        self.enabled = [on; CATEGORIES.len()];
+        if !on {
+            for c in [
+                Category::Warning,
+                Category::Discard,
+                Category::Error,
+                Category::Fatal,
+            ] {
+                if let Some(e) = self.enabled.get_mut(c as usize) {
+                    *e = true;
+                }
+            }
+        }
+    }
+
+    /// Switch every category off (before enabling a listed few).
+    pub fn set_none(&mut self) {
+        self.enabled = [false; CATEGORIES.len()];
+    }
+
+    /// Switch one named category; false if the name is unknown.
+    pub fn set(&mut self, name: &str, on: bool) -> bool {
+        match CATEGORIES.iter().position(|(n, _)| *n == name) {
+            Some(i) => {
+                if let Some(e) = self.enabled.get_mut(i) {
+                    *e = on;
+                }
+                true
+            }
+            None => false,
+        }
+    }
+
+    pub fn enabled(&self, c: Category) -> bool {
+        self.enabled.get(c as usize).copied().unwrap_or(false)
+            || self.enabled.get(LOG_ALL).copied().unwrap_or(false)
+    }
+
+    /// Log `msg` under category `c` with `status`, if the category is enabled.
+    pub fn log(&self, status: Status, c: Category, msg: &str) {
+        if self.enabled(c) {
+            self.sink.emit(status, c, msg);
+        }
+    }
+}
+
+/// Is `name` one of [`CATEGORIES`]?
+pub fn is_category(name: &str) -> bool {
+    CATEGORIES.iter().any(|(n, _)| *n == name)
+}
