@@ -15,10 +15,34 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "python"))
 
 DIST = ROOT / "dist"
-PLANT = DIST / "tora_plant.fmu"
-CTRL = DIST / "tora_ctrl.fmu"
-TESTMODEL = DIST / "testmodel" / "fmi2_testmodel.fmu"
 MONO = ROOT / "target" / "release" / "tora-closed-loop"
+
+
+def discover_fmus() -> dict:
+    """Every FMU `cargo xtask dist` writes, found as xtask finds them: the workspace packages
+    with a [package.metadata.fmu] table; the model identifier is the name of the crate's
+    cdylib, the file dist/<dist-dir>/<identifier>.fmu. {identifier: path}"""
+    meta = json.loads(subprocess.run(["cargo", "metadata", "--no-deps", "--format-version", "1"], cwd=ROOT,
+                                     capture_output=True, text=True, check=True).stdout)
+    found = {}
+    for p in meta["packages"]:
+        m = (p.get("metadata") or {}).get("fmu")
+        if m is None:
+            continue
+        lib = next(t for t in p["targets"] if "cdylib" in t["kind"])
+        found[lib["name"]] = DIST / m.get("dist-dir", "") / f"{lib['name']}.fmu"
+    return dict(sorted(found.items()))
+
+
+FMUS = discover_fmus()
+PLANT, CTRL, TESTMODEL = FMUS["tora_plant"], FMUS["tora_ctrl"], FMUS["fmi2_testmodel"]
+
+
+def pytest_generate_tests(metafunc):
+    """A test that takes `any_fmu` runs once per discovered FMU (its path; the id is the
+    model identifier), so a new FMU crate is checked without editing a test."""
+    if "any_fmu" in metafunc.fixturenames:
+        metafunc.parametrize("any_fmu", [str(p) for p in FMUS.values()], ids=list(FMUS))
 
 
 def _need(p: Path, how: str):
@@ -27,9 +51,16 @@ def _need(p: Path, how: str):
 
 
 @pytest.fixture(scope="session")
-def fmus():
-    for p in (PLANT, CTRL, TESTMODEL):
+def all_fmus():
+    """{model identifier: path} of every FMU the packager writes."""
+    for p in FMUS.values():
         _need(p, "`cargo xtask dist`")
+    return {k: str(p) for k, p in FMUS.items()}
+
+
+@pytest.fixture(scope="session")
+def fmus(all_fmus):
+    """The project's FMUs by role, for the tests that know what they hold."""
     return {"plant": str(PLANT), "ctrl": str(CTRL), "testmodel": str(TESTMODEL)}
 
 

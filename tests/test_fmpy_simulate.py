@@ -5,9 +5,8 @@ import pytest
 from fmpy import simulate_fmu
 
 
-@pytest.mark.parametrize("name", ["plant", "ctrl", "testmodel"])
-def test_simulate_with_defaults(fmus, name):
-    res = simulate_fmu(fmus[name])
+def test_simulate_with_defaults(all_fmus, any_fmu):
+    res = simulate_fmu(any_fmu)
     assert res["time"][-1] > 0
     for n in res.dtype.names:
         assert np.all(np.isfinite(res[n])), n

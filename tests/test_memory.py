@@ -11,13 +11,12 @@ ROOT = Path(__file__).resolve().parent.parent
 CYCLES = ROOT / "target" / "release" / "fmi2-cycles"
 
 
-@pytest.mark.parametrize("name", ["plant", "ctrl"])
-def test_cycles_under_valgrind_leak_nothing(fmus, name):
+def test_cycles_under_valgrind_leak_nothing(all_fmus, any_fmu):
     assert shutil.which("valgrind"), "valgrind is needed (scripts/bootstrap.sh installs it)"
     assert CYCLES.exists(), "build it: cargo build --release -p fmi2-host --bin fmi2-cycles"
     p = subprocess.run(
         ["valgrind", "--leak-check=full", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=9",
-         str(CYCLES), fmus[name], "150", "10"],
+         str(CYCLES), any_fmu, "150", "10"],
         capture_output=True, text=True,
     )
     assert p.returncode == 0, p.stderr[-3000:]

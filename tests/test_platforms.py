@@ -30,10 +30,10 @@ def _tool(name):
 
 
 @pytest.fixture(scope="module")
-def binaries(fmus, tmp_path_factory):
+def binaries(all_fmus, tmp_path_factory):
     """{(fmu name, platform): path of the extracted binary}"""
     out = {}
-    for name, fmu in fmus.items():
+    for name, fmu in all_fmus.items():
         d = tmp_path_factory.mktemp(name)
         with zipfile.ZipFile(fmu) as z:
             z.extractall(d)
@@ -44,8 +44,8 @@ def binaries(fmus, tmp_path_factory):
     return out
 
 
-def test_every_fmu_has_both_platforms_and_documents_them(fmus):
-    for name, fmu in fmus.items():
+def test_every_fmu_has_both_platforms_and_documents_them(fmus, all_fmus):
+    for name, fmu in all_fmus.items():
         assert {"linux64", "win64"} <= set(supported_platforms(fmu)), name
         with zipfile.ZipFile(fmu) as z:
             doc = z.read("documentation/index.html").decode()

@@ -6,15 +6,13 @@ import pytest
 from fmpy.validation import validate_fmu
 
 
-@pytest.mark.parametrize("name", ["plant", "ctrl", "testmodel"])
-def test_fmpy_validate_reports_no_problems(fmus, name):
-    problems = validate_fmu(fmus[name])
+def test_fmpy_validate_reports_no_problems(all_fmus, any_fmu):
+    problems = validate_fmu(any_fmu)
     assert problems == [], problems
 
 
-@pytest.mark.parametrize("name", ["plant", "ctrl", "testmodel"])
-def test_zip_is_deterministic_and_clean(fmus, name):
-    with zipfile.ZipFile(fmus[name]) as z:
+def test_zip_is_deterministic_and_clean(all_fmus, any_fmu):
+    with zipfile.ZipFile(any_fmu) as z:
         names = z.namelist()
         assert names == sorted(names)
         assert "modelDescription.xml" in names and "documentation/index.html" in names
@@ -55,7 +53,7 @@ def test_ssp_loads_in_fmpy_and_the_closed_loop_runs_from_it(fmus):
     assert abs(y[-1] - 0.5) < 1e-3, y[-1]
 
 
-def test_packaging_is_deterministic(fmus):
+def test_packaging_is_deterministic(all_fmus):
     """Packaging again gives byte-identical FMUs (sorted entries, fixed timestamps)."""
     import hashlib
     import subprocess
@@ -63,20 +61,19 @@ def test_packaging_is_deterministic(fmus):
 
     root = Path(__file__).resolve().parent.parent
     digest = lambda p: hashlib.sha256(Path(p).read_bytes()).hexdigest()  # noqa: E731
-    before = {n: digest(fmus[n]) for n in ("plant", "ctrl")}
+    before = {n: digest(p) for n, p in all_fmus.items()}
     subprocess.run(["cargo", "xtask", "dist"], cwd=root, check=True, capture_output=True)
-    after = {n: digest(fmus[n]) for n in ("plant", "ctrl")}
+    after = {n: digest(p) for n, p in all_fmus.items()}
     assert before == after
 
 
-@pytest.mark.parametrize("name", ["plant", "ctrl", "testmodel"])
-def test_the_binary_exports_only_fmi2_functions(fmus, name, tmp_path):
+def test_the_binary_exports_only_fmi2_functions(all_fmus, any_fmu, tmp_path):
     """Only fmi2* symbols leave the .so (no clashes between FMUs in one process)."""
     import shutil
     import subprocess
 
     assert shutil.which("nm"), "nm (binutils) is needed"
-    with zipfile.ZipFile(fmus[name]) as z:
+    with zipfile.ZipFile(any_fmu) as z:
         so = next(n for n in z.namelist() if n.endswith(".so"))
         z.extract(so, tmp_path)
     out = subprocess.run(["nm", "-D", "--defined-only", str(tmp_path / so)], capture_output=True, text=True, check=True)
