@@ -11,6 +11,9 @@ use zip::{CompressionMethod, DateTime, ZipWriter};
 /// An FMU crate of the workspace, as its `[package.metadata.fmu]` declares it.
 struct FmuCrate {
     package: String,
+    /// The name of the crate's cdylib (its `[lib]` name): FMI names the binary after the
+    /// model identifier, so the identifier is read from there, and checked against the
+    /// modelDescription.xml the crate writes.
     model_identifier: String,
     describe: String,
     /// The sub-directory of dist/ ("" for dist/ itself).
@@ -78,7 +81,7 @@ fn fmu_crates(packages: &[serde_json::Value]) -> Result<Vec<FmuCrate>> {
         }
         fmus.push(FmuCrate {
             package: p["name"].as_str().unwrap_or_default().to_string(),
-            model_identifier: meta_field(p, "fmu", "model-identifier")?,
+            model_identifier: cdylib_name(p)?,
             describe: meta_field(p, "fmu", "describe")?,
             dist_dir: m["dist-dir"].as_str().unwrap_or("").to_string(),
         });
@@ -87,6 +90,24 @@ fn fmu_crates(packages: &[serde_json::Value]) -> Result<Vec<FmuCrate>> {
         return Err("no workspace package declares [package.metadata.fmu]".into());
     }
     Ok(fmus)
+}
+
+/// The name of package `p`'s cdylib target.
+fn cdylib_name(p: &serde_json::Value) -> Result<String> {
+    let targets = p["targets"].as_array().cloned().unwrap_or_default();
+    targets
+        .iter()
+        .find(|t| {
+            t["kind"]
+                .as_array()
+                .is_some_and(|k| k.iter().any(|x| x == "cdylib"))
+        })
+        .and_then(|t| t["name"].as_str())
+        .map(str::to_string)
+        .ok_or(format!(
+            "{}: [package.metadata.fmu] is set, but the crate has no cdylib target",
+            p["name"]
+        ))
 }
 
 type Result<T> = std::result::Result<T, String>;
@@ -281,6 +302,14 @@ fn dist() -> Result<()> {
         let _ = std::fs::remove_dir_all(&stage);
         std::fs::create_dir_all(&stage).map_err(|e| e.to_string())?;
         run(Command::new(release.join(describe)).arg(&stage))?;
+        let md = stage.join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
+        if !xml.contains(&format!("modelIdentifier=\"{id}\"")) {
+            return Err(format!(
+                "{}: modelDescription.xml does not declare modelIdentifier=\"{id}\", the name of its cdylib",
+                f.package
+            ));
+        }
         for (p, dir) in &built {
             let bin_dir = stage.join("binaries").join(p.fmi_name);
             std::fs::create_dir_all(&bin_dir).map_err(|e| e.to_string())?;

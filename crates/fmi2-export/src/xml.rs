@@ -202,10 +202,7 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
                 .iter()
                 .map(|u| schema::Unit {
                     name: u.name.into(),
-                    base_unit: Some(schema::BaseUnit {
-                        s: (u.s != 0).then_some(u.s),
-                        rad: (u.rad != 0).then_some(u.rad),
-                    }),
+                    base_unit: Some(base_unit(&u.base)),
                 })
                 .collect(),
         }),
@@ -259,6 +256,23 @@ fn category_description(name: &str, core: &str) -> String {
     match name.strip_prefix("logStatus") {
         Some(status) => format!("Calls that returned fmi2{status}"),
         None => core.into(),
+    }
+}
+
+/// Each exponent written only when not 0, factor when not 1, offset when not 0.
+fn base_unit(b: &fmu_core::variables::BaseUnit) -> schema::BaseUnit {
+    let e = |x: i32| (x != 0).then_some(x);
+    schema::BaseUnit {
+        kg: e(b.kg),
+        m: e(b.m),
+        s: e(b.s),
+        a: e(b.a),
+        k: e(b.k),
+        mol: e(b.mol),
+        cd: e(b.cd),
+        rad: e(b.rad),
+        factor: (b.factor != 1.0).then_some(b.factor),
+        offset: (b.offset != 0.0).then_some(b.offset),
     }
 }
 
@@ -318,6 +332,41 @@ mod tests {
     fn at(mut v: Variable, vr: u32) -> Variable {
         v.vr = vr;
         v
+    }
+
+    /// Every SI exponent, factor and offset reaches <BaseUnit>, in the standard's attribute
+    /// order, and reads back through the schema the importer uses.
+    #[test]
+    fn units_are_written_with_their_si_base_unit() {
+        let deg_c = fmu_core::Unit::new("degC").kelvin(1).scaled(1.0, 273.15);
+        let odd = fmu_core::Unit::new("odd")
+            .kg(1)
+            .m(2)
+            .s(-3)
+            .ampere(-1)
+            .mol(4)
+            .cd(5)
+            .rad(6);
+        let mut m = info(vec![
+            at(Variable::parameter("tau", 0.0, "").unit(units::N_M), 0),
+            at(Variable::parameter("temp", 20.0, "").unit(deg_c), 1),
+            at(Variable::parameter("o", 0.0, "").unit(odd), 2),
+        ]);
+        m.units = vec![units::N_M, deg_c, odd];
+        let xml = super::model_description(&m).unwrap();
+        assert!(xml.contains(r#"<BaseUnit kg="1" m="2" s="-2"/>"#), "{xml}");
+        assert!(
+            xml.contains(r#"<BaseUnit K="1" offset="273.15"/>"#),
+            "{xml}"
+        );
+        assert!(
+            xml.contains(r#"<BaseUnit kg="1" m="2" s="-3" A="-1" mol="4" cd="5" rad="6"/>"#),
+            "{xml}"
+        );
+        let doc = fmi2_schema::from_xml(&xml).unwrap();
+        let units = doc.unit_definitions.unwrap().unit;
+        let b = units[1].base_unit.clone().unwrap();
+        assert_eq!((b.k, b.offset, b.factor), (Some(1), Some(273.15), None));
     }
 
     #[test]

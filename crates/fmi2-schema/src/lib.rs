@@ -151,7 +151,7 @@ pub struct UnitDefinitions {
     pub unit: Vec<Unit>,
 }
 
-/// `<Unit>` with its SI base-unit exponents (only s and rad are used here).
+/// `<Unit>` with its SI base unit.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Unit {
     #[serde(rename = "@name")]
@@ -160,13 +160,30 @@ pub struct Unit {
     pub base_unit: Option<BaseUnit>,
 }
 
-/// `<BaseUnit>`: exponents of the SI base units; absent means 0.
+/// `<BaseUnit>`: exponents of the SI base units (absent means 0), factor (absent: 1) and
+/// offset (absent: 0), in the standard's attribute order.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct BaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "Option::is_none", default)]
+    pub kg: Option<i32>,
+    #[serde(rename = "@m", skip_serializing_if = "Option::is_none", default)]
+    pub m: Option<i32>,
     #[serde(rename = "@s", skip_serializing_if = "Option::is_none", default)]
     pub s: Option<i32>,
+    #[serde(rename = "@A", skip_serializing_if = "Option::is_none", default)]
+    pub a: Option<i32>,
+    #[serde(rename = "@K", skip_serializing_if = "Option::is_none", default)]
+    pub k: Option<i32>,
+    #[serde(rename = "@mol", skip_serializing_if = "Option::is_none", default)]
+    pub mol: Option<i32>,
+    #[serde(rename = "@cd", skip_serializing_if = "Option::is_none", default)]
+    pub cd: Option<i32>,
     #[serde(rename = "@rad", skip_serializing_if = "Option::is_none", default)]
     pub rad: Option<i32>,
+    #[serde(rename = "@factor", skip_serializing_if = "Option::is_none", default)]
+    pub factor: Option<f64>,
+    #[serde(rename = "@offset", skip_serializing_if = "Option::is_none", default)]
+    pub offset: Option<f64>,
 }
 
 /// `<LogCategories>`.

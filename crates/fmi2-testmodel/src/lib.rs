@@ -29,7 +29,8 @@ impl Model for Oscillator {
 
     const ABOUT: About = About {
         model_name: "Oscillator",
-        model_identifier: "fmi2_testmodel",
+        // The cdylib's name ([lib] in Cargo.toml), as FMI requires of the binary: written once.
+        model_identifier: env!("CARGO_CRATE_NAME"),
         description: "Harmonic oscillator with an input and a feedthrough output (test model of fmi2-export)",
         version: env!("CARGO_PKG_VERSION"),
         experiment: DefaultExperiment {

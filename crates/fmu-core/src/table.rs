@@ -3,27 +3,32 @@
 
 use crate::variables::{Unit, VarKind, Variable};
 
-/// The units models share, defined once.
+/// Common SI units, for convenience: a model may define any other with [`Unit::new`] in
+/// its own crate.
 pub mod units {
     use crate::variables::Unit;
     /// Angle.
-    pub const RAD: Unit = Unit {
-        name: "rad",
-        rad: 1,
-        s: 0,
-    };
+    pub const RAD: Unit = Unit::new("rad").rad(1);
     /// Angular velocity.
-    pub const RAD_PER_S: Unit = Unit {
-        name: "rad/s",
-        rad: 1,
-        s: -1,
-    };
+    pub const RAD_PER_S: Unit = Unit::new("rad/s").rad(1).s(-1);
     /// Frequency.
-    pub const PER_S: Unit = Unit {
-        name: "1/s",
-        rad: 0,
-        s: -1,
-    };
+    pub const PER_S: Unit = Unit::new("1/s").s(-1);
+    /// Time.
+    pub const S: Unit = Unit::new("s").s(1);
+    /// Length.
+    pub const M: Unit = Unit::new("m").m(1);
+    /// Velocity.
+    pub const M_PER_S: Unit = Unit::new("m/s").m(1).s(-1);
+    /// Mass.
+    pub const KG: Unit = Unit::new("kg").kg(1);
+    /// Moment of inertia.
+    pub const KG_M2: Unit = Unit::new("kg.m2").kg(1).m(2);
+    /// Force.
+    pub const N: Unit = Unit::new("N").kg(1).m(1).s(-2);
+    /// Torque.
+    pub const N_M: Unit = Unit::new("N.m").kg(1).m(2).s(-2);
+    /// Stiffness.
+    pub const N_PER_M: Unit = Unit::new("N/m").kg(1).s(-2);
 }
 
 /// The value reference of a variable not yet in a [`Table`].

@@ -50,7 +50,8 @@ impl Model for CtrlFmu {
 
     const ABOUT: About = About {
         model_name: "tora_ctrl",
-        model_identifier: "tora_ctrl",
+        // The cdylib's name ([lib] in Cargo.toml), as FMI requires of the binary: written once.
+        model_identifier: env!("CARGO_CRATE_NAME"),
         description: "Additive-state-decomposition tracking controller for the TORA (Quan & Cai, Theorem 5)",
         version: env!("CARGO_PKG_VERSION"),
         experiment: DefaultExperiment::from_array(DEFAULT_EXPERIMENT),

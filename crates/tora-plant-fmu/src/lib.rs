@@ -43,7 +43,8 @@ impl Model for PlantFmu {
 
     const ABOUT: About = About {
         model_name: "tora_plant",
-        model_identifier: "tora_plant",
+        // The cdylib's name ([lib] in Cargo.toml), as FMI requires of the binary: written once.
+        model_identifier: env!("CARGO_CRATE_NAME"),
         description: "TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan & Cai)",
         version: env!("CARGO_PKG_VERSION"),
         experiment: DefaultExperiment::from_array(DEFAULT_EXPERIMENT),
