@@ -1,0 +1,71 @@
+"""A new model touches one crate: in a scratch clone of the repository, a copy of the test
+model under a new crate name is packaged by `cargo xtask dist` and picked up by every
+FMU-wide check, and git status shows nothing changed outside the new crate (but the
+Cargo.lock entry cargo writes itself)."""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+NEW = "fmi2-scratchmodel"
+NEW_ID = NEW.replace("-", "_")
+
+# The parametrized FMU-wide checks (tests that take `any_fmu`) and the ones that loop over
+# every FMU; each must run on the new FMU.
+PER_FMU = ["test_fmpy_validate_reports_no_problems", "test_zip_is_deterministic_and_clean",
+           "test_the_binary_exports_only_fmi2_functions", "test_simulate_with_defaults",
+           "test_cycles_under_valgrind_leak_nothing"]
+LOOPING = ["test_every_fmu_has_both_platforms_and_documents_them",
+           "test_linux_binaries_need_glibc_2_17_at_most_and_only_system_libraries",
+           "test_windows_dlls_export_only_fmi2_and_import_only_system_dlls",
+           "test_binaries_are_lean_with_no_debug_info_or_build_paths"]
+
+
+def run(cmd, cwd, **kw):
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, **kw)
+    assert p.returncode == 0, f"{cmd}: {p.stdout[-3000:]}\n{p.stderr[-3000:]}"
+    return p.stdout
+
+
+def test_a_copied_model_crate_is_packaged_and_checked_with_no_other_edit(tmp_path):
+    repo = tmp_path / "repo"
+    run(["git", "clone", "-q", "--local", str(ROOT), str(repo)], ROOT)
+    # The build cache is shared (the scratch crates build at their own paths beside it).
+    (repo / "target").symlink_to(ROOT / "target")
+
+    src, dst = repo / "crates" / "fmi2-testmodel", repo / "crates" / NEW
+    shutil.copytree(src, dst)
+    shutil.rmtree(dst / "tests")
+    toml = (dst / "Cargo.toml").read_text()
+    toml = toml.replace('name = "fmi2-testmodel"', f'name = "{NEW}"')
+    toml = toml.replace("describe-fmi2-testmodel", f"describe-{NEW}")
+    toml = re.sub(r'dist-dir = "[^"]*"', 'dist-dir = "scratch"', toml)
+    (dst / "Cargo.toml").write_text(toml)
+    for f in dst.rglob("*.rs"):
+        f.write_text(f.read_text().replace("fmi2_testmodel::", f"{NEW_ID}::"))
+
+    env = dict(os.environ, PATH=f"{ROOT / '.venv' / 'bin'}{os.pathsep}{os.environ['PATH']}")
+    out = run(["cargo", "xtask", "dist"], repo, env=env)
+    fmu = repo / "dist" / "scratch" / f"{NEW_ID}.fmu"
+    assert f"wrote {fmu}" in out, out
+
+    status = run(["git", "status", "--porcelain", "--untracked-files=normal"], repo).splitlines()
+    assert sorted(status) == [" M Cargo.lock", f"?? crates/{NEW}/"], status
+
+    tests = [str(repo / "tests" / t) for t in
+             ("test_validate.py", "test_platforms.py", "test_fmpy_simulate.py", "test_memory.py")]
+    p = subprocess.run([sys.executable, "-m", "pytest", "-v", "-p", "no:cacheprovider", *tests,
+                        "-k", " or ".join(PER_FMU + LOOPING)],
+                       cwd=repo, capture_output=True, text=True, env=env)
+    assert p.returncode == 0, p.stdout[-5000:]
+    for t in PER_FMU:
+        assert re.search(rf"::{t}\[{NEW_ID}\] PASSED", p.stdout), (t, p.stdout[-3000:])
+    for t in LOOPING:
+        assert re.search(rf"::{t} PASSED", p.stdout), (t, p.stdout[-3000:])
+    # The looping checks iterate the discovered FMUs: the new one is among them.
+    found = run([sys.executable, "-c", "import conftest; print(sorted(conftest.FMUS))"], repo / "tests")
+    assert NEW_ID in found, found
