@@ -36,6 +36,7 @@ def test_a_copied_model_crate_is_packaged_and_checked_with_no_other_edit(tmp_pat
     run(["git", "clone", "-q", "--local", str(ROOT), str(repo)], ROOT)
     # The build cache is shared (the scratch crates build at their own paths beside it).
     (repo / "target").symlink_to(ROOT / "target")
+    (repo / ".venv").symlink_to(ROOT / ".venv")
 
     src, dst = repo / "crates" / "fmi2-testmodel", repo / "crates" / NEW
     shutil.copytree(src, dst)

@@ -226,9 +226,30 @@ impl Controller {
         self.derivatives_with(z, x, r, &self.measured(x, r), dz)
     }
 
-    /// [`Controller::derivatives`] in any scalar type (for exact derivatives by dual numbers).
-    pub fn derivatives_of<T: Scalar>(&self, z: &[T], x: &[T; 4], r: T, dz: &mut [T]) -> Signals<T> {
-        self.derivatives_with(z, x, r, &self.measured_of(x, r), dz)
+    /// [`Controller::derivatives`] in any scalar type (for exact derivatives by dual
+    /// numbers); in f64 it is [`Controller::derivatives`], with the cached (x, r) terms.
+    pub fn derivatives_of<T: Scalar + 'static>(
+        &self,
+        z: &[T],
+        x: &[T; 4],
+        r: T,
+        dz: &mut [T],
+    ) -> Signals<T> {
+        self.derivatives_with(z, x, r, &self.measured_cached(x, r), dz)
+    }
+
+    /// The (x, r)-only terms: through the cache of [`Controller::measured`] in f64 (the
+    /// type test is resolved at compile time), computed in any other scalar.
+    fn measured_cached<T: Scalar + 'static>(&self, x: &[T; 4], r: T) -> Measured<T> {
+        use core::any::Any;
+        let (xa, ra): (&dyn Any, &dyn Any) = (x, &r);
+        if let (Some(xf), Some(rf)) = (xa.downcast_ref::<[f64; 4]>(), ra.downcast_ref::<f64>()) {
+            let m = self.measured(xf, *rf);
+            if let Some(mt) = (&m as &dyn Any).downcast_ref::<Measured<T>>() {
+                return *mt;
+            }
+        }
+        self.measured_of(x, r)
     }
 
     fn derivatives_with<T: Scalar>(

@@ -26,7 +26,8 @@ pub use model::{Export, Exported};
 // The core's model-facing API, for the FMU crates and their tests.
 pub use fmu_core::{
     About, Causality, Check, DefaultExperiment, Dual64, DynModel, Factory, FmuType, Initial, Model,
-    ModelInfo, State, Status, Table, Unit, Values, VarKind, Variability, Variable, units,
+    ModelInfo, Need, Point, Scalar, State, StateBlock, Status, Table, Unit, Values, VarKind,
+    Variability, Variable, units,
 };
 pub use fmu_core::{table, variables};
 

@@ -64,6 +64,9 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(tag: &str, h: f64) -> Result<(),
     }
     solver.set_active(&active);
     let mut scratch = exact.iter().any(|e| *e).then(|| vec![0.0; n]);
+    let (inputs, outputs) = (info.real_inputs(), info.real_outputs());
+    let io = fmu_core::IoMap::new(&inputs, &outputs, values.real.len());
+    let mut u = vec![0.0; inputs.len()];
     let mut t = 0.0;
     g.bench_function("direct", |b| {
         b.iter(|| {
@@ -74,8 +77,13 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(tag: &str, h: f64) -> Result<(),
                 t + h,
                 &mut x,
                 &values,
+                &io,
+                fmu_core::Inputs {
+                    vrs: &inputs,
+                    u: &mut u,
+                    ramps: None,
+                },
                 scratch.as_deref_mut(),
-                None,
             );
             if r.is_err() {
                 std::process::abort();

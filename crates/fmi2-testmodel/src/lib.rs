@@ -2,7 +2,7 @@
 //! direct-feedthrough output y = x + k u, and a switch that makes the model panic, so that
 //! the layer can be tested without TORA.
 
-use fmi2_export::{About, DefaultExperiment, Dual64, Model, Table, Values, Variable, units};
+use fmu_core::{About, DefaultExperiment, Model, Point, Scalar, Table, Values, Variable, units};
 
 /// The value references the table hands out.
 #[derive(Debug, Clone, Copy)]
@@ -94,34 +94,21 @@ impl Model for Oscillator {
         x[1] = 0.0;
     }
 
-    fn derivatives(&self, _t: f64, x: &[f64], v: &Values, dx: &mut [f64]) {
+    /// x' = v, v' = -omega^2 x + u, y = x + k u.
+    fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
         #[allow(clippy::panic)]
         if self.panic {
             panic!("injected panic in the test model");
         }
-        dx[0] = x[1];
-        dx[1] = -self.omega * self.omega * x[0] + v.r(self.r.u);
-    }
-
-    fn outputs(&self, _t: f64, x: &[f64], v: &mut Values) {
-        v.set_r(self.r.y, x[0] + v.r(self.r.k) * v.r(self.r.u));
-    }
-
-    /// Inputs (u), outputs (x, v, y) in table order.
-    fn eval_dual(
-        &self,
-        _t: Dual64,
-        x: &[Dual64],
-        u: &[Dual64],
-        v: &Values,
-        dx: &mut [Dual64],
-        y: &mut [Dual64],
-    ) {
-        dx[0] = x[1];
-        dx[1] = x[0] * (-self.omega * self.omega) + u[0];
-        y[0] = x[0];
-        y[1] = x[1];
-        y[2] = x[0] + u[0] * v.r(self.r.k);
+        let u = p.input(self.r.u);
+        let k = p.param(self.r.k);
+        let (x, dx) = p.x_dx();
+        let (pos, vel) = (x[0], x[1]);
+        dx[0] = vel;
+        dx[1] = pos * (-self.omega * self.omega) + u;
+        if p.wants_outputs() {
+            p.output(self.r.y, pos + u * k);
+        }
     }
 }
 

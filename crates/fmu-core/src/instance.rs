@@ -82,12 +82,12 @@ impl Instance {
     /// The position of Real `vr` among the Real inputs (the order of
     /// `ModelInfo::real_inputs`), if it is one.
     fn input_index(&self, vr: u32) -> Option<usize> {
-        self.layout.input_of.get(vr as usize).copied().flatten()
+        self.layout.io.input(vr)
     }
 
     /// The position of Real `vr` among the Real outputs, if it is one.
     fn output_index(&self, vr: u32) -> Option<usize> {
-        self.layout.output_of.get(vr as usize).copied().flatten()
+        self.layout.io.output(vr)
     }
 
     pub fn is_model_exchange(&self) -> bool {

@@ -15,11 +15,13 @@ pub mod variables;
 
 pub use instance::{FmuState, FmuType, Instance, Restorable, STATE_FORMAT_VERSION};
 pub use logging::{Category, Logger, Sink};
-pub use model::{Bind, Check, DynModel, Factory, Interpolation, Model, Values};
+pub use model::{
+    Bind, Check, DynModel, Factory, Inputs, IoMap, Model, Need, Point, Scalar, Values,
+};
 /// The dual number of [`Model::eval_dual`] (forward-mode automatic differentiation).
 pub use num_dual::Dual64;
 pub use state::{Dialect, State, Status};
-pub use table::{Table, units};
+pub use table::{StateBlock, Table, units};
 pub use variables::{
     About, Causality, DefaultExperiment, Initial, ModelInfo, Unit, VarKind, Variability, Variable,
 };

@@ -88,6 +88,139 @@ fn put<T: Clone + Default>(v: &mut Vec<T>, at: usize, val: T) {
     }
 }
 
+/// The number type a model's equations are written in: f64 to simulate, a num-dual dual
+/// number for exact forward-mode derivatives of the same code.
+pub trait Scalar: num_dual::DualNum<Primitive = f64> + Copy {}
+impl<T: num_dual::DualNum<Primitive = f64> + Copy> Scalar for T {}
+
+/// Where the Real inputs and outputs sit in an evaluation's arrays: built once per model
+/// from the declarations (value reference -> position in table order).
+#[derive(Debug, Clone, Default)]
+pub struct IoMap {
+    input_of: Vec<Option<usize>>,
+    output_of: Vec<Option<usize>>,
+}
+
+impl IoMap {
+    /// From the Real inputs and outputs in table order, for `n_real` Real references.
+    pub fn new(inputs: &[u32], outputs: &[u32], n_real: usize) -> IoMap {
+        let pos = |vrs: &[u32]| {
+            let mut m = vec![None; n_real];
+            for (j, vr) in vrs.iter().enumerate() {
+                if let Some(s) = m.get_mut(*vr as usize) {
+                    *s = Some(j);
+                }
+            }
+            m
+        };
+        IoMap {
+            input_of: pos(inputs),
+            output_of: pos(outputs),
+        }
+    }
+    /// The position of Real `vr` among the inputs, if it is one.
+    #[inline]
+    pub fn input(&self, vr: u32) -> Option<usize> {
+        self.input_of.get(vr as usize).copied().flatten()
+    }
+    /// The position of Real `vr` among the outputs, if it is one.
+    #[inline]
+    pub fn output(&self, vr: u32) -> Option<usize> {
+        self.output_of.get(vr as usize).copied().flatten()
+    }
+}
+
+/// What an evaluation must produce.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Need {
+    /// dx/dt only (the integrator's right-hand side).
+    Derivatives,
+    /// dx/dt and the outputs.
+    All,
+}
+
+/// One evaluation point of a model, generic over the scalar: the model reads the states,
+/// inputs and parameters and writes the state derivatives and the outputs, each variable
+/// by its value reference (never by its position in the table).
+pub struct Point<'a, S> {
+    t: S,
+    x: &'a [S],
+    dx: &'a mut [S],
+    /// The Real inputs in table order (positions from `io`).
+    u: &'a [S],
+    /// The Real outputs in table order.
+    y: &'a mut [S],
+    values: &'a Values,
+    io: &'a IoMap,
+    need: Need,
+}
+
+impl<'a, S: Scalar> Point<'a, S> {
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        t: S,
+        x: &'a [S],
+        dx: &'a mut [S],
+        u: &'a [S],
+        y: &'a mut [S],
+        values: &'a Values,
+        io: &'a IoMap,
+        need: Need,
+    ) -> Self {
+        Point {
+            t,
+            x,
+            dx,
+            u,
+            y,
+            values,
+            io,
+            need,
+        }
+    }
+    /// Time.
+    #[inline]
+    pub fn t(&self) -> S {
+        self.t
+    }
+    /// The continuous states, in the order of the table's state blocks.
+    #[inline]
+    pub fn x(&self) -> &[S] {
+        self.x
+    }
+    /// The states and their derivatives to write, at once (for equations on slices).
+    #[inline]
+    pub fn x_dx(&mut self) -> (&[S], &mut [S]) {
+        (self.x, self.dx)
+    }
+    /// The Real input `vr` (NaN if `vr` is not a Real input).
+    #[inline]
+    pub fn input(&self, vr: u32) -> S {
+        self.io
+            .input(vr)
+            .and_then(|j| self.u.get(j).copied())
+            .unwrap_or_else(|| S::from(f64::NAN))
+    }
+    /// The parameter (or any stored Real) `vr`: a constant of the evaluation.
+    #[inline]
+    pub fn param(&self, vr: u32) -> f64 {
+        self.values.r(vr)
+    }
+    /// Whether the outputs are wanted (else only dx/dt is read).
+    #[inline]
+    pub fn wants_outputs(&self) -> bool {
+        self.need == Need::All
+    }
+    /// Set the Real output `vr` (ignored when outputs are not wanted). Outputs that are
+    /// continuous states are the layer's to fill.
+    #[inline]
+    pub fn output(&mut self, vr: u32, v: S) {
+        if let Some(y) = self.io.output(vr).and_then(|j| self.y.get_mut(j)) {
+            *y = v;
+        }
+    }
+}
+
 /// A model: its variable table and its equations. Everything FMI is the layer's.
 pub trait Model: Sized + Send + 'static {
     /// The value references the table handed out, as the model keeps them (a struct of
@@ -116,12 +249,13 @@ pub trait Model: Sized + Send + 'static {
     fn check_real(_r: &Self::Refs, _vr: u32, _value: f64, _current: &Values) -> Check {
         Check::Ok
     }
-    /// The continuous states at the start time `t` (fmi2SetupExperiment's startTime).
+    /// The continuous states at the start time `t`.
     fn initial_state(&self, t: f64, v: &Values, x: &mut [f64]);
-    /// dx/dt = f(t, x, inputs, parameters).
-    fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]);
-    /// Write the outputs and calculated locals into `v`.
-    fn outputs(&self, t: f64, x: &[f64], v: &mut Values);
+    /// The model's equations, written once over the scalar: dx/dt = f(t, x, u, p) and the
+    /// outputs y = g(t, x, u, p), read and written through `p` by value reference. The
+    /// layer calls it with f64 to simulate and with dual numbers for exact directional and
+    /// output derivatives (declare `ModelInfo::exact_derivatives`).
+    fn eval<S: Scalar>(&self, p: &mut Point<'_, S>);
     /// Mark the states this build never changes (derivative identically zero, for example
     /// unused slots of a fixed-size state vector) by setting `active[i] = false`; the
     /// Co-Simulation integrator then skips them. Default: all states active.
@@ -134,62 +268,66 @@ pub trait Model: Sized + Send + 'static {
     fn exact_states(&self, _exact: &mut [bool]) {}
     /// Write the exact value at time `t` of the states marked by [`Model::exact_states`].
     fn exact_flow(&self, _t: f64, _x: &mut [f64]) {}
-    /// The natural scale of each state for this build, as
-    /// fmi2GetNominalsOfContinuousStates reports it (importers scale their absolute
-    /// tolerances by it). `nominal` arrives holding the table's values.
+    /// The natural scale of each state for this build, as the FMU reports it (importers
+    /// scale their absolute tolerances by it). `nominal` arrives holding the table's values.
     fn nominals(&self, _nominal: &mut [f64]) {}
-    /// The model's equations in dual numbers, for exact derivatives (forward-mode
-    /// automatic differentiation; declare `ModelInfo::exact_derivatives`): from the states
-    /// `x` and the Real inputs `u` (in the order of `ModelInfo::real_inputs`), write
-    /// dx/dt into `dx` and the Real outputs into `y` (order of `ModelInfo::real_outputs`);
-    /// parameters come from `v`. The layer seeds the dual parts and reads the
-    /// derivatives from them. Default: not provided.
-    fn eval_dual(
-        &self,
-        _t: Dual64,
-        _x: &[Dual64],
-        _u: &[Dual64],
-        _v: &Values,
-        _dx: &mut [Dual64],
-        _y: &mut [Dual64],
-    ) {
-    }
 }
 
 /// The verdict of [`Model::check_real`].
 #[derive(Debug, Clone, PartialEq)]
 pub enum Check {
     Ok,
-    /// Accept the value, but return fmi2Warning with this message.
+    /// Accept the value, but return a warning with this message.
     Warn(String),
-    /// Refuse the value: fmi2Discard with this message.
+    /// Refuse the value: discard with this message.
     Refuse(String),
+}
+
+/// The Real inputs over a Co-Simulation step: their value references, the array the
+/// evaluation reads them from, and their slopes when they are interpolated (input
+/// derivatives, order 1: u(t) = u(t_k) + slope (t - t_k), t_k the time they were set).
+pub struct Inputs<'a> {
+    pub vrs: &'a [u32],
+    pub u: &'a mut [f64],
+    /// (slopes, t_k of each input), or None when the inputs are held.
+    pub ramps: Option<(&'a [f64], &'a [f64])>,
+}
+
+/// Integrate a built model from `t0` to `t1` with its Real inputs held at their values in
+/// `v`, outside an instance (tests and tools; allocates its work arrays).
+pub fn integrate_held(
+    m: &dyn DynModel,
+    info: &ModelInfo,
+    solver: &mut ode::Dopri5,
+    (t0, t1): (f64, f64),
+    x: &mut [f64],
+    v: &Values,
+) -> Result<(), ode::Failure> {
+    let (inputs, outputs) = (info.real_inputs(), info.real_outputs());
+    let io = IoMap::new(&inputs, &outputs, v.real.len());
+    let mut u = vec![0.0; inputs.len()];
+    let held = Inputs {
+        vrs: &inputs,
+        u: &mut u,
+        ramps: None,
+    };
+    m.integrate(solver, t0, t1, x, v, &io, held, None)
 }
 
 /// A built model, type-erased.
 pub trait DynModel: Send {
     fn initial_state(&self, t: f64, v: &Values, x: &mut [f64]);
-    fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]);
-    fn outputs(&self, t: f64, x: &[f64], v: &mut Values);
+    fn eval_f64(&self, p: &mut Point<'_, f64>);
+    fn eval_dual(&self, p: &mut Point<'_, Dual64>);
     fn active_states(&self, active: &mut [bool]);
     fn exact_states(&self, exact: &mut [bool]);
     fn exact_flow(&self, t: f64, x: &mut [f64]);
     fn nominals(&self, nominal: &mut [f64]);
-    fn eval_dual(
-        &self,
-        t: Dual64,
-        x: &[Dual64],
-        u: &[Dual64],
-        v: &Values,
-        dx: &mut [Dual64],
-        y: &mut [Dual64],
-    );
-    /// Integrate from t0 to t1 with the inputs in `v` held (or interpolated, with
-    /// `interp`). Here, not in the caller, so that the right-hand side is called
-    /// statically (and inlined) by the integrator: one dynamic call per step instead of
-    /// one per evaluation. With `exact`, the states of [`Model::exact_states`] are set from
-    /// their flow in every stage (through `exact`, a work array of the state's length) and
-    /// at the end.
+    /// Integrate from t0 to t1 with the inputs of `inputs` (held, or interpolated). Here,
+    /// not in the caller, so that the right-hand side is called statically (and inlined)
+    /// by the integrator: one dynamic call per step instead of one per evaluation. With
+    /// `exact`, the states of [`Model::exact_states`] are set from their flow in every
+    /// stage (through `exact`, a work array of the state's length) and at the end.
     #[allow(clippy::too_many_arguments)]
     fn integrate(
         &self,
@@ -198,8 +336,9 @@ pub trait DynModel: Send {
         t1: f64,
         x: &mut [f64],
         v: &Values,
+        io: &IoMap,
+        inputs: Inputs<'_>,
         exact: Option<&mut [f64]>,
-        interp: Option<Interpolation<'_>>,
     ) -> Result<(), ode::Failure>;
 }
 
@@ -207,11 +346,11 @@ impl<M: Model> DynModel for M {
     fn initial_state(&self, t: f64, v: &Values, x: &mut [f64]) {
         Model::initial_state(self, t, v, x)
     }
-    fn derivatives(&self, t: f64, x: &[f64], v: &Values, dx: &mut [f64]) {
-        Model::derivatives(self, t, x, v, dx)
+    fn eval_f64(&self, p: &mut Point<'_, f64>) {
+        Model::eval(self, p)
     }
-    fn outputs(&self, t: f64, x: &[f64], v: &mut Values) {
-        Model::outputs(self, t, x, v)
+    fn eval_dual(&self, p: &mut Point<'_, Dual64>) {
+        Model::eval(self, p)
     }
     fn active_states(&self, active: &mut [bool]) {
         Model::active_states(self, active)
@@ -225,17 +364,6 @@ impl<M: Model> DynModel for M {
     fn nominals(&self, nominal: &mut [f64]) {
         Model::nominals(self, nominal)
     }
-    fn eval_dual(
-        &self,
-        t: Dual64,
-        x: &[Dual64],
-        u: &[Dual64],
-        v: &Values,
-        dx: &mut [Dual64],
-        y: &mut [Dual64],
-    ) {
-        Model::eval_dual(self, t, x, u, v, dx, y)
-    }
     fn integrate(
         &self,
         solver: &mut ode::Dopri5,
@@ -243,41 +371,44 @@ impl<M: Model> DynModel for M {
         t1: f64,
         x: &mut [f64],
         v: &Values,
+        io: &IoMap,
+        inputs: Inputs<'_>,
         mut exact: Option<&mut [f64]>,
-        mut interp: Option<Interpolation<'_>>,
     ) -> Result<(), ode::Failure> {
-        if exact.is_none() && interp.is_none() {
+        let Inputs { vrs, u, ramps } = inputs;
+        for (ui, vr) in u.iter_mut().zip(vrs) {
+            *ui = v.r(*vr);
+        }
+        let mut no_outputs: [f64; 0] = [];
+        if exact.is_none() && ramps.is_none() {
             // The common case, kept monomorphic and branch-free.
+            let u: &[f64] = u;
             let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-                Model::derivatives(self, t, x, v, dx);
+                let mut p = Point::new(t, x, dx, u, &mut no_outputs, v, io, Need::Derivatives);
+                Model::eval(self, &mut p);
                 true
             };
             return solver.integrate(rhs, t0, t1, x);
         }
-        if let Some(ip) = interp.as_mut() {
-            ip.scratch.clone_from(v);
-        }
         let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-            let vt: &Values = match interp.as_mut() {
-                Some(ip) => {
-                    for (vr, slope) in ip.vrs.iter().zip(ip.slopes) {
-                        ip.scratch.set_r(*vr, v.r(*vr) + slope * (t - t0));
-                    }
-                    ip.scratch
+            if let Some((slopes, since)) = ramps {
+                for (((ui, vr), s), tk) in u.iter_mut().zip(vrs).zip(slopes).zip(since) {
+                    *ui = v.r(*vr) + s * (t - tk);
                 }
-                None => v,
-            };
-            match exact.as_deref_mut() {
+            }
+            let x: &[f64] = match exact.as_deref_mut() {
                 Some(scratch) => {
                     // The solver holds the exact states frozen at their value at t0.
                     for (s, xi) in scratch.iter_mut().zip(x) {
                         *s = *xi;
                     }
                     Model::exact_flow(self, t, scratch);
-                    Model::derivatives(self, t, scratch, vt, dx);
+                    scratch
                 }
-                None => Model::derivatives(self, t, x, vt, dx),
-            }
+                None => x,
+            };
+            let mut p = Point::new(t, x, dx, u, &mut no_outputs, v, io, Need::Derivatives);
+            Model::eval(self, &mut p);
             true
         };
         let r = solver.integrate(rhs, t0, t1, x);
@@ -290,14 +421,6 @@ impl<M: Model> DynModel for M {
         }
         r
     }
-}
-
-/// Inputs interpolated over a Co-Simulation step (fmi2SetRealInputDerivatives, order 1):
-/// u(t) = u(t0) + slope (t - t0) for the Reals `vrs`, evaluated into `scratch`.
-pub struct Interpolation<'a> {
-    pub vrs: &'a [u32],
-    pub slopes: &'a [f64],
-    pub scratch: &'a mut Values,
 }
 
 /// A model type, type-erased: what an FMI shell's exported functions are bound to.

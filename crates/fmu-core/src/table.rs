@@ -31,6 +31,33 @@ pub mod units {
     pub const N_PER_M: Unit = Unit::new("N/m").kg(1).s(-2);
 }
 
+/// A block of `N` continuous states: their value references and where they sit in the
+/// state vector.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StateBlock<const N: usize> {
+    pub vrs: [u32; N],
+    /// The index of the first state of the block in the state vector.
+    pub start: usize,
+}
+
+impl<const N: usize> StateBlock<N> {
+    /// The block's indices in the state vector.
+    pub fn range(&self) -> core::ops::Range<usize> {
+        self.start..self.start + N
+    }
+    /// `Err` unless the block sits at `range`, the offsets the model's equations use.
+    pub fn check(&self, what: &str, range: core::ops::Range<usize>) -> Result<(), String> {
+        if self.range() == range {
+            Ok(())
+        } else {
+            Err(format!(
+                "internal error: the states {what} are declared at {:?}, but the equations use {range:?}",
+                self.range()
+            ))
+        }
+    }
+}
+
 /// The value reference of a variable not yet in a [`Table`].
 pub(crate) const UNASSIGNED: u32 = u32::MAX;
 
@@ -91,6 +118,18 @@ impl Table {
             state,
             &format!("derivative of {name}"),
         ))
+    }
+    /// Declare the Reals `states` as continuous states, in this order, with their
+    /// derivatives: the block of the state vector they occupy, which the model checks
+    /// against the offsets its equations use.
+    pub fn states<const N: usize>(&mut self, states: [u32; N]) -> StateBlock<N> {
+        let start = (self.variables.iter())
+            .filter(|v| v.derivative_of().is_some())
+            .count();
+        for s in states {
+            self.derivative(s);
+        }
+        StateBlock { vrs: states, start }
     }
     /// Declare that the output `output` (a Real) depends directly on the inputs `inputs`,
     /// for an output declared before them.

@@ -2,7 +2,10 @@
 //! layer. Inputs are the measured plant state and the reference; the output u has direct
 //! feedthrough from them and is computed from the current inputs when read.
 
-use fmi2_export::{About, Check, DefaultExperiment, Dual64, Model, Table, Values, Variable, units};
+use fmu_core::{
+    About, Check, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable,
+    units,
+};
 use tora_fmu::controller::{self, Controller, ControllerParams, b_bound};
 use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
 
@@ -33,8 +36,30 @@ pub struct Refs {
     pub w_hat: [u32; 2 * MAX_FREQ],
     pub x4_hat: u32,
     pub xi: [u32; 1 + 2 * MAX_FREQ],
+    /// The state blocks, checked against the controller's offsets (controller::W_HAT, ...).
+    pub blocks: Blocks,
     /// Integer.
     pub n_freq: u32,
+}
+
+/// Where the controller's states sit in the state vector.
+#[derive(Debug, Clone, Copy)]
+pub struct Blocks {
+    pub w_hat: StateBlock<{ 2 * MAX_FREQ }>,
+    pub x4_hat: StateBlock<1>,
+    pub xi: StateBlock<{ 1 + 2 * MAX_FREQ }>,
+    pub x_s: StateBlock<4>,
+}
+
+impl Blocks {
+    /// Err unless each block sits where the controller's equations read it.
+    fn check(&self) -> Result<(), String> {
+        use controller::{N_STATES, W_HAT, X4_HAT, XI, XS_HAT};
+        self.w_hat.check("w_hat", W_HAT..X4_HAT)?;
+        self.x4_hat.check("x4_hat", X4_HAT..XI)?;
+        self.xi.check("xi", XI..XS_HAT)?;
+        self.x_s.check("x_s", XS_HAT..N_STATES)
+    }
 }
 
 pub struct CtrlFmu {
@@ -162,18 +187,13 @@ impl Model for CtrlFmu {
                 &format!("internal model state {}", i + 1),
             )
         });
-        // The derivatives in the controller's state order (controller::XI, XS_HAT).
-        let states: Vec<u32> = w_hat
-            .iter()
-            .chain([x4_hat].iter())
-            .chain(xi.iter())
-            .chain(x_s.iter())
-            .copied()
-            .collect();
-        debug_assert_eq!(states.len(), controller::N_STATES);
-        for s in states {
-            t.derivative(s);
-        }
+        // The derivatives in the controller's state order, checked when it is built.
+        let blocks = Blocks {
+            w_hat: t.states(w_hat),
+            x4_hat: t.states([x4_hat]),
+            xi: t.states(xi),
+            x_s: t.states(x_s),
+        };
         let n_freq = t.add(Variable::int_parameter(
             "n_freq",
             d.n_freq as i32,
@@ -201,6 +221,7 @@ impl Model for CtrlFmu {
             w_hat,
             x4_hat,
             xi,
+            blocks,
             n_freq,
         }
     }
@@ -224,6 +245,7 @@ impl Model for CtrlFmu {
             n_freq,
             omega,
         };
+        r.blocks.check()?;
         let (ctrl, w) = Controller::new(p, v.r(r.r)).map_err(|e| e.to_string())?;
         warnings.extend(w);
         Ok(CtrlFmu { ctrl, r: *r })
@@ -247,44 +269,25 @@ impl Model for CtrlFmu {
         self.ctrl.initial_state(z);
     }
 
-    fn derivatives(&self, _t: f64, z: &[f64], v: &Values, dz: &mut [f64]) {
-        let x = self.r.x.map(|vr| v.r(vr));
-        self.ctrl.derivatives(z, &x, v.r(self.r.r), dz);
-    }
-
     fn active_states(&self, active: &mut [bool]) {
         self.ctrl.active_states(active);
     }
 
-    /// The same equations in dual numbers (exact derivatives): inputs (x1..x4, r), outputs
-    /// (u, F_d_hat, e_p, y_p, x_s[1..4], v_p, v_s), the table's order (checked by a test).
-    fn eval_dual(
-        &self,
-        _t: Dual64,
-        z: &[Dual64],
-        u: &[Dual64],
-        _v: &Values,
-        dz: &mut [Dual64],
-        y: &mut [Dual64],
-    ) {
-        let x = [u[0], u[1], u[2], u[3]];
-        let s = self.ctrl.derivatives_of(z, &x, u[4], dz);
-        let head = [s.u, s.f_d_hat, s.e_p, s.x_p[2]];
-        y[..4].copy_from_slice(&head);
-        y[4..8].copy_from_slice(&s.x_s);
-        y[8] = s.v_p;
-        y[9] = s.v_s;
-    }
-
-    fn outputs(&self, _t: f64, z: &[f64], v: &mut Values) {
-        let x = self.r.x.map(|vr| v.r(vr));
-        let s = self.ctrl.signals(z, &x, v.r(self.r.r));
-        v.set_r(self.r.u, s.u);
-        v.set_r(self.r.f_d_hat, s.f_d_hat);
-        v.set_r(self.r.e_p, s.e_p);
-        v.set_r(self.r.y_p, s.x_p[2]);
-        v.set_r(self.r.v_p, s.v_p);
-        v.set_r(self.r.v_s, s.v_s);
+    /// Theorem 5: the observers' and the internal model's derivatives with the plant state
+    /// x and the reference r as inputs; u (eq. RTACmodelcontroller) and the signals.
+    fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
+        let x = self.r.x.map(|vr| p.input(vr));
+        let r = p.input(self.r.r);
+        let (z, dz) = p.x_dx();
+        let s = self.ctrl.derivatives_of(z, &x, r, dz);
+        if p.wants_outputs() {
+            p.output(self.r.u, s.u);
+            p.output(self.r.f_d_hat, s.f_d_hat);
+            p.output(self.r.e_p, s.e_p);
+            p.output(self.r.y_p, s.x_p[2]);
+            p.output(self.r.v_p, s.v_p);
+            p.output(self.r.v_s, s.v_s);
+        }
     }
 }
 

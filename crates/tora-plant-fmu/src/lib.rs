@@ -1,7 +1,9 @@
 //! The TORA plant (eqs. RTACmodel1-4 with the exosystem of Assumption 2) bound to the
 //! FMI 2.0 layer. Third-party masters connect by name: the names below are the interface.
 
-use fmi2_export::{About, DefaultExperiment, Dual64, Model, Table, Values, Variable, units};
+use fmu_core::{
+    About, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable, units,
+};
 use tora_fmu::plant::{Exosystem, Plant, PlantParams};
 use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
 
@@ -10,6 +12,9 @@ use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
 pub struct Refs {
     /// The states x1..x4, also outputs.
     pub x: [u32; 4],
+    /// x1..x4 and w in the state vector, checked against the plant's offsets.
+    pub x_block: StateBlock<4>,
+    pub w_block: StateBlock<{ Exosystem::N_STATES }>,
     pub y: u32,
     pub f_d: u32,
     pub u: u32,
@@ -61,9 +66,7 @@ impl Model for PlantFmu {
         ];
         let x: [u32; 4] =
             t.array(|i| Variable::output(format!("x{}", i + 1), xd[i]).unit_if(X_UNITS[i]));
-        for s in x {
-            t.derivative(s);
-        }
+        let x_block = t.states(x);
         let y = t.add(Variable::output("y", "measured output y = x3").unit(units::RAD));
         // Declared before F_ext, on which it depends: the reference is known once F_ext
         // is in the table, so the dependency is filled in below.
@@ -138,9 +141,7 @@ impl Model for PlantFmu {
                 s
             }
         });
-        for s in w {
-            t.derivative(s);
-        }
+        let w_block = t.states(w);
         let n_freq = t.add(Variable::int_parameter(
             "n_freq",
             1,
@@ -150,6 +151,8 @@ impl Model for PlantFmu {
         ));
         Refs {
             x,
+            x_block,
+            w_block,
             y,
             f_d,
             u,
@@ -185,6 +188,8 @@ impl Model for PlantFmu {
             exo,
         })
         .map_err(|e| e.to_string())?;
+        r.x_block.check("x1..x4", 0..4)?;
+        r.w_block.check("w", plant.exosystem_states())?;
         Ok(PlantFmu { plant, r: *r })
     }
 
@@ -216,37 +221,20 @@ impl Model for PlantFmu {
             .nominals(&mut nominal[self.plant.exosystem_states()]);
     }
 
-    fn derivatives(&self, _t: f64, x: &[f64], v: &Values, dx: &mut [f64]) {
-        self.plant
-            .derivatives(x, v.r(self.r.u), v.r(self.r.f_ext), dx);
-    }
-
     fn active_states(&self, active: &mut [bool]) {
         self.plant.active_states(active);
     }
 
-    fn outputs(&self, _t: f64, x: &[f64], v: &mut Values) {
-        v.set_r(self.r.y, x[2]);
-        let f = self.plant.disturbance(x, v.r(self.r.f_ext));
-        v.set_r(self.r.f_d, f);
-    }
-
-    /// The same equations in dual numbers (exact derivatives): inputs (u, F_ext), outputs
-    /// (x1, x2, x3, x4, y, F_d), the table's order (checked by a test).
-    fn eval_dual(
-        &self,
-        _t: Dual64,
-        x: &[Dual64],
-        u: &[Dual64],
-        _v: &Values,
-        dx: &mut [Dual64],
-        y: &mut [Dual64],
-    ) {
-        let (torque, f_ext) = (u[0], u[1]);
+    /// Eqs. RTACmodel1-4 and the exosystem; y = x3 and F_d = C_d^T w + F_ext.
+    fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
+        let (torque, f_ext) = (p.input(self.r.u), p.input(self.r.f_ext));
+        let (x, dx) = p.x_dx();
         self.plant.derivatives(x, torque, f_ext, dx);
-        y[..4].copy_from_slice(&x[..4]);
-        y[4] = x[2];
-        y[5] = self.plant.disturbance(x, f_ext);
+        if p.wants_outputs() {
+            let (x3, f_d) = (p.x()[2], self.plant.disturbance(p.x(), f_ext));
+            p.output(self.r.y, x3);
+            p.output(self.r.f_d, f_d);
+        }
     }
 }
 

@@ -110,16 +110,8 @@ fn a_large_bias_takes_few_internal_steps() {
     Model::active_states(&model, &mut active);
     let mut solver = ode::Dopri5::new(n, 1e-8, 1e-8);
     solver.set_active(&active);
-    let r = fmi2_export::DynModel::integrate(
-        &model,
-        &mut solver,
-        0.0,
-        10.0,
-        &mut x,
-        &values,
-        None,
-        None,
-    );
+    let r =
+        fmu_core::model::integrate_held(&model, &info, &mut solver, (0.0, 10.0), &mut x, &values);
     assert!(r.is_ok(), "{r:?}");
     assert!(solver.stats.accepted < 2_000, "{:?}", solver.stats);
     // And through the C ABI: one doStep over 10 s succeeds.

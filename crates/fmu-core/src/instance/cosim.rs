@@ -1,5 +1,5 @@
 //! Co-Simulation: stepping with the embedded integrator.
-use super::{Instance, Status};
+use super::{Instance, Restorable, Status};
 
 impl Instance {
     // ---- Co-Simulation --------------------------------------------------------------
@@ -44,30 +44,35 @@ impl Instance {
         let Some(model) = self.built.model.as_deref() else {
             return self.report(Status::Error, "no model");
         };
-        let values = &self.live.values;
         if self.solver.rtol != self.live.tolerance {
             self.solver.rtol = self.live.tolerance;
             self.solver.atol = self.live.tolerance;
         }
-        // Inputs with derivatives (fmi2SetRealInputDerivatives) are interpolated.
-        let interp =
-            self.live
-                .input_slopes
-                .iter()
-                .any(|s| *s != 0.0)
-                .then(|| crate::model::Interpolation {
-                    vrs: &self.layout.real_inputs,
-                    slopes: &self.live.input_slopes,
-                    scratch: &mut self.cache.interp_scratch,
-                });
+        // Inputs with derivatives follow their ramp from the time they were set.
+        let Restorable {
+            t,
+            values,
+            x,
+            input_slopes,
+            input_since,
+            ..
+        } = &mut self.live;
+        let ramps = (input_slopes.iter().any(|s| *s != 0.0))
+            .then_some((input_slopes.as_slice(), input_since.as_slice()));
+        let inputs = crate::model::Inputs {
+            vrs: &self.layout.real_inputs,
+            u: &mut self.cache.u,
+            ramps,
+        };
         let result = model.integrate(
             &mut self.solver,
-            self.live.t,
+            *t,
             t_end,
-            &mut self.live.x,
+            x,
             values,
+            &self.layout.io,
+            inputs,
             self.built.exact_scratch.as_deref_mut(),
-            interp,
         );
         self.cache.invalidate();
         match result {

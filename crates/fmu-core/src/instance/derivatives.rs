@@ -1,10 +1,12 @@
 //! Exact derivatives (FMI 2.0 sections 2.1.9, 4.2.1): directional derivatives of outputs
 //! and state derivatives, output derivatives for a Co-Simulation master, and the input
 //! derivatives the layer interpolates with over a step. All come from one dual-number
-//! evaluation of the model's own equations (`Model::eval_dual`, forward-mode automatic
+//! evaluation of the model's own equations (`Model::eval` in dual numbers, forward-mode automatic
 //! differentiation), never from finite differences.
 
+use super::parts::set;
 use super::{Instance, Slot, Status};
+use crate::model::{Need, Point};
 use num_dual::Dual64;
 
 /// Preallocated dual-number work arrays: states, Real inputs, state derivatives, Real
@@ -45,15 +47,36 @@ impl Instance {
         for (d, v) in self.cache.dual.x.iter_mut().zip(&self.live.x) {
             *d = Dual64::new(*v, 0.0);
         }
-        for (d, vr) in self.cache.dual.u.iter_mut().zip(&self.layout.real_inputs) {
-            *d = Dual64::new(self.live.values.r(*vr), 0.0);
+        for j in 0..self.cache.dual.u.len() {
+            let u = self.input_now(j);
+            if let Some(d) = self.cache.dual.u.get_mut(j) {
+                *d = Dual64::new(u, 0.0);
+            }
         }
     }
 
+    /// One dual evaluation of the model (dx/dt and every output) at the loaded point.
     fn eval_dual(&mut self, t: Dual64) {
-        if let Some(m) = self.built.model.as_deref() {
-            let w = &mut self.cache.dual;
-            m.eval_dual(t, &w.x, &w.u, &self.live.values, &mut w.dx, &mut w.y);
+        let Some(m) = self.built.model.as_deref() else {
+            return;
+        };
+        let w = &mut self.cache.dual;
+        let mut p = Point::new(
+            t,
+            &w.x,
+            &mut w.dx,
+            &w.u,
+            &mut w.y,
+            &self.live.values,
+            &self.layout.io,
+            Need::All,
+        );
+        m.eval_dual(&mut p);
+        // The outputs that are states are the states.
+        for (j, k) in &self.layout.state_outputs {
+            if let (Some(y), Some(x)) = (w.y.get_mut(*j), w.x.get(*k)) {
+                *y = *x;
+            }
         }
     }
 
@@ -144,12 +167,15 @@ impl Instance {
             }
         }
         for (vr, v) in vrs.iter().zip(values) {
-            if let Some(j) = self.input_index(*vr)
-                && let Some(s) = self.live.input_slopes.get_mut(j)
-            {
-                *s = *v;
+            if let Some(j) = self.input_index(*vr) {
+                // The ramp starts now, from the input's value now (continuous).
+                let now = self.input_now(j);
+                self.live.values.set_r(*vr, now);
+                set(&mut self.live.input_since, j, self.live.t);
+                set(&mut self.live.input_slopes, j, *v);
             }
         }
+        self.cache.invalidate();
         Status::Ok
     }
 

@@ -150,6 +150,7 @@ impl Instance {
         let (theirs, ours) = (&s.saved.live, &self.live);
         if dims(&theirs.values, &theirs.x, &theirs.input_slopes)
             != dims(&ours.values, &ours.x, &ours.input_slopes)
+            || theirs.input_since.len() != ours.input_since.len()
         {
             return Some("the FMU state has other dimensions than this FMU".into());
         }
@@ -341,6 +342,7 @@ mod tests {
                 },
                 x: vec![0.1, 0.2],
                 input_slopes: vec![0.0, 4.0],
+                input_since: vec![0.5, 1.0],
             },
             solver: ode::Memory {
                 h_next: 0.01,
@@ -373,7 +375,7 @@ mod tests {
         let base = sample();
         assert_eq!(round_trip(&base).as_ref(), Some(&base));
         let n_live = Restorable::FIELDS.len();
-        assert_eq!(n_live, 9, "a new field: this test covers it by itself");
+        assert_eq!(n_live, 10, "a new field: this test covers it by itself");
         let mut covered = 0;
         for i in 0..Saved::FIELDS.len() + n_live {
             let mut s = base.clone();

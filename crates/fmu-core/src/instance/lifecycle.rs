@@ -122,13 +122,7 @@ impl Instance {
         if active.iter().all(|a| *a) && self.built.exact_scratch.is_none() {
             return Ok(());
         }
-        m.derivatives(
-            self.live.t,
-            &self.live.x,
-            &self.live.values,
-            &mut self.cache.dx,
-        );
-        self.cache.derivs_valid = false;
+        self.eval_here(crate::model::Need::Derivatives);
         if let Some(k) = active
             .iter()
             .zip(&self.cache.dx)

@@ -4,7 +4,7 @@
 
 use super::derivatives::DualWork;
 use super::persist::restorable;
-use crate::model::{DynModel, Values};
+use crate::model::{DynModel, IoMap, Values};
 use crate::state::State;
 use crate::variables::{Causality, ModelInfo, VarKind};
 
@@ -32,8 +32,10 @@ pub(super) struct Layout {
     pub real_inputs: Vec<u32>,
     pub real_outputs: Vec<u32>,
     /// Per Real value reference: its position in real_inputs / real_outputs.
-    pub input_of: Vec<Option<usize>>,
-    pub output_of: Vec<Option<usize>>,
+    pub io: IoMap,
+    /// The outputs that are continuous states: (output position, state index). The layer
+    /// fills them; the model writes only what it computes.
+    pub state_outputs: Vec<(usize, usize)>,
     /// The nominals of the table, before the model refines them.
     pub table_nominals: Vec<f64>,
 }
@@ -70,6 +72,12 @@ impl Layout {
             }
         }
         let (real_inputs, real_outputs) = (info.real_inputs(), info.real_outputs());
+        let state_outputs = (real_outputs.iter().enumerate())
+            .filter_map(|(j, vr)| match slots.get(*vr as usize) {
+                Some(Slot::State(k)) => Some((j, *k)),
+                _ => None,
+            })
+            .collect();
         Layout {
             start: Values::start(info),
             slots,
@@ -77,8 +85,8 @@ impl Layout {
                 .filter(|(_, v)| v.causality == Causality::Parameter)
                 .map(|(i, _)| i)
                 .collect(),
-            input_of: position_of(&real_inputs, n_real),
-            output_of: position_of(&real_outputs, n_real),
+            io: IoMap::new(&real_inputs, &real_outputs, n_real),
+            state_outputs,
             real_inputs,
             real_outputs,
             real_var,
@@ -109,8 +117,12 @@ restorable! {
         pub values: Values,
         /// The continuous states.
         pub x: Vec<f64>,
-        /// d/dt of each Real input over the next steps (fmi2SetRealInputDerivatives).
+        /// d/dt of each Real input (input derivatives, order 1): the input is
+        /// u(t) = value + slope (t - since) until it is set again, never re-based at a
+        /// communication point.
         pub input_slopes: Vec<f64>,
+        /// The time each Real input's value and slope were set.
+        pub input_since: Vec<f64>,
     }
 }
 
@@ -128,6 +140,7 @@ impl Restorable {
             values: layout.start.clone(),
             x: vec![0.0; layout.n_states()],
             input_slopes: vec![0.0; layout.real_inputs.len()],
+            input_since: vec![start; layout.real_inputs.len()],
         }
     }
 }
@@ -180,8 +193,9 @@ pub(super) struct Cache {
     /// The outputs in `values` and `dx` are those of the current point.
     pub outputs_valid: bool,
     pub derivs_valid: bool,
-    /// The values with interpolated inputs, during a step.
-    pub interp_scratch: Values,
+    /// The Real inputs and outputs of an f64 evaluation, in table order.
+    pub u: Vec<f64>,
+    pub y: Vec<f64>,
     /// Work arrays of the dual-number evaluations (derivatives.rs).
     pub dual: DualWork,
 }
@@ -193,7 +207,8 @@ impl Cache {
             dx: vec![0.0; n],
             outputs_valid: false,
             derivs_valid: false,
-            interp_scratch: layout.start.clone(),
+            u: vec![0.0; layout.real_inputs.len()],
+            y: vec![0.0; layout.real_outputs.len()],
             dual: DualWork::new(n, layout.real_inputs.len(), layout.real_outputs.len()),
         }
     }
@@ -203,15 +218,6 @@ impl Cache {
         self.outputs_valid = false;
         self.derivs_valid = false;
     }
-}
-
-/// For each value reference below `n`: its position in `vrs`.
-fn position_of(vrs: &[u32], n: usize) -> Vec<Option<usize>> {
-    let mut m = vec![None; n];
-    for (j, vr) in vrs.iter().enumerate() {
-        set(&mut m, *vr as usize, Some(j));
-    }
-    m
 }
 
 fn grow<T: Clone>(v: &mut Vec<T>, at: usize, fill: T) {

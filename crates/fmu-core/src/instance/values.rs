@@ -2,7 +2,7 @@
 //! outputs, the per-variable set rules and the range checks of the variable table.
 use super::parts::set;
 use super::{Instance, Slot, Status};
-use crate::model::{Check, Values};
+use crate::model::{Check, Need, Point, Values};
 use crate::state::State;
 use crate::variables::{Causality, Initial, Variability, Variable};
 
@@ -12,10 +12,7 @@ impl Instance {
     pub(super) fn refresh_outputs(&mut self) -> Result<(), Status> {
         self.ensure_model()?;
         if !self.cache.outputs_valid {
-            if let Some(m) = self.built.model.as_deref() {
-                m.outputs(self.live.t, &self.live.x, &mut self.live.values);
-            }
-            self.cache.outputs_valid = true;
+            self.eval_here(Need::All);
         }
         Ok(())
     }
@@ -23,17 +20,54 @@ impl Instance {
     pub(super) fn refresh_derivatives(&mut self) -> Result<(), Status> {
         self.ensure_model()?;
         if !self.cache.derivs_valid {
-            if let Some(m) = self.built.model.as_deref() {
-                m.derivatives(
-                    self.live.t,
-                    &self.live.x,
-                    &self.live.values,
-                    &mut self.cache.dx,
-                );
-            }
-            self.cache.derivs_valid = true;
+            self.eval_here(Need::Derivatives);
         }
         Ok(())
+    }
+
+    /// The Real input at position `j` now: its value, continued along its ramp when it
+    /// has an input derivative.
+    pub(super) fn input_now(&self, j: usize) -> f64 {
+        let vr = self.layout.real_inputs.get(j).copied().unwrap_or(u32::MAX);
+        let base = self.live.values.r(vr);
+        match (self.live.input_slopes.get(j), self.live.input_since.get(j)) {
+            (Some(s), Some(since)) if *s != 0.0 => base + s * (self.live.t - since),
+            _ => base,
+        }
+    }
+
+    /// Evaluate the built model at the current point in f64: dx/dt into the cache, and
+    /// with [`Need::All`] the outputs into the values too.
+    pub(super) fn eval_here(&mut self, need: Need) {
+        for j in 0..self.cache.u.len() {
+            let u = self.input_now(j);
+            if let Some(slot) = self.cache.u.get_mut(j) {
+                *slot = u;
+            }
+        }
+        let Some(m) = self.built.model.as_deref() else {
+            return;
+        };
+        let mut p = Point::new(
+            self.live.t,
+            &self.live.x,
+            &mut self.cache.dx,
+            &self.cache.u,
+            &mut self.cache.y,
+            &self.live.values,
+            &self.layout.io,
+            need,
+        );
+        m.eval_f64(&mut p);
+        self.cache.derivs_valid = true;
+        if need == Need::All {
+            for (vr, y) in self.layout.real_outputs.iter().zip(&self.cache.y) {
+                if matches!(self.layout.slots.get(*vr as usize), Some(Slot::Stored)) {
+                    self.live.values.set_r(*vr, *y);
+                }
+            }
+            self.cache.outputs_valid = true;
+        }
     }
 
     pub(super) fn unknown_vr(&mut self, ty: &str, vr: u32) -> Status {
@@ -69,7 +103,10 @@ impl Instance {
             *o = match self.layout.slots.get(*vr as usize) {
                 Some(Slot::State(k)) => self.live.x.get(*k).copied().unwrap_or(f64::NAN),
                 Some(Slot::Derivative(k)) => self.cache.dx.get(*k).copied().unwrap_or(f64::NAN),
-                _ => self.live.values.r(*vr),
+                _ => match self.input_index(*vr) {
+                    Some(j) => self.input_now(j),
+                    None => self.live.values.r(*vr),
+                },
             };
         }
         Status::Ok
@@ -226,10 +263,11 @@ impl Instance {
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
         let status = self.set_values::<f64, f64>(vrs, vals);
         if status.is_ok() {
-            // A new value without a new derivative is held over the next step.
+            // A new value without a new derivative is held from now on.
             for vr in vrs {
                 if let Some(j) = self.input_index(*vr) {
                     set(&mut self.live.input_slopes, j, 0.0);
+                    set(&mut self.live.input_since, j, self.live.t);
                 }
             }
         }
