@@ -6,10 +6,11 @@
 //! - fmi2SetReal of the controller's inputs plus fmi2GetReal of u: ns per step.
 #![allow(clippy::unwrap_used)]
 
+use core::ops::ControlFlow;
 use criterion::{BatchSize, Criterion};
 use fmi2_host::{Causality, Fmu, OK};
 use std::path::Path;
-use tora_cosim::Loop;
+use tora_cosim::{Fmus, Loop, Options, Role};
 use tora_fmu::closed_loop::ClosedLoop;
 use tora_fmu::controller::{Controller, ControllerParams};
 use tora_fmu::plant::{Plant, PlantParams};
@@ -18,7 +19,10 @@ const H: f64 = 0.01;
 const HORIZON: f64 = 10.0;
 
 fn main() {
-    let dist = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../dist");
+    // TORA_DIST: another build's FMUs (scripts/bench.sh compares a baseline this way).
+    let dist = std::env::var_os("TORA_DIST")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../dist"));
     let tmp = std::env::temp_dir().join(format!("tora-bench-{}", std::process::id()));
     let (Ok(plant), Ok(ctrl)) = (
         Fmu::unpack(&dist.join("tora_plant.fmu"), &tmp.join("p")),
@@ -28,6 +32,11 @@ fn main() {
         std::process::exit(1);
     };
     let mut c = Criterion::default().configure_from_args();
+    let system = tora_cosim::system();
+    let fmus = Fmus {
+        plant: &plant,
+        ctrl: &ctrl,
+    };
     let n = (HORIZON / H).round() as u64;
     {
         let mut g = c.benchmark_group("closed_loop_10s");
@@ -36,17 +45,15 @@ fn main() {
             g.bench_function(name, |b| {
                 b.iter_batched(
                     || {
-                        let mut lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
-                        lp.derivatives = derivatives;
-                        lp
+                        let opts = Options {
+                            derivatives,
+                            ..Options::default()
+                        };
+                        Loop::new(&system, fmus, &[], opts).unwrap()
                     },
                     |mut lp| {
-                        for k in 0..n {
-                            lp.t = k as f64 * H;
-                            lp.exchange().unwrap();
-                            lp.step(H).unwrap();
-                        }
-                        lp.x[2]
+                        lp.run(H, n, |_, _| ControlFlow::Continue(())).unwrap();
+                        lp.sent(Role::Plant)[2]
                     },
                     BatchSize::LargeInput,
                 )
@@ -72,7 +79,7 @@ fn main() {
     }
     {
         let mut g = c.benchmark_group("set_get_per_step");
-        let lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
+        let lp = Loop::new(&system, fmus, &[], Options::default()).unwrap();
         let (vin, vu) = ([0u32, 1, 2, 3, 4], [fmi2_host_vr(&ctrl, "u")]);
         let mut u = [0.0];
         let mut k = 0.0f64;
@@ -91,12 +98,8 @@ fn main() {
         // FMU state of each FMU mid-run: fmi2GetFMUstate into an existing object, and
         // fmi2SetFMUstate (a rollback with unchanged parameters: no model rebuild).
         let mut g = c.benchmark_group("fmu_state");
-        let mut lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
-        for k in 0..1000 {
-            lp.t = k as f64 * H;
-            lp.exchange().unwrap();
-            lp.step(H).unwrap();
-        }
+        let mut lp = Loop::new(&system, fmus, &[], Options::default()).unwrap();
+        lp.run(H, 1000, |_, _| ControlFlow::Continue(())).unwrap();
         for (name, i) in [("plant", &lp.plant), ("ctrl", &lp.ctrl)] {
             let mut st: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
             assert_eq!(i.get_state(&mut st), OK);
@@ -119,7 +122,7 @@ fn main() {
         // One fmi2GetDirectionalDerivative of every output with respect to every input
         // (one dual-number evaluation of the model), mid-run.
         let mut g = c.benchmark_group("directional_derivative");
-        let lp = Loop::new(&plant, &ctrl, &[], None, None, false).unwrap();
+        let lp = Loop::new(&system, fmus, &[], Options::default()).unwrap();
         for (name, fmu, i) in [("plant", &plant, &lp.plant), ("ctrl", &ctrl, &lp.ctrl)] {
             let ins: Vec<u32> = fmu.desc.reals(Causality::Input);
             let outs: Vec<u32> = fmu.desc.reals(Causality::Output);

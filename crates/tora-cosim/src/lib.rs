@@ -4,6 +4,7 @@
 pub mod linearize;
 pub mod point;
 
+use core::ops::ControlFlow;
 use fmi2_host::system::{Case, Component, Connection, Setting, System};
 use fmi2_host::{Fmu, Instance, Kind, WARNING};
 use tora_fmu::MAX_FREQ;
@@ -42,8 +43,8 @@ fn case2_settings() -> Vec<Setting> {
     out
 }
 
-/// Plant outputs connected to the controller inputs of the same names.
-pub const CONNECT: [&str; 4] = ["x1", "x2", "x3", "x4"];
+/// The plant's outputs that drive the controller's inputs of the same names.
+const MEASURED: [&str; 4] = ["x1", "x2", "x3", "x4"];
 
 /// The closed loop as a system of FMUs, the one description every master uses: the
 /// native runner (here), the Python master (its JSON form, committed as
@@ -55,15 +56,13 @@ pub fn system() -> System {
         to: to.into(),
         input: input.into(),
     };
-    let mut connections: Vec<Connection> = CONNECT
-        .iter()
-        .map(|x| link("plant", x, "ctrl", x))
-        .collect();
-    connections.push(link("ctrl", "u", "plant", "u"));
+    let mut connections: Vec<Connection> =
+        MEASURED.iter().map(|x| link(PLANT, x, CTRL, x)).collect();
+    connections.push(link(CTRL, "u", PLANT, "u"));
     System {
         name: "tora_loop".into(),
         description: "TORA plant under the ASD tracking controller (Quan & Cai, Theorem 5)".into(),
-        components: [("plant", "tora_plant"), ("ctrl", "tora_ctrl")]
+        components: [(PLANT, "tora_plant"), (CTRL, "tora_ctrl")]
             .iter()
             .map(|(n, id)| Component {
                 name: n.to_string(),
@@ -87,16 +86,7 @@ pub fn system() -> System {
     }
 }
 
-/// The settings of the paper's case `name` ("1" or "2") as (fmu, variable, value).
-pub fn paper_case(name: &str) -> Result<Vec<(String, String, String)>, String> {
-    Ok(system()
-        .case(name)?
-        .settings
-        .iter()
-        .map(|s| (s.component.clone(), s.variable.clone(), s.value.clone()))
-        .collect())
-}
-
+/// Ok for fmi2OK and fmi2Warning; else what `what` returned, with the FMU's messages.
 pub fn check(i: &Instance, what: &str, s: u32) -> Result<(), String> {
     if s <= WARNING {
         return Ok(());
@@ -112,166 +102,433 @@ pub fn check(i: &Instance, what: &str, s: u32) -> Result<(), String> {
     ))
 }
 
-pub fn vr(fmu: &Fmu, name: &str) -> Result<u32, String> {
-    fmu.desc
-        .vr(name)
-        .ok_or(format!("{} has no variable {name:?}", fmu.desc.model_name))
+/// Apply one typed setting to an instance: the call made and its status.
+pub fn apply(i: &Instance, s: &Set) -> (&'static str, u32) {
+    match s.value {
+        Value::Real(v) => ("fmi2SetReal", i.set_real(&[s.vr], &[v])),
+        Value::Integer(v) => ("fmi2SetInteger", i.set_integer(&[s.vr], &[v])),
+        Value::Boolean(v) => ("fmi2SetBoolean", i.set_boolean(&[s.vr], &[v])),
+    }
 }
 
-pub fn set_by_name(fmu: &Fmu, i: &Instance, name: &str, val: &str) -> Result<(), String> {
-    let v = fmu
-        .desc
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .ok_or(format!("{} has no variable {name:?}", fmu.desc.model_name))?;
-    let s = match v.type_name() {
-        "Real" => i.set_real(
-            &[v.value_reference],
-            &[val
-                .parse()
-                .map_err(|_| format!("{name} = {val}: not a number"))?],
-        ),
-        "Integer" => i.set_integer(
-            &[v.value_reference],
-            &[val
-                .parse()
-                .map_err(|_| format!("{name} = {val}: not an integer"))?],
-        ),
-        "Boolean" => i.set_boolean(&[v.value_reference], &[matches!(val, "1" | "true")]),
-        t => return Err(format!("{name} has type {t}, which --set does not handle")),
-    };
-    check(i, &format!("fmi2Set{}({name} = {val})", v.type_name()), s)
+/// How a master orders the calls of one communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Order {
+    /// Gauss–Seidel: the plant's outputs at t_k to the controller, the controller's u read
+    /// right after (direct feedthrough), then both step.
+    GaussSeidel,
+    /// Jacobi: every output read first, then every input set, then both step.
+    Jacobi,
 }
 
-/// Plant and controller instances, initialized and connected by name.
-pub struct Loop<'a> {
-    pub plant: Instance<'a>,
-    pub ctrl: Instance<'a>,
-    p_out: Vec<u32>,
-    c_in: Vec<u32>,
-    c_u: [u32; 1],
-    p_u: [u32; 1],
-    jacobi: bool,
-    /// Pass first-order derivatives both ways (Gauss-Seidel): plant dx/dt to the
+/// How a master runs the loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// fmi2SetupExperiment's tolerance (None: the FMUs' default).
+    pub tol: Option<f64>,
+    /// fmi2SetupExperiment's stop time.
+    pub stop: Option<f64>,
+    pub order: Order,
+    /// Pass first-order derivatives both ways (Gauss–Seidel only): plant dx/dt to the
     /// controller's inputs, the controller's du/dt to the plant's u, so that each FMU
     /// interpolates its inputs over a step instead of holding them.
     pub derivatives: bool,
-    /// The last exchanged derivatives.
-    pub dx: [f64; 4],
-    pub du: [f64; 1],
-    /// The current communication point.
-    pub t: f64,
-    /// The last exchanged plant outputs x1..x4 and control u.
-    pub x: [f64; 4],
-    pub u: [f64; 1],
 }
 
-impl<'a> Loop<'a> {
-    /// Instantiate both FMUs (Co-Simulation), set up the experiment, apply `sets`
-    /// ((fmu, name, value) with fmu "plant" or "ctrl"), and initialize.
-    pub fn new(
-        plant: &'a Fmu,
-        ctrl: &'a Fmu,
-        sets: &[(String, String, String)],
-        tol: Option<f64>,
-        stop: Option<f64>,
-        jacobi: bool,
-    ) -> Result<Self, String> {
-        let p = plant
-            .instantiate("plant", Kind::CoSimulation, false)
-            .map_err(|e| e.0)?;
-        let c = ctrl
-            .instantiate("ctrl", Kind::CoSimulation, false)
-            .map_err(|e| e.0)?;
-        for i in [&p, &c] {
-            check(i, "fmi2SetupExperiment", i.setup(tol, 0.0, stop))?;
-        }
-        for (which, name, val) in sets {
-            let (fmu, i) = if which == "plant" {
-                (plant, &p)
-            } else {
-                (ctrl, &c)
-            };
-            set_by_name(fmu, i, name, val)?;
-        }
-        for i in [&p, &c] {
-            check(i, "fmi2EnterInitializationMode", i.enter_init())?;
-            check(i, "fmi2ExitInitializationMode", i.exit_init())?;
-        }
-        let p_out = CONNECT
-            .iter()
-            .map(|n| vr(plant, n))
-            .collect::<Result<_, _>>()?;
-        let c_in = CONNECT
-            .iter()
-            .map(|n| vr(ctrl, n))
-            .collect::<Result<_, _>>()?;
-        let (c_u, p_u) = ([vr(ctrl, "u")?], [vr(plant, "u")?]);
-        Ok(Loop {
-            plant: p,
-            ctrl: c,
-            p_out,
-            c_in,
-            c_u,
-            p_u,
-            jacobi,
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            tol: None,
+            stop: None,
+            order: Order::GaussSeidel,
             derivatives: false,
-            dx: [0.0; 4],
-            du: [0.0],
-            t: 0.0,
-            x: [0.0; 4],
-            u: [0.0],
+        }
+    }
+}
+
+/// Why a loop could not be set up or run: which component, which call, what it said.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LoopError {
+    /// The system or a setting does not fit the FMUs (names, types, values).
+    Setup(String),
+    /// An FMI call returned worse than fmi2Warning.
+    Call {
+        component: String,
+        call: &'static str,
+        message: String,
+    },
+}
+
+impl LoopError {
+    /// The model refused its parameters when initialization ended (a design the
+    /// controller's checks reject, Theorems 1-5).
+    pub fn is_refused_design(&self) -> bool {
+        matches!(self, LoopError::Call { call, .. } if *call == "fmi2ExitInitializationMode")
+    }
+}
+
+impl std::fmt::Display for LoopError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LoopError::Setup(m) => f.write_str(m),
+            LoopError::Call {
+                component,
+                call,
+                message,
+            } => write!(f, "{component}: {call} failed: {message}"),
+        }
+    }
+}
+
+impl From<LoopError> for String {
+    fn from(e: LoopError) -> String {
+        e.to_string()
+    }
+}
+
+/// A value for a variable, typed by the variable's declaration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// One typed setting: a variable of the loop's plant or controller and its value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Set {
+    pub component: Role,
+    pub vr: u32,
+    pub name: String,
+    pub value: Value,
+}
+
+/// The loop's two components, by their role.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    Plant,
+    Ctrl,
+}
+
+impl Role {
+    /// The component of the system called `name`.
+    pub fn named(name: &str) -> Result<Role, LoopError> {
+        match name {
+            PLANT => Ok(Role::Plant),
+            CTRL => Ok(Role::Ctrl),
+            n => Err(LoopError::Setup(format!(
+                "the loop has the components {PLANT:?} and {CTRL:?}, not {n:?}"
+            ))),
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Role::Plant => PLANT,
+            Role::Ctrl => CTRL,
+        }
+    }
+}
+
+/// The component names of [`system`].
+pub const PLANT: &str = "plant";
+pub const CTRL: &str = "ctrl";
+
+/// The plant and the controller FMU of a loop.
+#[derive(Clone, Copy)]
+pub struct Fmus<'a> {
+    pub plant: &'a Fmu,
+    pub ctrl: &'a Fmu,
+}
+
+impl<'a> Fmus<'a> {
+    fn of(&self, c: Role) -> &'a Fmu {
+        match c {
+            Role::Plant => self.plant,
+            Role::Ctrl => self.ctrl,
+        }
+    }
+
+    /// A setting of the system's JSON form (`variable = text`), typed by the variable's
+    /// declaration in its FMU's modelDescription.xml.
+    pub fn typed(&self, s: &Setting) -> Result<Set, LoopError> {
+        let component = Role::named(&s.component)?;
+        let fmu = self.of(component);
+        let (name, text) = (&s.variable, &s.value);
+        let v = (fmu.desc.variables.iter())
+            .find(|v| &v.name == name)
+            .ok_or_else(|| {
+                LoopError::Setup(format!("{} has no variable {name:?}", fmu.desc.model_name))
+            })?;
+        let bad = |what: &str| LoopError::Setup(format!("{name} = {text}: not {what}"));
+        let value = match v.type_name() {
+            "Real" => Value::Real(text.parse().map_err(|_| bad("a number"))?),
+            "Integer" => Value::Integer(text.parse().map_err(|_| bad("an integer"))?),
+            "Boolean" => Value::Boolean(match text.as_str() {
+                "1" | "true" => true,
+                "0" | "false" => false,
+                _ => return Err(bad("a Boolean (true, false, 1, 0)")),
+            }),
+            t => {
+                return Err(LoopError::Setup(format!(
+                    "{name} has type {t}, which a setting does not handle"
+                )));
+            }
+        };
+        Ok(Set {
+            component,
+            vr: v.value_reference,
+            name: name.clone(),
+            value,
         })
     }
 
-    /// Exchange the signals at the current communication point (Gauss-Seidel: plant
-    /// outputs, then the controller's u from them; Jacobi: every output read first).
-    pub fn exchange(&mut self) -> Result<(), String> {
-        let (p, c) = (&self.plant, &self.ctrl);
-        check(p, "fmi2GetReal", p.get_real(&self.p_out, &mut self.x))?;
-        if self.jacobi {
-            check(c, "fmi2GetReal", c.get_real(&self.c_u, &mut self.u))?;
-            check(c, "fmi2SetReal", c.set_real(&self.c_in, &self.x))?;
-        } else {
-            check(c, "fmi2SetReal", c.set_real(&self.c_in, &self.x))?;
-            if self.derivatives {
-                let s = p.get_output_derivatives(&self.p_out, &mut self.dx);
-                check(p, "fmi2GetRealOutputDerivatives", s)?;
-                let s = c.set_input_derivatives(&self.c_in, &self.dx);
-                check(c, "fmi2SetRealInputDerivatives", s)?;
-            }
-            check(c, "fmi2GetReal", c.get_real(&self.c_u, &mut self.u))?;
+    /// Every setting of case `name` of the system, typed.
+    pub fn case(&self, system: &System, name: &str) -> Result<Vec<Set>, LoopError> {
+        let case = system.case(name).map_err(LoopError::Setup)?;
+        case.settings.iter().map(|s| self.typed(s)).collect()
+    }
+
+    /// A Real parameter `name` of component `c` set to `value`.
+    pub fn real(&self, c: Role, name: &str, value: f64) -> Result<Set, LoopError> {
+        self.typed(&Setting {
+            component: c.name().into(),
+            variable: name.into(),
+            value: value.to_string(),
+        })
+    }
+}
+
+/// One direction of the loop's connections: the outputs of one component, read into
+/// `values`, and the inputs of the other they drive.
+struct Link {
+    outputs: Vec<u32>,
+    inputs: Vec<u32>,
+    values: Vec<f64>,
+    /// Their time derivatives (with [`Options::derivatives`]).
+    slopes: Vec<f64>,
+}
+
+impl Link {
+    fn new(system: &System, fmus: &Fmus<'_>, from: Role, to: Role) -> Result<Link, LoopError> {
+        let pairs = system.between(from.name(), to.name());
+        if pairs.is_empty() {
+            return Err(LoopError::Setup(format!(
+                "the system connects nothing from {} to {}",
+                from.name(),
+                to.name()
+            )));
         }
-        check(p, "fmi2SetReal", p.set_real(&self.p_u, &self.u))?;
-        if self.derivatives && !self.jacobi {
-            let s = c.get_output_derivatives(&self.c_u, &mut self.du);
-            check(c, "fmi2GetRealOutputDerivatives", s)?;
-            check(
-                p,
-                "fmi2SetRealInputDerivatives",
-                p.set_input_derivatives(&self.p_u, &self.du),
-            )?;
+        let vr = |c: Role, n: &str| {
+            let f = fmus.of(c);
+            f.desc.vr(n).ok_or_else(|| {
+                LoopError::Setup(format!("{} has no variable {n:?}", f.desc.model_name))
+            })
+        };
+        let outputs = (pairs.iter().map(|(o, _)| vr(from, o))).collect::<Result<Vec<_>, _>>()?;
+        let inputs = (pairs.iter().map(|(_, i)| vr(to, i))).collect::<Result<Vec<_>, _>>()?;
+        let n = outputs.len();
+        Ok(Link {
+            outputs,
+            inputs,
+            values: vec![0.0; n],
+            slopes: vec![0.0; n],
+        })
+    }
+}
+
+/// Plant and controller instances, initialized and connected as the system says.
+pub struct Loop<'a> {
+    pub plant: Instance<'a>,
+    pub ctrl: Instance<'a>,
+    /// Plant outputs to controller inputs, controller outputs to plant inputs.
+    to_ctrl: Link,
+    to_plant: Link,
+    opts: Options,
+    /// The current communication point.
+    pub t: f64,
+}
+
+impl<'a> Loop<'a> {
+    /// Instantiate both FMUs (Co-Simulation), set up the experiment, apply `sets`, and
+    /// initialize; connect them by `system`'s connections.
+    pub fn new(
+        system: &System,
+        fmus: Fmus<'a>,
+        sets: &[Set],
+        opts: Options,
+    ) -> Result<Self, LoopError> {
+        if opts.derivatives && opts.order == Order::Jacobi {
+            return Err(LoopError::Setup(
+                "derivatives are passed in the Gauss-Seidel order only".into(),
+            ));
+        }
+        let start = |c: Role| {
+            fmus.of(c)
+                .instantiate(c.name(), Kind::CoSimulation, false)
+                .map_err(|e| LoopError::Call {
+                    component: c.name().into(),
+                    call: "fmi2Instantiate",
+                    message: e.0,
+                })
+        };
+        let (plant, ctrl) = (start(Role::Plant)?, start(Role::Ctrl)?);
+        let lp = Loop {
+            to_ctrl: Link::new(system, &fmus, Role::Plant, Role::Ctrl)?,
+            to_plant: Link::new(system, &fmus, Role::Ctrl, Role::Plant)?,
+            plant,
+            ctrl,
+            opts,
+            t: 0.0,
+        };
+        for c in [Role::Plant, Role::Ctrl] {
+            let i = lp.instance(c);
+            lp.check(c, "fmi2SetupExperiment", i.setup(opts.tol, 0.0, opts.stop))?;
+        }
+        for s in sets {
+            let (call, status) = apply(lp.instance(s.component), s);
+            lp.check(s.component, call, status).map_err(|e| match e {
+                LoopError::Call {
+                    component,
+                    call,
+                    message,
+                } => LoopError::Call {
+                    component,
+                    call,
+                    message: format!("{} = {:?}: {message}", s.name, s.value),
+                },
+                e => e,
+            })?;
+        }
+        for c in [Role::Plant, Role::Ctrl] {
+            let i = lp.instance(c);
+            lp.check(c, "fmi2EnterInitializationMode", i.enter_init())?;
+            lp.check(c, "fmi2ExitInitializationMode", i.exit_init())?;
+        }
+        Ok(lp)
+    }
+
+    pub fn instance(&self, c: Role) -> &Instance<'a> {
+        match c {
+            Role::Plant => &self.plant,
+            Role::Ctrl => &self.ctrl,
+        }
+    }
+
+    /// Ok for fmi2OK and fmi2Warning; else the call, the component and its messages.
+    fn check(&self, c: Role, call: &'static str, status: u32) -> Result<(), LoopError> {
+        if status <= WARNING {
+            return Ok(());
+        }
+        let msgs: Vec<String> = (self.instance(c).log.take().into_iter())
+            .map(|m| m.text)
+            .collect();
+        Err(LoopError::Call {
+            component: c.name().into(),
+            call,
+            message: if msgs.is_empty() {
+                format!("status {status} (no message)")
+            } else {
+                format!("status {status}: {}", msgs.join("; "))
+            },
+        })
+    }
+
+    /// The last values read from the outputs of `c` that drive the other component, in
+    /// the order of the system's connections.
+    pub fn sent(&self, c: Role) -> &[f64] {
+        match c {
+            Role::Plant => &self.to_ctrl.values,
+            Role::Ctrl => &self.to_plant.values,
+        }
+    }
+
+    /// The position in [`Loop::sent`] of output `name` of `c`.
+    pub fn position(&self, system: &System, c: Role, name: &str) -> Result<usize, LoopError> {
+        let other = match c {
+            Role::Plant => Role::Ctrl,
+            Role::Ctrl => Role::Plant,
+        };
+        (system.between(c.name(), other.name()).iter())
+            .position(|(o, _)| *o == name)
+            .ok_or_else(|| LoopError::Setup(format!("{} sends no output {name:?}", c.name())))
+    }
+
+    /// Exchange the signals at the current communication point (Gauss-Seidel: plant
+    /// outputs, then the controller's outputs from them; Jacobi: every output read first).
+    pub fn exchange(&mut self) -> Result<(), LoopError> {
+        match self.exchange_calls() {
+            Ok(()) => Ok(()),
+            Err((c, call, status)) => self.check(c, call, status),
+        }
+    }
+
+    /// The calls of [`Loop::exchange`]; the first that failed.
+    fn exchange_calls(&mut self) -> Result<(), (Role, &'static str, u32)> {
+        use Role::{Ctrl, Plant};
+        let ok = |c: Role, call: &'static str, s: u32| {
+            if s <= WARNING {
+                Ok(())
+            } else {
+                Err((c, call, s))
+            }
+        };
+        let (p, c, opts) = (&self.plant, &self.ctrl, self.opts);
+        let (pc, cp) = (&mut self.to_ctrl, &mut self.to_plant);
+        ok(
+            Plant,
+            "fmi2GetReal",
+            p.get_real(&pc.outputs, &mut pc.values),
+        )?;
+        if opts.order == Order::Jacobi {
+            ok(Ctrl, "fmi2GetReal", c.get_real(&cp.outputs, &mut cp.values))?;
+            ok(Ctrl, "fmi2SetReal", c.set_real(&pc.inputs, &pc.values))?;
+        } else {
+            ok(Ctrl, "fmi2SetReal", c.set_real(&pc.inputs, &pc.values))?;
+            if opts.derivatives {
+                let s = p.get_output_derivatives(&pc.outputs, &mut pc.slopes);
+                ok(Plant, "fmi2GetRealOutputDerivatives", s)?;
+                let s = c.set_input_derivatives(&pc.inputs, &pc.slopes);
+                ok(Ctrl, "fmi2SetRealInputDerivatives", s)?;
+            }
+            ok(Ctrl, "fmi2GetReal", c.get_real(&cp.outputs, &mut cp.values))?;
+        }
+        ok(Plant, "fmi2SetReal", p.set_real(&cp.inputs, &cp.values))?;
+        if opts.derivatives {
+            let s = c.get_output_derivatives(&cp.outputs, &mut cp.slopes);
+            ok(Ctrl, "fmi2GetRealOutputDerivatives", s)?;
+            let s = p.set_input_derivatives(&cp.inputs, &cp.slopes);
+            ok(Plant, "fmi2SetRealInputDerivatives", s)?;
         }
         Ok(())
     }
 
     /// Step both FMUs from the current communication point over `h`.
-    pub fn step(&mut self, h: f64) -> Result<(), String> {
+    pub fn step(&mut self, h: f64) -> Result<(), LoopError> {
         let (sp, sc) = (self.plant.do_step(self.t, h), self.ctrl.do_step(self.t, h));
-        if sp > WARNING || sc > WARNING {
-            check(
-                &self.plant,
-                &format!("plant fmi2DoStep at t = {}", self.t),
-                sp,
-            )?;
-            check(
-                &self.ctrl,
-                &format!("ctrl fmi2DoStep at t = {}", self.t),
-                sc,
-            )?;
-        }
+        self.check(Role::Plant, "fmi2DoStep", sp)?;
+        self.check(Role::Ctrl, "fmi2DoStep", sc)?;
         self.t += h;
+        Ok(())
+    }
+
+    /// The one stepping loop of every master: at the communication points t_k = k h,
+    /// k = 0..=n (k h, not a running sum), exchange the signals and call `on_point`; step
+    /// to the next point unless this is the last or `on_point` breaks. The error of a
+    /// failed call, if any.
+    pub fn run(
+        &mut self,
+        h: f64,
+        n: u64,
+        mut on_point: impl FnMut(&Loop<'a>, u64) -> ControlFlow<()>,
+    ) -> Result<(), LoopError> {
+        for k in 0..=n {
+            self.t = k as f64 * h;
+            self.exchange()?;
+            if on_point(self, k).is_break() || k == n {
+                break;
+            }
+            self.step(h)?;
+        }
         Ok(())
     }
 }

@@ -3,7 +3,8 @@
 //! Exchange), at an operating point: by default the undisturbed equilibrium for r,
 //! reached by co-simulating the loop with the disturbance switched off.
 
-use crate::{Loop, check};
+use crate::{Fmus, Loop, Options, Set, apply, check};
+use core::ops::ControlFlow;
 use fmi2_host::{Causality, Fmu, Instance, Kind};
 use nalgebra::DMatrix;
 
@@ -67,19 +68,15 @@ fn jacobian(i: &Instance<'_>, unknowns: &[u32], knowns: &[u32]) -> Result<DMatri
 }
 
 /// A, B, C, D of `fmu` in Model Exchange at states `x` and inputs `u` (by value
-/// reference), after applying `sets` ((name, value) as in `set_by_name`).
-pub fn abcd(
-    fmu: &Fmu,
-    sets: &[(String, String)],
-    x: &[f64],
-    u: &[(u32, f64)],
-) -> Result<Abcd, String> {
+/// reference), after applying `sets` (typed settings of this FMU).
+pub fn abcd(fmu: &Fmu, sets: &[Set], x: &[f64], u: &[(u32, f64)]) -> Result<Abcd, String> {
     let i = fmu
         .instantiate("linearize", Kind::ModelExchange, false)
         .map_err(|e| e.0)?;
     check(&i, "fmi2SetupExperiment", i.setup(None, 0.0, None))?;
-    for (n, v) in sets {
-        crate::set_by_name(fmu, &i, n, v)?;
+    for s in sets {
+        let (call, status) = apply(&i, s);
+        check(&i, &format!("{call}({} = {:?})", s.name, s.value), status)?;
     }
     check(&i, "fmi2EnterInitializationMode", i.enter_init())?;
     check(&i, "fmi2ExitInitializationMode", i.exit_init())?;
@@ -123,18 +120,19 @@ pub fn abcd(
 pub fn settle(
     plant: &Fmu,
     ctrl: &Fmu,
-    sets: &[(String, String, String)],
+    sets: &[Set],
     settle: f64,
     h: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), String> {
-    let mut lp = Loop::new(plant, ctrl, sets, Some(1e-10), None, false)?;
-    lp.derivatives = true;
+    let opts = Options {
+        tol: Some(1e-10),
+        derivatives: true,
+        ..Options::default()
+    };
+    let mut lp = Loop::new(&crate::system(), Fmus { plant, ctrl }, sets, opts)?;
     let n = (settle / h).round() as u64;
-    for k in 0..n {
-        lp.t = k as f64 * h;
-        lp.exchange()?;
-        lp.step(h)?;
-    }
+    // n steps, to t = n h, where the states are read.
+    lp.run(h, n, |_, _| ControlFlow::Continue(()))?;
     let read = |fmu: &Fmu, i: &Instance<'_>| -> Result<Vec<f64>, String> {
         let vrs: Vec<u32> = fmu.desc.states.iter().map(|s| s.0).collect();
         let mut x = vec![0.0; vrs.len()];
@@ -155,13 +153,18 @@ pub fn close_loop(p: &Abcd, c: &Abcd) -> Result<ClosedLoopLin, String> {
             .ok_or(format!("no variable {n} in the linearisation"))
     };
     let (np, nc) = (p.states.len(), c.states.len());
-    let p_u = pos(&p.inputs, "u")?;
-    let c_u = pos(&c.outputs, "u")?;
+    // The connections as the system declares them: plant outputs to controller inputs,
+    // and the one controller output back to the plant.
+    let system = crate::system();
+    let [(c_out, p_in)] = system.between(crate::CTRL, crate::PLANT)[..] else {
+        return Err("the linearised loop needs exactly one controller output to the plant".into());
+    };
+    let (p_u, c_u) = (pos(&p.inputs, p_in)?, pos(&c.outputs, c_out)?);
     let mut px = Vec::new();
     let mut cx = Vec::new();
-    for n in crate::CONNECT {
-        px.push(pos(&p.outputs, n)?);
-        cx.push(pos(&c.inputs, n)?);
+    for (out, input) in system.between(crate::PLANT, crate::CTRL) {
+        px.push(pos(&p.outputs, out)?);
+        cx.push(pos(&c.inputs, input)?);
     }
     // x_c' = A_c z + B_c[:, x] C_p[x, :] x_p ;  u = C_c[u, :] z + D_c[u, x] C_p[x, :] x_p.
     let n = np + nc;
@@ -169,8 +172,8 @@ pub fn close_loop(p: &Abcd, c: &Abcd) -> Result<ClosedLoopLin, String> {
     for r in 0..np {
         for k in 0..np {
             let mut v = p.a[(r, k)];
-            for j in 0..4 {
-                v += p.b[(r, p_u)] * c.d[(c_u, cx[j])] * p.c[(px[j], k)];
+            for (pj, cj) in px.iter().zip(&cx) {
+                v += p.b[(r, p_u)] * c.d[(c_u, *cj)] * p.c[(*pj, k)];
             }
             a[(r, k)] = v;
         }
@@ -180,7 +183,9 @@ pub fn close_loop(p: &Abcd, c: &Abcd) -> Result<ClosedLoopLin, String> {
     }
     for r in 0..nc {
         for k in 0..np {
-            a[(np + r, k)] = (0..4).map(|j| c.b[(r, cx[j])] * p.c[(px[j], k)]).sum();
+            a[(np + r, k)] = (px.iter().zip(&cx))
+                .map(|(pj, cj)| c.b[(r, *cj)] * p.c[(*pj, k)])
+                .sum();
         }
         for k in 0..nc {
             a[(np + r, np + k)] = c.a[(r, k)];

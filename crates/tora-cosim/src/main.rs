@@ -11,10 +11,12 @@
 //!        [--set plant.NAME=V]... [--set ctrl.NAME=V]... [--case 1|2] [--workdir DIR]
 //!        [--derivatives]   (pass first-order derivatives both ways: inputs interpolated)
 
+use core::ops::ControlFlow;
 use fmi2_host::Fmu;
+use fmi2_host::system::Setting;
 use std::io::Write;
 use std::time::Instant;
-use tora_cosim::Loop;
+use tora_cosim::{Fmus, Loop, Options, Order, Role};
 
 struct Args {
     plant: String,
@@ -25,7 +27,9 @@ struct Args {
     jacobi: bool,
     derivatives: bool,
     out: Option<String>,
-    sets: Vec<(String, String, String)>,
+    /// The paper's case, applied before the --set settings.
+    case: Option<String>,
+    sets: Vec<Setting>,
     /// Unpack here and keep the files (for profilers); default: a temporary directory.
     workdir: Option<String>,
 }
@@ -40,6 +44,7 @@ fn parse() -> Result<Args, String> {
         jacobi: false,
         derivatives: false,
         out: None,
+        case: None,
         sets: Vec::new(),
         workdir: None,
     };
@@ -66,7 +71,7 @@ fn parse() -> Result<Args, String> {
                     o => return Err(format!("--order {o}: gauss-seidel or jacobi")),
                 }
             }
-            "--case" => a.sets.extend(tora_cosim::paper_case(&v()?)?),
+            "--case" => a.case = Some(v()?),
             "--set" => {
                 let s = v()?;
                 let (lhs, val) = s
@@ -75,10 +80,12 @@ fn parse() -> Result<Args, String> {
                 let (fmu, name) = lhs
                     .split_once('.')
                     .ok_or(format!("--set {s}: expected plant.name or ctrl.name"))?;
-                if fmu != "plant" && fmu != "ctrl" {
-                    return Err(format!("--set {s}: the FMU is 'plant' or 'ctrl'"));
-                }
-                a.sets.push((fmu.into(), name.into(), val.into()));
+                Role::named(fmu).map_err(|e| format!("--set {s}: {e}"))?;
+                a.sets.push(Setting {
+                    component: fmu.into(),
+                    variable: name.into(),
+                    value: val.into(),
+                });
             }
             "-h" | "--help" => {
                 println!(
@@ -115,49 +122,84 @@ fn run() -> Result<(), String> {
     };
     let plant = Fmu::unpack(a.plant.as_ref(), &tmp.join("plant"))?;
     let ctrl = Fmu::unpack(a.ctrl.as_ref(), &tmp.join("ctrl"))?;
-    if a.derivatives && a.jacobi {
-        return Err("--derivatives passes derivatives in the Gauss-Seidel order only".into());
+    let fmus = Fmus {
+        plant: &plant,
+        ctrl: &ctrl,
+    };
+    let system = tora_cosim::system();
+    let mut sets = match &a.case {
+        Some(c) => fmus.case(&system, c)?,
+        None => Vec::new(),
+    };
+    for s in &a.sets {
+        sets.push(fmus.typed(s)?);
     }
-    let mut lp = Loop::new(&plant, &ctrl, &a.sets, a.tol, Some(a.stop), a.jacobi)?;
-    lp.derivatives = a.derivatives;
+    let opts = Options {
+        tol: a.tol,
+        stop: Some(a.stop),
+        order: if a.jacobi {
+            Order::Jacobi
+        } else {
+            Order::GaussSeidel
+        },
+        derivatives: a.derivatives,
+    };
+    let mut lp = Loop::new(&system, fmus, &sets, opts)?;
+    let names = |r: Role| -> Vec<&str> {
+        let other = if r == Role::Plant {
+            Role::Ctrl
+        } else {
+            Role::Plant
+        };
+        (system.between(r.name(), other.name()).into_iter())
+            .map(|(o, _)| o)
+            .collect()
+    };
+    let header: Vec<&str> = names(Role::Plant)
+        .into_iter()
+        .chain(names(Role::Ctrl))
+        .collect();
+    let y_at = lp.position(&system, Role::Plant, "x3")?;
     let mut out = match &a.out {
         Some(path) => {
             let mut f = std::io::BufWriter::new(
                 std::fs::File::create(path).map_err(|e| format!("{path}: {e}"))?,
             );
-            writeln!(f, "time,x1,x2,x3,x4,u").map_err(|e| e.to_string())?;
+            writeln!(f, "time,{}", header.join(",")).map_err(|e| e.to_string())?;
             Some(f)
         }
         None => None,
     };
     let n = (a.stop / a.step).round() as u64;
     let started = Instant::now();
-    for k in 0..=n {
-        // The communication point as k h, as masters do, not a running sum.
-        lp.t = k as f64 * a.step;
-        lp.exchange()?;
+    let mut written = Ok(());
+    lp.run(a.step, n, |lp, _| {
         if let Some(f) = out.as_mut() {
-            let (x, u) = (lp.x, lp.u[0]);
-            writeln!(f, "{},{},{},{},{},{u}", lp.t, x[0], x[1], x[2], x[3])
-                .map_err(|e| e.to_string())?;
+            let mut w = write!(f, "{}", lp.t);
+            for v in lp.sent(Role::Plant).iter().chain(lp.sent(Role::Ctrl)) {
+                w = w.and_then(|()| write!(f, ",{v}"));
+            }
+            if let Err(e) = w.and_then(|()| writeln!(f)) {
+                written = Err(e.to_string());
+                return ControlFlow::Break(());
+            }
         }
-        if k == n {
-            break;
-        }
-        lp.step(a.step)?;
-    }
+        ControlFlow::Continue(())
+    })?;
+    written?;
     let secs = started.elapsed().as_secs_f64();
     if let Some(mut f) = out {
         f.flush().map_err(|e| e.to_string())?;
     }
     let r = lp.ctrl.real("r");
+    let y = lp.sent(Role::Plant).get(y_at).copied().unwrap_or(f64::NAN);
     println!(
         "{n} communication steps of {} in {secs:.3} s: {:.0} steps/s; at t = {}: y = {:.6}, |y - r| = {:.3e}",
         a.step,
         n as f64 / secs,
         a.stop,
-        lp.x[2],
-        (lp.x[2] - r).abs()
+        y,
+        (y - r).abs()
     );
     let _ = (lp.plant.terminate(), lp.ctrl.terminate());
     drop(lp);

@@ -3,7 +3,8 @@
 //! and loaded once by the caller; each point instantiates them afresh and sets every
 //! parameter by name, as a user would.
 
-use crate::Loop;
+use crate::{Fmus, Loop, LoopError, Options, Role, Set};
+use core::ops::ControlFlow;
 use fmi2_host::Fmu;
 
 /// What a point asks for.
@@ -52,16 +53,18 @@ pub struct Outcome {
     pub message: String,
 }
 
-/// The parameters of a point, by name: (fmu, variable, value).
-pub fn settings(p: &Point) -> Result<Vec<(String, String, String)>, String> {
-    let mut s: Vec<(String, String, String)> = vec![
-        ("plant".into(), "eps".into(), p.eps.to_string()),
-        ("ctrl".into(), "eps".into(), p.eps.to_string()),
-        ("ctrl".into(), "r".into(), p.r.to_string()),
-        ("plant".into(), "omega[1]".into(), p.omega.to_string()),
-        ("ctrl".into(), "omega[1]".into(), p.omega.to_string()),
-    ];
-    s.extend(crate::paper_case(&p.case.to_string())?);
+/// The parameters of a point: the paper's case, then the point's own values.
+pub fn settings(fmus: &Fmus<'_>, p: &Point) -> Result<Vec<Set>, LoopError> {
+    let mut s = fmus.case(&crate::system(), &p.case.to_string())?;
+    for (role, name, value) in [
+        (Role::Plant, "eps", p.eps),
+        (Role::Ctrl, "eps", p.eps),
+        (Role::Ctrl, "r", p.r),
+        (Role::Plant, "omega[1]", p.omega),
+        (Role::Ctrl, "omega[1]", p.omega),
+    ] {
+        s.push(fmus.real(role, name, value)?);
+    }
     Ok(s)
 }
 
@@ -74,49 +77,59 @@ pub fn run(plant: &Fmu, ctrl: &Fmu, p: &Point) -> Outcome {
         final_abs_err: f64::NAN,
         message,
     };
-    let sets = match settings(p) {
+    let fmus = Fmus { plant, ctrl };
+    let system = crate::system();
+    let sets = match settings(&fmus, p) {
         Ok(s) => s,
-        Err(e) => return failed(Status::Failed, e),
+        Err(e) => return failed(Status::Failed, e.to_string()),
     };
-    let mut lp = match Loop::new(plant, ctrl, &sets, None, None, false) {
+    let mut lp = match Loop::new(&system, fmus, &sets, Options::default()) {
         Ok(lp) => lp,
         // The controller checks the design when initialization ends (Theorems 1-5).
-        Err(e) if e.contains("fmi2ExitInitializationMode") => {
-            return failed(Status::DesignRefused, e);
-        }
-        Err(e) => return failed(Status::Failed, e),
+        Err(e) if e.is_refused_design() => return failed(Status::DesignRefused, e.to_string()),
+        Err(e) => return failed(Status::Failed, e.to_string()),
+    };
+    let (y_at, u_at) = match (
+        lp.position(&system, Role::Plant, "x3"),
+        lp.position(&system, Role::Ctrl, "u"),
+    ) {
+        (Ok(y), Ok(u)) => (y, u),
+        (Err(e), _) | (_, Err(e)) => return failed(Status::Failed, e.to_string()),
     };
     let n = (p.horizon / p.step).round() as u64;
     let (mut peak, mut last_bad, mut err) = (0.0f64, None, f64::NAN);
-    for k in 0..=n {
-        lp.t = k as f64 * p.step;
-        if let Err(e) = lp.exchange() {
-            return failed(Status::Failed, e);
-        }
-        err = (lp.x[2] - p.r).abs();
-        peak = peak.max(lp.u[0].abs());
+    let mut diverged_at = None;
+    let ran = lp.run(p.step, n, |lp, k| {
+        let (x, u) = (lp.sent(Role::Plant), lp.sent(Role::Ctrl));
+        let y = x.get(y_at).copied().unwrap_or(f64::NAN);
+        err = (y - p.r).abs();
+        peak = peak.max(u.get(u_at).copied().unwrap_or(f64::NAN).abs());
         if err.is_nan() || err >= p.settle_tol {
             last_bad = Some(k);
         }
-        if !err.is_finite() || lp.x.iter().any(|v| v.abs() > 1e3) {
-            return Outcome {
-                peak_abs_u: peak,
-                final_abs_err: err,
-                ..failed(
-                    Status::Diverged,
-                    format!("the loop diverged at t = {}", lp.t),
-                )
-            };
+        if !err.is_finite() || x.iter().any(|v| v.abs() > 1e3) {
+            diverged_at = Some(lp.t);
+            return ControlFlow::Break(());
         }
-        if k < n
-            && let Err(e) = lp.step(p.step)
-        {
-            return Outcome {
-                peak_abs_u: peak,
-                final_abs_err: err,
-                ..failed(Status::Diverged, e)
-            };
-        }
+        ControlFlow::Continue(())
+    });
+    let diverged = |message: String| Outcome {
+        peak_abs_u: peak,
+        final_abs_err: err,
+        ..failed(Status::Diverged, message)
+    };
+    match ran {
+        // A step that fails (the FMU's integrator gives up) is the loop diverging.
+        Err(
+            e @ LoopError::Call {
+                call: "fmi2DoStep", ..
+            },
+        ) => return diverged(e.to_string()),
+        Err(e) => return failed(Status::Failed, e.to_string()),
+        Ok(()) => {}
+    }
+    if let Some(t) = diverged_at {
+        return diverged(format!("the loop diverged at t = {t}"));
     }
     let t_settle = match last_bad {
         None => Some(0.0),

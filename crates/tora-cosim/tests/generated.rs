@@ -43,6 +43,6 @@ fn a_system_that_names_an_unknown_component_is_refused() {
     sys.connections[0].to = "controller".into();
     let e = System::from_json(&sys.to_json().unwrap()).unwrap_err();
     assert!(e.contains("no component \"controller\""), "{e}");
-    let e = tora_cosim::paper_case("3").unwrap_err();
+    let e = tora_cosim::system().case("3").unwrap_err();
     assert_eq!(e, "case 3: tora_loop has cases 1, 2");
 }

@@ -7,6 +7,7 @@
 use fmi2_host::Fmu;
 use nalgebra::DMatrix;
 use tora_cosim::linearize::{abcd, close_loop, settle};
+use tora_cosim::{Fmus, Role};
 use tora_fmu::closed_loop::ClosedLoop;
 use tora_fmu::controller::{Controller, ControllerParams};
 use tora_fmu::plant::{Exosystem, Plant, PlantParams};
@@ -24,12 +25,13 @@ fn load(lib: &str) -> Fmu {
 fn the_slowest_closed_loop_mode_matches_finite_differences_of_the_monolithic_loop() {
     let (plant, ctrl) = (load("tora_plant"), load("tora_ctrl"));
     let r = 0.5;
-    let p_sets = vec![("amp[1]".to_string(), "0".to_string())];
-    let c_sets = vec![("r".to_string(), r.to_string())];
-    let loop_sets = vec![
-        ("plant".to_string(), "amp[1]".to_string(), "0".to_string()),
-        ("ctrl".to_string(), "r".to_string(), r.to_string()),
-    ];
+    let fmus = Fmus {
+        plant: &plant,
+        ctrl: &ctrl,
+    };
+    let p_sets = vec![fmus.real(Role::Plant, "amp[1]", 0.0).unwrap()];
+    let c_sets = vec![fmus.real(Role::Ctrl, "r", r).unwrap()];
+    let loop_sets = [p_sets.clone(), c_sets.clone()].concat();
     let (xp, xc) = settle(&plant, &ctrl, &loop_sets, 2000.0, 0.05).unwrap();
     // The controller's inputs x1..x4 at the plant's state, by name (as an importer connects).
     let xin: Vec<(u32, f64)> = (0..4)

@@ -12,6 +12,14 @@ use fmi2_host::Fmu;
 use nalgebra::DMatrix;
 use std::fmt::Write as _;
 use tora_cosim::linearize::{Abcd, abcd, close_loop, settle};
+use tora_cosim::{Fmus, Role, Set};
+
+/// The usage, as the head of this file says it.
+const USAGE: &str =
+    "usage: tora-linearize [--plant dist/tora_plant.fmu] [--ctrl dist/tora_ctrl.fmu]
+       [--r 0.5] [--case 1|2] [--settle 3000] [--out results/linearization]
+writes <out>.json (everything) and <out>_{plant,ctrl,loop}_A.csv ... ; prints the
+closed-loop eigenvalues, slowest first.";
 
 fn main() {
     if let Err(e) = run() {
@@ -72,45 +80,54 @@ fn run() -> Result<(), String> {
             "--case" => case = v()?.parse().map_err(|_| "--case: 1 or 2")?,
             "--settle" => t_settle = v()?.parse().map_err(|_| "--settle: not a number")?,
             "--out" => out = v()?,
-            o => return Err(format!("unknown option {o} (see the usage in the source)")),
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                return Ok(());
+            }
+            o => return Err(format!("unknown option {o}\n{USAGE}")),
         }
     }
     let tmp = std::env::temp_dir().join(format!("tora-linearize-{}", std::process::id()));
     let plant = Fmu::unpack(std::path::Path::new(&plant_path), &tmp.join("p"))?;
     let ctrl = Fmu::unpack(std::path::Path::new(&ctrl_path), &tmp.join("c"))?;
     // The paper's case (internal model), the reference, and no disturbance.
-    let mut p_sets: Vec<(String, String)> = vec![("bias".into(), "0".into())];
-    for k in 1..=8 {
-        p_sets.push((format!("amp[{k}]"), "0".into()));
+    let fmus = Fmus {
+        plant: &plant,
+        ctrl: &ctrl,
+    };
+    let mut p_sets = vec![fmus.real(Role::Plant, "bias", 0.0)?];
+    for k in 1..=tora_fmu::MAX_FREQ {
+        p_sets.push(fmus.real(Role::Plant, &format!("amp[{k}]"), 0.0)?);
     }
-    let mut c_sets: Vec<(String, String)> = Vec::new();
-    for (fmu, n, v) in tora_cosim::paper_case(&case.to_string())? {
+    let mut c_sets = Vec::new();
+    for s in fmus.case(&tora_cosim::system(), &case.to_string())? {
         // The disturbance stays off: only the frequencies of the case.
-        if n.starts_with("amp") {
-            continue;
+        match s.component {
+            Role::Plant if !s.name.starts_with("amp") => p_sets.push(s),
+            Role::Plant => {}
+            Role::Ctrl => c_sets.push(s),
         }
-        let sets = if fmu == "plant" {
-            &mut p_sets
-        } else {
-            &mut c_sets
-        };
-        sets.push((n, v));
     }
-    c_sets.push(("r".into(), r.to_string()));
-    let loop_sets: Vec<(String, String, String)> = p_sets
-        .iter()
-        .map(|(n, v)| ("plant".to_string(), n.clone(), v.clone()))
-        .chain(
-            c_sets
-                .iter()
-                .map(|(n, v)| ("ctrl".to_string(), n.clone(), v.clone())),
-        )
-        .collect();
+    c_sets.push(fmus.real(Role::Ctrl, "r", r)?);
+    let loop_sets: Vec<Set> = p_sets.iter().chain(&c_sets).cloned().collect();
     let (xp, xc) = settle(&plant, &ctrl, &loop_sets, t_settle, 0.05)?;
-    let xin: Vec<(u32, f64)> = tora_cosim::CONNECT
-        .iter()
-        .zip(&xp)
-        .map(|(n, v)| Ok((tora_cosim::vr(&ctrl, n)?, *v)))
+    // The controller's inputs at the plant's outputs, as the system connects them.
+    let system = tora_cosim::system();
+    let xin: Vec<(u32, f64)> = (system.between(tora_cosim::PLANT, tora_cosim::CTRL).iter())
+        .map(|(out, input)| {
+            let at = plant
+                .desc
+                .states
+                .iter()
+                .position(|s| Some(s.0) == plant.desc.vr(out));
+            let v = at
+                .and_then(|k| xp.get(k).copied())
+                .ok_or(format!("plant output {out} is not a state"))?;
+            ctrl.desc
+                .vr(input)
+                .map(|vr| (vr, v))
+                .ok_or(format!("the controller has no input {input}"))
+        })
         .collect::<Result<_, String>>()?;
     let lc = abcd(&ctrl, &c_sets, &xc, &xin)?;
     // The control at the point, for the plant's linearisation there.
@@ -124,7 +141,7 @@ fn run() -> Result<(), String> {
         &plant,
         &p_sets,
         &xp,
-        &[(tora_cosim::vr(&plant, "u")?, u_eq)],
+        &[(plant.desc.vr("u").ok_or("the plant has no input u")?, u_eq)],
     )?;
     let cl = close_loop(&lp, &lc)?;
     if let Some(dir) = std::path::Path::new(&out).parent() {
