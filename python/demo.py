@@ -12,7 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-import tora_cosim as tc  # noqa: E402
+from tora import cosim as tc  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 CASES = {1: 300.0, 2: 400.0}

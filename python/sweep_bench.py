@@ -36,7 +36,7 @@ def main():
             g = Path(d) / "grid.toml"
             g.write_text(grid)
             t0 = time.time()
-            out = subprocess.run([sys.executable, "-m", "tora_sweep", "--grid", str(g), "--out", str(Path(d) / "out"),
+            out = subprocess.run([sys.executable, "-m", "tora.sweep", "--grid", str(g), "--out", str(Path(d) / "out"),
                                   "--workers", str(workers), "--quiet"], check=True, capture_output=True, text=True)
             total = time.time() - t0
         # The sweep's own figure: cluster start, all points and the table, not the PNG maps.
@@ -54,14 +54,13 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         g = Path(d) / "grid.toml"
         g.write_text(long_grid)
-        out = subprocess.run([sys.executable, "-m", "tora_sweep", "--grid", str(g), "--out", str(Path(d) / "out"),
+        out = subprocess.run([sys.executable, "-m", "tora.sweep", "--grid", str(g), "--out", str(Path(d) / "out"),
                               "--workers", "2", "--quiet"], check=True, capture_output=True, text=True)
     wall = float(re.search(r"computed in ([0-9.]+) s", out.stdout).group(1))
     start = float(re.search(r"([0-9.]+) s of it to connect or start", out.stdout).group(1))
     # The same 40 points run natively in one process (tora-batch, no Dask): the reference.
-    sys.path.insert(0, str(ROOT / "python"))
-    from tora_sweep.grid import parse_grid
-    from tora_sweep.run import _line, defaults
+    from tora.sweep.grid import parse_grid
+    from tora.sweep.run import _line, defaults
 
     d = defaults()
     lines = "\n".join(_line(i, p) for i, p in enumerate(parse_grid(long_grid))) + "\n"

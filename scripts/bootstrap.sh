@@ -64,7 +64,7 @@ if [ ! -x "$VENV/bin/python" ] || ! cmp -s python/requirements.txt "$VENV/.requi
   cp python/requirements.txt "$VENV/.requirements"
 fi
 VPY="$VENV/bin/python"
-# python/ on the venv's path, so that `.venv/bin/python -m tora_sweep` works from anywhere
+# python/ on the venv's path, so that the package `tora` (`.venv/bin/python -m tora.sweep`) imports from anywhere
 # (and on Dask workers started from this venv).
 SITE="$("$VPY" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
 [ -f "$SITE/tora.pth" ] && [ "$(cat "$SITE/tora.pth")" = "$ROOT/python" ] || echo "$ROOT/python" > "$SITE/tora.pth"

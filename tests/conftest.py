@@ -5,14 +5,12 @@ import io
 import json
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "python"))
 
 DIST = ROOT / "dist"
 MONO = ROOT / "target" / "release" / "tora-closed-loop"

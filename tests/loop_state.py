@@ -6,12 +6,10 @@ usage: python tests/loop_state.py <plant.fmu> <ctrl.fmu> <plant blob> <ctrl blob
 """
 
 import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "python"))
-from tora_cosim import C2P, P2C, Slave  # noqa: E402
+from tora.cosim import C2P, P2C, Slave
 
 
 def open_loop(plant_fmu, ctrl_fmu, plant_sets=None, init=True):

@@ -1,6 +1,6 @@
 //! The math crate's monolithic closed loop of case 1 against the committed independent
 //! reference (docs/reference/case1_ref.csv: scipy's DOP853 at rtol 1e-12 on a numpy
-//! transcription of the paper's equations, python/reference_case1.py).
+//! transcription of the paper's equations, python/tora/reference.py).
 #![allow(clippy::unwrap_used, clippy::indexing_slicing)]
 
 use tora_fmu::closed_loop::ClosedLoop;

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import tora_cosim as tc
+from tora import cosim as tc
 
 ROOT = Path(__file__).resolve().parent.parent
 STATES = ["x1", "x2", "x3", "x4"]
@@ -68,7 +68,9 @@ def test_master_writes_a_csv_of_every_signal(fmus, tmp_path):
     out = tmp_path / "loop.csv"
     tc.run_loop(fmus["plant"], fmus["ctrl"], 1.0, 0.1, out_csv=str(out))
     lines = out.read_text().splitlines()
-    assert lines[0].split(",") == ["time", "r", *tc.PLANT_OUT, *tc.CTRL_OUT]
+    # Every output of both FMUs, in the order of their interfaces (README: connect by name).
+    assert lines[0].split(",") == ["time", "r", "x1", "x2", "x3", "x4", "y", "F_d", "u", "F_d_hat", "e_p", "y_p",
+                                   "x_s[1]", "x_s[2]", "x_s[3]", "x_s[4]", "v_p", "v_s"]
     assert len(lines) == 12
 
 

@@ -1,5 +1,5 @@
 """The FMUs' closed loop of case 1 against the committed independent reference
-(docs/reference/case1_ref.csv, python/reference_case1.py: the paper's equations in numpy,
+(docs/reference/case1_ref.csv, python/tora/reference.py: the paper's equations in numpy,
 integrated by scipy's DOP853 at rtol 1e-12; it shares no code with the FMUs)."""
 
 import subprocess
@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import tora_cosim as tc
+from tora import cosim as tc
 
 ROOT = Path(__file__).resolve().parent.parent
 REF = ROOT / "docs" / "reference" / "case1_ref.csv"
@@ -22,7 +22,7 @@ def reference():
 
 def test_the_committed_reference_is_what_the_script_computes(tmp_path):
     out = tmp_path / "case1_ref.csv"
-    subprocess.run([sys.executable, str(ROOT / "python" / "reference_case1.py"), str(out)], check=True,
+    subprocess.run([sys.executable, "-m", "tora.reference", str(out)], check=True,
                    capture_output=True)
     fresh, committed = np.genfromtxt(out, delimiter=",", names=True), reference()
     assert fresh.dtype.names == committed.dtype.names

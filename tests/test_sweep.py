@@ -1,4 +1,4 @@
-"""Robustness maps (issue 14): python -m tora_sweep on small grids, against the monolithic
+"""Robustness maps (issue 14): python -m tora.sweep on small grids, against the monolithic
 Rust loop; an existing scheduler gives the LocalCluster table; a rerun computes only what
 is missing; bad grids are refused before any work."""
 
@@ -42,7 +42,7 @@ eps = [0.95]
 def sweep(grid_text, out, *extra):
     g = out.parent / f"{out.name}.toml"
     g.write_text(grid_text)
-    return subprocess.run([sys.executable, "-m", "tora_sweep", "--grid", str(g), "--out", str(out), "--quiet", *extra],
+    return subprocess.run([sys.executable, "-m", "tora.sweep", "--grid", str(g), "--out", str(out), "--quiet", *extra],
                           capture_output=True, text=True, timeout=600, cwd=ROOT)
 
 

@@ -196,9 +196,10 @@ impl Controller {
         self.signals_with(z, x, r, &self.measured(x, r))
     }
 
-    /// [`Controller::signals`] in any scalar type.
-    pub fn signals_of<T: Scalar>(&self, z: &[T], x: &[T; 4], r: T) -> Signals<T> {
-        self.signals_with(z, x, r, &self.measured_of(x, r))
+    /// [`Controller::signals`] in any scalar type; in f64 it is [`Controller::signals`],
+    /// with the cached (x, r) terms.
+    pub fn signals_of<T: Scalar + 'static>(&self, z: &[T], x: &[T; 4], r: T) -> Signals<T> {
+        self.signals_with(z, x, r, &self.measured_cached(x, r))
     }
 
     fn signals_with<T: Scalar>(&self, z: &[T], x: &[T; 4], r: T, m: &Measured<T>) -> Signals<T> {
@@ -240,14 +241,19 @@ impl Controller {
 
     /// The (x, r)-only terms: through the cache of [`Controller::measured`] in f64 (the
     /// type test is resolved at compile time), computed in any other scalar.
+    #[inline]
     fn measured_cached<T: Scalar + 'static>(&self, x: &[T; 4], r: T) -> Measured<T> {
-        use core::any::Any;
-        let (xa, ra): (&dyn Any, &dyn Any) = (x, &r);
-        if let (Some(xf), Some(rf)) = (xa.downcast_ref::<[f64; 4]>(), ra.downcast_ref::<f64>()) {
-            let m = self.measured(xf, *rf);
-            if let Some(mt) = (&m as &dyn Any).downcast_ref::<Measured<T>>() {
-                return *mt;
-            }
+        use core::any::TypeId;
+        if TypeId::of::<T>() == TypeId::of::<f64>() {
+            // T is f64: re() is the value itself, T::from the identity.
+            let m = self.measured(&x.map(|v| v.re()), r.re());
+            return Measured {
+                gamma: T::from(m.gamma),
+                phi_diff: T::from(m.phi_diff),
+                sin_r: T::from(m.sin_r),
+                b: T::from(m.b),
+                kx: T::from(m.kx),
+            };
         }
         self.measured_of(x, r)
     }

@@ -104,6 +104,7 @@ impl Model for Oscillator {
         let k = p.param(self.r.k);
         let (x, dx) = p.x_dx();
         let (pos, vel) = (x[0], x[1]);
+        // Written always: cheap, and nothing reads it when it is not wanted.
         dx[0] = vel;
         dx[1] = pos * (-self.omega * self.omega) + u;
         if p.wants_outputs() {

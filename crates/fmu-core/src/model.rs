@@ -97,18 +97,21 @@ impl<T: num_dual::DualNum<Primitive = f64> + Copy> Scalar for T {}
 /// from the declarations (value reference -> position in table order).
 #[derive(Debug, Clone, Default)]
 pub struct IoMap {
-    input_of: Vec<Option<usize>>,
-    output_of: Vec<Option<usize>>,
+    /// Per Real value reference: its position among the inputs / outputs, or NONE.
+    input_of: Vec<u32>,
+    output_of: Vec<u32>,
 }
+
+const NONE: u32 = u32::MAX;
 
 impl IoMap {
     /// From the Real inputs and outputs in table order, for `n_real` Real references.
     pub fn new(inputs: &[u32], outputs: &[u32], n_real: usize) -> IoMap {
         let pos = |vrs: &[u32]| {
-            let mut m = vec![None; n_real];
+            let mut m = vec![NONE; n_real];
             for (j, vr) in vrs.iter().enumerate() {
                 if let Some(s) = m.get_mut(*vr as usize) {
-                    *s = Some(j);
+                    *s = j as u32;
                 }
             }
             m
@@ -121,12 +124,14 @@ impl IoMap {
     /// The position of Real `vr` among the inputs, if it is one.
     #[inline]
     pub fn input(&self, vr: u32) -> Option<usize> {
-        self.input_of.get(vr as usize).copied().flatten()
+        let j = self.input_of.get(vr as usize).copied().unwrap_or(NONE);
+        (j != NONE).then_some(j as usize)
     }
     /// The position of Real `vr` among the outputs, if it is one.
     #[inline]
     pub fn output(&self, vr: u32) -> Option<usize> {
-        self.output_of.get(vr as usize).copied().flatten()
+        let j = self.output_of.get(vr as usize).copied().unwrap_or(NONE);
+        (j != NONE).then_some(j as usize)
     }
 }
 
@@ -135,7 +140,9 @@ impl IoMap {
 pub enum Need {
     /// dx/dt only (the integrator's right-hand side).
     Derivatives,
-    /// dx/dt and the outputs.
+    /// The outputs only (a read of the outputs between steps).
+    Outputs,
+    /// dx/dt and the outputs (the dual evaluations of exact derivatives).
     All,
 }
 
@@ -146,22 +153,24 @@ pub struct Point<'a, S> {
     t: S,
     x: &'a [S],
     dx: &'a mut [S],
-    /// The Real inputs in table order (positions from `io`).
-    u: &'a [S],
+    /// The Real inputs in table order (positions from `io`); None: they are their stored
+    /// values (held inputs in f64, read without a copy).
+    u: Option<&'a [S]>,
     /// The Real outputs in table order.
     y: &'a mut [S],
-    values: &'a Values,
+    values: Vals<'a>,
     io: &'a IoMap,
     need: Need,
 }
 
 impl<'a, S: Scalar> Point<'a, S> {
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub fn new(
         t: S,
         x: &'a [S],
         dx: &'a mut [S],
-        u: &'a [S],
+        u: Option<&'a [S]>,
         y: &'a mut [S],
         values: &'a Values,
         io: &'a IoMap,
@@ -173,7 +182,7 @@ impl<'a, S: Scalar> Point<'a, S> {
             dx,
             u,
             y,
-            values,
+            values: Vals::Shared(values),
             io,
             need,
         }
@@ -189,34 +198,89 @@ impl<'a, S: Scalar> Point<'a, S> {
         self.x
     }
     /// The states and their derivatives to write, at once (for equations on slices).
-    #[inline]
+    #[inline(always)]
     pub fn x_dx(&mut self) -> (&[S], &mut [S]) {
         (self.x, self.dx)
     }
     /// The Real input `vr` (NaN if `vr` is not a Real input).
-    #[inline]
+    #[inline(always)]
     pub fn input(&self, vr: u32) -> S {
-        self.io
-            .input(vr)
-            .and_then(|j| self.u.get(j).copied())
-            .unwrap_or_else(|| S::from(f64::NAN))
+        let Some(u) = self.u else {
+            return S::from(self.values.r(vr));
+        };
+        // One load and one bounds check: NONE is past the end of u.
+        let j = self.io.input_of.get(vr as usize).copied().unwrap_or(NONE);
+        match u.get(j as usize) {
+            Some(u) => *u,
+            None => S::from(f64::NAN),
+        }
     }
     /// The parameter (or any stored Real) `vr`: a constant of the evaluation.
     #[inline]
     pub fn param(&self, vr: u32) -> f64 {
         self.values.r(vr)
     }
-    /// Whether the outputs are wanted (else only dx/dt is read).
+    /// Whether the outputs are wanted.
     #[inline]
     pub fn wants_outputs(&self) -> bool {
-        self.need == Need::All
+        self.need != Need::Derivatives
+    }
+    /// Whether dx/dt is wanted (when not, what is written to it is not read).
+    #[inline]
+    pub fn wants_derivatives(&self) -> bool {
+        self.need != Need::Outputs
     }
     /// Set the Real output `vr` (ignored when outputs are not wanted). Outputs that are
     /// continuous states are the layer's to fill.
     #[inline]
     pub fn output(&mut self, vr: u32, v: S) {
+        if let Vals::Exclusive(store) = &mut self.values {
+            // An f64 point that stores its outputs by reference (v.re() is v).
+            store.set_r(vr, v.re());
+            return;
+        }
         if let Some(y) = self.io.output(vr).and_then(|j| self.y.get_mut(j)) {
             *y = v;
+        }
+    }
+}
+
+impl<'a> Point<'a, f64> {
+    /// An f64 point of held inputs that reads the inputs and parameters from `values` and
+    /// stores the outputs into them by value reference (no copy through an output array).
+    pub fn storing(
+        t: f64,
+        x: &'a [f64],
+        dx: &'a mut [f64],
+        values: &'a mut Values,
+        io: &'a IoMap,
+    ) -> Self {
+        Point {
+            t,
+            x,
+            dx,
+            u: None,
+            y: &mut [],
+            values: Vals::Exclusive(values),
+            io,
+            need: Need::Outputs,
+        }
+    }
+}
+
+/// The values a point reads parameters (and held inputs) from; exclusive when it stores
+/// its f64 outputs into them too.
+enum Vals<'a> {
+    Shared(&'a Values),
+    Exclusive(&'a mut Values),
+}
+
+impl Vals<'_> {
+    #[inline(always)]
+    fn r(&self, vr: u32) -> f64 {
+        match self {
+            Vals::Shared(v) => v.r(vr),
+            Vals::Exclusive(v) => v.r(vr),
         }
     }
 }
@@ -376,26 +440,27 @@ impl<M: Model> DynModel for M {
         mut exact: Option<&mut [f64]>,
     ) -> Result<(), ode::Failure> {
         let Inputs { vrs, u, ramps } = inputs;
-        for (ui, vr) in u.iter_mut().zip(vrs) {
-            *ui = v.r(*vr);
-        }
         let mut no_outputs: [f64; 0] = [];
         if exact.is_none() && ramps.is_none() {
-            // The common case, kept monomorphic and branch-free.
-            let u: &[f64] = u;
+            // The common case, kept monomorphic and branch-free: held inputs are read
+            // where they are stored.
             let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-                let mut p = Point::new(t, x, dx, u, &mut no_outputs, v, io, Need::Derivatives);
+                let mut p = Point::new(t, x, dx, None, &mut no_outputs, v, io, Need::Derivatives);
                 Model::eval(self, &mut p);
                 true
             };
             return solver.integrate(rhs, t0, t1, x);
         }
         let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-            if let Some((slopes, since)) = ramps {
-                for (((ui, vr), s), tk) in u.iter_mut().zip(vrs).zip(slopes).zip(since) {
-                    *ui = v.r(*vr) + s * (t - tk);
+            let u: Option<&[f64]> = match ramps {
+                Some((slopes, since)) => {
+                    for (((ui, vr), s), tk) in u.iter_mut().zip(vrs).zip(slopes).zip(since) {
+                        *ui = v.r(*vr) + s * (t - tk);
+                    }
+                    Some(u)
                 }
-            }
+                None => None,
+            };
             let x: &[f64] = match exact.as_deref_mut() {
                 Some(scratch) => {
                     // The solver holds the exact states frozen at their value at t0.

@@ -7,6 +7,28 @@ use crate::{Fmus, Loop, LoopError, Options, Role, Set};
 use core::ops::ControlFlow;
 use fmi2_host::Fmu;
 
+/// The line protocol of `tora-batch` (and of the Python sweep, which checks it against
+/// `tora-batch --fields`): the fields of an input line, whitespace-separated, and of an
+/// output line, tab-separated.
+pub const INPUT_FIELDS: [&str; 8] = [
+    "id",
+    "case",
+    "r",
+    "eps",
+    "omega",
+    "horizon",
+    "step",
+    "settle_tol",
+];
+pub const OUTPUT_FIELDS: [&str; 6] = [
+    "id",
+    "status",
+    "t_settle",
+    "peak_abs_u",
+    "final_abs_err",
+    "message",
+];
+
 /// What a point asks for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Point {

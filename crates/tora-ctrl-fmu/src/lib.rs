@@ -278,8 +278,12 @@ impl Model for CtrlFmu {
     fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
         let x = self.r.x.map(|vr| p.input(vr));
         let r = p.input(self.r.r);
-        let (z, dz) = p.x_dx();
-        let s = self.ctrl.derivatives_of(z, &x, r, dz);
+        let s = if p.wants_derivatives() {
+            let (z, dz) = p.x_dx();
+            self.ctrl.derivatives_of(z, &x, r, dz)
+        } else {
+            self.ctrl.signals_of(p.x(), &x, r)
+        };
         if p.wants_outputs() {
             p.output(self.r.u, s.u);
             p.output(self.r.f_d_hat, s.f_d_hat);

@@ -228,8 +228,10 @@ impl Model for PlantFmu {
     /// Eqs. RTACmodel1-4 and the exosystem; y = x3 and F_d = C_d^T w + F_ext.
     fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
         let (torque, f_ext) = (p.input(self.r.u), p.input(self.r.f_ext));
-        let (x, dx) = p.x_dx();
-        self.plant.derivatives(x, torque, f_ext, dx);
+        if p.wants_derivatives() {
+            let (x, dx) = p.x_dx();
+            self.plant.derivatives(x, torque, f_ext, dx);
+        }
         if p.wants_outputs() {
             let (x3, f_d) = (p.x()[2], self.plant.disturbance(p.x(), f_ext));
             p.output(self.r.y, x3);

@@ -65,7 +65,7 @@ impl Instance {
             t,
             &w.x,
             &mut w.dx,
-            &w.u,
+            Some(&w.u),
             &mut w.y,
             &self.live.values,
             &self.layout.io,

@@ -36,6 +36,8 @@ pub(super) struct Layout {
     /// The outputs that are continuous states: (output position, state index). The layer
     /// fills them; the model writes only what it computes.
     pub state_outputs: Vec<(usize, usize)>,
+    /// The other outputs: (output position, value reference), stored in the values.
+    pub stored_outputs: Vec<(usize, u32)>,
     /// The nominals of the table, before the model refines them.
     pub table_nominals: Vec<f64>,
 }
@@ -78,6 +80,10 @@ impl Layout {
                 _ => None,
             })
             .collect();
+        let stored_outputs = (real_outputs.iter().enumerate())
+            .filter(|(_, vr)| matches!(slots.get(**vr as usize), Some(Slot::Stored)))
+            .map(|(j, vr)| (j, *vr))
+            .collect();
         Layout {
             start: Values::start(info),
             slots,
@@ -87,6 +93,7 @@ impl Layout {
                 .collect(),
             io: IoMap::new(&real_inputs, &real_outputs, n_real),
             state_outputs,
+            stored_outputs,
             real_inputs,
             real_outputs,
             real_var,

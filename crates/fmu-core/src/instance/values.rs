@@ -12,7 +12,7 @@ impl Instance {
     pub(super) fn refresh_outputs(&mut self) -> Result<(), Status> {
         self.ensure_model()?;
         if !self.cache.outputs_valid {
-            self.eval_here(Need::All);
+            self.eval_here(Need::Outputs);
         }
         Ok(())
     }
@@ -36,33 +36,52 @@ impl Instance {
         }
     }
 
-    /// Evaluate the built model at the current point in f64: dx/dt into the cache, and
-    /// with [`Need::All`] the outputs into the values too.
+    /// Evaluate the built model at the current point in f64: dx/dt into the cache and the
+    /// outputs into the values, as `need` asks.
     pub(super) fn eval_here(&mut self, need: Need) {
-        for j in 0..self.cache.u.len() {
-            let u = self.input_now(j);
-            if let Some(slot) = self.cache.u.get_mut(j) {
-                *slot = u;
+        let live = &self.live;
+        // Held inputs are read where they are stored; ramps are evaluated now.
+        let ramped = live.input_slopes.iter().any(|s| *s != 0.0);
+        if ramped {
+            let ramps = live.input_slopes.iter().zip(&live.input_since);
+            let inputs = self.cache.u.iter_mut().zip(&self.layout.real_inputs);
+            for ((u, vr), (s, since)) in inputs.zip(ramps) {
+                *u = live.values.r(*vr) + s * (live.t - since);
             }
         }
         let Some(m) = self.built.model.as_deref() else {
             return;
         };
+        if need == Need::Outputs && !ramped {
+            // Held inputs: the outputs go straight into the values.
+            let mut p = Point::storing(
+                self.live.t,
+                &self.live.x,
+                &mut self.cache.dx,
+                &mut self.live.values,
+                &self.layout.io,
+            );
+            m.eval_f64(&mut p);
+            self.cache.outputs_valid = true;
+            return;
+        }
         let mut p = Point::new(
             self.live.t,
             &self.live.x,
             &mut self.cache.dx,
-            &self.cache.u,
+            ramped.then_some(self.cache.u.as_slice()),
             &mut self.cache.y,
             &self.live.values,
             &self.layout.io,
             need,
         );
         m.eval_f64(&mut p);
-        self.cache.derivs_valid = true;
-        if need == Need::All {
-            for (vr, y) in self.layout.real_outputs.iter().zip(&self.cache.y) {
-                if matches!(self.layout.slots.get(*vr as usize), Some(Slot::Stored)) {
+        if need != Need::Outputs {
+            self.cache.derivs_valid = true;
+        }
+        if need != Need::Derivatives {
+            for (j, vr) in &self.layout.stored_outputs {
+                if let Some(y) = self.cache.y.get(*j) {
                     self.live.values.set_r(*vr, *y);
                 }
             }

@@ -1,15 +1,22 @@
 //! tora-batch: run many closed-loop points on the two FMUs in one process (unpacked and
-//! loaded once), for the robustness maps of `python -m tora_sweep`: one point per input
+//! loaded once), for the robustness maps of `python -m tora.sweep`: one point per input
 //! line, one result per output line, in input order.
 //!
 //! usage: tora-batch [--plant dist/tora_plant.fmu] [--ctrl dist/tora_ctrl.fmu] < points
+//!        tora-batch --fields    (the line protocol, for the Python sweep's check)
 //! input line:  id case r eps omega horizon step settle_tol      (whitespace-separated)
 //! output line: id TAB status TAB t_settle TAB peak_abs_u TAB final_abs_err TAB message
 //! (t_settle empty when the loop does not settle; numbers in shortest round-trip form)
 
 use fmi2_host::Fmu;
 use std::io::{BufRead, Write};
-use tora_cosim::point::{Point, run};
+use tora_cosim::point::{INPUT_FIELDS, OUTPUT_FIELDS, Point, run};
+
+const USAGE: &str =
+    "usage: tora-batch [--plant dist/tora_plant.fmu] [--ctrl dist/tora_ctrl.fmu] < points
+       tora-batch --fields
+one point per input line (whitespace-separated), one result per output line (tab-separated);
+--fields prints the fields of both";
 
 fn main() {
     if let Err(e) = main_() {
@@ -22,7 +29,9 @@ fn parse(line: &str) -> Result<(String, Point), String> {
     let f: Vec<&str> = line.split_whitespace().collect();
     let [id, case, r, eps, omega, horizon, step, tol] = f.as_slice() else {
         return Err(format!(
-            "expected 8 fields (id case r eps omega horizon step settle_tol): {line:?}"
+            "expected {} fields ({}): {line:?}",
+            INPUT_FIELDS.len(),
+            INPUT_FIELDS.join(" ")
         ));
     };
     let num = |s: &str, what: &str| {
@@ -55,7 +64,16 @@ fn main_() -> Result<(), String> {
         match k.as_str() {
             "--plant" => plant = it.next().ok_or("--plant needs a value")?,
             "--ctrl" => ctrl = it.next().ok_or("--ctrl needs a value")?,
-            o => return Err(format!("unknown option {o}")),
+            "--fields" => {
+                println!("input {}", INPUT_FIELDS.join(" "));
+                println!("output {}", OUTPUT_FIELDS.join(" "));
+                return Ok(());
+            }
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                return Ok(());
+            }
+            o => return Err(format!("unknown option {o}\n{USAGE}")),
         }
     }
     let tmp = std::env::temp_dir().join(format!("tora-batch-{}", std::process::id()));

@@ -1,6 +1,6 @@
 """Robustness maps of the paper's closed loop: parameter sweeps on Dask.
 
-    python -m tora_sweep --grid GRID.toml --out DIR [--workers N | --scheduler tcp://HOST:PORT]
+    python -m tora.sweep --grid GRID.toml --out DIR [--workers N | --scheduler tcp://HOST:PORT]
 
 Each point runs the two FMUs' closed loop natively through the C ABI (the `tora-batch`
 runner of crates/tora-cosim, points in batches), with every parameter set by name. See

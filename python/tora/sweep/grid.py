@@ -3,10 +3,27 @@
 import itertools
 import math
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+
+from fmpy import read_model_description
+
+from tora import paths
 
 TOP_KEYS = {"step", "settle_tol", "cases"}
 CASE_KEYS = {"case", "horizon", "r", "eps", "omega"}
+
+
+def _range(xml: str, name: str) -> tuple[float, float]:
+    """(min, max) of a variable in a committed modelDescription.xml (written from the
+    FMU's variable table, drift-tested): the one source of the range. For eps and r the
+    table's range is open: the FMU refuses the bounds themselves, and so does the grid."""
+    md = read_model_description(str(paths.MODEL_DESCRIPTIONS / xml), validate=False)
+    v = next(v for v in md.modelVariables if v.name == name)
+    return float(v.min), float(v.max)
+
+
+EPS = _range("tora_plant.xml", "eps")
+R = _range("tora_ctrl.xml", "r")
 
 
 class GridError(ValueError):
@@ -24,7 +41,13 @@ class Point:
     settle_tol: float
 
     def key(self):
-        return (self.case, self.r, self.eps, self.omega, self.horizon, self.step, self.settle_tol)
+        return tuple(getattr(self, f) for f in POINT_FIELDS)
+
+
+# The one definition of a point's fields on this side: the line protocol of tora-batch
+# (checked against `tora-batch --fields` before a sweep runs) and the table's key columns.
+POINT_FIELDS = [f.name for f in fields(Point)]
+POINT_TYPES = {f.name: f.type for f in fields(Point)}
 
 
 def _number(where, v, rule, ok):
@@ -75,8 +98,10 @@ def parse_grid(text: str) -> list[Point]:
         horizon = _number(f"{w}.horizon", c["horizon"], "the horizon must be > 0", lambda v: v > 0)
         if abs(round(horizon / step) * step - horizon) > 1e-9 * max(1.0, horizon):
             raise GridError(f"{w}.horizon = {horizon} is not a multiple of step = {step}")
-        rs = _axis(f"{w}.r", c["r"], "|r| < pi/2 (Section 2)", lambda v: abs(v) < math.pi / 2)
-        es = _axis(f"{w}.eps", c["eps"], "eps in the open interval (0, 1)", lambda v: 0 < v < 1)
+        rs = _axis(f"{w}.r", c["r"], f"|r| < pi/2 (Section 2): r in the open interval ({R[0]:.6g}, {R[1]:.6g})",
+                   lambda v: R[0] < v < R[1])
+        es = _axis(f"{w}.eps", c["eps"], f"eps in the open interval ({EPS[0]:g}, {EPS[1]:g})",
+                   lambda v: EPS[0] < v < EPS[1])
         ws = _axis(f"{w}.omega", c.get("omega", [2.0]), "a frequency > 0", lambda v: v > 0)
         for r, e, om in itertools.product(rs, es, ws):
             points.append(Point(case, r, e, om, horizon, step, tol))

@@ -4,7 +4,7 @@ and integrated by scipy's DOP853 at a tight tolerance: the monolithic closed loo
 plant (RTACmodel1-4 with the exosystem) and the controller of Theorem 5. It shares no
 code with the Rust models or the FMUs.
 
-    python python/reference_case1.py [out.csv]   (default docs/reference/case1_ref.csv)
+    python -m tora.reference [out.csv]   (default docs/reference/case1_ref.csv)
 
 The committed CSV is what tests compare the FMUs and the Rust math with
 (tests/test_reference.py; crates' tests read it too).
@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 from scipy.integrate import solve_ivp
 
-ROOT = Path(__file__).resolve().parent.parent
+from tora.paths import ROOT
 # Section 4, case 1.
 EPS, R, A_FILT, L1_GAIN, L2_GAIN = 0.2, 0.5, 1.0, 10.0, 10.0
 K = np.array([0.0, -EPS, -1.0, -2.0])

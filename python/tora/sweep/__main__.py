@@ -1,4 +1,4 @@
-"""python -m tora_sweep --grid GRID.toml --out DIR [--workers N | --scheduler tcp://HOST:PORT]"""
+"""python -m tora.sweep --grid GRID.toml --out DIR [--workers N | --scheduler tcp://HOST:PORT]"""
 
 import argparse
 import sys
@@ -9,7 +9,7 @@ from .run import sweep
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m tora_sweep", description=__doc__)
+    ap = argparse.ArgumentParser(prog="python -m tora.sweep", description=__doc__)
     ap.add_argument("--grid", required=True, help="GRID.toml (see README.md, Robustness maps)")
     ap.add_argument("--out", required=True, help="output directory: sweep.csv and PNG maps")
     g = ap.add_mutually_exclusive_group()

@@ -6,7 +6,7 @@ output is read before any input is set, as parallel masters do (u then lags one 
 
 Used by scripts/demo.sh and the pytest suite; also a command-line tool:
 
-    python python/tora_cosim.py --case 1 --stop 300 --step 0.01 --out results/case1.csv
+    python -m tora.cosim --case 1 --stop 300 --step 0.01 --out results/case1.csv
 """
 
 from __future__ import annotations
@@ -28,13 +28,13 @@ from ctypes import byref
 
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
-PLANT_OUT = ["x1", "x2", "x3", "x4", "y", "F_d"]
-CTRL_OUT = ["u", "F_d_hat", "e_p", "y_p", "x_s[1]", "x_s[2]", "x_s[3]", "x_s[4]", "v_p", "v_s"]
+from tora import paths
+
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
 # The loop's connections and the paper's cases, as the Rust side declares them
 # (tora_cosim::system(); a Rust test keeps this committed copy current).
-SYSTEM = json.loads((Path(__file__).resolve().parent.parent / "modelDescription" / "tora_loop.json").read_text())
+SYSTEM = json.loads(paths.SYSTEM_JSON.read_text())
 # (output, input) pairs: plant outputs to controller inputs, controller outputs to plant inputs.
 P2C = [(c["output"], c["input"]) for c in SYSTEM["connections"] if (c["from"], c["to"]) == ("plant", "ctrl")]
 C2P = [(c["output"], c["input"]) for c in SYSTEM["connections"] if (c["from"], c["to"]) == ("ctrl", "plant")]
@@ -89,6 +89,8 @@ class Slave:
     fmu: FMU2Slave = None
     vr: dict = field(default_factory=dict)
     types: dict = field(default_factory=dict)
+    # The FMU's outputs in the order of its modelDescription.xml (what a run records).
+    outputs: list = field(default_factory=list)
     log: list = field(default_factory=list)
     tmpdir: str = ""
 
@@ -99,6 +101,7 @@ class Slave:
         for v in self.md.modelVariables:
             self.vr[v.name] = v.valueReference
             self.types[v.name] = v.type
+        self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output"]
         self.fmu = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=unzipdir,
@@ -190,13 +193,15 @@ def run_loop(
         for s in (plant, ctrl):
             s.call("fmi2ExitInitializationMode", s.fmu.exitInitializationMode)
 
-        p_out, c_out = plant.refs(PLANT_OUT), ctrl.refs(CTRL_OUT)
+        p_names, c_names = plant.outputs, ctrl.outputs
+        p_out, c_out = plant.refs(p_names), ctrl.refs(c_names)
         # The connections by name (modelDescription/tora_loop.json), as positions in the
         # recorded outputs, so that no extra fmi2GetReal is needed per step.
         p_x, c_in = plant.refs([o for o, _ in P2C]), ctrl.refs([i for _, i in P2C])
         c_u, p_u = ctrl.refs([o for o, _ in C2P]), plant.refs([i for _, i in C2P])
-        at_p = [PLANT_OUT.index(o) for o, _ in P2C]
-        at_c = [CTRL_OUT.index(o) for o, _ in C2P]
+        at_p = [p_names.index(o) for o, _ in P2C]
+        at_c = [c_names.index(o) for o, _ in C2P]
+        at_y = p_names.index("y")
         c_r, ones_x, ones_u = ctrl.refs(["r"]), [1] * len(p_x), [1] * len(c_u)
         n = int(round(stop / step))
         if abs(n * step - stop) > 1e-9 * max(1.0, stop):
@@ -233,8 +238,8 @@ def run_loop(
             ctrl.call(f"fmi2DoStep(t = {t})", ctrl.fmu.doStep, t, step)
             if progress and time.time() - last_report > 2.0:
                 last_report = time.time()
-                print(f"  t = {t:8.2f} / {stop} ({100 * k / n:5.1f} %), |y - r| = {abs(y[4] - r):.2e}", file=sys.stderr)
-        names = ["time", "r", *PLANT_OUT, *CTRL_OUT]
+                print(f"  t = {t:8.2f} / {stop} ({100 * k / n:5.1f} %), |y - r| = {abs(y[at_y] - r):.2e}", file=sys.stderr)
+        names = ["time", "r", *p_names, *c_names]
         data = np.array(rows)
         if out_csv:
             with open(out_csv, "w", newline="") as f:
@@ -252,8 +257,8 @@ def run_loop(
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--plant", default="dist/tora_plant.fmu")
-    ap.add_argument("--ctrl", default="dist/tora_ctrl.fmu")
+    ap.add_argument("--plant", default=str(paths.PLANT))
+    ap.add_argument("--ctrl", default=str(paths.CTRL))
     ap.add_argument("--case", type=int, default=1, help="paper case 1 or 2")
     ap.add_argument("--stop", type=float, default=300.0)
     ap.add_argument("--step", type=float, default=0.01)

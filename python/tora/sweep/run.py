@@ -9,25 +9,35 @@ import sys
 import time
 from pathlib import Path
 
-from .grid import Point
+from .grid import POINT_FIELDS, POINT_TYPES, Point
 
-ROOT = Path(__file__).resolve().parents[2]
-COLUMNS = ["case", "r", "eps", "omega", "horizon", "step", "settle_tol",
-           "t_settle", "peak_abs_u", "final_abs_err", "status", "message"]
-KEY_COLUMNS = COLUMNS[:7]
+from tora import paths
+# What tora-batch writes per point (after the id), and the table: the point, then these.
+RESULT_FIELDS = ["status", "t_settle", "peak_abs_u", "final_abs_err", "message"]
+COLUMNS = [*POINT_FIELDS, "t_settle", "peak_abs_u", "final_abs_err", "status", "message"]
+KEY_COLUMNS = POINT_FIELDS
 
 
 def defaults():
     """The runner and the FMUs of this checkout (what a worker needs at the same paths)."""
     return {
-        "runner": str(ROOT / "target" / "release" / "tora-batch"),
-        "plant": str(ROOT / "dist" / "tora_plant.fmu"),
-        "ctrl": str(ROOT / "dist" / "tora_ctrl.fmu"),
+        "runner": str(paths.tool("tora-batch")),
+        "plant": str(paths.PLANT),
+        "ctrl": str(paths.CTRL),
     }
 
 
 def _line(i: int, p: Point) -> str:
-    return f"{i} {p.case} {p.r!r} {p.eps!r} {p.omega!r} {p.horizon!r} {p.step!r} {p.settle_tol!r}"
+    return " ".join([str(i), *(repr(getattr(p, f)) for f in POINT_FIELDS)])
+
+
+def check_protocol(runner: str):
+    """The runner's line protocol is this side's: `tora-batch --fields` against the fields."""
+    p = subprocess.run([runner, "--fields"], capture_output=True, text=True)
+    got = dict(ln.split(" ", 1) for ln in p.stdout.splitlines() if " " in ln)
+    want = {"input": " ".join(["id", *POINT_FIELDS]), "output": " ".join(["id", *RESULT_FIELDS])}
+    if p.returncode != 0 or got != want:
+        raise RuntimeError(f"{runner} speaks another line protocol: {got or p.stderr.strip()}, not {want}")
 
 
 def run_batch(lines: list[str], runner: str, plant: str, ctrl: str) -> list[list[str]]:
@@ -45,13 +55,12 @@ def run_batch(lines: list[str], runner: str, plant: str, ctrl: str) -> list[list
 
 
 def _key_of_row(row: dict) -> tuple:
-    return (int(row["case"]), *(float(row[k]) for k in KEY_COLUMNS[1:]))
+    return tuple(POINT_TYPES[k](row[k]) for k in KEY_COLUMNS)
 
 
 def _row(p: Point, res: list[str]) -> list[str]:
-    _, status, t_settle, peak, final, msg = (res + [""] * 6)[:6]
-    return [str(p.case), repr(p.r), repr(p.eps), repr(p.omega), repr(p.horizon), repr(p.step),
-            repr(p.settle_tol), t_settle, peak, final, status, msg]
+    got = dict(zip(["id", *RESULT_FIELDS], res + [""] * (1 + len(RESULT_FIELDS))))
+    return [repr(getattr(p, f)) for f in POINT_FIELDS] + [got[c] for c in COLUMNS[len(POINT_FIELDS):]]
 
 
 def _read_done(path: Path) -> dict:
@@ -97,6 +106,7 @@ def sweep(points: list[Point], out_dir, workers=None, scheduler=None, runner=Non
         if not Path(p).exists():
             raise FileNotFoundError(f"{what} {p} is missing: build it with `cargo build --release -p tora-cosim "
                                     f"--bin tora-batch` and `cargo xtask dist` (scripts/test.sh does)")
+    check_protocol(runner)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     table = out / "sweep.csv"
