@@ -6,6 +6,7 @@ usage: python tests/loop_state.py <plant.fmu> <ctrl.fmu> <plant blob> <ctrl blob
 """
 
 import sys
+from pathlib import Path
 
 import numpy as np
 
