@@ -110,7 +110,9 @@ pub struct Dopri5 {
     pub rtol: f64,
     /// Absolute tolerance.
     pub atol: f64,
-    /// Maximum internal steps per call of [`Dopri5::integrate`].
+    /// Maximum internal steps per unit of simulated time in a call of
+    /// [`Dopri5::integrate`] (and at least this many per call): a long step gets the
+    /// budget of the same span cut in short ones.
     pub max_steps: u64,
     /// Step size proposed for the next step (0: estimate one).
     h_next: f64,
@@ -274,6 +276,7 @@ impl Dopri5 {
             )
         };
         let mut steps = 0u64;
+        let budget = (self.max_steps as f64 * span.abs().max(1.0)).min(u64::MAX as f64) as u64;
         loop {
             let remaining = t1 - t;
             // Land exactly on t1: stretch or shorten the last step (by at most 1%).
@@ -283,7 +286,7 @@ impl Dopri5 {
                 return Err(Failure::StepTooSmall { t, h: hs });
             }
             steps += 1;
-            if steps > self.max_steps {
+            if steps > budget {
                 return Err(Failure::TooManySteps { t });
             }
             for &i in idx {

@@ -239,3 +239,26 @@ fn an_input_with_its_derivative_is_interpolated_over_the_step() {
     };
     assert_eq!(s, fmi2_host::ERROR);
 }
+
+/// Issue 22 B4: in Co-Simulation the state derivatives are unknowns of
+/// fmi2GetDirectionalDerivative too (FMI 2.0 section 2.1.9; the plant declares
+/// <Derivatives>): the B matrix at the origin (eq. RTACmodel4: d(dx4)/du = 1,
+/// d(dx4)/dF_ext = -eps / (1 - eps^2)), and the instance steps on afterwards.
+#[test]
+fn co_simulation_gives_directional_derivatives_of_state_derivatives() {
+    let fmu = load("cs_der");
+    let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
+    let eps = 0.3;
+    assert_eq!(i.set_real(&[R.eps, R.amp[0]], &[eps, 0.0]), OK);
+    assert_eq!(i.init(None, None), OK);
+    let v = Vrs::of(&PlantFmu::info());
+    let b = jacobian(&i, &v.derivatives[..4], &v.inputs);
+    let g0 = eps / (1.0 - eps * eps);
+    let b_want = [[0.0, 0.0], [0.0, 1.0], [0.0, 0.0], [1.0, -g0]];
+    for (r, row) in b_want.iter().enumerate() {
+        for (c, want) in row.iter().enumerate() {
+            assert!((b[r][c] - want).abs() < 1e-15, "B[{r}][{c}] = {}", b[r][c]);
+        }
+    }
+    assert_eq!(i.do_step(0.0, 0.1), OK, "{:?}", i.log.take());
+}

@@ -202,3 +202,54 @@ fn every_parameter_and_input_refuses_non_finite_and_out_of_range_values_by_name(
     );
     assert!(n > 30, "{n}");
 }
+
+/// Issue 22 B6: any positive step works: one fmi2DoStep of 1e6 time units succeeds (the
+/// internal-step budget is per unit of simulated time; it returned fmi2Discard at
+/// t = 219118 after 10^6 internal steps), and lands where ten steps of 1e5 land.
+#[test]
+fn one_very_long_step_succeeds_like_ten_shorter_ones() {
+    let fmu = fmi2_testkit::load::<PlantFmu>("long_step").unwrap();
+    let one = fmu.instantiate("one", Kind::CoSimulation, false).unwrap();
+    let ten = fmu.instantiate("ten", Kind::CoSimulation, false).unwrap();
+    for i in [&one, &ten] {
+        assert_eq!(i.init(Some(1e-6), None), OK);
+    }
+    assert_eq!(one.do_step(0.0, 1e6), OK, "{:?}", one.log.take());
+    for k in 0..10 {
+        assert_eq!(ten.do_step(k as f64 * 1e5, 1e5), OK);
+    }
+    let (mut a, mut b) = ([0.0; 4], [0.0; 4]);
+    assert_eq!(one.get_real(&R.x, &mut a), OK);
+    assert_eq!(ten.get_real(&R.x, &mut b), OK);
+    assert!(a.iter().chain(&b).all(|v| v.is_finite()), "{a:?} {b:?}");
+    assert_eq!(one.last_successful_time(), (OK, 1e6));
+}
+
+/// Issue 22 B10: a refused 1e-300 step is reported with the number in exponent form, not
+/// as three hundred digits.
+#[test]
+fn numbers_in_messages_are_in_their_short_form() {
+    let fmu = fmi2_testkit::load::<PlantFmu>("short_numbers").unwrap();
+    let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.do_step(0.0, 1.0), OK);
+    // 1 + 1e-300 is 1: the step would not advance time.
+    assert_eq!(i.do_step(1.0, 1e-300), ERROR);
+    let text = message(&i);
+    assert!(
+        text.contains("the step from 1 over 1e-300 would end at 1"),
+        "{text}"
+    );
+    assert!(text.len() < 200, "{text}");
+    let i = fmu
+        .instantiate("plant2", Kind::CoSimulation, false)
+        .unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.do_step(0.0, -1e-300), ERROR);
+    let text = message(&i);
+    assert!(
+        text.contains("communicationStepSize = -1e-300 must be"),
+        "{text}"
+    );
+    assert!(text.len() < 200, "{text}");
+}

@@ -6,22 +6,25 @@ use super::*;
 
 // ---- FMU state (section 2.1.8; the logic is in instance/fmu_state.rs) ---------------
 
-/// The state object behind a handle, or a refusal that names the argument.
+/// The state object behind a handle, if it is one of this FMU's, or a refusal that names
+/// the argument and why (every FMU-state call checks the owner).
 fn state_arg<'a>(
     inst: &mut Instance,
     call: Call,
     s: fmi2FMUstate,
 ) -> Result<&'a mut FmuState, Status> {
     // SAFETY: from_handle only dereferences handles that carry the state magic number.
-    unsafe { FmuState::from_handle(s) }.ok_or_else(|| {
-        inst.report(
-            Status::Error,
-            &format!(
-                "{}: FMUstate is NULL or not a state of this FMU (freed already?)",
-                call.name()
-            ),
-        )
-    })
+    let Some(st) = (unsafe { FmuState::from_handle(s) }) else {
+        let msg = format!(
+            "{}: FMUstate is NULL or not a state of this FMU (freed already?)",
+            call.name()
+        );
+        return Err(inst.report(Status::Error, &msg));
+    };
+    match inst.incompatible(st) {
+        Some(why) => Err(inst.report(Status::Error, &format!("{}: {why}", call.name()))),
+        None => Ok(st),
+    }
 }
 
 #[unsafe(no_mangle)]
@@ -34,8 +37,14 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate)
         let old = unsafe { *s };
         // SAFETY: as in state_arg.
         match unsafe { FmuState::from_handle(old) } {
-            // An existing state object of ours: overwrite it, no allocation.
-            Some(st) => inst.snapshot_into(st),
+            // An existing state object of this FMU: overwrite it, no allocation.
+            Some(st) => match inst.incompatible(st) {
+                None => inst.snapshot_into(st),
+                Some(why) => {
+                    let msg = format!("fmi2GetFMUstate: the FMUstate given to overwrite: {why}");
+                    return inst.report(Status::Error, &msg);
+                }
+            },
             // SAFETY: s is valid for writing.
             None => unsafe { *s = Box::into_raw(inst.get_fmu_state()).cast() },
         }

@@ -1,5 +1,6 @@
 //! Co-Simulation: stepping with the embedded integrator.
 use super::{Instance, Restorable, Status};
+use crate::state::Num;
 
 impl Instance {
     // ---- Co-Simulation --------------------------------------------------------------
@@ -10,14 +11,18 @@ impl Instance {
         if !(h > 0.0 && h.is_finite()) {
             return self.report(
                 Status::Error,
-                &format!("communicationStepSize = {h} must be a finite number > 0"),
+                &format!(
+                    "communicationStepSize = {} must be a finite number > 0",
+                    Num(h)
+                ),
             );
         }
         let scale = self.live.t.abs().max(ccp.abs()).max(1.0);
         if !ccp.is_finite() || (ccp - self.live.t).abs() > 1e-9 * scale {
             let msg = format!(
-                "currentCommunicationPoint = {ccp} is not the FMU's time {}: steps must follow each other",
-                self.live.t
+                "currentCommunicationPoint = {} is not the FMU's time {}: steps must follow each other",
+                Num(ccp),
+                Num(self.live.t)
             );
             return self.report(Status::Error, &msg);
         }
@@ -26,16 +31,22 @@ impl Instance {
         let t_end = ccp + h;
         if t_end <= self.live.t {
             let msg = format!(
-                "the step from {ccp} over {h} would end at {t_end}, not after the FMU's time {}: time cannot run backwards",
-                self.live.t
+                "the step from {} over {} would end at {}, not after the FMU's time {}: time cannot run backwards",
+                Num(ccp),
+                Num(h),
+                Num(t_end),
+                Num(self.live.t)
             );
             return self.report(Status::Error, &msg);
         }
         if let Some(stop) = self.live.stop_time
             && t_end > stop + 1e-9 * stop.abs().max(1.0)
         {
-            let msg =
-                format!("the step would end at {t_end}, past stopTime = {stop} of the experiment");
+            let msg = format!(
+                "the step would end at {}, past stopTime = {} of the experiment",
+                Num(t_end),
+                Num(stop)
+            );
             return self.report(Status::Error, &msg);
         }
         if let Err(s) = self.ensure_model() {
@@ -86,8 +97,11 @@ impl Instance {
                 self.live.last_successful_time = self.live.t;
                 self.solver.restart();
                 let msg = format!(
-                    "the step from {ccp} over {h} failed: {f}; {} = {}",
-                    self.dialect.last_successful_time, self.live.t
+                    "the step from {} over {} failed: {f}; {} = {}",
+                    Num(ccp),
+                    Num(h),
+                    self.dialect.last_successful_time,
+                    Num(self.live.t)
                 );
                 self.report(Status::Discard, &msg)
             }

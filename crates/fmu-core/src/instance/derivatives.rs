@@ -122,14 +122,14 @@ impl Instance {
             let j = self.output_index(*vr);
             *out = match (j, self.layout.slots.get(*vr as usize)) {
                 (Some(j), _) => self.cache.dual.y.get(j).map_or(f64::NAN, |d| d.eps),
-                (None, Some(Slot::Derivative(k))) if me => {
+                // State derivatives are unknowns in both interfaces (FMI 2.0 section 2.1.9:
+                // <Derivatives> of ModelStructure; in Co-Simulation with the states held).
+                (None, Some(Slot::Derivative(k))) => {
                     self.cache.dual.dx.get(*k).map_or(f64::NAN, |d| d.eps)
                 }
                 _ => {
-                    let msg = format!(
-                        "vUnknown_ref {vr} is not a Real output{}",
-                        if me { " or a state derivative" } else { "" }
-                    );
+                    let msg =
+                        format!("vUnknown_ref {vr} is not a Real output or a state derivative");
                     return self.report(Status::Error, &msg);
                 }
             };

@@ -124,8 +124,9 @@ impl Instance {
         *solver = self.solver.memory();
     }
 
-    /// Why `s` cannot be set into this instance, if it cannot.
-    fn incompatible(&self, s: &FmuState) -> Option<String> {
+    /// Why `s` cannot be used with this instance (another FMU's, another interface's, other
+    /// dimensions), if it cannot: every FMU-state call checks it.
+    pub fn incompatible(&self, s: &FmuState) -> Option<String> {
         if !core::ptr::eq(s.factory, self.factory_id()) {
             return Some(format!(
                 "the FMU state was taken from another FMU, not from {}",

@@ -1,6 +1,7 @@
 //! The lifecycle of an instance (FMI 2.0 sections 2.1.6, 2.1.7): experiment setup,
 //! initialization (building the model from its parameters), termination and reset.
 use super::{Instance, Restorable, Status};
+use crate::state::Num;
 use crate::state::State;
 use ode::Dopri5;
 
@@ -8,19 +9,29 @@ impl Instance {
     pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Status {
         if let Some(tol) = tol {
             if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
-                return self.report(Status::Error, &format!("tolerance {tol} is not in (0, 1)"));
+                return self.report(
+                    Status::Error,
+                    &format!("tolerance {} is not in (0, 1)", Num(tol)),
+                );
             }
             self.live.tolerance = tol;
         }
         if !start.is_finite() {
-            return self.report(Status::Error, &format!("startTime {start} is not finite"));
+            return self.report(
+                Status::Error,
+                &format!("startTime {} is not finite", Num(start)),
+            );
         }
         if let Some(stop) = stop
             && !(stop.is_finite() && stop >= start)
         {
             return self.report(
                 Status::Error,
-                &format!("stopTime {stop} is not a finite time >= startTime {start}"),
+                &format!(
+                    "stopTime {} is not a finite time >= startTime {}",
+                    Num(stop),
+                    Num(start)
+                ),
             );
         }
         self.live.start_time = start;

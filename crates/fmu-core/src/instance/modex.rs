@@ -7,7 +7,10 @@ impl Instance {
 
     pub fn set_time(&mut self, t: f64) -> Status {
         if !t.is_finite() {
-            return self.report(Status::Error, &format!("time {t} is not finite"));
+            return self.report(
+                Status::Error,
+                &format!("time {} is not finite", crate::state::Num(t)),
+            );
         }
         self.live.t = t;
         self.cache.invalidate();
