@@ -56,6 +56,11 @@ pub struct Stats {
     pub rhs_evals: u64,
 }
 
+/// The most internal steps one call of [`Dopri5::integrate`] takes, however long the span
+/// (about a second of work on the FMUs here): beyond it the call fails with
+/// [`Failure::TooManySteps`] at the time reached.
+pub const MAX_STEPS_PER_CALL: u64 = 10_000_000;
+
 /// See [`Dopri5::memory`].
 #[derive(Debug, Default, Clone, Copy, PartialEq)]
 pub struct Memory {
@@ -111,8 +116,9 @@ pub struct Dopri5 {
     /// Absolute tolerance.
     pub atol: f64,
     /// Maximum internal steps per unit of simulated time in a call of
-    /// [`Dopri5::integrate`] (and at least this many per call): a long step gets the
-    /// budget of the same span cut in short ones.
+    /// [`Dopri5::integrate`] (and at least this many per call), up to [`MAX_STEPS_PER_CALL`]:
+    /// a long step gets the budget of the same span cut in short ones, and no call runs
+    /// without bound.
     pub max_steps: u64,
     /// Step size proposed for the next step (0: estimate one).
     h_next: f64,
@@ -276,7 +282,8 @@ impl Dopri5 {
             )
         };
         let mut steps = 0u64;
-        let budget = (self.max_steps as f64 * span.abs().max(1.0)).min(u64::MAX as f64) as u64;
+        let budget =
+            (self.max_steps as f64 * span.abs().max(1.0)).min(MAX_STEPS_PER_CALL as f64) as u64;
         loop {
             let remaining = t1 - t;
             // Land exactly on t1: stretch or shorten the last step (by at most 1%).
