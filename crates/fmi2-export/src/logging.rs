@@ -1,7 +1,9 @@
 //! Logging through the importer's callback, as FMI 2.0 sections 2.1.5 and 2.2.4 prescribe:
 //! the callback struct is copied at fmi2Instantiate, the logger is called only for enabled
-//! categories (the core's [`fmu_core::Logger`] decides), every message goes through "%s",
-//! and the importer's componentEnvironment is passed back.
+//! categories (the core's [`fmu_core::Logger`] decides), every message is passed as the
+//! format string itself with each '%' doubled and no further argument (so a printf-style
+//! logger prints it as written, and a logger that prints the raw string shows the text, not
+//! "%s"), and the importer's componentEnvironment is passed back.
 
 use crate::sys;
 use fmu_core::logging::CATEGORIES;
@@ -35,20 +37,19 @@ impl Sink for CallbackSink {
         let Some(logger) = self.callbacks.logger else {
             return;
         };
-        let msg = to_cstring(msg);
+        let msg = to_cstring(&msg.replace('%', "%%"));
         let cat = self
             .category_names
             .get(c as usize)
             .map_or(c"logAll".as_ptr(), |s| s.as_ptr());
-        // SAFETY: the logger is the importer's printf-style callback; the message is passed
-        // as the argument of a "%s" format so that a '%' in it cannot be interpreted.
+        // SAFETY: the logger is the importer's printf-style callback; the message is the
+        // format, with every '%' doubled, so it has no conversion and takes no argument.
         unsafe {
             logger(
                 self.callbacks.componentEnvironment,
                 self.instance_name.as_ptr(),
                 raw(status),
                 cat,
-                c"%s".as_ptr(),
                 msg.as_ptr(),
             );
         }

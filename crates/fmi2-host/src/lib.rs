@@ -26,6 +26,8 @@ pub struct LogSink {
     pub messages: Mutex<Vec<Message>>,
     /// Echo messages to stderr.
     pub echo: bool,
+    /// Keep the format string as the message, unformatted.
+    pub raw: bool,
 }
 
 impl LogSink {
@@ -45,6 +47,14 @@ impl LogSink {
 
 unsafe extern "C" {
     fn fmi2_host_logger(
+        env: sys::fmi2ComponentEnvironment,
+        instance: sys::fmi2String,
+        status: sys::fmi2Status,
+        category: sys::fmi2String,
+        fmt: sys::fmi2String,
+        ...
+    );
+    fn fmi2_host_raw_logger(
         env: sys::fmi2ComponentEnvironment,
         instance: sys::fmi2String,
         status: sys::fmi2Status,
@@ -106,7 +116,11 @@ extern "C" fn fmi2_host_log(
 /// The callback struct for an instance whose messages go to `sink`.
 pub fn callbacks(sink: &LogSink) -> sys::fmi2CallbackFunctions {
     sys::fmi2CallbackFunctions {
-        logger: Some(fmi2_host_logger),
+        logger: Some(if sink.raw {
+            fmi2_host_raw_logger
+        } else {
+            fmi2_host_logger
+        }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
@@ -273,8 +287,32 @@ impl Fmu {
         resources: Option<&str>,
         logging_on: bool,
     ) -> Result<Instance<'_>, (String, Vec<Message>)> {
+        self.instantiate_logging(name, kind, guid, resources, logging_on, false)
+    }
+
+    /// fmi2Instantiate with a logger that keeps the format string as the message, without
+    /// formatting it (as importers whose logger prints the raw string do).
+    pub fn instantiate_raw_logger(
+        &self,
+        name: &str,
+        kind: Kind,
+    ) -> Result<Instance<'_>, (String, Vec<Message>)> {
+        let uri = self.resource_uri();
+        self.instantiate_logging(name, kind, &self.desc.guid, Some(&uri), false, true)
+    }
+
+    fn instantiate_logging(
+        &self,
+        name: &str,
+        kind: Kind,
+        guid: &str,
+        resources: Option<&str>,
+        logging_on: bool,
+        raw: bool,
+    ) -> Result<Instance<'_>, (String, Vec<Message>)> {
         let sink = Box::new(LogSink {
             echo: std::env::var_os("FMI2_HOST_ECHO").is_some(),
+            raw,
             ..Default::default()
         });
         let cb = callbacks(&sink);

@@ -228,3 +228,36 @@ fn the_guid_is_computed_once_and_kept() {
     assert_eq!(a.as_ptr(), b.as_ptr(), "the second call built a new string");
     assert_eq!(a, common::load("guid").desc.guid);
 }
+
+/// Issue 22 B9: a logger that prints the raw message string (FMI.jl's default) shows the
+/// text, not "%s": the message is the format, with every '%' doubled and no argument; a
+/// printf-style logger prints it exactly as written, '%' and all.
+#[test]
+fn loggers_that_print_the_raw_string_see_the_message() {
+    let fmu = common::load("raw_logger");
+    let bad = c"100%s sure";
+    for raw in [true, false] {
+        let i = if raw {
+            fmu.instantiate_raw_logger("osc", Kind::CoSimulation)
+                .unwrap()
+        } else {
+            fmu.instantiate("osc", Kind::CoSimulation, false).unwrap()
+        };
+        let cats = [bad.as_ptr()];
+        // SAFETY: valid handle and one category name.
+        let s = unsafe { fmu.lib.fmi2SetDebugLogging(i.c, 1, 1, cats.as_ptr()) };
+        assert_eq!(s, fmi2_host::WARNING);
+        let text: Vec<String> = i.log.take().into_iter().map(|m| m.text).collect();
+        let want = if raw {
+            "unknown log category \"100%%s sure\""
+        } else {
+            "unknown log category \"100%s sure\""
+        };
+        assert!(
+            text.len() == 1
+                && text[0].starts_with("fmi2SetDebugLogging: ")
+                && text[0].contains(want),
+            "raw = {raw}: {text:?}"
+        );
+    }
+}
