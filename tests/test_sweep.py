@@ -148,6 +148,8 @@ def test_a_rerun_computes_only_what_is_missing(local, tmp_path):
     (lambda g: g.replace("eps = [0.3]", "eps = [1.0]"), "open interval (0, 1)"),
     (lambda g: g.replace("step = 0.01", "step = 0"), "step = 0"),
     (lambda g: g.replace("horizon = 20\nr = [0.4]", "horizon = 20\nfoo = 1\nr = [0.4]"), "unknown key(s) ['foo']"),
+    # Issue 22 B3: 1.0 == 1 in Python, but the runner reads an integer: refused up front.
+    (lambda g: g.replace("case = 2", "case = 2.0"), "cases[1].case = 2.0: the paper's case 1 or 2, an integer"),
 ])
 def test_bad_grids_are_refused_before_any_work(tmp_path, edit, message):
     out = tmp_path / "bad"
@@ -155,3 +157,39 @@ def test_bad_grids_are_refused_before_any_work(tmp_path, edit, message):
     assert r.returncode == 2, r.stdout + r.stderr
     assert message in r.stderr, r.stderr
     assert not (out / "sweep.csv").exists()
+
+
+def test_a_rerun_retries_failed_points(local, tmp_path):
+    """Issue 22 B3: a row the runner could not compute (status failed) is computed again."""
+    out = tmp_path / "retry"
+    out.mkdir()
+    lines = (local / "sweep.csv").read_text().splitlines(keepends=True)
+    head, first = lines[0], lines[1].split(",")
+    status_at = head.strip().split(",").index("status")
+    first[status_at] = "failed"
+    (out / "sweep.csv").write_text(head + ",".join(first) + "".join(lines[2:]))
+    r = sweep(GRID, out, "--workers", "1")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "(1 computed" in r.stdout, r.stdout
+    assert (out / "sweep.csv").read_text() == (local / "sweep.csv").read_text()
+
+
+def test_the_maps_are_drawn_for_any_mix_of_statuses(tmp_path):
+    """Issue 22 B3: every status, a group with no value at all, and a row whose coordinates
+    do not read (a case "1.0" of an older table): maps, not a ValueError."""
+    from tora.sweep.maps import write_maps
+    from tora.sweep.run import COLUMNS
+
+    table = tmp_path / "sweep.csv"
+    with open(table, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(COLUMNS)
+        w.writerow(["1", "0.1", "0.2", "2.0", "10.0", "0.01", "0.05", "3.5", "0.4", "0.001", "ok", ""])
+        for k, st in enumerate(["not_settled", "design_refused", "diverged", "failed"]):
+            w.writerow(["1", f"0.{k + 2}", "0.2", "2.0", "10.0", "0.01", "0.05", "", "nan", "nan", st, "why"])
+        w.writerow(["2", "0.1", "0.2", "2.0", "10.0", "0.01", "0.05", "", "nan", "nan", "failed", "why"])
+        w.writerow(["x", "", "", "", "", "", "", "", "", "", "failed", "why"])
+    written = write_maps(table, tmp_path)
+    assert sorted(p.name for p in written) == ["peak_u_case1_omega2.png", "peak_u_case2_omega2.png",
+                                               "settling_case1_omega2.png", "settling_case2_omega2.png"]
+    assert all(p.stat().st_size > 0 for p in written)

@@ -68,12 +68,17 @@ impl Status {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outcome {
     pub status: Status,
-    /// The first communication point after which |y - r| < settle_tol to the end.
+    /// The first communication point after which |y - r| < settle_tol to the end, if the
+    /// band then holds for at least [`MIN_HOLD`] of the horizon (else the point has not
+    /// settled: a last-moment dip into the band is not settling).
     pub t_settle: Option<f64>,
     pub peak_abs_u: f64,
     pub final_abs_err: f64,
     pub message: String,
 }
+
+/// The share of the horizon the band must hold at its end for a point to count as settled.
+pub const MIN_HOLD: f64 = 0.1;
 
 /// The parameters of a point: the paper's case, then the point's own values.
 pub fn settings(fmus: &Fmus<'_>, p: &Point) -> Result<Vec<Set>, LoopError> {
@@ -157,7 +162,8 @@ pub fn run(plant: &Fmu, ctrl: &Fmu, p: &Point) -> Outcome {
         None => Some(0.0),
         Some(k) if k < n => Some((k + 1) as f64 * p.step),
         Some(_) => None,
-    };
+    }
+    .filter(|t| p.horizon - t >= MIN_HOLD * p.horizon);
     Outcome {
         status: if t_settle.is_some() {
             Status::Ok

@@ -93,8 +93,9 @@ def parse_grid(text: str) -> list[Point]:
             if k not in c:
                 raise GridError(f"{w}.{k} is missing")
         case = c["case"]
-        if case not in (1, 2) or isinstance(case, bool):
-            raise GridError(f"{w}.case = {case!r}: the paper's case 1 or 2")
+        # Strictly an integer: 1.0 == 1 in Python, but tora-batch reads an integer.
+        if type(case) is not int or case not in (1, 2):
+            raise GridError(f"{w}.case = {case!r}: the paper's case 1 or 2, an integer")
         horizon = _number(f"{w}.horizon", c["horizon"], "the horizon must be > 0", lambda v: v > 0)
         if abs(round(horizon / step) * step - horizon) > 1e-9 * max(1.0, horizon):
             raise GridError(f"{w}.horizon = {horizon} is not a multiple of step = {step}")

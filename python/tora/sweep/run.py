@@ -73,6 +73,8 @@ def _read_done(path: Path) -> dict:
         for row in csv.DictReader(io.StringIO(text, newline="")):
             if any(row.get(c) is None for c in COLUMNS):
                 continue  # a short row: not a row of this table
+            if row["status"] == "failed":
+                continue  # the runner could not run the point: a rerun tries it again
             try:
                 done[_key_of_row(row)] = [row[c] for c in COLUMNS]
             except ValueError:

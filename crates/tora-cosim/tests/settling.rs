@@ -1,0 +1,44 @@
+//! Issue 22 B2: a point is settled only if |y - r| stays in the band for the last
+//! `MIN_HOLD` (10 %) of the horizon: case 1, r = -1.2, eps = 0.2, band 1e-3, h = 0.01
+//! enters the band just before t = 300 (it was reported ok with t_settle 299.5) and settles
+//! for good at 373.74; the same point over a long horizon gives that settling time.
+
+#![allow(clippy::unwrap_used)]
+
+use fmi2_host::Fmu;
+use tora_cosim::point::{MIN_HOLD, Point, Status, run};
+
+fn load(lib: &str) -> Fmu {
+    let xml = std::fs::read_to_string(format!(
+        "{}/../../modelDescription/{lib}.xml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    fmi2_host::load_test_build(lib, &xml, "settling").unwrap()
+}
+
+fn point(horizon: f64) -> Point {
+    Point {
+        case: 1,
+        r: -1.2,
+        eps: 0.2,
+        omega: 2.0,
+        horizon,
+        step: 0.01,
+        settle_tol: 0.001,
+    }
+}
+
+#[test]
+fn a_last_moment_dip_into_the_band_is_not_settling() {
+    let (plant, ctrl) = (load("tora_plant"), load("tora_ctrl"));
+    let long = run(&plant, &ctrl, &point(1500.0));
+    assert_eq!(long.status, Status::Ok, "{long:?}");
+    // 373.74, as the horizons 400 (without the hold) and 1500 both gave.
+    let t_true = long.t_settle.unwrap();
+    assert!((t_true - 373.74).abs() < 1e-6, "{long:?}");
+    assert!(t_true < 1500.0 * (1.0 - MIN_HOLD));
+    let short = run(&plant, &ctrl, &point(300.0));
+    assert_eq!(short.status, Status::NotSettled, "{short:?}");
+    assert_eq!(short.t_settle, None);
+}
