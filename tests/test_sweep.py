@@ -148,6 +148,12 @@ def test_a_rerun_computes_only_what_is_missing(local, tmp_path):
     (lambda g: g.replace("eps = [0.3]", "eps = [1.0]"), "open interval (0, 1)"),
     (lambda g: g.replace("step = 0.01", "step = 0"), "step = 0"),
     (lambda g: g.replace("horizon = 20\nr = [0.4]", "horizon = 20\nfoo = 1\nr = [0.4]"), "unknown key(s) ['foo']"),
+    # Issue 22 B7: absurd grids are refused with the work they ask for.
+    (lambda g: g.replace("horizon = 20\nr = [0.4]", "horizon = 1e11\nr = [0.4]"), "communication steps per point"),
+    (lambda g: g.replace("horizon = 20\nr = [0.4]", "horizon = 1e300\nr = [0.4]"), "communication steps per point"),
+    (lambda g: g.replace("step = 0.01", "step = 1e-300"), "communication steps per point"),
+    (lambda g: g.replace("horizon = 20\nr = [0.4]\neps = [0.3]", "horizon = 1e6\nr = [-0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]\n"
+                         "eps = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]"), "communication steps in all"),
     # Issue 22 B3: 1.0 == 1 in Python, but the runner reads an integer: refused up front.
     (lambda g: g.replace("case = 2", "case = 2.0"), "cases[1].case = 2.0: the paper's case 1 or 2, an integer"),
 ])

@@ -77,6 +77,10 @@ pub struct Outcome {
     pub message: String,
 }
 
+/// The most communication steps one point takes (so that no point runs without bound; the
+/// Python sweep refuses such grids before any work).
+pub const MAX_STEPS: u64 = 100_000_000;
+
 /// The share of the horizon the band must hold at its end for a point to count as settled.
 pub const MIN_HOLD: f64 = 0.1;
 
@@ -123,7 +127,17 @@ pub fn run(plant: &Fmu, ctrl: &Fmu, p: &Point) -> Outcome {
         (Ok(y), Ok(u)) => (y, u),
         (Err(e), _) | (_, Err(e)) => return failed(Status::Failed, e.to_string()),
     };
-    let n = (p.horizon / p.step).round() as u64;
+    let steps = p.horizon / p.step;
+    if !(steps.is_finite() && steps >= 1.0 && steps <= MAX_STEPS as f64) {
+        return failed(
+            Status::Failed,
+            format!(
+                "horizon {:e} over step {:e} is {steps:e} communication steps: a point takes 1 to {MAX_STEPS:e}",
+                p.horizon, p.step
+            ),
+        );
+    }
+    let n = steps.round() as u64;
     let (mut peak, mut last_bad, mut err) = (0.0f64, None, f64::NAN);
     let mut diverged_at = None;
     let ran = lp.run(p.step, n, |lp, k| {

@@ -42,3 +42,27 @@ fn a_last_moment_dip_into_the_band_is_not_settling() {
     assert_eq!(short.status, Status::NotSettled, "{short:?}");
     assert_eq!(short.t_settle, None);
 }
+
+/// Issue 22 B7: a point never runs without bound: more than `MAX_STEPS` communication steps
+/// (horizon 1e300, or step 1e-300) is a failed point with the reason, at once.
+#[test]
+fn a_point_of_unbounded_work_fails_at_once() {
+    let (plant, ctrl) = (load("tora_plant"), load("tora_ctrl"));
+    for (horizon, step) in [(1e300, 0.01), (20.0, 1e-300), (1e11, 0.01)] {
+        let o = run(
+            &plant,
+            &ctrl,
+            &Point {
+                horizon,
+                step,
+                ..point(20.0)
+            },
+        );
+        assert_eq!(o.status, Status::Failed, "{o:?}");
+        assert!(
+            o.message
+                .contains("communication steps: a point takes 1 to 1e8"),
+            "{o:?}"
+        );
+    }
+}

@@ -10,6 +10,10 @@ from fmpy import read_model_description
 from tora import paths
 
 TOP_KEYS = {"step", "settle_tol", "cases"}
+# The work a grid may ask for: communication steps per point (tora-batch refuses more, so
+# no point runs without bound) and in all (about 10^10 steps: hours on a few cores).
+MAX_STEPS_PER_POINT = 10**8
+MAX_STEPS = 10**10
 CASE_KEYS = {"case", "horizon", "r", "eps", "omega"}
 
 
@@ -97,6 +101,9 @@ def parse_grid(text: str) -> list[Point]:
         if type(case) is not int or case not in (1, 2):
             raise GridError(f"{w}.case = {case!r}: the paper's case 1 or 2, an integer")
         horizon = _number(f"{w}.horizon", c["horizon"], "the horizon must be > 0", lambda v: v > 0)
+        if horizon / step > MAX_STEPS_PER_POINT:
+            raise GridError(f"{w}.horizon = {horizon:g} over step = {step:g} is {horizon / step:.3g} communication "
+                            f"steps per point: more than {MAX_STEPS_PER_POINT:.0e}")
         if abs(round(horizon / step) * step - horizon) > 1e-9 * max(1.0, horizon):
             raise GridError(f"{w}.horizon = {horizon} is not a multiple of step = {step}")
         rs = _axis(f"{w}.r", c["r"], f"|r| < pi/2 (Section 2): r in the open interval ({R[0]:.6g}, {R[1]:.6g})",
@@ -106,6 +113,10 @@ def parse_grid(text: str) -> list[Point]:
         ws = _axis(f"{w}.omega", c.get("omega", [2.0]), "a frequency > 0", lambda v: v > 0)
         for r, e, om in itertools.product(rs, es, ws):
             points.append(Point(case, r, e, om, horizon, step, tol))
+    work = sum(p.horizon / p.step for p in points)
+    if work > MAX_STEPS:
+        raise GridError(f"the grid asks for {len(points)} points and {work:.3g} communication steps in all: "
+                        f"more than {MAX_STEPS:.0e} (hours of work); split it or coarsen it")
     return points
 
 
