@@ -113,17 +113,8 @@ impl Instance {
     /// `c` must be NULL or a pointer that was returned by fmi2Instantiate of this library
     /// and not yet freed (the magic number catches most other pointers).
     pub unsafe fn from_handle<'a>(c: *mut core::ffi::c_void) -> Option<&'a mut Instance> {
-        if c.is_null() || !(c as usize).is_multiple_of(core::mem::align_of::<Instance>()) {
-            return None;
-        }
-        let inst = c as *mut Instance;
-        // SAFETY: per the contract above; the first field is the magic (repr(C)).
-        unsafe {
-            if core::ptr::read(inst as *const u64) != MAGIC {
-                return None;
-            }
-            Some(&mut *inst)
-        }
+        // SAFETY: per the contract above; Instance is repr(C) with the magic first.
+        unsafe { fmu_core::tagged(c, MAGIC) }
     }
 
     /// Mark the instance as freed, so a later call with the stale handle is refused.

@@ -549,8 +549,13 @@ pub fn load_test_build(lib_name: &str, xml: &str, tag: &str) -> Result<Fmu, Stri
         .parent()
         .ok_or("no parent of the test binary")?
         .join(format!("lib{lib_name}.so"));
-    let dir =
-        std::env::temp_dir().join(format!("fmi2-host-{lib_name}-{}-{tag}", std::process::id()));
+    // One directory per call: tests of one binary run in parallel and may share a tag.
+    static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!(
+        "fmi2-host-{lib_name}-{}-{tag}-{n}",
+        std::process::id()
+    ));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("resources")).map_err(|e| e.to_string())?;
     std::fs::write(dir.join("modelDescription.xml"), xml).map_err(|e| e.to_string())?;

@@ -18,7 +18,7 @@ mod modex;
 mod parts;
 pub(crate) mod persist;
 mod values;
-pub use fmu_state::{FmuState, STATE_FORMAT_VERSION};
+pub use fmu_state::{FmuState, STATE_FORMAT_VERSION, tagged};
 pub use parts::Restorable;
 use parts::{Built, Cache, Layout, Slot};
 

@@ -13,7 +13,7 @@ pub mod state;
 pub mod table;
 pub mod variables;
 
-pub use instance::{FmuState, FmuType, Instance, Restorable, STATE_FORMAT_VERSION};
+pub use instance::{FmuState, FmuType, Instance, Restorable, STATE_FORMAT_VERSION, tagged};
 pub use logging::{Category, Logger, Sink};
 pub use model::{
     Bind, Check, DynModel, Factory, Inputs, IoMap, Model, Need, Point, Scalar, Values,

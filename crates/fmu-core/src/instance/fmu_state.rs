@@ -60,6 +60,25 @@ pub struct FmuState {
 // A plain data snapshot; the factory pointer is only compared, never dereferenced.
 unsafe impl Send for FmuState {}
 
+/// The object of type `T` behind a C handle, if the handle is not NULL, is aligned for `T`
+/// and its first word is `magic` (the check of every handle an FMI shell hands out).
+///
+/// # Safety
+/// `T` must be `repr(C)` with a `u64` magic as its first field, and `p` NULL or a pointer to
+/// a live `T` or to at least 8 readable bytes of another object.
+pub unsafe fn tagged<'a, T>(p: *mut core::ffi::c_void, magic: u64) -> Option<&'a mut T> {
+    if p.is_null() || !(p as usize).is_multiple_of(core::mem::align_of::<T>()) {
+        return None;
+    }
+    // SAFETY: per the contract above.
+    unsafe {
+        if core::ptr::read(p as *const u64) != magic {
+            return None;
+        }
+        Some(&mut *(p as *mut T))
+    }
+}
+
 impl FmuState {
     /// The state object behind a handle, if it is one of ours.
     ///
@@ -67,17 +86,8 @@ impl FmuState {
     /// `p` must be NULL or a pointer returned by fmi2GetFMUstate or
     /// fmi2DeSerializeFMUstate of this library and not yet freed.
     pub unsafe fn from_handle<'a>(p: *mut core::ffi::c_void) -> Option<&'a mut FmuState> {
-        if p.is_null() || !(p as usize).is_multiple_of(core::mem::align_of::<FmuState>()) {
-            return None;
-        }
-        let s = p as *mut FmuState;
-        // SAFETY: per the contract above; the first field is the magic (repr(C)).
-        unsafe {
-            if core::ptr::read(s as *const u64) != HANDLE_MAGIC {
-                return None;
-            }
-            Some(&mut *s)
-        }
+        // SAFETY: per the contract above; FmuState is repr(C) with the magic first.
+        unsafe { tagged(p, HANDLE_MAGIC) }
     }
 
     /// Mark the object as freed, so a stale handle is refused.
