@@ -7,7 +7,7 @@
 
 use fmi2_schema as schema;
 use fmu_core::logging::CATEGORIES;
-use fmu_core::{Causality, Initial, ModelInfo, VarKind, Variability};
+use fmu_core::{Causality, Initial, ModelInfo, VarKind};
 use schema::{Unknown, Unknowns};
 use sha2::{Digest, Sha256};
 
@@ -123,9 +123,9 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
                 name: v.name.clone(),
                 value_reference: v.vr,
                 description: v.description.clone(),
-                causality: causality(v.causality),
-                variability: variability(v.variability),
-                initial: v.initial.map(initial),
+                causality: v.causality,
+                variability: v.variability,
+                initial: v.initial,
                 real: None,
                 integer: None,
                 boolean: None,
@@ -273,35 +273,6 @@ fn base_unit(b: &fmu_core::variables::BaseUnit) -> schema::BaseUnit {
         rad: e(b.rad),
         factor: (b.factor != 1.0).then_some(b.factor),
         offset: (b.offset != 0.0).then_some(b.offset),
-    }
-}
-
-fn causality(c: Causality) -> schema::Causality {
-    match c {
-        Causality::Parameter => schema::Causality::Parameter,
-        Causality::CalculatedParameter => schema::Causality::CalculatedParameter,
-        Causality::Input => schema::Causality::Input,
-        Causality::Output => schema::Causality::Output,
-        Causality::Local => schema::Causality::Local,
-        Causality::Independent => schema::Causality::Independent,
-    }
-}
-
-fn variability(v: Variability) -> schema::Variability {
-    match v {
-        Variability::Constant => schema::Variability::Constant,
-        Variability::Fixed => schema::Variability::Fixed,
-        Variability::Tunable => schema::Variability::Tunable,
-        Variability::Discrete => schema::Variability::Discrete,
-        Variability::Continuous => schema::Variability::Continuous,
-    }
-}
-
-fn initial(i: Initial) -> schema::Initial {
-    match i {
-        Initial::Exact => schema::Initial::Exact,
-        Initial::Approx => schema::Initial::Approx,
-        Initial::Calculated => schema::Initial::Calculated,
     }
 }
 

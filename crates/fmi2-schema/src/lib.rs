@@ -9,39 +9,9 @@
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-/// FMI 2.0 causality (section 2.2.7); absent means local.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    #[default]
-    Local,
-    Independent,
-}
-
-/// FMI 2.0 variability (section 2.2.7); absent means continuous.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    #[default]
-    Continuous,
-}
-
-/// FMI 2.0 initial (section 2.2.7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
+/// Causality, variability and initial: the core's types, one definition for the layer
+/// that writes the XML and the importer that reads it.
+pub use fmu_core::variables::{Causality, Initial, Variability};
 
 /// `<fmiModelDescription>`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -94,10 +94,6 @@ impl Instance {
         self.fmu_type == FmuType::ModelExchange
     }
 
-    pub fn info(&self) -> &ModelInfo {
-        &self.info
-    }
-
     /// The FSM state (the shell's call table reads it).
     pub fn state(&self) -> State {
         self.live.state

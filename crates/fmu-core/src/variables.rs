@@ -5,6 +5,11 @@ use crate::table::{Table, UNASSIGNED};
 
 /// Causality (FMI 2.0 section 2.2.7, FMI 3.0 section 2.4.7.4); absent means local.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "camelCase")
+)]
 pub enum Causality {
     Parameter,
     CalculatedParameter,
@@ -17,6 +22,11 @@ pub enum Causality {
 
 /// Variability; absent means continuous.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "camelCase")
+)]
 pub enum Variability {
     Constant,
     Fixed,
@@ -28,6 +38,11 @@ pub enum Variability {
 
 /// Initial.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "camelCase")
+)]
 pub enum Initial {
     Exact,
     Approx,

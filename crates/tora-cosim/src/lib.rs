@@ -88,18 +88,23 @@ pub fn system() -> System {
 
 /// Ok for fmi2OK and fmi2Warning; else what `what` returned, with the FMU's messages.
 pub fn check(i: &Instance, what: &str, s: u32) -> Result<(), String> {
+    match failure(i, s) {
+        None => Ok(()),
+        Some(why) => Err(format!("{what} returned {why}")),
+    }
+}
+
+/// None for fmi2OK and fmi2Warning; else "status N: " and the messages the FMU logged.
+fn failure(i: &Instance, s: u32) -> Option<String> {
     if s <= WARNING {
-        return Ok(());
+        return None;
     }
     let msgs: Vec<String> = i.log.take().into_iter().map(|m| m.text).collect();
-    Err(format!(
-        "{what} returned status {s}: {}",
-        if msgs.is_empty() {
-            "(no message)".into()
-        } else {
-            msgs.join("; ")
-        }
-    ))
+    Some(if msgs.is_empty() {
+        format!("status {s}: (no message)")
+    } else {
+        format!("status {s}: {}", msgs.join("; "))
+    })
 }
 
 /// Apply one typed setting to an instance: the call made and its status.
@@ -416,21 +421,14 @@ impl<'a> Loop<'a> {
 
     /// Ok for fmi2OK and fmi2Warning; else the call, the component and its messages.
     fn check(&self, c: Role, call: &'static str, status: u32) -> Result<(), LoopError> {
-        if status <= WARNING {
-            return Ok(());
+        match failure(self.instance(c), status) {
+            None => Ok(()),
+            Some(message) => Err(LoopError::Call {
+                component: c.name().into(),
+                call,
+                message,
+            }),
         }
-        let msgs: Vec<String> = (self.instance(c).log.take().into_iter())
-            .map(|m| m.text)
-            .collect();
-        Err(LoopError::Call {
-            component: c.name().into(),
-            call,
-            message: if msgs.is_empty() {
-                format!("status {status} (no message)")
-            } else {
-                format!("status {status}: {}", msgs.join("; "))
-            },
-        })
     }
 
     /// The last values read from the outputs of `c` that drive the other component, in

@@ -4,20 +4,16 @@
 
 #![allow(clippy::unwrap_used)]
 
-use fmi2_host::{ERROR, Fmu, Kind, OK};
+mod common;
 
-fn load(lib: &str) -> Fmu {
-    let xml = std::fs::read_to_string(format!(
-        "{}/../../modelDescription/{lib}.xml",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
-    fmi2_host::load_test_build(lib, &xml, "owner").unwrap()
-}
+use fmi2_host::{ERROR, Kind, OK};
 
 #[test]
 fn another_fmus_state_is_refused_by_every_fmu_state_call() {
-    let (plant, ctrl) = (load("tora_plant"), load("tora_ctrl"));
+    let (plant, ctrl) = (
+        common::load("tora_plant", "owner"),
+        common::load("tora_ctrl", "owner"),
+    );
     let p = plant
         .instantiate("plant", Kind::CoSimulation, false)
         .unwrap();

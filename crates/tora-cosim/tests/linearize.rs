@@ -4,7 +4,8 @@
 
 #![allow(clippy::unwrap_used)]
 
-use fmi2_host::Fmu;
+mod common;
+
 use nalgebra::DMatrix;
 use tora_cosim::linearize::{abcd, close_loop, settle};
 use tora_cosim::{Fmus, Role};
@@ -12,18 +13,12 @@ use tora_fmu::closed_loop::ClosedLoop;
 use tora_fmu::controller::{Controller, ControllerParams};
 use tora_fmu::plant::{Exosystem, Plant, PlantParams};
 
-fn load(lib: &str) -> Fmu {
-    let xml = std::fs::read_to_string(format!(
-        "{}/../../modelDescription/{lib}.xml",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
-    fmi2_host::load_test_build(lib, &xml, "linearize").unwrap()
-}
-
 #[test]
 fn the_slowest_closed_loop_mode_matches_finite_differences_of_the_monolithic_loop() {
-    let (plant, ctrl) = (load("tora_plant"), load("tora_ctrl"));
+    let (plant, ctrl) = (
+        common::load("tora_plant", "linearize"),
+        common::load("tora_ctrl", "linearize"),
+    );
     let r = 0.5;
     let fmus = Fmus {
         plant: &plant,

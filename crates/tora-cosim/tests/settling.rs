@@ -5,18 +5,9 @@
 
 #![allow(clippy::unwrap_used)]
 
-use fmi2_host::Fmu;
-use tora_cosim::point::{MIN_HOLD, Point, Status, run};
+mod common;
 
-/// Each test its own tag: tests run in parallel, and a tag is a directory of its own.
-fn load(lib: &str, tag: &str) -> Fmu {
-    let xml = std::fs::read_to_string(format!(
-        "{}/../../modelDescription/{lib}.xml",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
-    fmi2_host::load_test_build(lib, &xml, tag).unwrap()
-}
+use tora_cosim::point::{MIN_HOLD, Point, Status, run};
 
 fn point(horizon: f64) -> Point {
     Point {
@@ -32,7 +23,10 @@ fn point(horizon: f64) -> Point {
 
 #[test]
 fn a_last_moment_dip_into_the_band_is_not_settling() {
-    let (plant, ctrl) = (load("tora_plant", "settle"), load("tora_ctrl", "settle"));
+    let (plant, ctrl) = (
+        common::load("tora_plant", "settle"),
+        common::load("tora_ctrl", "settle"),
+    );
     let long = run(&plant, &ctrl, &point(1500.0));
     assert_eq!(long.status, Status::Ok, "{long:?}");
     // 373.74, as the horizons 400 (without the hold) and 1500 both gave.
@@ -49,8 +43,8 @@ fn a_last_moment_dip_into_the_band_is_not_settling() {
 #[test]
 fn a_point_of_unbounded_work_fails_at_once() {
     let (plant, ctrl) = (
-        load("tora_plant", "unbounded"),
-        load("tora_ctrl", "unbounded"),
+        common::load("tora_plant", "unbounded"),
+        common::load("tora_ctrl", "unbounded"),
     );
     for (horizon, step) in [(1e300, 0.01), (20.0, 1e-300), (1e11, 0.01)] {
         let o = run(

@@ -12,6 +12,8 @@ use crate::variables::{Causality, ModelInfo, VarKind};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Slot {
     Stored,
+    /// A Real input: its position among the inputs (its value now may follow a ramp).
+    Input(usize),
     State(usize),
     Derivative(usize),
 }
@@ -74,6 +76,9 @@ impl Layout {
             }
         }
         let (real_inputs, real_outputs) = (info.real_inputs(), info.real_outputs());
+        for (j, vr) in real_inputs.iter().enumerate() {
+            set(&mut slots, *vr as usize, Slot::Input(j));
+        }
         let state_outputs = (real_outputs.iter().enumerate())
             .filter_map(|(j, vr)| match slots.get(*vr as usize) {
                 Some(Slot::State(k)) => Some((j, *k)),

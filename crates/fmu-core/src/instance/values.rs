@@ -122,10 +122,8 @@ impl Instance {
             *o = match self.layout.slots.get(*vr as usize) {
                 Some(Slot::State(k)) => self.live.x.get(*k).copied().unwrap_or(f64::NAN),
                 Some(Slot::Derivative(k)) => self.cache.dx.get(*k).copied().unwrap_or(f64::NAN),
-                _ => match self.input_index(*vr) {
-                    Some(j) => self.input_now(j),
-                    None => self.live.values.r(*vr),
-                },
+                Some(Slot::Input(j)) => self.input_now(*j),
+                _ => self.live.values.r(*vr),
             };
         }
         Status::Ok
