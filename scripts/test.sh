@@ -5,7 +5,7 @@ source "$(dirname "$0")/bootstrap.sh"
 apt_need wine wine64 wine
 step() { echo; echo "== $*"; }
 step "cargo fmt --check";   cargo fmt --all -- --check
-step "cargo clippy";        cargo clippy --workspace --all-targets --quiet -- -D warnings
+step "cargo clippy";        cargo clippy --workspace --all-targets --all-features --quiet -- -D warnings
 step "cargo test";          cargo test --workspace --quiet
 step "cargo xtask dist";    cargo xtask dist
 step "release tools";       cargo build --release --quiet -p tora-fmu -p fmi2-host -p tora-cosim --bin tora-closed-loop --bin fmi2-cycles --bin tora-cosim --bin tora-batch --bin tora-linearize

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The linker `cargo xtask dist` uses for x86_64-pc-windows-gnu. PE has no version scripts,
 # and rustc's export list (list.def) names every #[no_mangle] symbol, so the DLL would also
-# export the model binding and fmi-sys' logger shim. Keep only the fmi2* functions, as the
+# export the model binding and fmi-sys' logger shim. Keep only the fmi2* or fmi3* functions, as the
 # Linux version script does (crates/fmi2-export/fmi2.map), then call the MinGW gcc.
 set -euo pipefail
 args=()
@@ -9,7 +9,7 @@ found=0
 for a in "$@"; do
   if [[ "$a" == -Wl,*list.def ]]; then
     def="${a#-Wl,}"
-    grep -E '^(EXPORTS|LIBRARY|[[:space:]]*"?fmi2)' "$def" > "${def%.def}-fmi2.def"
+    grep -E '^(EXPORTS|LIBRARY|[[:space:]]*"?fmi[23])' "$def" > "${def%.def}-fmi2.def"
     args+=("-Wl,${def%.def}-fmi2.def")
     found=1
   else

@@ -191,7 +191,7 @@ fn remap_flags() -> String {
 /// Build the FMU cdylibs for one platform; returns the directory that holds them.
 fn build_platform(
     cargo: &str,
-    p: &fmi2_export::platforms::Platform,
+    p: &fmu_core::platforms::Platform,
     fmus: &[FmuCrate],
 ) -> Result<PathBuf> {
     let root = root();
@@ -217,7 +217,7 @@ fn build_platform(
             c.arg("--target").arg(format!(
                 "{}.{}",
                 p.rust_target,
-                fmi2_export::platforms::GLIBC_BASELINE
+                fmu_core::platforms::GLIBC_BASELINE
             ));
             c
         }
@@ -290,7 +290,7 @@ fn dist() -> Result<()> {
     }
     run(&mut describe)?;
     let mut built = Vec::new();
-    for p in fmi2_export::platforms::PLATFORMS {
+    for p in fmu_core::platforms::PLATFORMS {
         built.push((p, build_platform(&cargo, p, &fmus)?));
     }
     let release = target_dir().join("release");

@@ -1,13 +1,13 @@
-//! For an FMU crate's build.rs: restrict the exported symbols of the cdylib to fmi2*.
+//! For an FMU crate's build.rs: restrict the exported symbols of the cdylib to fmi2* and fmi3*.
 
-/// The linker version script: export fmi2* and nothing else.
+/// The linker version script: export fmi2* and fmi3* and nothing else.
 const VERSION_SCRIPT: &str = include_str!("../fmi2.map");
 
 /// Call from build.rs: writes the linker version script `fmi2.map` into OUT_DIR and passes
 /// it (Linux). The script's text is embedded rather than its source path, so that no
 /// absolute build path ends up in a shipped binary. For Windows, `cargo xtask dist` links
 /// through xtask/link-win64.sh, which does the same with the DLL's export list.
-pub fn export_only_fmi2_symbols() {
+pub fn export_only_fmi_symbols() {
     if !std::env::var("CARGO_CFG_TARGET_OS").is_ok_and(|os| os == "linux") {
         return;
     }
@@ -26,34 +26,44 @@ pub fn export_only_fmi2_symbols() {
     );
 }
 
-/// The body of an FMU crate's `describe` binary: write `modelDescription.xml` and
-/// `documentation/index.html` of model `M` into the directory given as first argument.
+/// The body of an FMU crate's `describe` binary: `describe <dir>` writes the FMI 2.0
+/// `modelDescription.xml` and `documentation/index.html` of model `M` into `dir`;
+/// `describe <dir> <flag>` runs the writer `other` names for `flag` instead (another FMI
+/// version's shell, for example `("--fmi3", fmi3_export::build_support::describe_into::<M>)`).
 /// The packager runs it; it exits with status 1 and a message when the table is invalid.
-pub fn describe_main<M: fmu_core::Model>() {
-    let info = M::info();
-    let Some(dir) = std::env::args_os().nth(1).map(std::path::PathBuf::from) else {
-        eprintln!("usage: describe <output directory>");
+pub fn describe_main<M: fmu_core::Model>(other: &[(&str, DescribeFn)]) {
+    let mut args = std::env::args_os().skip(1);
+    let Some(dir) = args.next().map(std::path::PathBuf::from) else {
+        eprintln!("usage: describe <output directory> [--fmi3]");
         std::process::exit(2);
     };
-    let xml = match crate::xml::model_description(&info) {
-        Ok(x) => x,
-        Err(e) => {
-            eprintln!("{}: invalid model description: {e}", info.model_identifier);
-            std::process::exit(1);
-        }
+    let result = match args.next() {
+        None => describe_into::<M>(&dir),
+        Some(flag) => match other.iter().find(|(f, _)| flag.to_str() == Some(*f)) {
+            Some((_, write)) => write(&dir),
+            None => Err(format!("unknown option {flag:?}")),
+        },
     };
-    let doc = crate::doc::index_html(&info);
-    let written = std::fs::create_dir_all(dir.join("documentation"))
-        .and_then(|_| std::fs::write(dir.join("modelDescription.xml"), xml))
-        .and_then(|_| std::fs::write(dir.join("documentation").join("index.html"), doc));
-    if let Err(e) = written {
-        eprintln!(
-            "{}: cannot write into {}: {e}",
-            info.model_identifier,
-            dir.display()
-        );
+    if let Err(e) = result {
+        eprintln!("{e}");
         std::process::exit(1);
     }
+}
+
+/// A writer of one FMI version's description files into a directory.
+pub type DescribeFn = fn(&std::path::Path) -> Result<(), String>;
+
+/// Write the FMI 2.0 `modelDescription.xml` and `documentation/index.html` of `M` into `dir`.
+pub fn describe_into<M: fmu_core::Model>(dir: &std::path::Path) -> Result<(), String> {
+    let info = M::info();
+    let id = info.model_identifier;
+    let xml = crate::xml::model_description(&info)
+        .map_err(|e| format!("{id}: invalid model description: {e}"))?;
+    let doc = crate::doc::index_html(&info);
+    std::fs::create_dir_all(dir.join("documentation"))
+        .and_then(|_| std::fs::write(dir.join("modelDescription.xml"), xml))
+        .and_then(|_| std::fs::write(dir.join("documentation").join("index.html"), doc))
+        .map_err(|e| format!("{id}: cannot write into {}: {e}", dir.display()))
 }
 
 /// For a drift test: `committed` (a path relative to the workspace root) must hold exactly

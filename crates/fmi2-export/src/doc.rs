@@ -58,7 +58,7 @@ pub fn index_html(info: &ModelInfo) -> String {
         ));
     }
     let mut platforms = String::new();
-    for p in crate::platforms::PLATFORMS {
+    for p in fmu_core::platforms::PLATFORMS {
         platforms.push_str(&format!(
             "<li><code>binaries/{}</code>: {}</li>\n",
             p.fmi_name,

@@ -8,11 +8,10 @@ use crate::instance::{Instance, Raw, StatusKind};
 use crate::model::Exported;
 use crate::state_machine::Call;
 use crate::sys::*;
-use core::ffi::{CStr, c_char};
+use core::ffi::c_char;
 use fmu_core::Instance as Core;
+use fmu_core::boundary::{arr, arr_mut, contained, install_quiet_panic_hook, opt_str, panic_text};
 use fmu_core::{Category, FmuState, FmuType, Logger, Status};
-use std::cell::Cell;
-use std::panic::{AssertUnwindSafe, catch_unwind};
 
 unsafe extern "Rust" {
     /// Defined by the FMU crate with `fmi2_export::bind_model!`.
@@ -20,83 +19,6 @@ unsafe extern "Rust" {
 }
 
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
-
-/// Where a panic happened: the end of the file path (inline, so that the thread-local
-/// needs no destructor and owns no heap memory when an importer unloads the library).
-#[derive(Clone, Copy)]
-struct PanicAt {
-    file: [u8; 96],
-    len: usize,
-    line: u32,
-}
-
-thread_local! {
-    /// How many fmi2* calls are running on this thread (a logger callback may re-enter).
-    static IN_CALL: Cell<u32> = const { Cell::new(0) };
-    /// Where the last panic inside a call happened, for its log message.
-    static PANIC_AT: Cell<Option<PanicAt>> = const { Cell::new(None) };
-}
-
-/// A panic inside an fmi2* call is caught and reported through the importer's logger
-/// only: this hook keeps it off the host's stderr and keeps its location for the
-/// message. It is this library's own hook (a cdylib carries its own std), installed once;
-/// in a cdylib all of this library's code runs inside fmi2* calls. A panic outside them
-/// (the exports linked into a Rust test binary) is printed as std would. The hook
-/// captures nothing, so setting it allocates nothing that could leak at dlclose.
-fn install_quiet_panic_hook() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        std::panic::set_hook(Box::new(|info| {
-            if IN_CALL.with(Cell::get) == 0 {
-                let at = info
-                    .location()
-                    .map(|l| format!(" at {}:{}", l.file(), l.line()));
-                let what = info.payload_as_str().unwrap_or("Box<dyn Any>");
-                eprintln!("panicked{}: {what}", at.unwrap_or_default());
-                return;
-            }
-            let at = info.location().map(|l| {
-                let f = l.file().as_bytes();
-                let tail = f.get(f.len().saturating_sub(96)..).unwrap_or(f);
-                let mut file = [0u8; 96];
-                for (d, s) in file.iter_mut().zip(tail) {
-                    *d = *s;
-                }
-                PanicAt {
-                    file,
-                    len: tail.len(),
-                    line: l.line(),
-                }
-            });
-            PANIC_AT.with(|p| p.set(at));
-        }));
-    });
-}
-
-/// Run `f` as the body of an fmi2* call: panics caught, and kept off stderr.
-fn contained<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
-    IN_CALL.with(|d| d.set(d.get() + 1));
-    let r = catch_unwind(AssertUnwindSafe(f));
-    IN_CALL.with(|d| d.set(d.get().saturating_sub(1)));
-    r
-}
-
-fn panic_text(p: &(dyn core::any::Any + Send)) -> String {
-    let what = if let Some(s) = p.downcast_ref::<&str>() {
-        format!("panic: {s}")
-    } else if let Some(s) = p.downcast_ref::<String>() {
-        format!("panic: {s}")
-    } else {
-        "panic".to_string()
-    };
-    match PANIC_AT.with(Cell::take) {
-        Some(at) => {
-            let file = at.file.get(..at.len).unwrap_or(&[]);
-            format!("{what} (at {}:{})", String::from_utf8_lossy(file), at.line)
-        }
-        None => what,
-    }
-}
 
 /// The guard every instance function goes through.
 fn guarded(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
@@ -127,29 +49,6 @@ fn guarded(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -> Status
     }
 }
 
-/// A slice from a C array; (NULL, 0) is the empty slice, (NULL, n > 0) an error.
-unsafe fn arr<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() || !(p as usize).is_multiple_of(core::mem::align_of::<T>()) {
-        None
-    } else {
-        // SAFETY: the importer promises n valid elements at p.
-        Some(unsafe { core::slice::from_raw_parts(p, n) })
-    }
-}
-
-unsafe fn arr_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() || !(p as usize).is_multiple_of(core::mem::align_of::<T>()) {
-        None
-    } else {
-        // SAFETY: the importer promises n writable elements at p.
-        Some(unsafe { core::slice::from_raw_parts_mut(p, n) })
-    }
-}
-
 fn null_arg(inst: &mut Instance, call: Call, what: &str, n: usize) -> Status {
     inst.report(
         Status::Error,
@@ -158,15 +57,6 @@ fn null_arg(inst: &mut Instance, call: Call, what: &str, n: usize) -> Status {
             call.name()
         ),
     )
-}
-
-unsafe fn opt_str<'a>(p: fmi2String) -> Option<&'a str> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: a NUL-terminated string from the importer.
-        unsafe { CStr::from_ptr(p) }.to_str().ok()
-    }
 }
 
 // ---- functions without an instance ------------------------------------------------------

@@ -16,7 +16,6 @@ pub mod exports;
 pub mod instance;
 pub mod logging;
 pub mod model;
-pub mod platforms;
 pub mod state_machine;
 pub mod xml;
 
@@ -29,7 +28,7 @@ pub use fmu_core::{
     ModelInfo, Need, Point, Scalar, State, StateBlock, Status, Table, Unit, Values, VarKind,
     Variability, Variable, units,
 };
-pub use fmu_core::{table, variables};
+pub use fmu_core::{platforms, table, variables};
 
 /// Bind one model type to the exported fmi2* functions of this cdylib. Use once, in the
 /// FMU crate's lib.rs, with the `exports` feature of this crate turned on.

@@ -113,4 +113,7 @@ impl Model for Oscillator {
     }
 }
 
+#[cfg(feature = "fmi2")]
 fmi2_export::bind_model!(Oscillator);
+#[cfg(feature = "fmi3")]
+fmi3_export::bind_model!(Oscillator);

@@ -94,6 +94,21 @@ impl Instance {
         self.fmu_type == FmuType::ModelExchange
     }
 
+    /// The current time of the instance (the independent variable).
+    pub fn time(&self) -> f64 {
+        self.live.t
+    }
+
+    /// The model's variable table.
+    pub fn model_info(&self) -> &ModelInfo {
+        &self.info
+    }
+
+    /// The number of continuous states.
+    pub fn n_states(&self) -> usize {
+        self.live.x.len()
+    }
+
     /// The FSM state (the shell's call table reads it).
     pub fn state(&self) -> State {
         self.live.state

@@ -6,9 +6,11 @@
 //! prefixes the core's messages with the name of the call it is in.
 #![deny(clippy::indexing_slicing)]
 
+pub mod boundary;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod platforms;
 pub mod state;
 pub mod table;
 pub mod variables;

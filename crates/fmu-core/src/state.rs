@@ -12,7 +12,8 @@ pub enum Status {
     Fatal,
 }
 
-/// The states of an FMU instance. `StepInProgress` and `StepCanceled` (FMI 2.0
+/// The states of an FMU instance (FMI 2.0's and FMI 3.0's; each shell's call table uses
+/// those of its version). `StepInProgress` and `StepCanceled` (FMI 2.0
 /// Co-Simulation) exist in the standard but are never entered: a step here always
 /// completes synchronously.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -31,10 +32,14 @@ pub enum State {
     Terminated,
     Error,
     Fatal,
+    // FMI 3.0 Co-Simulation: between communication points (its Event Mode is `EventMode`).
+    StepMode,
 }
 
 impl State {
-    pub const ALL: [State; 11] = [
+    /// Every state, in the order of their codes in the FMU state's byte form (new states
+    /// are appended, so old blobs keep their meaning).
+    pub const ALL: [State; 12] = [
         State::Instantiated,
         State::InitializationMode,
         State::EventMode,
@@ -46,6 +51,7 @@ impl State {
         State::Terminated,
         State::Error,
         State::Fatal,
+        State::StepMode,
     ];
 
     /// Before initialization ends: parameters may change and the states follow them.
@@ -80,4 +86,6 @@ pub struct Dialect {
     pub last_successful_time: &'static str,
     /// The call that ends initialization.
     pub exit_initialization: &'static str,
+    /// The capability attribute that promises directional derivatives.
+    pub directional_flag: &'static str,
 }

@@ -295,4 +295,7 @@ impl Model for CtrlFmu {
     }
 }
 
+#[cfg(feature = "fmi2")]
 fmi2_export::bind_model!(CtrlFmu);
+#[cfg(feature = "fmi3")]
+fmi3_export::bind_model!(CtrlFmu);

@@ -240,4 +240,7 @@ impl Model for PlantFmu {
     }
 }
 
+#[cfg(feature = "fmi2")]
 fmi2_export::bind_model!(PlantFmu);
+#[cfg(feature = "fmi3")]
+fmi3_export::bind_model!(PlantFmu);

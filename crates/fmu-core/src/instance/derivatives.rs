@@ -35,11 +35,12 @@ impl Instance {
         if self.info.exact_derivatives {
             return Ok(());
         }
-        Err(self.report(
-            Status::Error,
-            "not supported: modelDescription.xml declares providesDirectionalDerivative=\"false\" \
-             and maxOutputDerivativeOrder=\"0\"",
-        ))
+        let msg = format!(
+            "not supported: modelDescription.xml declares {}=\"false\" and \
+             maxOutputDerivativeOrder=\"0\"",
+            self.dialect.directional_flag
+        );
+        Err(self.report(Status::Error, &msg))
     }
 
     /// Load the current point into the dual work arrays, with zero dual parts.
@@ -133,6 +134,32 @@ impl Instance {
                     return self.report(Status::Error, &msg);
                 }
             };
+        }
+        Status::Ok
+    }
+
+    /// fmi3GetAdjointDerivative: dv_known = J^T dv_unknown, with J the Jacobian of
+    /// [`Self::get_directional_derivative`], built one column per known (one dual
+    /// evaluation each: exact, as the forward derivatives are).
+    pub fn get_adjoint_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_unknown: &[f64],
+        dv_known: &mut [f64],
+    ) -> Status {
+        let mut column = vec![0.0; unknowns.len()];
+        for (kvr, out) in knowns.iter().zip(dv_known.iter_mut()) {
+            let s = self.get_directional_derivative(
+                unknowns,
+                core::slice::from_ref(kvr),
+                &[1.0],
+                &mut column,
+            );
+            if s != Status::Ok {
+                return s;
+            }
+            *out = column.iter().zip(dv_unknown).map(|(c, v)| c * v).sum();
         }
         Status::Ok
     }

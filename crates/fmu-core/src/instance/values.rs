@@ -177,7 +177,7 @@ impl Instance {
         }
         match self.live.state {
             State::Instantiated | State::InitializationMode => Ok(()),
-            State::StepComplete | State::EventMode => {
+            State::StepComplete | State::StepMode | State::EventMode => {
                 if is_input || v.variability == Variability::Tunable {
                     Ok(())
                 } else {

@@ -1,0 +1,29 @@
+//! For an FMU crate's `describe` binary and drift tests: the FMI 3.0 modelDescription.xml
+//! and documentation.
+
+/// Write the FMI 3.0 `modelDescription.xml` and `documentation/index.html` of model `M`
+/// into `dir`.
+pub fn describe_into<M: fmu_core::Model>(dir: &std::path::Path) -> Result<(), String> {
+    let info = M::info();
+    let id = info.model_identifier;
+    let xml = crate::xml::model_description(&info)
+        .map_err(|e| format!("{id}: invalid model description: {e}"))?;
+    let view = crate::vars::View::new(&info)?;
+    let doc = crate::doc::index_html(&info, &view);
+    std::fs::create_dir_all(dir.join("documentation"))
+        .and_then(|_| std::fs::write(dir.join("modelDescription.xml"), xml))
+        .and_then(|_| std::fs::write(dir.join("documentation").join("index.html"), doc))
+        .map_err(|e| format!("{id}: cannot write into {}: {e}", dir.display()))
+}
+
+/// The FMI 3.0 model description of `M`, checked against its committed copy
+/// `modelDescription/fmi3/<modelIdentifier>.xml` (the drift helper of the FMI 2.0 shell
+/// does the comparison and its UPDATE_GENERATED rewrite).
+pub fn description<M: fmu_core::Model>() -> Result<(String, String), String> {
+    let info = M::info();
+    let xml = crate::xml::model_description(&info)?;
+    Ok((
+        format!("modelDescription/fmi3/{}.xml", info.model_identifier),
+        xml,
+    ))
+}

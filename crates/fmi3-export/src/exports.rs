@@ -1,0 +1,425 @@
+//! The exported C functions: every fmi3* function of FMI 3.0 with the exact signature of
+//! the standard's headers (checked in `exports/checks.rs` against fmi-sys' typedefs).
+//! Each one checks its handle and pointers, asks the call table, catches panics and calls
+//! a safe method of [`Instance`].
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use crate::instance::Instance;
+use crate::logging::raw;
+use crate::model::Exported;
+use crate::state_machine::{Call, Kind};
+use crate::sys::*;
+use core::ffi::c_char;
+use fmu_core::boundary::{arr, arr_mut, contained, install_quiet_panic_hook, opt_str, panic_text};
+use fmu_core::{Category, FmuType, Logger, Status};
+
+unsafe extern "Rust" {
+    /// Defined by the FMU crate with `fmi3_export::bind_model!`.
+    safe fn bound_fmi3_model() -> &'static dyn Exported;
+}
+
+const ERROR: fmi3Status = fmi3Status_fmi3Error;
+
+/// The guard every instance function goes through.
+fn guarded(c: fmi3Instance, call: Call, f: impl FnOnce(&mut Instance) -> Status) -> fmi3Status {
+    // SAFETY: from_handle only dereferences handles that carry our magic number.
+    let Some(inst) = (unsafe { Instance::from_handle(c) }) else {
+        return ERROR;
+    };
+    let ptr: *mut Instance = inst;
+    match contained(|| match inst.enter(call) {
+        // The state the call leads to comes from the call table (state_machine::RULES).
+        Ok(()) => {
+            let s = f(inst);
+            inst.finish(call, s)
+        }
+        Err(s) => {
+            inst.fail();
+            s
+        }
+    }) {
+        Ok(s) => raw(s),
+        Err(p) => {
+            // SAFETY: the instance outlives the call; the closure that held the borrow is gone.
+            let inst = unsafe { &mut *ptr };
+            let s = inst.panicked(call, &panic_text(p.as_ref()));
+            inst.fail();
+            raw(s)
+        }
+    }
+}
+
+fn null_arg(inst: &mut Instance, call: Call, what: &str, n: usize) -> Status {
+    let msg = format!(
+        "{}: argument {what} is NULL (or misaligned) with length {n}",
+        call.name
+    );
+    inst.report(Status::Error, &msg)
+}
+
+/// Write `v` through an output pointer the importer passed, if it is not NULL.
+fn put<T>(p: *mut T, v: T) -> bool {
+    if p.is_null() || !(p as usize).is_multiple_of(core::mem::align_of::<T>()) {
+        return false;
+    }
+    // SAFETY: a non-NULL, aligned pointer to the importer's variable.
+    unsafe { *p = v };
+    true
+}
+
+// ---- functions without an instance ------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// The body of both fmi3Instantiate* functions.
+#[allow(clippy::too_many_arguments)]
+fn instantiate(
+    name: fmi3String,
+    token: fmi3String,
+    ty: FmuType,
+    logging_on: bool,
+    event_mode_used: bool,
+    env: fmi3InstanceEnvironment,
+    log: fmi3LogMessageCallback,
+    call: &str,
+) -> fmi3Instance {
+    install_quiet_panic_hook();
+    let r = contained(|| {
+        let log = crate::logging::logger(log, env, logging_on);
+        let fail = |log: Logger, msg: &str| {
+            log.log(Status::Error, Category::Error, &format!("{call}: {msg}"));
+            core::ptr::null_mut()
+        };
+        // SAFETY: NUL-terminated strings from the importer, or NULL.
+        let Some(_name) = (unsafe { opt_str(name) }).filter(|n| !n.is_empty()) else {
+            return fail(log, "instanceName is NULL, empty or not UTF-8");
+        };
+        // SAFETY: as above.
+        let Some(token) = (unsafe { opt_str(token) }) else {
+            return fail(log, "instantiationToken is NULL");
+        };
+        // resourcePath and visible are not used: no model of this layer reads resources
+        // or has a window.
+        match Instance::new(bound_fmi3_model(), ty, token, log, event_mode_used) {
+            Ok(inst) => Box::into_raw(inst) as fmi3Instance,
+            Err(r) => {
+                let (log, msg) = *r;
+                fail(log, &msg)
+            }
+        }
+    });
+    // A panic before a logger exists has no channel to report on.
+    r.unwrap_or(core::ptr::null_mut())
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let _ = (resourcePath, visible);
+    instantiate(
+        instanceName,
+        instantiationToken,
+        FmuType::ModelExchange,
+        loggingOn,
+        false,
+        instanceEnvironment,
+        logMessage,
+        "fmi3InstantiateModelExchange",
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    earlyReturnAllowed: fmi3Boolean,
+    requiredIntermediateVariables: *const fmi3ValueReference,
+    nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    intermediateUpdate: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    // The FMU never returns early and provides no intermediate update
+    // (providesIntermediateUpdate="false"): those arguments change nothing.
+    let _ = (
+        resourcePath,
+        visible,
+        earlyReturnAllowed,
+        requiredIntermediateVariables,
+        nRequiredIntermediateVariables,
+        intermediateUpdate,
+    );
+    instantiate(
+        instanceName,
+        instantiationToken,
+        FmuType::CoSimulation,
+        loggingOn,
+        eventModeUsed,
+        instanceEnvironment,
+        logMessage,
+        "fmi3InstantiateCoSimulation",
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
+    // SAFETY: checked by magic; the instance is ours.
+    let Some(inst) = (unsafe { Instance::from_handle(c) }) else {
+        return;
+    };
+    inst.invalidate();
+    // SAFETY: created by Box::into_raw in instantiate and freed only here (the magic is
+    // cleared, so a second free is ignored above).
+    let b = unsafe { Box::from_raw(c as *mut Instance) };
+    let _ = contained(move || drop(b));
+}
+
+// ---- common functions -------------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    c: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    nCategories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    const CALL: Call = Call::new("fmi3SetDebugLogging", Kind::SetDebugLogging);
+    guarded(c, CALL, |inst| {
+        // SAFETY: importer-provided array of strings.
+        let Some(cats) = (unsafe { arr(categories, nCategories) }) else {
+            return null_arg(inst, CALL, "categories", nCategories);
+        };
+        let mut names = Vec::with_capacity(cats.len());
+        for p in cats {
+            // SAFETY: each entry is a NUL-terminated string or NULL.
+            match unsafe { opt_str(*p) } {
+                Some(s) => names.push(s),
+                None => return null_arg(inst, CALL, "categories[i]", 1),
+            }
+        }
+        inst.set_debug_logging(loggingOn, &names)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    c: fmi3Instance,
+    toleranceDefined: fmi3Boolean,
+    tolerance: fmi3Float64,
+    startTime: fmi3Float64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: fmi3Float64,
+) -> fmi3Status {
+    const CALL: Call = Call::new("fmi3EnterInitializationMode", Kind::EnterInitializationMode);
+    guarded(c, CALL, |inst| {
+        let s = inst.setup_experiment(
+            toleranceDefined.then_some(tolerance),
+            startTime,
+            stopTimeDefined.then_some(stopTime),
+        );
+        if s != Status::Ok {
+            return s;
+        }
+        inst.enter_initialization_mode()
+    })
+}
+
+macro_rules! simple {
+    ($name:ident, $kind:ident, $method:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: fmi3Instance) -> fmi3Status {
+            const CALL: Call = Call::new(stringify!($name), Kind::$kind);
+            guarded(c, CALL, |inst| inst.$method())
+        }
+    };
+}
+
+simple!(
+    fmi3ExitInitializationMode,
+    ExitInitializationMode,
+    exit_initialization_mode
+);
+simple!(fmi3EnterEventMode, EnterEventMode, enter_event_mode3);
+simple!(fmi3Terminate, Terminate, terminate);
+simple!(fmi3Reset, Reset, reset);
+
+// ---- getting and setting values (section 2.2.6) ------------------------------------------
+
+macro_rules! get_set {
+    ($get:ident, $set:ident, $t:ty, $getm:ident, $setm:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *mut $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            const CALL: Call = Call::new(stringify!($get), Kind::Get);
+            guarded(c, CALL, |inst| {
+                // SAFETY: importer-provided arrays of the given lengths.
+                let (Some(vrs), Some(out)) =
+                    (unsafe { arr(valueReferences, nValueReferences) }, unsafe {
+                        arr_mut(values, nValues)
+                    })
+                else {
+                    return null_arg(inst, CALL, "valueReferences or values", nValueReferences);
+                };
+                inst.$getm(vrs, out)
+            })
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *const $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            const CALL: Call = Call::new(stringify!($set), Kind::Set);
+            guarded(c, CALL, |inst| {
+                // SAFETY: importer-provided arrays of the given lengths.
+                let (Some(vrs), Some(vals)) =
+                    (unsafe { arr(valueReferences, nValueReferences) }, unsafe {
+                        arr(values, nValues)
+                    })
+                else {
+                    return null_arg(inst, CALL, "valueReferences or values", nValueReferences);
+                };
+                inst.$setm(vrs, vals)
+            })
+        }
+    };
+}
+
+get_set!(
+    fmi3GetFloat64,
+    fmi3SetFloat64,
+    fmi3Float64,
+    get_float64,
+    set_float64
+);
+get_set!(fmi3GetInt32, fmi3SetInt32, fmi3Int32, get_int32, set_int32);
+get_set!(
+    fmi3GetBoolean,
+    fmi3SetBoolean,
+    fmi3Boolean,
+    get_boolean,
+    set_boolean
+);
+
+/// The types this layer declares no variables of: an empty list is fine, any value
+/// reference is refused with what it is.
+macro_rules! none_of {
+    ($get:ident, $set:ident, $t:ty, $ty:literal) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *mut $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            const CALL: Call = Call::new(stringify!($get), Kind::Get);
+            let _ = (values, nValues);
+            guarded(c, CALL, |inst| {
+                // SAFETY: an importer-provided array of the given length.
+                match unsafe { arr(valueReferences, nValueReferences) } {
+                    Some(vrs) => inst.no_variables_of($ty, vrs),
+                    None => null_arg(inst, CALL, "valueReferences", nValueReferences),
+                }
+            })
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *const $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            const CALL: Call = Call::new(stringify!($set), Kind::Set);
+            let _ = (values, nValues);
+            guarded(c, CALL, |inst| {
+                // SAFETY: an importer-provided array of the given length.
+                match unsafe { arr(valueReferences, nValueReferences) } {
+                    Some(vrs) => inst.no_variables_of($ty, vrs),
+                    None => null_arg(inst, CALL, "valueReferences", nValueReferences),
+                }
+            })
+        }
+    };
+}
+
+none_of!(fmi3GetFloat32, fmi3SetFloat32, fmi3Float32, "Float32");
+none_of!(fmi3GetInt8, fmi3SetInt8, fmi3Int8, "Int8");
+none_of!(fmi3GetUInt8, fmi3SetUInt8, fmi3UInt8, "UInt8");
+none_of!(fmi3GetInt16, fmi3SetInt16, fmi3Int16, "Int16");
+none_of!(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16, "UInt16");
+none_of!(fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32, "UInt32");
+none_of!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, "Int64");
+none_of!(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, "UInt64");
+none_of!(fmi3GetString, fmi3SetString, fmi3String, "String");
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetBinary(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    valueSizes: *mut usize,
+    values: *mut fmi3Binary,
+    nValues: usize,
+) -> fmi3Status {
+    const CALL: Call = Call::new("fmi3GetBinary", Kind::Get);
+    let _ = (valueSizes, values, nValues);
+    guarded(c, CALL, |inst| {
+        // SAFETY: an importer-provided array of the given length.
+        match unsafe { arr(valueReferences, nValueReferences) } {
+            Some(vrs) => inst.no_variables_of("Binary", vrs),
+            None => null_arg(inst, CALL, "valueReferences", nValueReferences),
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetBinary(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    valueSizes: *const usize,
+    values: *const fmi3Binary,
+    nValues: usize,
+) -> fmi3Status {
+    const CALL: Call = Call::new("fmi3SetBinary", Kind::Set);
+    let _ = (valueSizes, values, nValues);
+    guarded(c, CALL, |inst| {
+        // SAFETY: an importer-provided array of the given length.
+        match unsafe { arr(valueReferences, nValueReferences) } {
+            Some(vrs) => inst.no_variables_of("Binary", vrs),
+            None => null_arg(inst, CALL, "valueReferences", nValueReferences),
+        }
+    })
+}
+
+// After the macros, which they use.
+mod checks;
+mod cosim;
+mod fmu_state;
+mod modex;
+mod unsupported;
