@@ -268,12 +268,23 @@ def main(argv=None):
     ap.add_argument("--out", default=None, help="CSV of every input and output")
     ap.add_argument("--derivatives", action="store_true",
                     help="pass first-order output derivatives to the inputs (inputs interpolated over a step)")
+    ap.add_argument("--fmi", type=int, default=2, choices=[2, 3],
+                    help="the FMUs' FMI version (3: dist/fmi3/*.fmu, the controller's feedthrough through Event Mode)")
+    ap.add_argument("--no-event-mode", action="store_true",
+                    help="FMI 3.0 without Event Mode: u is read before the controller's inputs are set (lags a step)")
     a = ap.parse_args(argv)
     pp, cp = paper_case(a.case)
     r_steps = [(0.0, a.r)] if a.r is not None else None
     try:
-        res = run_loop(a.plant, a.ctrl, a.stop, a.step, pp, cp, r_steps, a.order, a.tolerance, a.out, progress=True,
-                       derivatives=a.derivatives)
+        if a.fmi == 3:
+            from tora import cosim3
+
+            plant = cosim3.PLANT if a.plant == str(paths.PLANT) else a.plant
+            ctrl = cosim3.CTRL if a.ctrl == str(paths.CTRL) else a.ctrl
+            res = cosim3.run_loop(plant, ctrl, a.stop, a.step, pp, cp, r_steps, not a.no_event_mode, a.tolerance)
+        else:
+            res = run_loop(a.plant, a.ctrl, a.stop, a.step, pp, cp, r_steps, a.order, a.tolerance, a.out,
+                           progress=True, derivatives=a.derivatives)
     except CosimError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1

@@ -112,6 +112,34 @@ fn cdylib_name(p: &serde_json::Value) -> Result<String> {
 
 type Result<T> = std::result::Result<T, String>;
 
+/// One FMI version the FMUs ship in: its crate feature (also the prefix of its
+/// functions), the describe tool's flag, where its archives go below dist/.
+struct Version {
+    feature: &'static str,
+    fmi_version: &'static str,
+    describe_flag: &'static [&'static str],
+    dist_dir: &'static str,
+    /// How many functions the standard's header declares.
+    n_functions: usize,
+}
+
+const VERSIONS: [Version; 2] = [
+    Version {
+        feature: "fmi2",
+        fmi_version: "2.0",
+        describe_flag: &[],
+        dist_dir: "",
+        n_functions: 44,
+    },
+    Version {
+        feature: "fmi3",
+        fmi_version: "3.0",
+        describe_flag: &["--fmi3"],
+        dist_dir: "fmi3",
+        n_functions: 75,
+    },
+];
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let r = match args.first().map(String::as_str) {
@@ -193,6 +221,7 @@ fn build_platform(
     cargo: &str,
     p: &fmu_core::platforms::Platform,
     fmus: &[FmuCrate],
+    v: &Version,
 ) -> Result<PathBuf> {
     let root = root();
     let mut cmd = match p.fmi_name {
@@ -253,6 +282,8 @@ fn build_platform(
     cmd.env("PATH", path_with_venv())
         .env("CARGO_ENCODED_RUSTFLAGS", remap_flags())
         .args(["--profile", PROFILE, "--lib"]);
+    // One FMI version's C ABI per binary: the crate feature of that version only.
+    cmd.args(["--no-default-features", "--features", v.feature]);
     for f in fmus {
         cmd.args(["-p", &f.package]);
     }
@@ -289,40 +320,65 @@ fn dist() -> Result<()> {
         describe.args(["-p", package, "--bin", bin]);
     }
     run(&mut describe)?;
-    let mut built = Vec::new();
-    for p in fmu_core::platforms::PLATFORMS {
-        built.push((p, build_platform(&cargo, p, &fmus)?));
-    }
     let release = target_dir().join("release");
     let dist = root.join("dist");
-    std::fs::create_dir_all(&dist).map_err(|e| e.to_string())?;
-    for f in &fmus {
-        let (id, describe, sub) = (&f.model_identifier, &f.describe, &f.dist_dir);
-        let stage = target_dir().join("fmu-stage").join(id);
-        let _ = std::fs::remove_dir_all(&stage);
-        std::fs::create_dir_all(&stage).map_err(|e| e.to_string())?;
-        run(Command::new(release.join(describe)).arg(&stage))?;
-        let md = stage.join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
-        if !xml.contains(&format!("modelIdentifier=\"{id}\"")) {
-            return Err(format!(
-                "{}: modelDescription.xml does not declare modelIdentifier=\"{id}\", the name of its cdylib",
-                f.package
-            ));
+    for v in &VERSIONS {
+        // Build every platform, copying each binary into its FMU's stage at once (the
+        // next version's build overwrites the cargo output).
+        let stages: Vec<PathBuf> = (fmus.iter())
+            .map(|f| {
+                target_dir()
+                    .join("fmu-stage")
+                    .join(v.feature)
+                    .join(&f.model_identifier)
+            })
+            .collect();
+        for stage in &stages {
+            let _ = std::fs::remove_dir_all(stage);
+            std::fs::create_dir_all(stage).map_err(|e| e.to_string())?;
         }
-        for (p, dir) in &built {
-            let bin_dir = stage.join("binaries").join(p.fmi_name);
-            std::fs::create_dir_all(&bin_dir).map_err(|e| e.to_string())?;
-            let from = dir.join(format!("{}{id}.{}", p.lib_prefix, p.lib_ext));
-            let to = bin_dir.join(format!("{id}.{}", p.lib_ext));
-            std::fs::copy(&from, &to).map_err(|e| format!("{}: {e}", from.display()))?;
-            check_exports(&to)?;
+        for p in fmu_core::platforms::PLATFORMS {
+            let dir = build_platform(&cargo, p, &fmus, v)?;
+            for (f, stage) in fmus.iter().zip(&stages) {
+                let id = &f.model_identifier;
+                let folder = if v.feature == "fmi3" {
+                    p.fmi3_name
+                } else {
+                    p.fmi_name
+                };
+                let bin_dir = stage.join("binaries").join(folder);
+                std::fs::create_dir_all(&bin_dir).map_err(|e| e.to_string())?;
+                let from = dir.join(format!("{}{id}.{}", p.lib_prefix, p.lib_ext));
+                let to = bin_dir.join(format!("{id}.{}", p.lib_ext));
+                std::fs::copy(&from, &to).map_err(|e| format!("{}: {e}", from.display()))?;
+                check_exports(&to, v)?;
+            }
         }
-        let out_dir = dist.join(sub);
-        std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
-        let out = out_dir.join(format!("{id}.fmu"));
-        write_zip(&stage, &out)?;
-        println!("wrote {}", out.display());
+        for (f, stage) in fmus.iter().zip(&stages) {
+            let (id, describe) = (&f.model_identifier, &f.describe);
+            let mut d = Command::new(release.join(describe));
+            d.arg(stage).args(v.describe_flag);
+            run(&mut d)?;
+            let md = stage.join("modelDescription.xml");
+            let xml = std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
+            if !xml.contains(&format!("modelIdentifier=\"{id}\"")) {
+                return Err(format!(
+                    "{}: modelDescription.xml does not declare modelIdentifier=\"{id}\", the name of its cdylib",
+                    f.package
+                ));
+            }
+            if !xml.contains(&format!("fmiVersion=\"{}\"", v.fmi_version)) {
+                return Err(format!(
+                    "{}: modelDescription.xml is not FMI {}",
+                    f.package, v.fmi_version
+                ));
+            }
+            let out_dir = dist.join(v.dist_dir).join(&f.dist_dir);
+            std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+            let out = out_dir.join(format!("{id}.fmu"));
+            write_zip(stage, &out)?;
+            println!("wrote {}", out.display());
+        }
     }
     for sys in &systems {
         let json = target_dir().join(format!("{}.system.json", sys.name));
@@ -337,9 +393,10 @@ fn dist() -> Result<()> {
     Ok(())
 }
 
-/// Only fmi2* symbols may be exported (FMI 2.0 section 2.1; avoids clashes between FMUs):
+/// Only the version's fmi2* or fmi3* symbols may be exported (FMI 2.0 section 2.1, FMI 3.0
+/// section 2.5.1.1; avoids clashes between FMUs):
 /// nm -D for an ELF, the PE export table (objdump -p) for a DLL.
-fn check_exports(lib: &Path) -> Result<()> {
+fn check_exports(lib: &Path, v: &Version) -> Result<()> {
     let is_dll = lib.extension().is_some_and(|e| e == "dll");
     let out = if is_dll {
         Command::new("x86_64-w64-mingw32-objdump")
@@ -369,12 +426,13 @@ fn check_exports(lib: &Path) -> Result<()> {
             .filter_map(|l| l.split_whitespace().nth(2))
             .collect()
     };
-    let bad: Vec<&&str> = names.iter().filter(|s| !s.starts_with("fmi2")).collect();
-    if names.len() < 44 {
+    let bad: Vec<&&str> = names.iter().filter(|s| !s.starts_with(v.feature)).collect();
+    if names.len() < v.n_functions {
         Err(format!(
-            "{} exports only {} fmi2 functions",
+            "{} exports only {} {} functions",
             lib.display(),
-            names.len()
+            names.len(),
+            v.feature
         ))
     } else if bad.is_empty() {
         Ok(())

@@ -1,4 +1,4 @@
-//! The committed modelDescription/tora_loop.json (read by the Python master) is exactly
+//! The committed modelDescription/ copies (FMI 2.0, and FMI 3.0 under fmi3/) are exactly what the variable table generates.
 //! the loop tora_cosim::system() describes.
 #![allow(clippy::unwrap_used)]
 

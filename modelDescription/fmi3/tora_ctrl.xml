@@ -1,0 +1,95 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="tora_ctrl" instantiationToken="{009610f3-eeb1-c6da-b26c-182335d23b09}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="tora_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="tora_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events and mode changes (initialization, termination, reset)"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi3Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi3Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi3Fatal"/>
+    <Category name="logAll" description="Every message"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="100.0" tolerance="1e-8" stepSize="0.01"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="x1" valueReference="1" description="measured cart position x1" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="x2" valueReference="2" description="measured cart velocity x2" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="x3" valueReference="3" description="measured rotor angle x3" causality="input" variability="continuous" unit="rad" start="0.0"/>
+    <Float64 name="x4" valueReference="4" description="measured rotor rate x4" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="r" valueReference="5" description="reference for y = x3, |r| &lt; pi/2" causality="input" variability="continuous" unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.5"/>
+    <Float64 name="u" valueReference="6" description="control torque, eq. (RTACmodelcontroller)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="F_d_hat" valueReference="7" description="disturbance estimate l1 C_d^T w_hat (Theorem 1)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="e_p" valueReference="8" description="filtered tracking error (C + aB)^T x_p hat - r, eq. (definition)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="y_p" valueReference="9" description="primary output: third component of x_p hat" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="x_s" valueReference="10" description="secondary state estimate x_s hat 1 (Theorem 4); secondary state estimate x_s hat 2 (Theorem 4); secondary state estimate x_s hat 3 (Theorem 4); secondary state estimate x_s hat 4 (Theorem 4)" causality="output" variability="continuous" initial="calculated">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="v_p" valueReference="11" description="primary control v_p, eq. (controllerforpri)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="v_s" valueReference="12" description="secondary control v_s, eq. (RTAC_controlforsecon)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="eps" valueReference="13" description="coupling 0 &lt; eps &lt; 1 assumed by the controller" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.2"/>
+    <Float64 name="a" valueReference="14" description="filter constant a &gt; 0 of e_p" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1.0"/>
+    <Float64 name="K" valueReference="15" description="state feedback gain K1; state feedback gain K2; state feedback gain K3; state feedback gain K4" causality="parameter" variability="fixed" initial="exact" start="0.0 -0.2 -1.0 -2.0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="l1" valueReference="16" description="disturbance observer gain l1 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="0.0" start="10.0"/>
+    <Float64 name="l2" valueReference="17" description="disturbance observer gain l2 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="0.0" start="10.0"/>
+    <Float64 name="b" valueReference="18" description="backstepping gain; 0 selects the paper&apos;s rule b = 0.75 * 2(1 - 2|r|/pi), recomputed when r changes" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.0"/>
+    <Float64 name="omega" valueReference="19" description="internal-model frequency 1 (&gt; 0, not 1); internal-model frequency 2 (&gt; 0, not 1); internal-model frequency 3 (&gt; 0, not 1); internal-model frequency 4 (&gt; 0, not 1); internal-model frequency 5 (&gt; 0, not 1); internal-model frequency 6 (&gt; 0, not 1); internal-model frequency 7 (&gt; 0, not 1); internal-model frequency 8 (&gt; 0, not 1)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" start="2.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="w_hat" valueReference="20" description="disturbance observer state 1; disturbance observer state 2; disturbance observer state 3; disturbance observer state 4; disturbance observer state 5; disturbance observer state 6; disturbance observer state 7; disturbance observer state 8; disturbance observer state 9; disturbance observer state 10; disturbance observer state 11; disturbance observer state 12; disturbance observer state 13; disturbance observer state 14; disturbance observer state 15; disturbance observer state 16" causality="local" variability="continuous" initial="calculated">
+      <Dimension start="16"/>
+    </Float64>
+    <Float64 name="x4_hat" valueReference="21" description="disturbance observer estimate of x4" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="xi" valueReference="22" description="internal model state 1; internal model state 2; internal model state 3; internal model state 4; internal model state 5; internal model state 6; internal model state 7; internal model state 8; internal model state 9; internal model state 10; internal model state 11; internal model state 12; internal model state 13; internal model state 14; internal model state 15; internal model state 16; internal model state 17" causality="local" variability="continuous" initial="calculated">
+      <Dimension start="17"/>
+    </Float64>
+    <Float64 name="der(w_hat)" valueReference="23" description="derivative of w_hat[1]; derivative of w_hat[2]; derivative of w_hat[3]; derivative of w_hat[4]; derivative of w_hat[5]; derivative of w_hat[6]; derivative of w_hat[7]; derivative of w_hat[8]; derivative of w_hat[9]; derivative of w_hat[10]; derivative of w_hat[11]; derivative of w_hat[12]; derivative of w_hat[13]; derivative of w_hat[14]; derivative of w_hat[15]; derivative of w_hat[16]" causality="local" variability="continuous" initial="calculated" derivative="20">
+      <Dimension start="16"/>
+    </Float64>
+    <Float64 name="der(x4_hat)" valueReference="24" description="derivative of x4_hat" causality="local" variability="continuous" initial="calculated" derivative="21"/>
+    <Float64 name="der(xi)" valueReference="25" description="derivative of xi[1]; derivative of xi[2]; derivative of xi[3]; derivative of xi[4]; derivative of xi[5]; derivative of xi[6]; derivative of xi[7]; derivative of xi[8]; derivative of xi[9]; derivative of xi[10]; derivative of xi[11]; derivative of xi[12]; derivative of xi[13]; derivative of xi[14]; derivative of xi[15]; derivative of xi[16]; derivative of xi[17]" causality="local" variability="continuous" initial="calculated" derivative="22">
+      <Dimension start="17"/>
+    </Float64>
+    <Float64 name="der(x_s)" valueReference="26" description="derivative of x_s[1]; derivative of x_s[2]; derivative of x_s[3]; derivative of x_s[4]" causality="local" variability="continuous" initial="calculated" derivative="10">
+      <Dimension start="4"/>
+    </Float64>
+    <Int32 name="n_freq" valueReference="27" description="number of internal-model frequencies" causality="parameter" variability="fixed" initial="exact" min="0" max="8" start="1"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="6" dependencies="1 2 3 4 5 10 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="7" dependencies="10 20 21 22" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="8" dependencies="1 2 3 4 5 10 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="9" dependencies="3 10 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <Output valueReference="10" dependencies="10 20 21 22" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="11" dependencies="1 2 3 4 5 10 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="12" dependencies="1 2 3 4 5 10 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="23"/>
+    <ContinuousStateDerivative valueReference="24"/>
+    <ContinuousStateDerivative valueReference="25"/>
+    <ContinuousStateDerivative valueReference="26"/>
+    <InitialUnknown valueReference="6"/>
+    <InitialUnknown valueReference="7"/>
+    <InitialUnknown valueReference="8"/>
+    <InitialUnknown valueReference="9"/>
+    <InitialUnknown valueReference="10"/>
+    <InitialUnknown valueReference="11"/>
+    <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="26"/>
+  </ModelStructure>
+</fmiModelDescription>

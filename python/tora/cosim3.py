@@ -1,0 +1,233 @@
+"""The FMI 3.0 co-simulation master of the TORA plant and controller, on fmpy's FMU3Slave.
+
+With Event Mode (the default; both FMUs instantiated with eventModeUsed): at every
+communication point the master reads the plant's outputs, enters the controller's Event
+Mode, sets its inputs, reads u (legal in Event Mode: FMI 3.0 section 4.2, direct
+feedthrough), enters Step Mode again, sets the plant's input u and steps both. This is
+the Gauss-Seidel loop with the controller's feedthrough used legally, which FMI 2.0
+Co-Simulation cannot give.
+
+Without Event Mode (event_mode=False) the master may not read u after setting the
+controller's inputs before a step, so it reads every output first (Jacobi: u lags one
+step), as a conformant FMI 2.0 Co-Simulation master must.
+
+    python -m tora.cosim --fmi 3 --case 1 --stop 300 --step 0.01
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+import time
+from ctypes import byref
+from dataclasses import dataclass, field
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64
+
+from tora import paths
+from tora.cosim import C2P, P2C, CosimError
+
+STATUS = ["OK", "Warning", "Discard", "Error", "Fatal"]
+
+PLANT = paths.DIST / "fmi3" / "tora_plant.fmu"
+CTRL = paths.DIST / "fmi3" / "tora_ctrl.fmu"
+
+
+@dataclass
+class Slave3:
+    """One FMI 3.0 Co-Simulation instance, its variables by name, and what it logged."""
+
+    label: str
+    path: str
+    md: object = None
+    fmu: FMU3Slave = None
+    vr: dict = field(default_factory=dict)
+    types: dict = field(default_factory=dict)
+    outputs: list = field(default_factory=list)
+    log: list = field(default_factory=list)
+    calls: list = field(default_factory=list)
+    arrays: dict = field(default_factory=dict)
+    tmpdir: str = ""
+
+    def open(self, event_mode: bool):
+        self.md = read_model_description(self.path)
+        if self.md.fmiVersion != "3.0":
+            raise CosimError(f"{self.label}: {self.path} is FMI {self.md.fmiVersion}, not 3.0")
+        self.tmpdir = tempfile.mkdtemp(prefix=f"tora3-{self.label}-")
+        unzipdir = extract(self.path, self.tmpdir)
+        for v in self.md.modelVariables:
+            self.vr[v.name] = v.valueReference
+            self.types[v.name] = v.type
+        self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output"]
+        self.fmu = FMU3Slave(
+            guid=self.md.instantiationToken,
+            unzipDirectory=unzipdir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=self.label,
+        )
+
+        def log(_env, status, category, message):
+            self.log.append((STATUS[status] if status < len(STATUS) else str(status), category.decode(),
+                             message.decode(errors="replace")))
+
+        self.call("fmi3InstantiateCoSimulation", self.fmu.instantiate, eventModeUsed=event_mode,
+                  loggingOn=True, logMessage=log)
+        return self
+
+    def call(self, what, fn, *args, **kw):
+        # The name of every FMI call in order, for the call-sequence checks of the tests.
+        self.calls.append(what.split("(")[0])
+        try:
+            return fn(*args, **kw)
+        except Exception as e:  # fmpy raises on a status worse than fmi3Warning
+            msgs = "\n  ".join(f"[{s}] {m}" for s, _, m in self.log[-5:]) or "(no message logged)"
+            raise CosimError(f"{self.label}: {what} failed: {e}\n  {msgs}") from None
+
+    def set(self, name: str, value):
+        base, _, index = name.partition("[")
+        if index and base in self.vr and name not in self.vr:
+            return self._set_element(base, int(index.rstrip("]")), value)
+        if name not in self.vr:
+            raise CosimError(f"{self.label}: no variable named {name!r}")
+        vr, t = [self.vr[name]], self.types[name]
+        if t == "Float64":
+            self.call(f"fmi3SetFloat64({name} = {value})", self.fmu.setFloat64, vr, [float(value)])
+        elif t == "Int32":
+            self.call(f"fmi3SetInt32({name} = {value})", self.fmu.setInt32, vr, [int(value)])
+        elif t == "Boolean":
+            self.call(f"fmi3SetBoolean({name} = {value})", self.fmu.setBoolean, vr,
+                      [value in (True, 1, "1", "true")])
+        else:
+            raise CosimError(f"{self.label}: {name} has unsupported type {t}")
+
+    def _set_element(self, base: str, k: int, value):
+        """Element k (from 1) of array `base`: FMI 3.0 sets an array whole, so the others
+        keep the values this master set before, or their start values."""
+        v = next(v for v in self.md.modelVariables if v.name == base)
+        if v.type != "Float64":
+            raise CosimError(f"{self.label}: {base} is not a Float64 array")
+        vals = self.arrays.setdefault(base, [float(x) for x in str(v.start).split()])
+        if not 1 <= k <= len(vals):
+            raise CosimError(f"{self.label}: {base} has {len(vals)} elements, not {k}")
+        vals[k - 1] = float(value)
+        self.call(f"fmi3SetFloat64({base}[{k}] = {value})", self.fmu.setFloat64, [self.vr[base]], list(vals))
+
+    def refs(self, names):
+        return [self.vr[n] for n in names]
+
+    def update_discrete_states(self):
+        flags = [fmi3Boolean() for _ in range(5)]
+        t_next = fmi3Float64()
+        self.call("fmi3UpdateDiscreteStates", self.fmu.fmi3UpdateDiscreteStates, self.fmu.component,
+                  *[byref(f) for f in flags], byref(t_next))
+        if flags[0].value or flags[1].value:
+            raise CosimError(f"{self.label}: fmi3UpdateDiscreteStates asks for another iteration or to terminate")
+
+    def close(self):
+        if self.fmu is not None:
+            for f in (self.fmu.terminate, self.fmu.freeInstance):
+                try:
+                    f()
+                except Exception:
+                    pass
+        shutil.rmtree(self.tmpdir, ignore_errors=True)
+
+
+def _element_names(md, name):
+    """The names an array output's values have in the recorded rows: x_s[1] .. x_s[n]."""
+    v = next(v for v in md.modelVariables if v.name == name)
+    n = 1
+    for d in v.dimensions or []:
+        n *= int(d.start) if d.start is not None else 1
+    return [name] if not v.dimensions else [f"{name}[{i + 1}]" for i in range(n)]
+
+
+def run_loop(
+    plant_fmu: str,
+    ctrl_fmu: str,
+    stop: float,
+    step: float,
+    plant_params: dict | None = None,
+    ctrl_params: dict | None = None,
+    r_steps: list[tuple[float, float]] | None = None,
+    event_mode: bool = True,
+    tolerance: float | None = None,
+    record_every: int = 1,
+) -> dict:
+    """Co-simulate the FMI 3.0 plant and controller; returns {name: numpy array}, with
+    "calls": {label: [FMI call names in order]} and "wall_time"."""
+    plant = Slave3("plant", str(plant_fmu)).open(event_mode)
+    ctrl = Slave3("ctrl", str(ctrl_fmu)).open(event_mode)
+    try:
+        for s, params in ((plant, plant_params or {}), (ctrl, ctrl_params or {})):
+            for k, v in params.items():
+                s.set(k, v)
+            s.call("fmi3EnterInitializationMode", s.fmu.enterInitializationMode, tolerance=tolerance,
+                   startTime=0.0, stopTime=stop)
+        pending = sorted(r_steps or [])
+        if pending and pending[0][0] <= 0.0:
+            ctrl.set("r", pending.pop(0)[1])
+        for s in (plant, ctrl):
+            s.call("fmi3ExitInitializationMode", s.fmu.exitInitializationMode)
+        # With eventModeUsed both are in Event Mode now: the plant (no feedthrough) goes to
+        # Step Mode at once; the controller's first event iteration is the loop's first.
+        if event_mode:
+            plant.update_discrete_states()
+            plant.call("fmi3EnterStepMode", plant.fmu.enterStepMode)
+        p_names, c_names = plant.outputs, ctrl.outputs
+        p_out, c_out = plant.refs(p_names), ctrl.refs(c_names)
+        n_p = sum(len(_element_names(plant.md, n)) for n in p_names)
+        n_c = sum(len(_element_names(ctrl.md, n)) for n in c_names)
+        p_cols = [e for n in p_names for e in _element_names(plant.md, n)]
+        c_cols = [e for n in c_names for e in _element_names(ctrl.md, n)]
+        c_in = ctrl.refs([i for _, i in P2C])
+        p_u = plant.refs([i for _, i in C2P])
+        at_p = [p_cols.index(o) for o, _ in P2C]
+        at_c = [c_cols.index(o) for o, _ in C2P]
+        c_r = ctrl.refs(["r"])
+        n = int(round(stop / step))
+        if abs(n * step - stop) > 1e-9 * max(1.0, stop):
+            raise ValueError(f"stop {stop} is not a multiple of step {step}")
+        rows = []
+        r = ctrl.call("fmi3GetFloat64(r)", ctrl.fmu.getFloat64, c_r)[0]
+        in_event = event_mode  # the controller is in Event Mode after initialization
+        t0 = time.time()
+        for k in range(n + 1):
+            t = k * step
+            y = plant.call("fmi3GetFloat64", plant.fmu.getFloat64, p_out, n_p)
+            if event_mode:
+                if not in_event:
+                    ctrl.call("fmi3EnterEventMode", ctrl.fmu.enterEventMode)
+                while pending and pending[0][0] <= t + 1e-12:
+                    r = pending.pop(0)[1]
+                    ctrl.call("fmi3SetFloat64", ctrl.fmu.setFloat64, c_r, [r])
+                ctrl.call("fmi3SetFloat64", ctrl.fmu.setFloat64, c_in, [y[i] for i in at_p])
+                ctrl.update_discrete_states()
+                c = ctrl.call("fmi3GetFloat64", ctrl.fmu.getFloat64, c_out, n_c)
+                ctrl.call("fmi3EnterStepMode", ctrl.fmu.enterStepMode)
+                in_event = False
+            else:
+                c = ctrl.call("fmi3GetFloat64", ctrl.fmu.getFloat64, c_out, n_c)
+                while pending and pending[0][0] <= t + 1e-12:
+                    r = pending.pop(0)[1]
+                    ctrl.call("fmi3SetFloat64", ctrl.fmu.setFloat64, c_r, [r])
+                ctrl.call("fmi3SetFloat64", ctrl.fmu.setFloat64, c_in, [y[i] for i in at_p])
+            plant.call("fmi3SetFloat64", plant.fmu.setFloat64, p_u, [c[i] for i in at_c])
+            if k % record_every == 0:
+                rows.append([t, r, *y, *c])
+            if k == n:
+                break
+            for s in (plant, ctrl):
+                s.call("fmi3DoStep", s.fmu.doStep, t, step)
+        names = ["time", "r", *p_cols, *c_cols]
+        data = np.array(rows)
+        res = {nm: data[:, i] for i, nm in enumerate(names)}
+        res["wall_time"] = time.time() - t0
+        res["calls"] = {"plant": plant.calls, "ctrl": ctrl.calls}
+        res["warnings"] = [m for s in (plant, ctrl) for m in s.log if m[0] != "OK"]
+        return res
+    finally:
+        plant.close()
+        ctrl.close()
