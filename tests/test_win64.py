@@ -102,3 +102,49 @@ def test_layer_conformance_and_a_contained_panic_under_wine(fmus, wine, fmi_head
         assert r.returncode == 0, f"{where}: {r.stdout}{r.stderr}"
         f = _fields(r.stdout.strip().splitlines()[-1])
         assert f["failures"] == "0" and int(f["checks"]) >= 60, f"{where}: {r.stdout}"
+
+
+def test_fmi3_event_mode_loop_under_wine_matches_linux_and_the_fmi2_feedthrough_loop(fmus, wine, fmi_headers,
+                                                                                   tmp_path):
+    """FMI 3.0, case 1 at h = 0.01 with Event Mode: a C importer against the FMI 3.0 headers
+    on x86_64-linux and x86_64-windows (wine) gets the same |y - r|, and the FMI 2.0 C loop
+    that reads u right after setting the controller's inputs (the feedthrough that FMI 3.0
+    Event Mode makes legal) gets it too."""
+    h3 = fmi_headers.parent.parent / "fmi-standard3" / "headers"
+    lin = _build(h3, C / "loop3.c", tmp_path / "loop3", windows=False)
+    win = _build(h3, C / "loop3.c", tmp_path / "loop3.exe", windows=True)
+    dist3 = Path(fmus["plant"]).parent / "fmi3"
+    plant, ctrl = _unpack(dist3 / "tora_plant.fmu", tmp_path / "plant"), _unpack(dist3 / "tora_ctrl.fmu", tmp_path / "ctrl")
+    mp, mc = read_model_description(str(plant)), read_model_description(str(ctrl))
+    vp = {v.name: v.valueReference for v in mp.modelVariables}
+    vc = {v.name: v.valueReference for v in mc.modelVariables}
+    vrs = [vp[n] for n in ("x1", "x2", "x3", "x4", "u")] + [vc[n] for n in ("x1", "x2", "x3", "x4", "u", "r")]
+    loop = ["300", "0.01", *map(str, vrs)]
+    r_lin = subprocess.run([str(lin), plant / "binaries/x86_64-linux/tora_plant.so", mp.instantiationToken,
+                            ctrl / "binaries/x86_64-linux/tora_ctrl.so", mc.instantiationToken, *loop],
+                           capture_output=True, text=True, timeout=300)
+    assert r_lin.returncode == 0, r_lin.stderr
+    r_win = wine([win, r"plant\binaries\x86_64-windows\tora_plant.dll", mp.instantiationToken,
+                  r"ctrl\binaries\x86_64-windows\tora_ctrl.dll", mc.instantiationToken, *loop], cwd=tmp_path)
+    assert r_win.returncode == 0, r_win.stdout + r_win.stderr
+    a, b = _fields(r_lin.stdout), _fields(r_win.stdout)
+    # The FMI 2.0 loop with the same feedthrough sequence, on the FMI 2.0 linux64 binaries.
+    lin2 = _build(fmi_headers, C / "loop.c", tmp_path / "loop", windows=False)
+    p2, c2 = _unpack(fmus["plant"], tmp_path / "plant2"), _unpack(fmus["ctrl"], tmp_path / "ctrl2")
+    m2p, m2c = read_model_description(str(p2)), read_model_description(str(c2))
+    v2p = {v.name: v.valueReference for v in m2p.modelVariables}
+    v2c = {v.name: v.valueReference for v in m2c.modelVariables}
+    vrs2 = [v2p[n] for n in ("x1", "x2", "x3", "x4", "u")] + [v2c[n] for n in ("x1", "x2", "x3", "x4", "u", "r")]
+    r2 = subprocess.run([str(lin2), p2 / "binaries/linux64/tora_plant.so", m2p.guid,
+                         c2 / "binaries/linux64/tora_ctrl.so", m2c.guid, (p2 / "resources").as_uri(), "300", "0.01",
+                         *map(str, vrs2)], capture_output=True, text=True, timeout=300)
+    assert r2.returncode == 0, r2.stderr
+    c = _fields(r2.stdout)
+    print(f"FMI 3.0 Event Mode, case 1, h = 0.01, t = 300: |y - r| x86_64-linux {a['err']}, "
+          f"x86_64-windows under wine {b['err']}, FMI 2.0 feedthrough loop {c['err']}")
+    assert float(a["t"]) == float(b["t"]) == pytest.approx(300.0)
+    assert float(a["err"]) < 1e-4
+    assert abs(float(a["err"]) - float(b["err"])) < 1e-9
+    assert a["err"] == c["err"], (a, c)
+    assert a["events"] == b["events"] == "30000"
+    assert a["messages"] == b["messages"] == "0"

@@ -419,7 +419,7 @@ pub unsafe extern "C" fn fmi3SetBinary(
 
 // After the macros, which they use.
 mod checks;
-mod cosim;
-mod fmu_state;
-mod modex;
-mod unsupported;
+pub mod cosim;
+pub mod fmu_state;
+pub mod modex;
+pub mod unsupported;

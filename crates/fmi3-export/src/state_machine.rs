@@ -129,7 +129,7 @@ pub const RULES: &[Rule] = &[
     // 3.2.2 Continuous-Time Mode, 4.2.1 Step Mode
     rule(EnterEventMode, C, S, To(State::EventMode)),
     rule(CompletedIntegratorStep, C, 0, Stay),
-    rule(SetTime, E | C, 0, Stay),
+    rule(SetTime, C, 0, Stay),
     rule(SetContinuousStates, C, 0, Stay),
     rule(DoStep, 0, S, Stay),
     rule(OutputDerivatives, 0, S | T, Stay),

@@ -1,0 +1,513 @@
+//! The FMI 3.0 C ABI of the test model, called directly (the fmi3* functions linked in
+//! with feature `fmi3`): every function in every reachable state of both interfaces
+//! against expectations written here from the standard's state descriptions (FMI 3.0
+//! sections 2.3, 3.2, 4.2), not from the shell's call table; errors lead to Terminated;
+//! bad arguments and panics are refused with a message; arrays of values are counted.
+#![cfg(feature = "fmi3")]
+#![allow(clippy::unwrap_used, clippy::indexing_slicing, clippy::panic)]
+
+use core::ffi::{c_char, c_void};
+use fmi_sys::fmi3::*;
+use fmi3_export::exports::cosim::*;
+use fmi3_export::exports::fmu_state::*;
+use fmi3_export::exports::modex::*;
+use fmi3_export::exports::unsupported::*;
+use fmi3_export::exports::*;
+use std::ffi::{CStr, CString};
+
+type Log = Vec<(i32, String)>;
+
+unsafe extern "C" fn log_message(
+    env: *mut c_void,
+    status: fmi3Status,
+    _cat: fmi3String,
+    msg: fmi3String,
+) {
+    // SAFETY: env is the Log this test passed; msg a NUL-terminated string.
+    let log = unsafe { &mut *(env as *mut Log) };
+    let text = unsafe { CStr::from_ptr(msg) }
+        .to_string_lossy()
+        .into_owned();
+    log.push((status as i32, text));
+}
+
+fn token() -> CString {
+    let info = <fmi2_testmodel::Oscillator as fmu_core::Model>::info();
+    CString::new(fmi3_export::xml::token(&info).unwrap()).unwrap()
+}
+
+struct Inst {
+    c: fmi3Instance,
+    log: Box<Log>,
+}
+
+impl Inst {
+    fn new(me: bool, event_mode_used: bool) -> Inst {
+        let mut log: Box<Log> = Box::default();
+        let env = (&mut *log) as *mut Log as *mut c_void;
+        let name = c"conformance";
+        let tok = token();
+        let c = unsafe {
+            if me {
+                fmi3InstantiateModelExchange(
+                    name.as_ptr(),
+                    tok.as_ptr(),
+                    core::ptr::null(),
+                    false,
+                    true,
+                    env,
+                    Some(log_message),
+                )
+            } else {
+                fmi3InstantiateCoSimulation(
+                    name.as_ptr(),
+                    tok.as_ptr(),
+                    core::ptr::null(),
+                    false,
+                    true,
+                    event_mode_used,
+                    false,
+                    core::ptr::null(),
+                    0,
+                    env,
+                    Some(log_message),
+                    None,
+                )
+            }
+        };
+        assert!(!c.is_null(), "instantiation failed: {log:?}");
+        Inst { c, log }
+    }
+
+    /// Drive a fresh instance to `state` by legal calls.
+    fn to(me: bool, state: &str) -> Inst {
+        let i = Inst::new(me, true);
+        let ok = |s: fmi3Status| assert_eq!(s, fmi3Status_fmi3OK, "{state}: {:?}", i.log);
+        unsafe {
+            if state == "I" {
+                return i;
+            }
+            ok(fmi3EnterInitializationMode(
+                i.c, false, 0.0, 0.0, false, 0.0,
+            ));
+            if state == "N" {
+                return i;
+            }
+            ok(fmi3ExitInitializationMode(i.c)); // Event Mode in ME, and in CS with eventModeUsed
+            match state {
+                "E" => {}
+                "C" => ok(fmi3EnterContinuousTimeMode(i.c)),
+                "S" => ok(fmi3EnterStepMode(i.c)),
+                "T" => ok(fmi3Terminate(i.c)),
+                _ => panic!("state {state}"),
+            }
+        }
+        i
+    }
+
+    /// Was the last status a refusal by the call table (illegal here)?
+    fn refused_by_table(&self) -> bool {
+        self.log
+            .iter()
+            .any(|(_, m)| m.contains("not allowed in state") || m.contains("not part of the"))
+    }
+}
+
+impl Drop for Inst {
+    fn drop(&mut self) {
+        unsafe { fmi3FreeInstance(self.c) };
+    }
+}
+
+/// One call of each function, with valid arguments for the test model.
+fn call(name: &str, c: fmi3Instance, me: bool) -> fmi3Status {
+    let mut b = [false; 5];
+    let mut f = [0.0f64; 4];
+    let mut x = [0.0f64; 2];
+    let mut n = 0usize;
+    let u: [u32; 1] = [5];
+    let outs: [u32; 1] = [6];
+    let _ = me;
+    unsafe {
+        match name {
+            "fmi3EnterInitializationMode" => {
+                fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0)
+            }
+            "fmi3ExitInitializationMode" => fmi3ExitInitializationMode(c),
+            "fmi3EnterEventMode" => fmi3EnterEventMode(c),
+            "fmi3Terminate" => fmi3Terminate(c),
+            "fmi3Reset" => fmi3Reset(c),
+            "fmi3GetFloat64" => fmi3GetFloat64(c, outs.as_ptr(), 1, f.as_mut_ptr(), 1),
+            "fmi3SetFloat64" => fmi3SetFloat64(c, u.as_ptr(), 1, [0.5].as_ptr(), 1),
+            "fmi3GetFMUState" => {
+                let mut s: fmi3FMUState = core::ptr::null_mut();
+                let r = fmi3GetFMUState(c, &mut s);
+                if !s.is_null() {
+                    fmi3FreeFMUState(c, &mut s);
+                }
+                r
+            }
+            "fmi3GetDirectionalDerivative" => fmi3GetDirectionalDerivative(
+                c,
+                outs.as_ptr(),
+                1,
+                u.as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                1,
+                f.as_mut_ptr(),
+                1,
+            ),
+            "fmi3GetAdjointDerivative" => fmi3GetAdjointDerivative(
+                c,
+                outs.as_ptr(),
+                1,
+                u.as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                1,
+                f.as_mut_ptr(),
+                1,
+            ),
+            "fmi3UpdateDiscreteStates" => {
+                let [a, bb, cc, d, e] = &mut b;
+                fmi3UpdateDiscreteStates(c, a, bb, cc, d, e, &mut f[0])
+            }
+            "fmi3EnterContinuousTimeMode" => fmi3EnterContinuousTimeMode(c),
+            "fmi3CompletedIntegratorStep" => {
+                let [a, bb, ..] = &mut b;
+                fmi3CompletedIntegratorStep(c, true, a, bb)
+            }
+            "fmi3SetTime" => fmi3SetTime(c, 0.0),
+            "fmi3SetContinuousStates" => fmi3SetContinuousStates(c, [0.1, 0.0].as_ptr(), 2),
+            "fmi3GetContinuousStateDerivatives" => {
+                fmi3GetContinuousStateDerivatives(c, x.as_mut_ptr(), 2)
+            }
+            "fmi3GetContinuousStates" => fmi3GetContinuousStates(c, x.as_mut_ptr(), 2),
+            "fmi3GetNominalsOfContinuousStates" => {
+                fmi3GetNominalsOfContinuousStates(c, x.as_mut_ptr(), 2)
+            }
+            "fmi3GetNumberOfContinuousStates" => fmi3GetNumberOfContinuousStates(c, &mut n),
+            "fmi3EnterStepMode" => fmi3EnterStepMode(c),
+            "fmi3DoStep" => {
+                let [a, bb, cc, ..] = &mut b;
+                fmi3DoStep(c, 0.0, 0.01, true, a, bb, cc, &mut f[0])
+            }
+            "fmi3GetOutputDerivatives" => {
+                fmi3GetOutputDerivatives(c, outs.as_ptr(), 1, [1].as_ptr(), f.as_mut_ptr(), 1)
+            }
+            _ => panic!("no call {name}"),
+        }
+    }
+}
+
+/// The states in which each function is legal, read from the standard: (function, Model
+/// Exchange states, Co-Simulation states); I N E C S T = Instantiated, Initialization,
+/// Event, Continuous-Time, Step Mode, Terminated; "" = not part of the interface.
+const EXPECTED: &[(&str, &str, &str)] = &[
+    // 2.3.2: Instantiated allows Set, EnterInitializationMode, the number queries.
+    ("fmi3EnterInitializationMode", "I", "I"),
+    // 2.3.3: Initialization Mode ends with fmi3ExitInitializationMode.
+    ("fmi3ExitInitializationMode", "N", "N"),
+    // 3.2.1 (from Continuous-Time Mode), 4.2.1 (from Step Mode, with eventModeUsed).
+    ("fmi3EnterEventMode", "C", "S"),
+    // 2.3.4: the super state Initialized (Event, Continuous-Time, Step Mode).
+    ("fmi3Terminate", "EC", "ES"),
+    // 2.3.1: any state of FMU State Settable.
+    ("fmi3Reset", "INECT", "INEST"),
+    ("fmi3GetFMUState", "INECT", "INEST"),
+    // Get in Initialization, Event, Continuous-Time, Step Mode and Terminated; Set of an
+    // input in Instantiated, Initialization, Event, Continuous-Time and Step Mode.
+    ("fmi3GetFloat64", "NECT", "NEST"),
+    ("fmi3SetFloat64", "INEC", "INES"),
+    ("fmi3GetDirectionalDerivative", "NECT", "NEST"),
+    ("fmi3GetAdjointDerivative", "NECT", "NEST"),
+    // 2.3.5: Event Mode.
+    ("fmi3UpdateDiscreteStates", "E", "E"),
+    ("fmi3EnterContinuousTimeMode", "E", ""),
+    ("fmi3EnterStepMode", "", "E"),
+    // 3.2.1: Continuous-Time Mode.
+    ("fmi3CompletedIntegratorStep", "C", ""),
+    ("fmi3SetTime", "C", ""),
+    ("fmi3SetContinuousStates", "C", ""),
+    ("fmi3GetContinuousStateDerivatives", "NECT", ""),
+    ("fmi3GetContinuousStates", "NECT", ""),
+    ("fmi3GetNominalsOfContinuousStates", "NECT", ""),
+    ("fmi3GetNumberOfContinuousStates", "INECT", ""),
+    // 4.2.1: Step Mode (output derivatives also in Terminated, 2.3.8).
+    ("fmi3DoStep", "", "S"),
+    ("fmi3GetOutputDerivatives", "", "ST"),
+];
+
+#[test]
+fn every_function_is_legal_exactly_where_the_standard_says() {
+    let mut checked = 0;
+    for (me, states) in [(true, "INECT"), (false, "INEST")] {
+        for (name, me_ok, cs_ok) in EXPECTED {
+            let legal = if me { me_ok } else { cs_ok };
+            for st in states.chars() {
+                let i = Inst::to(me, &st.to_string());
+                let s = call(name, i.c, me);
+                let refused = i.refused_by_table();
+                if legal.contains(st) {
+                    assert!(!refused, "{name} in {st} (ME {me}) refused: {:?}", i.log);
+                    assert_ne!(s, fmi3Status_fmi3Fatal);
+                } else {
+                    assert_eq!(
+                        s, fmi3Status_fmi3Error,
+                        "{name} in {st} (ME {me}): {:?}",
+                        i.log
+                    );
+                    assert!(
+                        refused,
+                        "{name} in {st} (ME {me}): no rule named: {:?}",
+                        i.log
+                    );
+                    // ... and the instance is Terminated (2.3.1): a step or a set is refused,
+                    // a get is not.
+                    let s2 = call("fmi3GetFloat64", i.c, me);
+                    assert_eq!(
+                        s2, fmi3Status_fmi3OK,
+                        "{name} in {st} (ME {me}): get after the error"
+                    );
+                    let s3 = call("fmi3SetFloat64", i.c, me);
+                    assert_eq!(
+                        s3, fmi3Status_fmi3Error,
+                        "{name} in {st} (ME {me}): set after the error"
+                    );
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 2 * 5 * EXPECTED.len());
+}
+
+#[test]
+fn without_event_mode_used_exit_initialization_leads_to_step_mode() {
+    let i = Inst::new(false, false);
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode(i.c, false, 0.0, 0.0, false, 0.0),
+            fmi3Status_fmi3OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(i.c), fmi3Status_fmi3OK);
+    }
+    assert_eq!(
+        call("fmi3DoStep", i.c, false),
+        fmi3Status_fmi3OK,
+        "{:?}",
+        i.log
+    );
+    assert_eq!(call("fmi3EnterEventMode", i.c, false), fmi3Status_fmi3Error);
+    assert!(
+        i.log
+            .iter()
+            .any(|(_, m)| m.contains("eventModeUsed = false")),
+        "{:?}",
+        i.log
+    );
+}
+
+#[test]
+fn event_mode_gives_the_feedthrough_of_the_input_just_set() {
+    // y = x + k u: in Event Mode the output read after setting u reflects it at once.
+    let i = Inst::to(false, "E");
+    let get_y = || {
+        let mut y = [0.0];
+        assert_eq!(
+            unsafe { fmi3GetFloat64(i.c, [6].as_ptr(), 1, y.as_mut_ptr(), 1) },
+            fmi3Status_fmi3OK
+        );
+        y[0]
+    };
+    let y0 = get_y();
+    unsafe { fmi3SetFloat64(i.c, [5].as_ptr(), 1, [2.0].as_ptr(), 1) };
+    let y1 = get_y();
+    let mut k = [0.0];
+    unsafe { fmi3GetFloat64(i.c, [8].as_ptr(), 1, k.as_mut_ptr(), 1) };
+    assert!(k[0] != 0.0);
+    assert_eq!(y1 - y0, 2.0 * k[0]);
+}
+
+#[test]
+fn bad_arguments_are_refused_with_the_culprit_named() {
+    let i = Inst::to(false, "S");
+    unsafe {
+        // An unknown value reference, a wrong value count, a type mismatch, NULL.
+        let mut out = [0.0f64; 2];
+        assert_eq!(
+            fmi3GetFloat64(i.c, [99].as_ptr(), 1, out.as_mut_ptr(), 1),
+            fmi3Status_fmi3Error
+        );
+        assert!(
+            i.log
+                .last()
+                .unwrap()
+                .1
+                .contains("unknown value reference 99"),
+            "{:?}",
+            i.log
+        );
+    }
+    let i = Inst::to(false, "S");
+    unsafe {
+        let mut out = [0.0f64; 2];
+        assert_eq!(
+            fmi3GetFloat64(i.c, [6].as_ptr(), 1, out.as_mut_ptr(), 2),
+            fmi3Status_fmi3Error
+        );
+        assert!(
+            i.log.last().unwrap().1.contains("nValues = 2"),
+            "{:?}",
+            i.log
+        );
+    }
+    let i = Inst::to(false, "S");
+    unsafe {
+        let mut out = [0i32; 1];
+        assert_eq!(
+            fmi3GetInt32(i.c, [6].as_ptr(), 1, out.as_mut_ptr(), 1),
+            fmi3Status_fmi3Error
+        );
+        assert!(
+            i.log
+                .last()
+                .unwrap()
+                .1
+                .contains("of type Float64, not Int32"),
+            "{:?}",
+            i.log
+        );
+    }
+    let i = Inst::to(false, "S");
+    unsafe {
+        assert_eq!(
+            fmi3GetFloat64(i.c, [6].as_ptr(), 1, core::ptr::null_mut(), 1),
+            fmi3Status_fmi3Error
+        );
+        assert!(i.log.last().unwrap().1.contains("NULL"), "{:?}", i.log);
+        // A NULL or stale handle is refused without a crash.
+        assert_eq!(
+            fmi3DoStep(
+                core::ptr::null_mut(),
+                0.0,
+                0.1,
+                true,
+                &mut false,
+                &mut false,
+                &mut false,
+                &mut 0.0
+            ),
+            fmi3Status_fmi3Error
+        );
+    }
+    let i = Inst::to(false, "S");
+    unsafe {
+        // time cannot be set; a NaN input is refused (fmi3Discard) naming the variable.
+        assert_eq!(
+            fmi3SetFloat64(i.c, [0].as_ptr(), 1, [1.0].as_ptr(), 1),
+            fmi3Status_fmi3Error
+        );
+    }
+    let i = Inst::to(false, "S");
+    unsafe {
+        assert_eq!(
+            fmi3SetFloat64(i.c, [5].as_ptr(), 1, [f64::NAN].as_ptr(), 1),
+            fmi3Status_fmi3Discard
+        );
+        assert!(i.log.last().unwrap().1.contains("u = NaN"), "{:?}", i.log);
+        // Discard leaves the state: the step still works.
+        assert_eq!(call("fmi3DoStep", i.c, false), fmi3Status_fmi3OK);
+    }
+    // A wrong instantiation token.
+    let mut log: Box<Log> = Box::default();
+    let env = (&mut *log) as *mut Log as *mut c_void;
+    let c = unsafe {
+        fmi3InstantiateCoSimulation(
+            c"x".as_ptr(),
+            c"{0}".as_ptr(),
+            core::ptr::null(),
+            false,
+            true,
+            true,
+            false,
+            core::ptr::null(),
+            0,
+            env,
+            Some(log_message),
+            None,
+        )
+    };
+    assert!(c.is_null());
+    assert!(
+        log.iter().any(|(_, m)| m.contains("instantiationToken")),
+        "{log:?}"
+    );
+}
+
+#[test]
+fn a_panic_in_the_model_is_contained_and_terminates_the_instance() {
+    let i = Inst::new(false, false);
+    unsafe {
+        // The test model's `panic` parameter (vr 10, Boolean) panics in its equations.
+        assert_eq!(
+            fmi3SetBoolean(i.c, [10].as_ptr(), 1, [true].as_ptr(), 1),
+            fmi3Status_fmi3OK,
+            "{:?}",
+            i.log
+        );
+        fmi3EnterInitializationMode(i.c, false, 0.0, 0.0, false, 0.0);
+        let s = fmi3ExitInitializationMode(i.c);
+        let s = if s == fmi3Status_fmi3OK {
+            call("fmi3DoStep", i.c, false)
+        } else {
+            s
+        };
+        assert_eq!(s, fmi3Status_fmi3Error, "{:?}", i.log);
+        assert!(
+            i.log
+                .iter()
+                .any(|(_, m)| m.contains("internal error: panic")),
+            "{:?}",
+            i.log
+        );
+        // Terminated: a step is refused by the table.
+        assert_eq!(call("fmi3DoStep", i.c, false), fmi3Status_fmi3Error);
+    }
+}
+
+#[test]
+fn fmi_version_and_the_unsupported_parts_answer() {
+    unsafe {
+        let v: *const c_char = fmi3GetVersion();
+        assert_eq!(CStr::from_ptr(v).to_str().unwrap(), "3.0");
+    }
+    let i = Inst::to(false, "E");
+    unsafe {
+        // No clocks: an empty request succeeds, a reference is refused.
+        let mut clk = [false];
+        assert_eq!(
+            fmi3GetClock(i.c, core::ptr::null(), 0, clk.as_mut_ptr()),
+            fmi3Status_fmi3OK
+        );
+        assert_eq!(
+            fmi3GetClock(i.c, [1].as_ptr(), 1, clk.as_mut_ptr()),
+            fmi3Status_fmi3Error
+        );
+        assert!(
+            i.log.last().unwrap().1.contains("not a Clock"),
+            "{:?}",
+            i.log
+        );
+    }
+    let i = Inst::to(false, "I");
+    unsafe {
+        assert_eq!(fmi3EnterConfigurationMode(i.c), fmi3Status_fmi3Error);
+        assert!(
+            i.log.last().unwrap().1.contains("structural parameters"),
+            "{:?}",
+            i.log
+        );
+    }
+}
