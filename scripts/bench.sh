@@ -4,6 +4,8 @@ source "$(dirname "$0")/bootstrap.sh"
 cargo xtask dist >/dev/null   # the loop bench runs the packaged FMUs
 log=$(mktemp)
 cargo bench --workspace --quiet -- "$@" 2>&1 | tee "$log" | grep -E "time:|RATIO" || true
+# FMI 3.0 against FMI 2.0 (the bench needs both C ABIs linked in).
+cargo bench --quiet -p tora-ctrl-fmu --features fmi3 --bench fmi3 -- "$@" 2>&1 | tee -a "$log" | grep -E "time:|RATIO" || true
 echo
 echo "== ratios (same run, $(nproc) cores, $(uname -m))"
 grep "^RATIO" "$log" | sed 's/^RATIO /  /'
