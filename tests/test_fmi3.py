@@ -245,3 +245,25 @@ def test_directional_and_adjoint_derivatives_in_model_exchange(fmus3, tmp_path):
     adj = m.getAdjointDerivative(unknowns, knowns, v, nSensitivity=len(knowns))
     assert np.allclose(adj, J.T @ np.array(v), rtol=1e-13, atol=1e-14), (adj, J.T @ v)
     m.freeInstance()
+
+
+def test_intermediate_update_gives_the_accuracy_of_fmi2_input_derivatives(fmus3, all_fmus, mono):
+    """FMI 3.0 Intermediate Update: each FMU calls the master back at every evaluation
+    time and the master sets the inputs' first-order Taylor polynomial there. Case 1 over
+    30 time units at h = 0.01 against the monolithic loop: at least 20x the accuracy of held
+    inputs, and the FMI 2.0 loop with input derivatives both ways to rounding."""
+    pp, cp = cosim.paper_case(1)
+    h, stop = 0.01, 30.0
+    m = mono(1, stop, h)
+    kw = dict(stop=stop, step=h, plant_params=pp, ctrl_params=cp)
+    held = cosim3.run_loop(fmus3["tora_plant"], fmus3["tora_ctrl"], **kw)
+    iu = cosim3.run_loop(fmus3["tora_plant"], fmus3["tora_ctrl"], intermediate=True, **kw)
+    d2 = cosim.run_loop(all_fmus["tora_plant"], all_fmus["tora_ctrl"], derivatives=True, **kw)
+    e_held, e_iu = (float(np.max(np.abs(r["y"] - m["x3"]))) for r in (held, iu))
+    print(f"h = {h}: max |y - y_mono| held {e_held:.3e}, intermediate update {e_iu:.3e}, gain {e_held / e_iu:.0f}")
+    assert np.all(np.isfinite(iu["y"])) and e_iu > 0
+    assert e_held / e_iu >= 20
+    assert np.max(np.abs(iu["y"] - d2["y"])) <= 1e-12
+    for label, calls in iu["calls"].items():
+        assert _call_sequence_is_conformant(calls) is None, label
+    assert iu["warnings"] == []

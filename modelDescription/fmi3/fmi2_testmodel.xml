@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Oscillator" instantiationToken="{81613660-b9bb-95a1-cc4d-2f957dd10cf3}" description="Harmonic oscillator with an input and a feedthrough output (test model of fmi2-export)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Oscillator" instantiationToken="{2b9c3ef8-e39e-1827-316d-d0dbfe1763c8}" description="Harmonic oscillator with an input and a feedthrough output (test model of fmi2-export)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="fmi2_testmodel" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
-  <CoSimulation modelIdentifier="fmi2_testmodel" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="fmi2_testmodel" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -22,7 +22,7 @@
     <Float64 name="der(x)" valueReference="2" description="velocity" causality="local" variability="continuous" initial="calculated" derivative="1"/>
     <Float64 name="v" valueReference="3" description="velocity" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="der(v)" valueReference="4" description="acceleration" causality="local" variability="continuous" initial="calculated" derivative="3"/>
-    <Float64 name="u" valueReference="5" description="force" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="u" valueReference="5" description="force" causality="input" variability="continuous" intermediateUpdate="true" start="0.0"/>
     <Float64 name="y" valueReference="6" description="x + k u (direct feedthrough of u)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="omega" valueReference="7" description="angular frequency" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0.0" max="1000.0" start="1.0"/>
     <Float64 name="k" valueReference="8" description="feedthrough gain" causality="parameter" variability="tunable" initial="exact" start="0.5"/>

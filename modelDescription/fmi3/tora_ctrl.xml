@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="tora_ctrl" instantiationToken="{009610f3-eeb1-c6da-b26c-182335d23b09}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="tora_ctrl" instantiationToken="{2e11f76b-4677-3119-e2fa-72bd244647e2}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="tora_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
-  <CoSimulation modelIdentifier="tora_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="tora_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -21,11 +21,11 @@
   <DefaultExperiment startTime="0.0" stopTime="100.0" tolerance="1e-8" stepSize="0.01"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous"/>
-    <Float64 name="x1" valueReference="1" description="measured cart position x1" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="x2" valueReference="2" description="measured cart velocity x2" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="x3" valueReference="3" description="measured rotor angle x3" causality="input" variability="continuous" unit="rad" start="0.0"/>
-    <Float64 name="x4" valueReference="4" description="measured rotor rate x4" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="r" valueReference="5" description="reference for y = x3, |r| &lt; pi/2" causality="input" variability="continuous" unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.5"/>
+    <Float64 name="x1" valueReference="1" description="measured cart position x1" causality="input" variability="continuous" intermediateUpdate="true" start="0.0"/>
+    <Float64 name="x2" valueReference="2" description="measured cart velocity x2" causality="input" variability="continuous" intermediateUpdate="true" start="0.0"/>
+    <Float64 name="x3" valueReference="3" description="measured rotor angle x3" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" start="0.0"/>
+    <Float64 name="x4" valueReference="4" description="measured rotor rate x4" causality="input" variability="continuous" intermediateUpdate="true" unit="rad/s" start="0.0"/>
+    <Float64 name="r" valueReference="5" description="reference for y = x3, |r| &lt; pi/2" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.5"/>
     <Float64 name="u" valueReference="6" description="control torque, eq. (RTACmodelcontroller)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="F_d_hat" valueReference="7" description="disturbance estimate l1 C_d^T w_hat (Theorem 1)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="e_p" valueReference="8" description="filtered tracking error (C + aB)^T x_p hat - r, eq. (definition)" causality="output" variability="continuous" initial="calculated"/>

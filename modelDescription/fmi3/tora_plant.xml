@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{27802bd0-0a34-7a39-0c15-b6219fe41a3b}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{e4b3ddb2-4947-01a1-c246-29d568605c64}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
-  <CoSimulation modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -31,8 +31,8 @@
     <Float64 name="der(x4)" valueReference="8" description="derivative of x4" causality="local" variability="continuous" initial="calculated" derivative="4"/>
     <Float64 name="y" valueReference="9" description="measured output y = x3" causality="output" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="F_d" valueReference="10" description="disturbance force actually applied: exosystem + F_ext" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="u" valueReference="11" description="control torque on the rotor" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="F_ext" valueReference="12" description="external force added to the exosystem&apos;s F_d" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="u" valueReference="11" description="control torque on the rotor" causality="input" variability="continuous" intermediateUpdate="true" start="0.0"/>
+    <Float64 name="F_ext" valueReference="12" description="external force added to the exosystem&apos;s F_d" causality="input" variability="continuous" intermediateUpdate="true" start="0.0"/>
     <Float64 name="eps" valueReference="13" description="coupling 0 &lt; eps &lt; 1 between cart and rotor" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.2"/>
     <Float64 name="x0" valueReference="14" description="initial x1; initial x2; initial x3 [rad]; initial x4 [rad/s]" causality="parameter" variability="fixed" initial="exact" start="0.0 0.0 0.0 0.0">
       <Dimension start="4"/>

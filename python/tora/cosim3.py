@@ -49,9 +49,12 @@ class Slave3:
     log: list = field(default_factory=list)
     calls: list = field(default_factory=list)
     arrays: dict = field(default_factory=dict)
+    on_intermediate: object = None
     tmpdir: str = ""
 
-    def open(self, event_mode: bool):
+    def open(self, event_mode: bool, intermediate_inputs: list | None = None):
+        """intermediate_inputs: the inputs the master sets in Intermediate Update Mode, by
+        name (then the FMU calls `self.on_intermediate(t)` at each of its evaluation times)."""
         self.md = read_model_description(self.path)
         if self.md.fmiVersion != "3.0":
             raise CosimError(f"{self.label}: {self.path} is FMI {self.md.fmiVersion}, not 3.0")
@@ -72,8 +75,15 @@ class Slave3:
             self.log.append((STATUS[status] if status < len(STATUS) else str(status), category.decode(),
                              message.decode(errors="replace")))
 
+        kw = {}
+        if intermediate_inputs:
+            def update(_env, t, set_requested, _get_allowed, _finished, _can_return, _early, _early_t):
+                if set_requested and self.on_intermediate is not None:
+                    self.on_intermediate(t)
+
+            kw = dict(intermediateUpdate=update, requiredIntermediateVariables=self.refs(intermediate_inputs))
         self.call("fmi3InstantiateCoSimulation", self.fmu.instantiate, eventModeUsed=event_mode,
-                  loggingOn=True, logMessage=log)
+                  loggingOn=True, logMessage=log, **kw)
         return self
 
     def call(self, what, fn, *args, **kw):
@@ -155,11 +165,24 @@ def run_loop(
     event_mode: bool = True,
     tolerance: float | None = None,
     record_every: int = 1,
+    intermediate: bool = False,
 ) -> dict:
     """Co-simulate the FMI 3.0 plant and controller; returns {name: numpy array}, with
-    "calls": {label: [FMI call names in order]} and "wall_time"."""
-    plant = Slave3("plant", str(plant_fmu)).open(event_mode)
-    ctrl = Slave3("ctrl", str(ctrl_fmu)).open(event_mode)
+    "calls": {label: [FMI call names in order]} and "wall_time".
+
+    intermediate: continue each FMU's inputs over a step along their first-order Taylor
+    polynomial from the communication point, set from the FMU's intermediateUpdate callback
+    at every evaluation time (FMI 3.0 Intermediate Update; the FMI 2.0 input derivatives'
+    approximation, evaluated here). The slopes: the plant's fmi3GetOutputDerivatives, and
+    for u the controller's output derivative plus its feedthrough du/dx dx/dt (one
+    fmi3GetDirectionalDerivative), since FMI 3.0 has no input derivatives to tell it dx/dt.
+    """
+    if intermediate and not event_mode:
+        raise ValueError("intermediate update is used with Event Mode here (u needs the feedthrough)")
+    p_inputs = [i for _, i in C2P]
+    c_inputs = [i for _, i in P2C]
+    plant = Slave3("plant", str(plant_fmu)).open(event_mode, p_inputs if intermediate else None)
+    ctrl = Slave3("ctrl", str(ctrl_fmu)).open(event_mode, c_inputs if intermediate else None)
     try:
         for s, params in ((plant, plant_params or {}), (ctrl, ctrl_params or {})):
             for k, v in params.items():
@@ -193,6 +216,19 @@ def run_loop(
         rows = []
         r = ctrl.call("fmi3GetFloat64(r)", ctrl.fmu.getFloat64, c_r)[0]
         in_event = event_mode  # the controller is in Event Mode after initialization
+        p_x = plant.refs([o for o, _ in P2C])
+        c_xin, c_uout = ctrl.refs([i for _, i in P2C]), ctrl.refs([o for o, _ in C2P])
+        ramp = {"tk": 0.0, "x": None, "dx": None, "u": None, "du": None}
+        if intermediate:
+            def plant_update(t):
+                tk = ramp["tk"]
+                plant.fmu.setFloat64(p_u, [u + s * (t - tk) for u, s in zip(ramp["u"], ramp["du"])])
+
+            def ctrl_update(t):
+                tk = ramp["tk"]
+                ctrl.fmu.setFloat64(c_in, [x + s * (t - tk) for x, s in zip(ramp["x"], ramp["dx"])])
+
+            plant.on_intermediate, ctrl.on_intermediate = plant_update, ctrl_update
         t0 = time.time()
         for k in range(n + 1):
             t = k * step
@@ -208,6 +244,15 @@ def run_loop(
                 c = ctrl.call("fmi3GetFloat64", ctrl.fmu.getFloat64, c_out, n_c)
                 ctrl.call("fmi3EnterStepMode", ctrl.fmu.enterStepMode)
                 in_event = False
+                if intermediate:
+                    dx = plant.call("fmi3GetOutputDerivatives", plant.fmu.getOutputDerivatives, p_x, [1] * len(p_x))
+                    du = ctrl.call("fmi3GetOutputDerivatives", ctrl.fmu.getOutputDerivatives, c_uout,
+                                   [1] * len(c_uout))
+                    # The feedthrough's share: du/dx along dx/dt (the seed), exact.
+                    fd = ctrl.call("fmi3GetDirectionalDerivative", ctrl.fmu.getDirectionalDerivative, c_uout,
+                                   c_xin, dx)
+                    ramp.update(tk=t, x=[y[i] for i in at_p], dx=dx, u=[c[i] for i in at_c],
+                                du=[a + b for a, b in zip(du, fd)])
             else:
                 c = ctrl.call("fmi3GetFloat64", ctrl.fmu.getFloat64, c_out, n_c)
                 while pending and pending[0][0] <= t + 1e-12:

@@ -82,6 +82,7 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(tag: &str, h: f64) -> Result<(),
                     vrs: &inputs,
                     u: &mut u,
                     ramps: None,
+                    provider: None,
                 },
                 scratch.as_deref_mut(),
             );

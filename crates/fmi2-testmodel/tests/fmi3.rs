@@ -511,3 +511,159 @@ fn fmi_version_and_the_unsupported_parts_answer() {
         );
     }
 }
+
+/// What the intermediateUpdate callback of the tests does, and what it saw.
+struct Ctx {
+    log: Log,
+    inst: fmi3Instance,
+    mode: u8,
+    calls: usize,
+    statuses: Vec<fmi3Status>,
+}
+
+unsafe extern "C" fn ctx_log(
+    env: *mut c_void,
+    status: fmi3Status,
+    _c: fmi3String,
+    msg: fmi3String,
+) {
+    // SAFETY: env is the test's Ctx; msg a NUL-terminated string.
+    let ctx = unsafe { &mut *(env as *mut Ctx) };
+    ctx.log.push((
+        status as i32,
+        unsafe { CStr::from_ptr(msg) }
+            .to_string_lossy()
+            .into_owned(),
+    ));
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe extern "C" fn on_update(
+    env: *mut c_void,
+    _t: fmi3Float64,
+    set_requested: fmi3Boolean,
+    _get_allowed: fmi3Boolean,
+    _finished: fmi3Boolean,
+    _can_return_early: fmi3Boolean,
+    _early: *mut fmi3Boolean,
+    _early_time: *mut fmi3Float64,
+) {
+    // SAFETY: env is the test's Ctx.
+    let ctx = unsafe { &mut *(env as *mut Ctx) };
+    ctx.calls += 1;
+    assert!(set_requested);
+    let c = ctx.inst;
+    let s = unsafe {
+        match ctx.mode {
+            0 => fmi3SetFloat64(c, [5].as_ptr(), 1, [2.0].as_ptr(), 1), // u = 2
+            1 => {
+                let (mut a, mut b, mut e, mut l) = (false, false, false, 0.0);
+                fmi3DoStep(c, 0.0, 0.1, true, &mut a, &mut b, &mut e, &mut l) // re-entrant step
+            }
+            2 => fmi3SetFloat64(c, [5].as_ptr(), 1, [f64::NAN].as_ptr(), 1),
+            3 => fmi3SetFloat64(c, [7].as_ptr(), 1, [1.0].as_ptr(), 1), // omega, a parameter
+            _ => {
+                fmi3FreeInstance(c); // ignored while the step runs
+                fmi3Status_fmi3OK
+            }
+        }
+    };
+    ctx.statuses.push(s);
+}
+
+/// A Co-Simulation instance with the callback, stepped once over [0, 0.1] from u = 0.
+fn step_with_callback(mode: u8) -> (Box<Ctx>, fmi3Status, [f64; 2]) {
+    let mut ctx = Box::new(Ctx {
+        log: Vec::new(),
+        inst: core::ptr::null_mut(),
+        mode,
+        calls: 0,
+        statuses: Vec::new(),
+    });
+    let env = (&mut *ctx) as *mut Ctx as *mut c_void;
+    let tok = token();
+    let c = unsafe {
+        fmi3InstantiateCoSimulation(
+            c"iu".as_ptr(),
+            tok.as_ptr(),
+            core::ptr::null(),
+            false,
+            true,
+            false,
+            false,
+            [5u32].as_ptr(),
+            1,
+            env,
+            Some(ctx_log),
+            Some(on_update),
+        )
+    };
+    assert!(!c.is_null());
+    ctx.inst = c;
+    let mut out = [0.0; 2];
+    let s = unsafe {
+        fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0);
+        fmi3ExitInitializationMode(c);
+        let (mut a, mut b, mut e, mut l) = (false, false, false, 0.0);
+        let s = fmi3DoStep(c, 0.0, 0.1, true, &mut a, &mut b, &mut e, &mut l);
+        fmi3GetFloat64(c, [1, 5].as_ptr(), 2, out.as_mut_ptr(), 2); // x, u
+        s
+    };
+    unsafe { fmi3FreeInstance(c) };
+    (ctx, s, out)
+}
+
+#[test]
+fn intermediate_update_sets_the_inputs_at_every_evaluation() {
+    let (ctx, s, [x, u]) = step_with_callback(0);
+    assert_eq!(s, fmi3Status_fmi3OK, "{:?}", ctx.log);
+    assert!(ctx.calls >= 6, "{} callbacks", ctx.calls);
+    assert!(ctx.statuses.iter().all(|s| *s == fmi3Status_fmi3OK));
+    // The last value set stays set, and the step equals one with u = 2 held from t = 0.
+    assert_eq!(u, 2.0);
+    let i = Inst::new(false, false);
+    let mut held = [0.0];
+    unsafe {
+        fmi3SetFloat64(i.c, [5].as_ptr(), 1, [2.0].as_ptr(), 1);
+        fmi3EnterInitializationMode(i.c, false, 0.0, 0.0, false, 0.0);
+        fmi3ExitInitializationMode(i.c);
+        let (mut a, mut b, mut e, mut l) = (false, false, false, 0.0);
+        fmi3DoStep(i.c, 0.0, 0.1, true, &mut a, &mut b, &mut e, &mut l);
+        fmi3GetFloat64(i.c, [1].as_ptr(), 1, held.as_mut_ptr(), 1);
+    }
+    assert_eq!(x, held[0]);
+}
+
+#[test]
+fn calls_from_the_callback_other_than_setting_inputs_are_refused_and_logged() {
+    for (mode, status, text) in [
+        (
+            1u8,
+            fmi3Status_fmi3Error,
+            "fmi3DoStep called while another call on this instance runs",
+        ),
+        (2, fmi3Status_fmi3Discard, "inputs must be finite"),
+        (
+            3,
+            fmi3Status_fmi3Error,
+            "is not an input with intermediateUpdate",
+        ),
+    ] {
+        let (ctx, s, _) = step_with_callback(mode);
+        assert!(
+            ctx.statuses.iter().all(|x| *x == status),
+            "mode {mode}: {:?}",
+            ctx.statuses
+        );
+        // The step went on with the inputs before the refused call, and says so.
+        assert_eq!(s, fmi3Status_fmi3Warning, "mode {mode}: {:?}", ctx.log);
+        assert!(
+            ctx.log.iter().any(|(_, m)| m.contains(text)),
+            "mode {mode}: {:?}",
+            ctx.log
+        );
+    }
+    // Freeing the instance from the callback is ignored: the step completes.
+    let (ctx, s, _) = step_with_callback(4);
+    assert_eq!(s, fmi3Status_fmi3OK, "{:?}", ctx.log);
+}

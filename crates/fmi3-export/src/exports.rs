@@ -4,7 +4,8 @@
 //! a safe method of [`Instance`].
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use crate::instance::Instance;
+use crate::handle::{Handle, Intermediate};
+use crate::instance::{Callback, Instance};
 use crate::logging::raw;
 use crate::model::Exported;
 use crate::state_machine::{Call, Kind};
@@ -22,15 +23,30 @@ const ERROR: fmi3Status = fmi3Status_fmi3Error;
 
 /// The guard every instance function goes through.
 fn guarded(c: fmi3Instance, call: Call, f: impl FnOnce(&mut Instance) -> Status) -> fmi3Status {
-    // SAFETY: from_handle only dereferences handles that carry our magic number.
-    let Some(inst) = (unsafe { Instance::from_handle(c) }) else {
+    guarded_with(c, call, |inst, _| f(inst))
+}
+
+/// The guard, with the handle's Intermediate Update part (for fmi3DoStep).
+fn guarded_with(
+    c: fmi3Instance,
+    call: Call,
+    f: impl FnOnce(&mut Instance, &Intermediate) -> Status,
+) -> fmi3Status {
+    // SAFETY: from_ptr only dereferences handles that carry our magic number.
+    let Some(h) = (unsafe { Handle::from_ptr(c) }) else {
         return ERROR;
     };
+    // A call while another runs on this handle (from an importer's callback) never
+    // reaches the instance.
+    let Some(mut busy) = h.enter() else {
+        return raw(h.intermediate.refuse_reentrant(call.name));
+    };
+    let inst = busy.instance();
     let ptr: *mut Instance = inst;
     match contained(|| match inst.enter(call) {
         // The state the call leads to comes from the call table (state_machine::RULES).
         Ok(()) => {
-            let s = f(inst);
+            let s = f(inst, &h.intermediate);
             inst.finish(call, s)
         }
         Err(s) => {
@@ -84,6 +100,7 @@ fn instantiate(
     event_mode_used: bool,
     env: fmi3InstanceEnvironment,
     log: fmi3LogMessageCallback,
+    callback: Option<(fmi3IntermediateUpdateCallback, &[u32])>,
     call: &str,
 ) -> fmi3Instance {
     install_quiet_panic_hook();
@@ -103,8 +120,24 @@ fn instantiate(
         };
         // resourcePath and visible are not used: no model of this layer reads resources
         // or has a window.
-        match Instance::new(bound_fmi3_model(), ty, token, log, event_mode_used) {
-            Ok(inst) => Box::into_raw(inst) as fmi3Instance,
+        let bound = bound_fmi3_model();
+        let callback = callback.map(|(update, required)| {
+            // Does the importer intend to set inputs in Intermediate Update Mode?
+            let view = crate::vars::View::new(&bound.factory().info()).ok();
+            let info = bound.factory().info();
+            let sets_inputs = view.is_some_and(|v| {
+                required
+                    .iter()
+                    .any(|vr| v.get(*vr).is_some_and(|x| v.is_input(&info, x)))
+            });
+            Callback {
+                update,
+                env,
+                sets_inputs,
+            }
+        });
+        match Instance::new(bound, ty, token, log, event_mode_used, callback) {
+            Ok(inst) => Box::into_raw(Handle::new(inst)) as fmi3Instance,
             Err(r) => {
                 let (log, msg) = *r;
                 fail(log, &msg)
@@ -134,6 +167,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
         false,
         instanceEnvironment,
         logMessage,
+        None,
         "fmi3InstantiateModelExchange",
     )
 }
@@ -153,16 +187,15 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     logMessage: fmi3LogMessageCallback,
     intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
-    // The FMU never returns early and provides no intermediate update
-    // (providesIntermediateUpdate="false"): those arguments change nothing.
-    let _ = (
-        resourcePath,
-        visible,
-        earlyReturnAllowed,
-        requiredIntermediateVariables,
-        nRequiredIntermediateVariables,
-        intermediateUpdate,
-    );
+    // The FMU never returns early (canReturnEarlyAfterIntermediateUpdate="false").
+    let _ = (resourcePath, visible, earlyReturnAllowed);
+    // SAFETY: an importer-provided array of the given length; NULL with 0 is empty.
+    let required = unsafe {
+        arr(
+            requiredIntermediateVariables,
+            nRequiredIntermediateVariables,
+        )
+    };
     instantiate(
         instanceName,
         instantiationToken,
@@ -171,20 +204,26 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         eventModeUsed,
         instanceEnvironment,
         logMessage,
+        intermediateUpdate.map(|u| (Some(u), required.unwrap_or(&[]))),
         "fmi3InstantiateCoSimulation",
     )
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-    // SAFETY: checked by magic; the instance is ours.
-    let Some(inst) = (unsafe { Instance::from_handle(c) }) else {
+    // SAFETY: checked by magic; the handle is ours.
+    let Some(h) = (unsafe { Handle::from_ptr(c) }) else {
         return;
     };
-    inst.invalidate();
+    if h.is_busy() {
+        // From a callback during a call on this instance: freeing it now would pull the
+        // instance from under that call.
+        return;
+    }
+    h.invalidate();
     // SAFETY: created by Box::into_raw in instantiate and freed only here (the magic is
     // cleared, so a second free is ignored above).
-    let b = unsafe { Box::from_raw(c as *mut Instance) };
+    let b = unsafe { Box::from_raw(c as *mut Handle) };
     let _ = contained(move || drop(b));
 }
 
@@ -259,6 +298,30 @@ simple!(fmi3Reset, Reset, reset);
 
 // ---- getting and setting values (section 2.2.6) ------------------------------------------
 
+/// What a setter may do in Intermediate Update Mode: Float64 inputs go to the step's
+/// inputs, other types have no intermediate variables.
+trait Intermediately: Sized {
+    fn set(h: &Handle, call: &str, vrs: &[u32], vals: &[Self]) -> Status;
+}
+
+impl Intermediately for f64 {
+    fn set(h: &Handle, _call: &str, vrs: &[u32], vals: &[f64]) -> Status {
+        h.intermediate.set(vrs, vals)
+    }
+}
+
+impl Intermediately for i32 {
+    fn set(h: &Handle, call: &str, _: &[u32], _: &[i32]) -> Status {
+        h.intermediate.refuse_reentrant(call)
+    }
+}
+
+impl Intermediately for bool {
+    fn set(h: &Handle, call: &str, _: &[u32], _: &[bool]) -> Status {
+        h.intermediate.refuse_reentrant(call)
+    }
+}
+
 macro_rules! get_set {
     ($get:ident, $set:ident, $t:ty, $getm:ident, $setm:ident) => {
         #[unsafe(no_mangle)]
@@ -292,6 +355,21 @@ macro_rules! get_set {
             nValues: usize,
         ) -> fmi3Status {
             const CALL: Call = Call::new(stringify!($set), Kind::Set);
+            // SAFETY: from_ptr only dereferences handles that carry our magic number.
+            if let Some(h) = unsafe { Handle::from_ptr(c) }
+                && h.is_busy()
+            {
+                // From the importer's callback during a step: Intermediate Update Mode.
+                // SAFETY: importer-provided arrays of the given lengths.
+                let (Some(vrs), Some(vals)) =
+                    (unsafe { arr(valueReferences, nValueReferences) }, unsafe {
+                        arr(values, nValues)
+                    })
+                else {
+                    return ERROR;
+                };
+                return raw(<$t as Intermediately>::set(h, CALL.name, vrs, vals));
+            }
             guarded(c, CALL, |inst| {
                 // SAFETY: importer-provided arrays of the given lengths.
                 let (Some(vrs), Some(vals)) =

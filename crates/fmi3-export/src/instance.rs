@@ -17,14 +17,19 @@ pub static DIALECT: Dialect = Dialect {
     directional_flag: "providesDirectionalDerivatives",
 };
 
-/// "fmi3inst": the first word of every instance of this shell, checked on every call.
-const MAGIC: u64 = u64::from_be_bytes(*b"fmi3inst");
+/// The importer's intermediateUpdate callback and its environment (FMI 3.0 section 4.2.2).
+#[derive(Clone, Copy)]
+pub struct Callback {
+    pub update: crate::sys::fmi3IntermediateUpdateCallback,
+    pub env: crate::sys::fmi3InstanceEnvironment,
+    /// The importer named inputs among requiredIntermediateVariables: it will set them.
+    pub sets_inputs: bool,
+}
 
-/// An FMI 3.0 instance.
-#[repr(C)]
+/// An FMI 3.0 instance (behind a [`crate::handle::Handle`]).
 pub struct Instance {
-    magic: u64,
     core: fmu_core::Instance,
+    callback: Option<Callback>,
     view: View,
     /// The importer handles events (fmi3InstantiateCoSimulation's eventModeUsed).
     event_mode_used: bool,
@@ -68,7 +73,8 @@ impl Instance {
         token: &str,
         log: Logger,
         event_mode_used: bool,
-    ) -> Result<Box<Instance>, Refusal> {
+        callback: Option<Callback>,
+    ) -> Result<Instance, Refusal> {
         let own = match bound.token() {
             Ok(g) => g,
             Err(e) => {
@@ -88,9 +94,9 @@ impl Instance {
             Ok(v) => v,
             Err(e) => return Err(Box::new((log, e))),
         };
-        Ok(Box::new(Instance {
-            magic: MAGIC,
+        Ok(Instance {
             core: fmu_core::Instance::new(factory, fmu_type, own, &DIALECT, log),
+            callback,
             view,
             event_mode_used,
             flat: Vec::new(),
@@ -98,22 +104,12 @@ impl Instance {
             time_at: Vec::new(),
             buf: Vec::new(),
             orders: Vec::new(),
-        }))
+        })
     }
 
-    /// The instance behind a handle, if it is one of ours.
-    ///
-    /// # Safety
-    /// `c` must be NULL or a pointer returned by fmi3Instantiate* of this library and not
-    /// yet freed (the magic number catches most other pointers).
-    pub unsafe fn from_handle<'a>(c: *mut core::ffi::c_void) -> Option<&'a mut Instance> {
-        // SAFETY: per the contract above; Instance is repr(C) with the magic first.
-        unsafe { fmu_core::tagged(c, MAGIC) }
-    }
-
-    /// Mark the instance as freed, so a later call with the stale handle is refused.
-    pub fn invalidate(&mut self) {
-        self.magic = 0;
+    /// The FMI 3.0 variables.
+    pub fn view(&self) -> &View {
+        &self.view
     }
 
     /// The state-machine guard: is `call` legal now? If not, log which rule it breaks.
@@ -421,6 +417,63 @@ impl Instance {
         let s = self.core.get_real_output_derivatives(&flat, &ord, out);
         (self.flat, self.orders) = (flat, ord);
         s
+    }
+
+    // ---- Co-Simulation ------------------------------------------------------------------
+
+    /// fmi3DoStep. With the importer's intermediateUpdate callback (and inputs among its
+    /// requiredIntermediateVariables), the FMU enters Intermediate Update Mode before every
+    /// evaluation of its equations, at the evaluation's time, and uses the inputs the
+    /// importer sets there (FMI 3.0 section 4.2.2: the input approximation of FMI 2.0's
+    /// input derivatives, evaluated by the importer); else the inputs are held.
+    pub fn do_step3(&mut self, ccp: f64, h: f64, shared: &crate::handle::Intermediate) -> Status {
+        let Some(Callback {
+            update: Some(update),
+            env,
+            sets_inputs: true,
+        }) = self.callback
+        else {
+            return self.core.do_step(ccp, h);
+        };
+        shared.load(self);
+        let mut refusals: Vec<String> = Vec::new();
+        let mut provider = |t: f64, u: &mut [f64]| -> bool {
+            let (mut early, mut early_time) = (false, 0.0);
+            shared.set_open(true);
+            // SAFETY: the importer's callback with its own environment; the FMU offers no
+            // early return (canReturnEarly = false) and no intermediate outputs.
+            unsafe {
+                update(
+                    env,
+                    t,
+                    true,
+                    false,
+                    false,
+                    false,
+                    &mut early,
+                    &mut early_time,
+                )
+            };
+            shared.set_open(false);
+            if let Some(m) = shared.take_refusal() {
+                refusals.push(m);
+            }
+            shared.read(u);
+            true
+        };
+        let s = self.core.do_step_with(ccp, h, Some(&mut provider));
+        // The values set last stay set (an intermediate set is a set): the inputs at the
+        // communication point are where the importer's approximation ended.
+        let mut u = vec![0.0; self.core.n_real_inputs()];
+        shared.read(&mut u);
+        let mut status = s.max(self.core.hold_inputs(&u));
+        for m in refusals {
+            status = status.max(self.report(
+                Status::Warning,
+                &format!("{m} (the step went on with the inputs before it)"),
+            ));
+        }
+        status
     }
 
     // ---- Event Mode ---------------------------------------------------------------------

@@ -14,6 +14,7 @@ pub mod build_support;
 pub mod doc;
 #[cfg(feature = "exports")]
 pub mod exports;
+pub mod handle;
 pub mod instance;
 pub mod logging;
 pub mod model;

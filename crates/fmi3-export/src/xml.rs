@@ -158,6 +158,13 @@ impl Doc<'_> {
             ("causality", s(causality(first.causality))),
             ("variability", s(variability(first.variability))),
             ("initial", first.initial.map(|i| initial(i).to_string())),
+            // Every continuous Float64 input may be set from the importer's
+            // intermediateUpdate callback during fmi3DoStep (section 4.2.2).
+            (
+                "intermediateUpdate",
+                (first.causality == Causality::Input && var.ty == Ty::Float64)
+                    .then(|| "true".into()),
+            ),
         ];
         let starts = |f: &dyn Fn(&Variable) -> Option<String>| -> Option<String> {
             let v: Option<Vec<String>> = self.elements(var).map(f).collect();
@@ -318,7 +325,7 @@ impl Doc<'_> {
                 "maxOutputDerivativeOrder",
                 s(u32::from(info.exact_derivatives)),
             ),
-            ("providesIntermediateUpdate", flag(false)),
+            ("providesIntermediateUpdate", flag(true)),
             ("mightReturnEarlyFromDoStep", flag(false)),
             ("canReturnEarlyAfterIntermediateUpdate", flag(false)),
             ("hasEventMode", flag(true)),

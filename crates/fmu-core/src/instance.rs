@@ -18,7 +18,7 @@ mod modex;
 mod parts;
 pub(crate) mod persist;
 mod values;
-pub use fmu_state::{FmuState, STATE_FORMAT_VERSION, tagged};
+pub use fmu_state::{FmuState, STATE_FORMAT_VERSION, tagged, tagged_ref};
 pub use parts::Restorable;
 use parts::{Built, Cache, Layout, Slot};
 
@@ -102,6 +102,22 @@ impl Instance {
     /// The model's variable table.
     pub fn model_info(&self) -> &ModelInfo {
         &self.info
+    }
+
+    /// The position of the Real input with value reference `vr` among the Real inputs (the
+    /// order of `ModelInfo::real_inputs`), if it is one.
+    pub fn input_position(&self, vr: u32) -> Option<usize> {
+        self.input_index(vr)
+    }
+
+    /// The number of Real inputs.
+    pub fn n_real_inputs(&self) -> usize {
+        self.layout.real_inputs.len()
+    }
+
+    /// The value of the Real input at position `j` now (along its ramp, if it has one).
+    pub fn real_input_now(&self, j: usize) -> f64 {
+        self.input_now(j)
     }
 
     /// The number of continuous states.

@@ -15,10 +15,12 @@ pub mod state;
 pub mod table;
 pub mod variables;
 
-pub use instance::{FmuState, FmuType, Instance, Restorable, STATE_FORMAT_VERSION, tagged};
+pub use instance::{
+    FmuState, FmuType, Instance, Restorable, STATE_FORMAT_VERSION, tagged, tagged_ref,
+};
 pub use logging::{Category, Logger, Sink};
 pub use model::{
-    Bind, Check, DynModel, Factory, Inputs, IoMap, Model, Need, Point, Scalar, Values,
+    Bind, Check, DynModel, Factory, Inputs, IoMap, Model, Need, Point, Provider, Scalar, Values,
 };
 /// The dual number of [`Model::eval_dual`] (forward-mode automatic differentiation).
 pub use num_dual::Dual64;

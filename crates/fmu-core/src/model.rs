@@ -347,14 +347,21 @@ pub enum Check {
     Refuse(String),
 }
 
+/// What fills the Real inputs at an evaluation time during a step (FMI 3.0 Intermediate
+/// Update: the importer sets them from its own approximation); `false` fails the step.
+pub type Provider<'a, 'p> = &'a mut (dyn FnMut(f64, &mut [f64]) -> bool + 'p);
+
 /// The Real inputs over a Co-Simulation step: their value references, the array the
 /// evaluation reads them from, and their slopes when they are interpolated (input
-/// derivatives, order 1: u(t) = u(t_k) + slope (t - t_k), t_k the time they were set).
-pub struct Inputs<'a> {
+/// derivatives, order 1: u(t) = u(t_k) + slope (t - t_k), t_k the time they were set), or
+/// a provider that gives them at every evaluation time.
+pub struct Inputs<'a, 'p> {
     pub vrs: &'a [u32],
     pub u: &'a mut [f64],
     /// (slopes, t_k of each input), or None when the inputs are held.
     pub ramps: Option<(&'a [f64], &'a [f64])>,
+    /// Called before every evaluation with its time (overrides `ramps`).
+    pub provider: Option<Provider<'a, 'p>>,
 }
 
 /// Integrate a built model from `t0` to `t1` with its Real inputs held at their values in
@@ -374,6 +381,7 @@ pub fn integrate_held(
         vrs: &inputs,
         u: &mut u,
         ramps: None,
+        provider: None,
     };
     m.integrate(solver, t0, t1, x, v, &io, held, None)
 }
@@ -401,7 +409,7 @@ pub trait DynModel: Send {
         x: &mut [f64],
         v: &Values,
         io: &IoMap,
-        inputs: Inputs<'_>,
+        inputs: Inputs<'_, '_>,
         exact: Option<&mut [f64]>,
     ) -> Result<(), ode::Failure>;
 }
@@ -436,12 +444,17 @@ impl<M: Model> DynModel for M {
         x: &mut [f64],
         v: &Values,
         io: &IoMap,
-        inputs: Inputs<'_>,
+        inputs: Inputs<'_, '_>,
         mut exact: Option<&mut [f64]>,
     ) -> Result<(), ode::Failure> {
-        let Inputs { vrs, u, ramps } = inputs;
+        let Inputs {
+            vrs,
+            u,
+            ramps,
+            mut provider,
+        } = inputs;
         let mut no_outputs: [f64; 0] = [];
-        if exact.is_none() && ramps.is_none() {
+        if exact.is_none() && ramps.is_none() && provider.is_none() {
             // The common case, kept monomorphic and branch-free: held inputs are read
             // where they are stored.
             let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
@@ -452,14 +465,20 @@ impl<M: Model> DynModel for M {
             return solver.integrate(rhs, t0, t1, x);
         }
         let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-            let u: Option<&[f64]> = match ramps {
-                Some((slopes, since)) => {
+            let u: Option<&[f64]> = match (provider.as_mut(), ramps) {
+                (Some(give), _) => {
+                    if !give(t, u) {
+                        return false;
+                    }
+                    Some(u)
+                }
+                (None, Some((slopes, since))) => {
                     for (((ui, vr), s), tk) in u.iter_mut().zip(vrs).zip(slopes).zip(since) {
                         *ui = v.r(*vr) + s * (t - tk);
                     }
                     Some(u)
                 }
-                None => None,
+                (None, None) => None,
             };
             let x: &[f64] = match exact.as_deref_mut() {
                 Some(scratch) => {

@@ -17,12 +17,16 @@ pub unsafe extern "C" fn fmi3DoStep(
 ) -> fmi3Status {
     const CALL: Call = Call::new("fmi3DoStep", Kind::DoStep);
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guarded(c, CALL, |inst| {
+    guarded_with(c, CALL, |inst, intermediate| {
         let outs = [eventHandlingNeeded, terminateSimulation, earlyReturn];
         if outs.iter().any(|p| p.is_null()) || lastSuccessfulTime.is_null() {
             return null_arg(inst, CALL, "an output flag or lastSuccessfulTime", 1);
         }
-        let s = inst.do_step(currentCommunicationPoint, communicationStepSize);
+        let s = inst.do_step3(
+            currentCommunicationPoint,
+            communicationStepSize,
+            intermediate,
+        );
         // No events, no early return: the step ends at t + h, or where it failed.
         for p in outs {
             put(p, false);

@@ -6,8 +6,19 @@ impl Instance {
     // ---- Co-Simulation --------------------------------------------------------------
 
     /// fmi2DoStep: integrate from the current communication point over `h` with the
-    /// inputs held, landing exactly on `t + h`.
+    /// inputs held (or along their input derivatives), landing exactly on `t + h`.
     pub fn do_step(&mut self, ccp: f64, h: f64) -> Status {
+        self.do_step_with(ccp, h, None)
+    }
+
+    /// A step whose Real inputs `provider` gives at every evaluation time (FMI 3.0
+    /// Intermediate Update), when there is one.
+    pub fn do_step_with(
+        &mut self,
+        ccp: f64,
+        h: f64,
+        provider: Option<crate::model::Provider<'_, '_>>,
+    ) -> Status {
         if !(h > 0.0 && h.is_finite()) {
             return self.report(
                 Status::Error,
@@ -74,6 +85,7 @@ impl Instance {
             vrs: &self.layout.real_inputs,
             u: &mut self.cache.u,
             ramps,
+            provider,
         };
         let result = model.integrate(
             &mut self.solver,

@@ -79,6 +79,24 @@ pub unsafe fn tagged<'a, T>(p: *mut core::ffi::c_void, magic: u64) -> Option<&'a
     }
 }
 
+/// The shared [`tagged`]: for a `T` whose magic is a `Cell<u64>` (the handle may be
+/// reached again while a call on it runs, so it is never borrowed exclusively as a whole).
+///
+/// # Safety
+/// As for [`tagged`].
+pub unsafe fn tagged_ref<'a, T>(p: *mut core::ffi::c_void, magic: u64) -> Option<&'a T> {
+    if p.is_null() || !(p as usize).is_multiple_of(core::mem::align_of::<T>()) {
+        return None;
+    }
+    // SAFETY: per the contract above.
+    unsafe {
+        if core::ptr::read_volatile(p as *const u64) != magic {
+            return None;
+        }
+        Some(&*(p as *const T))
+    }
+}
+
 impl FmuState {
     /// The state object behind a handle, if it is one of ours.
     ///

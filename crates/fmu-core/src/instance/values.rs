@@ -291,6 +291,16 @@ impl Instance {
         status.unwrap_or_else(|s| s)
     }
 
+    /// Store `u` (by Real input position) as the inputs' values, held from now on: what the
+    /// importer set last during a step (FMI 3.0 Intermediate Update) stays set after it.
+    pub fn hold_inputs(&mut self, u: &[f64]) -> Status {
+        let vrs = core::mem::take(&mut self.layout.real_inputs);
+        let n = u.len().min(vrs.len());
+        let s = self.set_real(vrs.get(..n).unwrap_or(&[]), u.get(..n).unwrap_or(&[]));
+        self.layout.real_inputs = vrs;
+        s
+    }
+
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
         self.set_values::<i32, i32>(vrs, vals).unwrap_or_else(|s| s)
     }
