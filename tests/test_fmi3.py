@@ -42,6 +42,19 @@ def test_fmi3_fmu_validates_and_ships_both_platforms(fmus3, ident):
         assert b in names, names
 
 
+def test_fmi3_ssp_validates_and_holds_the_fmi3_fmus(fmus3):
+    """dist/fmi3/tora_loop.ssp: SSP 1.0 (fmpy's reader validates it against the schema),
+    the FMI 3.0 FMUs as resources, byte for byte those of dist/fmi3/. (fmpy's SSP
+    simulation imports FMI 2.0 only.)"""
+    from fmpy.ssp.ssd import read_ssd
+
+    ssp = DIST / "fmi3" / "tora_loop.ssp"
+    assert [e.name for e in read_ssd(str(ssp)).system.elements] == ["plant", "ctrl"]
+    with zipfile.ZipFile(ssp) as z:
+        for ident in ("tora_plant", "tora_ctrl"):
+            assert z.read(f"resources/{ident}.fmu") == open(fmus3[ident], "rb").read()
+
+
 @pytest.mark.parametrize("ident", ["tora_plant", "tora_ctrl"])
 def test_fmi3_simulate_equals_fmi2_in_both_interfaces(fmus3, all_fmus, ident):
     """fmpy.simulate_fmu of the FMI 3.0 FMU, CS with and without Event Mode and ME, gives

@@ -1,6 +1,7 @@
 """Every FMU the packager produces passes fmpy's validator, and the packages are sound."""
 
 import zipfile
+from pathlib import Path
 
 import pytest
 from fmpy.validation import validate_fmu
@@ -23,10 +24,13 @@ def test_zip_is_deterministic_and_clean(all_fmus, any_fmu):
             assert (i.external_attr >> 16) & 0o170000 != 0o120000, f"symlink {i.filename}"
 
 
-def test_ssp_connects_the_fmus_by_name(fmus):
+@pytest.mark.parametrize("version", ["", "fmi3"])
+def test_ssp_connects_the_fmus_by_name(fmus, version):
+    """dist/tora_loop.ssp (FMI 2.0 FMUs) and dist/fmi3/tora_loop.ssp (FMI 3.0 FMUs)."""
     import xml.etree.ElementTree as ET
 
-    with zipfile.ZipFile(fmus["plant"].replace("tora_plant.fmu", "tora_loop.ssp")) as z:
+    ssp = Path(fmus["plant"]).parent / version / "tora_loop.ssp"
+    with zipfile.ZipFile(ssp) as z:
         assert sorted(z.namelist()) == ["SystemStructure.ssd", "resources/tora_ctrl.fmu", "resources/tora_plant.fmu"]
         ssd = ET.fromstring(z.read("SystemStructure.ssd"))
     ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}

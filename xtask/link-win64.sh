@@ -20,4 +20,5 @@ if [[ $found == 0 && " $* " == *" -shared "* ]]; then
   echo "link-win64.sh: rustc passed no list.def; cannot restrict the DLL's exports" >&2
   exit 1
 fi
-exec "${MINGW_GCC:-x86_64-w64-mingw32-gcc}" "${args[@]}"
+# No link time in the PE header: packaging twice gives byte-identical DLLs.
+exec "${MINGW_GCC:-x86_64-w64-mingw32-gcc}" -Wl,--no-insert-timestamp "${args[@]}"

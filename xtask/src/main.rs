@@ -3,6 +3,8 @@
 //! `dist/<name>.ssp` for each system a crate declares (`[package.metadata.ssp]`).
 
 use std::io::Write;
+
+mod ssp;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use zip::write::SimpleFileOptions;
@@ -386,9 +388,13 @@ fn dist() -> Result<()> {
         let text =
             std::fs::read_to_string(&json).map_err(|e| format!("{}: {e}", json.display()))?;
         let system = fmi2_host::system::System::from_json(&text)?;
-        let ssp = dist.join(format!("{}.ssp", sys.name));
-        write_ssp(&dist, &fmus, &system, &ssp)?;
-        println!("wrote {}", ssp.display());
+        // One .ssp per FMI version, of that version's FMUs.
+        for v in &VERSIONS {
+            let dir = dist.join(v.dist_dir);
+            let ssp = dir.join(format!("{}.ssp", sys.name));
+            ssp::write_ssp(&dir, &fmus, &system, &ssp)?;
+            println!("wrote {}", ssp.display());
+        }
     }
     Ok(())
 }
@@ -473,7 +479,7 @@ fn files(dir: &Path) -> Result<Vec<String>> {
     Ok(out)
 }
 
-fn options() -> SimpleFileOptions {
+pub(crate) fn options() -> SimpleFileOptions {
     SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(DateTime::default())
@@ -488,136 +494,6 @@ fn write_zip(dir: &Path, out: &Path) -> Result<()> {
     for rel in files(dir)? {
         let data = std::fs::read(dir.join(&rel)).map_err(|e| e.to_string())?;
         z.start_file(rel.as_str(), options())
-            .map_err(|e| e.to_string())?;
-        z.write_all(&data).map_err(|e| e.to_string())?;
-    }
-    z.finish().map_err(|e| e.to_string())?;
-    std::fs::rename(&tmp, out).map_err(|e| e.to_string())
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// One ssd:Component for an FMU, with connectors for its variables in `connected`
-/// (declared with the causality of the FMU). Only connected ones are listed: an unconnected
-/// input connector invites a master to drive it (fmpy's SSP master does).
-fn component(name: &str, fmu: &Path, connected: &[&str]) -> Result<String> {
-    let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-    let mut z = zip::ZipArchive::new(f).map_err(|e| e.to_string())?;
-    let mut xml = String::new();
-    std::io::Read::read_to_string(
-        &mut z
-            .by_name("modelDescription.xml")
-            .map_err(|e| e.to_string())?,
-        &mut xml,
-    )
-    .map_err(|e| e.to_string())?;
-    let d = fmi2_host::Description::parse(&xml)?;
-    let mut c = format!(
-        "    <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}\">\n      <ssd:Connectors>\n",
-        esc(name),
-        fmu.file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default()
-    );
-    for v in &d.variables {
-        let (n, ty) = (&v.name, v.type_name());
-        let causality = match v.causality {
-            fmi2_host::Causality::Input => "input",
-            fmi2_host::Causality::Output => "output",
-            _ => continue,
-        };
-        if connected.contains(&n.as_str()) {
-            c.push_str(&format!(
-                "        <ssd:Connector name=\"{}\" kind=\"{causality}\"><ssc:{ty}/></ssd:Connector>\n",
-                esc(n)
-            ));
-        }
-    }
-    c.push_str("      </ssd:Connectors>\n    </ssd:Component>\n");
-    Ok(c)
-}
-
-/// dist/<name>.ssp: SystemStructure.ssd with the system's FMUs (from dist/), connected
-/// by name (SSP 1.0).
-fn write_ssp(
-    dist: &Path,
-    fmus: &[FmuCrate],
-    system: &fmi2_host::system::System,
-    out: &Path,
-) -> Result<()> {
-    let mut elements = String::new();
-    let mut files = Vec::new();
-    for comp in &system.components {
-        let f = fmus
-            .iter()
-            .find(|f| f.model_identifier == comp.model_identifier)
-            .ok_or(format!(
-                "system {}: no workspace crate builds the FMU {}",
-                system.name, comp.model_identifier
-            ))?;
-        let path = dist
-            .join(&f.dist_dir)
-            .join(format!("{}.fmu", f.model_identifier));
-        let connected: Vec<&str> = system
-            .connections
-            .iter()
-            .flat_map(|c| {
-                [
-                    (c.from == comp.name).then_some(c.output.as_str()),
-                    (c.to == comp.name).then_some(c.input.as_str()),
-                ]
-            })
-            .flatten()
-            .collect();
-        elements.push_str(&component(&comp.name, &path, &connected)?);
-        files.push(path);
-    }
-    let mut conns = String::new();
-    for c in &system.connections {
-        conns.push_str(&format!(
-            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
-            esc(&c.from),
-            esc(&c.output),
-            esc(&c.to),
-            esc(&c.input)
-        ));
-    }
-    let ssd = format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
-<ssd:SystemStructureDescription version=\"1.0\" name=\"{}\" generationTool=\"tora-fmu xtask\"\n\
-    xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\"\n\
-    xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\">\n\
-  <ssd:System name=\"loop\" description=\"{}\">\n\
-    <ssd:Elements>\n{elements}    </ssd:Elements>\n    <ssd:Connections>\n{conns}    </ssd:Connections>\n  </ssd:System>\n\
-  <ssd:DefaultExperiment startTime=\"0\" stopTime=\"{}\"/>\n\
-</ssd:SystemStructureDescription>\n",
-        esc(&system.name),
-        esc(&system.description),
-        system.stop_time
-    );
-    let tmp = out.with_extension("part");
-    let f = std::fs::File::create(&tmp).map_err(|e| e.to_string())?;
-    let mut z = ZipWriter::new(f);
-    let mut entries: Vec<(String, Vec<u8>)> =
-        vec![("SystemStructure.ssd".into(), ssd.into_bytes())];
-    for p in &files {
-        let name = p
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        entries.push((
-            format!("resources/{name}"),
-            std::fs::read(p).map_err(|e| e.to_string())?,
-        ));
-    }
-    entries.sort();
-    for (name, data) in entries {
-        z.start_file(name.as_str(), options())
             .map_err(|e| e.to_string())?;
         z.write_all(&data).map_err(|e| e.to_string())?;
     }
