@@ -1,5 +1,7 @@
 """Every .fmu carries a linux64 binary for glibc >= 2.17 and a win64 DLL, both lean, both
-exporting only the fmi2* functions (issue 11). Read with objdump, never loaded."""
+exporting only the fmi2* functions (issue 11); every FMI 3.0 .fmu (dist/fmi3/) the same
+as x86_64-linux and x86_64-windows, exporting only the 75 fmi3* functions. Read with
+objdump, never loaded."""
 
 import os
 import re
@@ -29,18 +31,28 @@ def _tool(name):
     return path
 
 
+# The platform folders of each FMI version, as (linux, windows), and its export count.
+FOLDERS = {"fmi2": ("linux64", "win64", 44), "fmi3": ("x86_64-linux", "x86_64-windows", 75)}
+LINUX = {f[0] for f in FOLDERS.values()}
+WINDOWS = {f[1]: (v, f[2]) for v, f in FOLDERS.items()}
+
+
 @pytest.fixture(scope="module")
 def binaries(all_fmus, tmp_path_factory):
-    """{(fmu name, platform): path of the extracted binary}"""
+    """{(fmu name, platform folder): path of the extracted binary}, FMI 2.0 and 3.0"""
     out = {}
-    for name, fmu in all_fmus.items():
-        d = tmp_path_factory.mktemp(name)
-        with zipfile.ZipFile(fmu) as z:
-            z.extractall(d)
-        for plat, ext in (("linux64", "so"), ("win64", "dll")):
-            files = list((d / "binaries" / plat).glob(f"*.{ext}"))
-            assert len(files) == 1, f"{fmu}: binaries/{plat}/*.{ext}: {files}"
-            out[(name, plat)] = files[0]
+    for version in FOLDERS:
+        for name, fmu in all_fmus.items():
+            if version == "fmi3":
+                fmu = str(ROOT / "dist" / "fmi3" / Path(fmu).relative_to(ROOT / "dist"))
+            d = tmp_path_factory.mktemp(f"{version}-{name}")
+            with zipfile.ZipFile(fmu) as z:
+                z.extractall(d)
+            lin, win, _ = FOLDERS[version]
+            for plat, ext in ((lin, "so"), (win, "dll")):
+                files = list((d / "binaries" / plat).glob(f"*.{ext}"))
+                assert len(files) == 1, f"{fmu}: binaries/{plat}/*.{ext}: {files}"
+                out[(name, plat)] = files[0]
     return out
 
 
@@ -58,7 +70,7 @@ def test_every_fmu_has_both_platforms_and_documents_them(fmus, all_fmus):
 def test_linux_binaries_need_glibc_2_17_at_most_and_only_system_libraries(binaries):
     objdump = _tool("objdump")
     for (name, plat), so in binaries.items():
-        if plat != "linux64":
+        if plat not in LINUX:
             continue
         syms = subprocess.run([objdump, "-T", str(so)], capture_output=True, text=True, check=True).stdout
         versions = {tuple(int(p) for p in v.split(".")) for v in re.findall(r"GLIBC_(\d+(?:\.\d+)+)", syms)}
@@ -80,13 +92,14 @@ def _pe(dll):
     return imports, exports
 
 
-def test_windows_dlls_export_only_fmi2_and_import_only_system_dlls(binaries):
+def test_windows_dlls_export_only_their_fmi_version_and_import_only_system_dlls(binaries):
     for (name, plat), dll in binaries.items():
-        if plat != "win64":
+        if plat not in WINDOWS:
             continue
+        version, n = WINDOWS[plat]
         imports, exports = _pe(dll)
-        print(f"{dll.name}: imports {sorted(imports)}; {len(exports)} exports")
-        assert len(exports) == 44 and all(e.startswith("fmi2") for e in exports), exports
+        print(f"{plat}/{dll.name}: imports {sorted(imports)}; {len(exports)} exports")
+        assert len(exports) == n and all(e.startswith(version) for e in exports), exports
         assert imports <= WINDOWS_ALLOWED, f"{dll.name} imports {imports - WINDOWS_ALLOWED}"
 
 
@@ -96,7 +109,7 @@ def test_binaries_are_lean_with_no_debug_info_or_build_paths(binaries):
         size = lib.stat().st_size
         print(f"{lib.name}: {size / 1e6:.2f} MB")
         assert size <= MAX_BYTES, f"{lib.name}: {size} bytes"
-        objdump = _tool("x86_64-w64-mingw32-objdump" if plat == "win64" else "objdump")
+        objdump = _tool("x86_64-w64-mingw32-objdump" if plat in WINDOWS else "objdump")
         sections = subprocess.run([objdump, "-h", str(lib)], capture_output=True, text=True, check=True).stdout
         assert ".debug" not in sections, f"{lib.name} has debug sections"
         data = lib.read_bytes()

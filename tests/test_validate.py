@@ -83,3 +83,13 @@ def test_the_binary_exports_only_fmi2_functions(all_fmus, any_fmu, tmp_path):
     out = subprocess.run(["nm", "-D", "--defined-only", str(tmp_path / so)], capture_output=True, text=True, check=True)
     symbols = [line.split()[-1] for line in out.stdout.splitlines() if line.strip()]
     assert len(symbols) == 44 and all(s.startswith("fmi2") for s in symbols), symbols
+    # The FMI 3.0 build of the same crate: the 75 fmi3* functions and nothing else.
+    dist = Path(__file__).resolve().parent.parent / "dist"
+    fmu3 = dist / "fmi3" / Path(any_fmu).relative_to(dist)
+    with zipfile.ZipFile(fmu3) as z:
+        so = next(n for n in z.namelist() if n.endswith(".so"))
+        z.extract(so, tmp_path / "fmi3")
+    out = subprocess.run(["nm", "-D", "--defined-only", str(tmp_path / "fmi3" / so)], capture_output=True, text=True,
+                         check=True)
+    symbols = [line.split()[-1] for line in out.stdout.splitlines() if line.strip()]
+    assert len(symbols) == 75 and all(s.startswith("fmi3") for s in symbols), symbols
