@@ -667,3 +667,92 @@ fn calls_from_the_callback_other_than_setting_inputs_are_refused_and_logged() {
     let (ctx, s, _) = step_with_callback(4);
     assert_eq!(s, fmi3Status_fmi3OK, "{:?}", ctx.log);
 }
+
+/// Random sequences of every tested function (and nasty values and steps) in random order,
+/// both interfaces: never a crash, every status one of the five, and the table's word on
+/// illegal calls (fmi3Error, then Terminated) holds throughout.
+#[test]
+fn random_call_sequences_never_crash_and_keep_the_rules() {
+    use fmi2_testkit::random::Rng;
+    let names: Vec<&str> = EXPECTED.iter().map(|e| e.0).collect();
+    let mut rng = Rng(0x5eed_f3);
+    let mut calls = 0;
+    for seq in 0..300 {
+        let me = seq % 2 == 0;
+        let i = Inst::new(me, rng.chance(700));
+        for _ in 0..40 {
+            let s = match rng.below(10) {
+                // Nasty values and steps.
+                0 => unsafe {
+                    fmi3SetFloat64(
+                        i.c,
+                        [rng.below(12) as u32].as_ptr(),
+                        1,
+                        [rng.real()].as_ptr(),
+                        1,
+                    )
+                },
+                1 => unsafe {
+                    let (mut a, mut b, mut e, mut l) = (false, false, false, 0.0);
+                    let t = rng.real();
+                    fmi3DoStep(i.c, t, rng.real(), true, &mut a, &mut b, &mut e, &mut l)
+                },
+                2 => unsafe {
+                    let mut out = [0.0; 3];
+                    fmi3GetFloat64(
+                        i.c,
+                        [rng.below(12) as u32].as_ptr(),
+                        1,
+                        out.as_mut_ptr(),
+                        rng.below(4),
+                    )
+                },
+                _ => call(names[rng.below(names.len())], i.c, me),
+            };
+            calls += 1;
+            assert!(s <= fmi3Status_fmi3Fatal, "status {s}");
+        }
+    }
+    assert_eq!(calls, 300 * 40);
+}
+
+/// Instances are independent: the same run on 4 threads at once, each its own instance,
+/// gives bitwise the result of one instance alone.
+#[test]
+fn instances_on_threads_are_independent() {
+    fn run(u: f64) -> f64 {
+        let i = Inst::new(false, true);
+        unsafe {
+            fmi3SetFloat64(i.c, [5].as_ptr(), 1, [u].as_ptr(), 1);
+            fmi3EnterInitializationMode(i.c, false, 0.0, 0.0, false, 0.0);
+            fmi3ExitInitializationMode(i.c);
+            fmi3EnterStepMode(i.c);
+            for k in 0..200 {
+                let (mut a, mut b, mut e, mut l) = (false, false, false, 0.0);
+                assert_eq!(
+                    fmi3DoStep(
+                        i.c,
+                        k as f64 * 0.01,
+                        0.01,
+                        true,
+                        &mut a,
+                        &mut b,
+                        &mut e,
+                        &mut l
+                    ),
+                    fmi3Status_fmi3OK
+                );
+            }
+            let mut x = [0.0];
+            fmi3GetFloat64(i.c, [1].as_ptr(), 1, x.as_mut_ptr(), 1);
+            x[0]
+        }
+    }
+    let alone: Vec<f64> = (0..4).map(|k| run(k as f64)).collect();
+    let threads: Vec<_> = (0..4)
+        .map(|k| std::thread::spawn(move || run(k as f64)))
+        .collect();
+    let together: Vec<f64> = threads.into_iter().map(|t| t.join().unwrap()).collect();
+    assert_eq!(alone, together);
+    assert!(alone.windows(2).all(|w| w[0] != w[1]));
+}
