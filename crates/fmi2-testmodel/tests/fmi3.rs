@@ -675,7 +675,7 @@ fn calls_from_the_callback_other_than_setting_inputs_are_refused_and_logged() {
 fn random_call_sequences_never_crash_and_keep_the_rules() {
     use fmi2_testkit::random::Rng;
     let names: Vec<&str> = EXPECTED.iter().map(|e| e.0).collect();
-    let mut rng = Rng(0x5eed_f3);
+    let mut rng = Rng(0x005e_edf3);
     let mut calls = 0;
     for seq in 0..300 {
         let me = seq % 2 == 0;
