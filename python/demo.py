@@ -79,7 +79,7 @@ def main():
     out.mkdir(exist_ok=True)
     plant, ctrl = str(ROOT / "dist" / "tora_plant.fmu"), str(ROOT / "dist" / "tora_ctrl.fmu")
     for case, stop in CASES.items():
-        print(f"case {case}: co-simulating 0..{stop:g} at step 0.01 (Gauss-Seidel) ...", flush=True)
+        print(f"case {case}: co-simulating 0..{stop:g} at step 0.01 (sequential, the FMI 2.0-conformant order) ...", flush=True)
         csv = out / f"case{case}.csv"
         try:
             res = tc.run_loop(plant, ctrl, stop, 0.01, *tc.paper_case(case), out_csv=str(csv), progress=True)

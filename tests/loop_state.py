@@ -26,17 +26,19 @@ def open_loop(plant_fmu, ctrl_fmu, plant_sets=None, init=True):
 
 
 def steps(p, c, t0, n, h):
-    """n Gauss-Seidel steps from t0; y and u after each, as float64 (compared bitwise)."""
+    """n sequential Gauss-Seidel steps from t0 (per FMU: set inputs, step, get outputs; the
+    calling sequence FMI 2.0 allows); y and u after each, as float64 (compared bitwise)."""
     px, cx = p.refs([o for o, _ in P2C]), c.refs([i for _, i in P2C])
     pu, cu, py = p.refs([i for _, i in C2P]), c.refs([o for o, _ in C2P]), p.refs(["y"])
     out = np.empty((n, 2))
+    u = c.fmu.getReal(cu)
     for k in range(n):
         t = t0 + k * h
-        c.fmu.setReal(cx, p.fmu.getReal(px))
-        u = c.fmu.getReal(cu)
         p.fmu.setReal(pu, u)
         p.fmu.doStep(t, h)
+        c.fmu.setReal(cx, p.fmu.getReal(px))
         c.fmu.doStep(t, h)
+        u = c.fmu.getReal(cu)
         out[k] = (p.fmu.getReal(py)[0], u[0])
     return out
 

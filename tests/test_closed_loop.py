@@ -22,13 +22,13 @@ def check_run(res, t_check, tol=1e-3, bound=5.0):
     assert bad == [], bad
 
 
-@pytest.mark.parametrize("order", ["gauss-seidel", "jacobi"])
+@pytest.mark.parametrize("order", ["sequential", "jacobi", "feedthrough"])
 def test_case1_tracks_by_300s(fmus, order):
     res = tc.run_loop(fmus["plant"], fmus["ctrl"], 300.0, 0.01, *tc.paper_case(1), order=order)
     check_run(res, 300.0, bound=60.0)
 
 
-@pytest.mark.parametrize("order", ["gauss-seidel", "jacobi"])
+@pytest.mark.parametrize("order", ["sequential", "jacobi"])
 def test_case2_tracks_by_400s(fmus, order):
     res = tc.run_loop(fmus["plant"], fmus["ctrl"], 400.0, 0.01, *tc.paper_case(2), order=order)
     check_run(res, 400.0, bound=60.0)
@@ -48,6 +48,35 @@ def test_cosim_agrees_with_the_monolithic_loop_and_error_is_linear_in_h(fmus, mo
     for a, b in ((0.004, 0.002), (0.002, 0.001)):
         ratio = errs[a] / errs[b]
         assert 1.6 < ratio < 2.5, (errs, ratio)
+
+
+@pytest.mark.parametrize("order", ["sequential", "jacobi", "feedthrough"])
+@pytest.mark.parametrize("derivatives", [False, True])
+def test_the_default_orders_use_only_call_sequences_fmi2_allows(fmus, order, derivatives):
+    """FMI 2.0 section 4.2.4: no fmi2GetXXX after fmi2SetXXX without fmi2DoStep in
+    between. The master's call sequence of each FMU, recorded call by call: the default
+    (sequential) and Jacobi keep the rule, with a reference change and with derivatives;
+    the named feedthrough option breaks it (and the check sees that)."""
+    if order == "jacobi" and derivatives:
+        pytest.skip("derivatives are passed in the sequential and feedthrough orders")
+    res = tc.run_loop(fmus["plant"], fmus["ctrl"], 2.0, 0.1, r_steps=[(0.0, 0.5), (1.0, -0.2)], order=order,
+                      derivatives=derivatives)
+    calls = res["calls"]
+    assert len(calls["ctrl"]) > 40 and calls["ctrl"].count("fmi2DoStep") == 20
+    found = {k: tc.fmi2_cs_violation(c) for k, c in calls.items()}
+    if order == "feedthrough":
+        i = found["ctrl"]
+        assert i is not None and calls["ctrl"][i] == "fmi2GetReal", found
+    else:
+        assert found == {"plant": None, "ctrl": None}, (found, calls["ctrl"][:30])
+
+
+def test_the_default_is_the_sequential_order_and_gauss_seidel_was_renamed(fmus):
+    a = tc.run_loop(fmus["plant"], fmus["ctrl"], 1.0, 0.1)
+    b = tc.run_loop(fmus["plant"], fmus["ctrl"], 1.0, 0.1, order="sequential")
+    assert np.array_equal(a["y"], b["y"])
+    with pytest.raises(ValueError, match="feedthrough"):
+        tc.run_loop(fmus["plant"], fmus["ctrl"], 1.0, 0.1, order="gauss-seidel")
 
 
 def test_reference_step_converges_again(fmus):

@@ -103,7 +103,7 @@ def test_event_mode_loop_uses_the_feedthrough_legally_and_tracks(fmus3, all_fmus
     kw = dict(stop=60.0, step=0.01)
     r3 = cosim3.run_loop(fmus3["tora_plant"], fmus3["tora_ctrl"], plant_params=pp, ctrl_params=cp, **kw)
     r2 = cosim.run_loop(all_fmus["tora_plant"], all_fmus["tora_ctrl"], plant_params=pp, ctrl_params=cp,
-                        order="gauss-seidel", **kw)
+                        order="feedthrough", **kw)
     for name in ("y", "u", "x1", "x4"):
         assert np.array_equal(r3[name], r2[name]), (name, np.max(np.abs(r3[name] - r2[name])))
     for label, calls in r3["calls"].items():
@@ -271,7 +271,7 @@ def test_intermediate_update_gives_the_accuracy_of_fmi2_input_derivatives(fmus3,
     kw = dict(stop=stop, step=h, plant_params=pp, ctrl_params=cp)
     held = cosim3.run_loop(fmus3["tora_plant"], fmus3["tora_ctrl"], **kw)
     iu = cosim3.run_loop(fmus3["tora_plant"], fmus3["tora_ctrl"], intermediate=True, **kw)
-    d2 = cosim.run_loop(all_fmus["tora_plant"], all_fmus["tora_ctrl"], derivatives=True, **kw)
+    d2 = cosim.run_loop(all_fmus["tora_plant"], all_fmus["tora_ctrl"], order="feedthrough", derivatives=True, **kw)
     e_held, e_iu = (float(np.max(np.abs(r["y"] - m["x3"]))) for r in (held, iu))
     print(f"h = {h}: max |y - y_mono| held {e_held:.3e}, intermediate update {e_iu:.3e}, gain {e_held / e_iu:.0f}")
     assert np.all(np.isfinite(iu["y"])) and e_iu > 0

@@ -1,8 +1,17 @@
 """A small co-simulation master for the TORA plant and controller FMUs, on fmpy's FMU2Slave.
 
-Per communication step (Gauss-Seidel, the default): read the plant's outputs, set the
-controller's inputs, read u, set the plant's input u, step both. With order="jacobi" every
-output is read before any input is set, as parallel masters do (u then lags one step).
+Every order it offers by default is one FMI 2.0 allows (section 4.2.4: no fmi2GetXXX after
+fmi2SetXXX without an fmi2DoStep in between, in slaveInitialized):
+
+- "sequential" (the default, Gauss-Seidel as the standard allows it): per FMU set its
+  inputs, step, read its outputs, the plant first, then the controller with the plant's new
+  outputs; the controller's u read after its step is consistent with them. The first u is
+  computed in Initialization Mode, where reading after setting is allowed.
+- "jacobi": every output read first, then every input set, then both step (u lags a step).
+- "feedthrough": read the plant's outputs, set the controller's inputs and read u at once,
+  then step both. It uses the controller's direct feedthrough, which FMI 2.0 Co-Simulation
+  forbids (the FMUs tolerate it); what FMI 2.0 Model Exchange (python -m tora.me_loop) and
+  FMI 3.0 Event Mode (--fmi 3) give legally. Kept as a named option for comparison.
 
 Used by scripts/demo.sh and the pytest suite; also a command-line tool:
 
@@ -92,6 +101,7 @@ class Slave:
     # The FMU's outputs in the order of its modelDescription.xml (what a run records).
     outputs: list = field(default_factory=list)
     log: list = field(default_factory=list)
+    calls: list = field(default_factory=list)
     tmpdir: str = ""
 
     def open(self, logging_on: bool = False):
@@ -116,6 +126,8 @@ class Slave:
         return self
 
     def call(self, what, fn, *args, **kw):
+        # The FMI call's name, in order, for the call-sequence checks of the tests.
+        self.calls.append(what.split("(")[0].split(" ")[0])
         try:
             return fn(*args, **kw)
         except Exception as e:  # fmpy raises on a status worse than fmi2Warning
@@ -160,7 +172,7 @@ def run_loop(
     plant_params: dict | None = None,
     ctrl_params: dict | None = None,
     r_steps: list[tuple[float, float]] | None = None,
-    order: str = "gauss-seidel",
+    order: str = "sequential",
     tolerance: float | None = None,
     out_csv: str | None = None,
     progress: bool = False,
@@ -170,14 +182,22 @@ def run_loop(
     """Co-simulate plant and controller; returns {name: numpy array} of every signal.
 
     r_steps: [(t, r), ...] reference changes applied at the first communication point >= t.
+    order: "sequential" (default), "jacobi" or "feedthrough" (see the module's doc).
     derivatives: pass first-order derivatives both ways (fmi2GetRealOutputDerivatives ->
     fmi2SetRealInputDerivatives), so that each FMU interpolates its inputs linearly over a
-    step instead of holding them (Gauss-Seidel only).
+    step instead of holding them (sequential or feedthrough). In the sequential order the
+    controller steps over [t_k, t_k+1] after the plant, so its inputs get the line through
+    the plant's new outputs x_k+1 with their slope: x_k+1 - h x'_k+1 set at t_k.
+    The result has "calls": {label: [FMI calls in order]}.
     """
-    if derivatives and order != "gauss-seidel":
-        raise ValueError("derivatives are passed in the Gauss-Seidel order only")
-    if order not in ("gauss-seidel", "jacobi"):
-        raise ValueError(f"order must be 'gauss-seidel' or 'jacobi', not {order!r}")
+    if order == "gauss-seidel":
+        raise ValueError("order 'gauss-seidel' is now 'feedthrough' (it reads u right after setting the "
+                         "controller's inputs, which FMI 2.0 Co-Simulation forbids); the conformant Gauss-Seidel "
+                         "is 'sequential', the default")
+    if order not in ("sequential", "jacobi", "feedthrough"):
+        raise ValueError(f"order must be 'sequential', 'jacobi' or 'feedthrough', not {order!r}")
+    if derivatives and order == "jacobi":
+        raise ValueError("derivatives are passed in the sequential and feedthrough orders only")
     plant = Slave("plant", plant_fmu).open()
     ctrl = Slave("ctrl", ctrl_fmu).open()
     try:
@@ -190,9 +210,6 @@ def run_loop(
         pending = sorted(r_steps or [])
         if pending and pending[0][0] <= 0.0:
             ctrl.set("r", pending.pop(0)[1])
-        for s in (plant, ctrl):
-            s.call("fmi2ExitInitializationMode", s.fmu.exitInitializationMode)
-
         p_names, c_names = plant.outputs, ctrl.outputs
         p_out, c_out = plant.refs(p_names), ctrl.refs(c_names)
         # The connections by name (modelDescription/tora_loop.json), as positions in the
@@ -203,39 +220,75 @@ def run_loop(
         at_c = [c_names.index(o) for o, _ in C2P]
         at_y = p_names.index("y")
         c_r, ones_x, ones_u = ctrl.refs(["r"]), [1] * len(p_x), [1] * len(c_u)
+        sequential = order == "sequential"
+        if sequential:
+            # u at t = 0 from the initial outputs: in Initialization Mode reading after
+            # setting is allowed.
+            y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
+            ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, [y[i] for i in at_p])
+            c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
+            plant.call("fmi2SetReal", plant.fmu.setReal, p_u, [c[i] for i in at_c])
+        for s in (plant, ctrl):
+            s.call("fmi2ExitInitializationMode", s.fmu.exitInitializationMode)
+        if sequential and derivatives:
+            du = ctrl.call("fmi2GetRealOutputDerivatives", ctrl.fmu.getRealOutputDerivatives, c_u, ones_u)
         n = int(round(stop / step))
         if abs(n * step - stop) > 1e-9 * max(1.0, stop):
             raise ValueError(f"stop {stop} is not a multiple of step {step}")
         rows = []
-        r = ctrl.call("get r", ctrl.fmu.getReal, c_r)[0]
+        r = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_r)[0]
         t0 = time.time()
         last_report = t0
         for k in range(n + 1):
             t = k * step
-            while pending and pending[0][0] <= t + 1e-12:
-                r = pending.pop(0)[1]
-                ctrl.call(f"fmi2SetReal(r = {r})", ctrl.fmu.setReal, c_r, [r])
-            if order == "gauss-seidel":
+
+            def reference_changes():
+                nonlocal r
+                while pending and pending[0][0] <= t + 1e-12:
+                    r = pending.pop(0)[1]
+                    ctrl.call(f"fmi2SetReal(r = {r})", ctrl.fmu.setReal, c_r, [r])
+
+            if order != "jacobi":
+                reference_changes()
+            if order == "feedthrough":
                 y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
                 ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, [y[i] for i in at_p])
                 if derivatives:
                     dx = plant.call("fmi2GetRealOutputDerivatives", plant.fmu.getRealOutputDerivatives, p_x, ones_x)
                     ctrl.call("fmi2SetRealInputDerivatives", ctrl.fmu.setRealInputDerivatives, c_in, ones_x, dx)
                 c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
-            else:
+            elif order == "jacobi":
                 y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
                 c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
+                # A new reference, like every input, after the outputs are read.
+                reference_changes()
                 ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, [y[i] for i in at_p])
-            plant.call("fmi2SetReal", plant.fmu.setReal, p_u, [c[i] for i in at_c])
-            if derivatives:
+            # (sequential: y and c were read after the last steps, or in Initialization Mode.)
+            if not sequential or k > 0:
+                plant.call("fmi2SetReal", plant.fmu.setReal, p_u, [c[i] for i in at_c])
+            if derivatives and not sequential:
                 du = ctrl.call("fmi2GetRealOutputDerivatives", ctrl.fmu.getRealOutputDerivatives, c_u, ones_u)
+            if derivatives:
                 plant.call("fmi2SetRealInputDerivatives", plant.fmu.setRealInputDerivatives, p_u, ones_u, du)
             if k % record_every == 0:
                 rows.append([t, r, *y, *c])
             if k == n:
                 break
             plant.call(f"fmi2DoStep(t = {t})", plant.fmu.doStep, t, step)
+            if sequential:
+                y = plant.call("fmi2GetReal", plant.fmu.getReal, p_out)
+                x = [y[i] for i in at_p]
+                if derivatives:
+                    dx = plant.call("fmi2GetRealOutputDerivatives", plant.fmu.getRealOutputDerivatives, p_x, ones_x)
+                    x = [xi - step * si for xi, si in zip(x, dx)]
+                ctrl.call("fmi2SetReal", ctrl.fmu.setReal, c_in, x)
+                if derivatives:
+                    ctrl.call("fmi2SetRealInputDerivatives", ctrl.fmu.setRealInputDerivatives, c_in, ones_x, dx)
             ctrl.call(f"fmi2DoStep(t = {t})", ctrl.fmu.doStep, t, step)
+            if sequential:
+                c = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_out)
+                if derivatives:
+                    du = ctrl.call("fmi2GetRealOutputDerivatives", ctrl.fmu.getRealOutputDerivatives, c_u, ones_u)
             if progress and time.time() - last_report > 2.0:
                 last_report = time.time()
                 print(f"  t = {t:8.2f} / {stop} ({100 * k / n:5.1f} %), |y - r| = {abs(y[at_y] - r):.2e}", file=sys.stderr)
@@ -249,10 +302,28 @@ def run_loop(
         res = {nm: data[:, i] for i, nm in enumerate(names)}
         res["wall_time"] = time.time() - t0
         res["warnings"] = [m for s in (plant, ctrl) for m in s.log if m[0] != "OK"]
+        res["calls"] = {"plant": plant.calls, "ctrl": ctrl.calls}
         return res
     finally:
         plant.close()
         ctrl.close()
+
+
+def fmi2_cs_violation(calls):
+    """The index of the first call FMI 2.0 section 4.2.4 forbids in `calls` (an FMU's call
+    names in order): an fmi2Get* after an fmi2Set* without fmi2DoStep in between, once
+    initialized; None if there is none."""
+    initialized, set_since_step = False, False
+    for i, c in enumerate(calls):
+        if c == "fmi2ExitInitializationMode":
+            initialized, set_since_step = True, False
+        elif c == "fmi2DoStep":
+            set_since_step = False
+        elif initialized and c.startswith("fmi2Set"):
+            set_since_step = True
+        elif initialized and c.startswith("fmi2Get") and set_since_step:
+            return i
+    return None
 
 
 def main(argv=None):
@@ -262,7 +333,9 @@ def main(argv=None):
     ap.add_argument("--case", type=int, default=1, help="paper case 1 or 2")
     ap.add_argument("--stop", type=float, default=300.0)
     ap.add_argument("--step", type=float, default=0.01)
-    ap.add_argument("--order", default="gauss-seidel", choices=["gauss-seidel", "jacobi"])
+    ap.add_argument("--order", default="sequential", choices=["sequential", "jacobi", "feedthrough"],
+                    help="sequential (default) and jacobi are what FMI 2.0 CS allows; feedthrough reads u right "
+                         "after setting the controller's inputs (forbidden by FMI 2.0 CS, kept for comparison)")
     ap.add_argument("--tolerance", type=float, default=None)
     ap.add_argument("--r", type=float, default=None, help="reference (default 0.5)")
     ap.add_argument("--out", default=None, help="CSV of every input and output")

@@ -16,6 +16,8 @@ import numpy as np
 from tora import cosim, cosim3, me_loop, paths
 
 WAYS = [
+    ("fmi2_cs_sequential", "FMI 2.0 CS, sequential (per FMU set, step, get: plant, then controller)"),
+    ("fmi2_cs_sequential_derivatives", "FMI 2.0 CS, sequential + input and output derivatives both ways"),
     ("fmi2_cs_jacobi", "FMI 2.0 CS, Jacobi (u lags one step; also FMI 3.0 CS without Event Mode, bitwise)"),
     ("fmi3_cs_event_mode", "FMI 3.0 CS, Event Mode (feedthrough used legally)"),
     ("fmi3_cs_event_mode_iu", "FMI 3.0 CS, Event Mode + Intermediate Update (inputs along their Taylor polynomial)"),
@@ -36,6 +38,9 @@ def errors(h: float, stop: float = 30.0) -> dict:
     kw = dict(plant_params=pp, ctrl_params=cp)
     p3, c3 = cosim3.PLANT, cosim3.CTRL
     runs = {
+        "fmi2_cs_sequential": cosim.run_loop(str(paths.PLANT), str(paths.CTRL), stop, h, **kw),
+        "fmi2_cs_sequential_derivatives": cosim.run_loop(str(paths.PLANT), str(paths.CTRL), stop, h,
+                                                         derivatives=True, **kw),
         "fmi2_cs_jacobi": cosim.run_loop(str(paths.PLANT), str(paths.CTRL), stop, h, order="jacobi", **kw),
         "fmi3_cs_event_mode": cosim3.run_loop(p3, c3, stop, h, **kw),
         "fmi3_cs_event_mode_iu": cosim3.run_loop(p3, c3, stop, h, intermediate=True, **kw),

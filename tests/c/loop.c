@@ -1,4 +1,7 @@
-/* The paper's closed loop (plant + controller, Gauss-Seidel at a fixed communication step)
+/* The paper's closed loop (plant + controller at a fixed communication step, reading u right
+ * after setting the controller's inputs: the feedthrough sequence FMI 2.0 Co-Simulation forbids
+ * and these FMUs tolerate, kept here as the lenient importer and as the FMI 2.0 twin of the FMI
+ * 3.0 Event Mode loop tests/c/loop3.c)
  * run by a plain C importer against the standard's headers, on Linux (dlopen) and on
  * Windows (LoadLibrary; tested under wine). The same source on both platforms, so the
  * two binaries of each FMU can be compared number for number.

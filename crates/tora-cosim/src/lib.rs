@@ -119,11 +119,18 @@ pub fn apply(i: &Instance, s: &Set) -> (&'static str, u32) {
 /// How a master orders the calls of one communication step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Order {
-    /// Gauss–Seidel: the plant's outputs at t_k to the controller, the controller's u read
-    /// right after (direct feedthrough), then both step.
-    GaussSeidel,
+    /// Gauss–Seidel as FMI 2.0 Co-Simulation allows it (the default): per FMU set its
+    /// inputs, step, read its outputs, the plant first, then the controller with the
+    /// plant's new outputs. The first u is computed in Initialization Mode.
+    Sequential,
     /// Jacobi: every output read first, then every input set, then both step.
     Jacobi,
+    /// The plant's outputs at t_k to the controller and its u read right after, then both
+    /// step: the controller's direct feedthrough, which FMI 2.0 Co-Simulation forbids
+    /// ("not allowed to call fmi2GetXXX after fmi2SetXXX without an fmi2DoStep",
+    /// section 4.2.4; the FMUs tolerate it). What FMI 2.0 Model Exchange and FMI 3.0
+    /// Event Mode give legally; kept for comparison.
+    Feedthrough,
 }
 
 /// How a master runs the loop.
@@ -134,9 +141,11 @@ pub struct Options {
     /// fmi2SetupExperiment's stop time.
     pub stop: Option<f64>,
     pub order: Order,
-    /// Pass first-order derivatives both ways (Gauss–Seidel only): plant dx/dt to the
-    /// controller's inputs, the controller's du/dt to the plant's u, so that each FMU
-    /// interpolates its inputs over a step instead of holding them.
+    /// Pass first-order derivatives both ways (sequential or feedthrough): plant dx/dt to
+    /// the controller's inputs, the controller's du/dt to the plant's u, so that each FMU
+    /// interpolates its inputs over a step instead of holding them. In the sequential
+    /// order the controller steps over [t_k, t_k+1] after the plant, so its inputs get the
+    /// line through the plant's new outputs with their slope: x_k+1 - h x'_k+1 at t_k.
     pub derivatives: bool,
 }
 
@@ -145,7 +154,7 @@ impl Default for Options {
         Options {
             tol: None,
             stop: None,
-            order: Order::GaussSeidel,
+            order: Order::Sequential,
             derivatives: false,
         }
     }
@@ -311,6 +320,8 @@ struct Link {
     values: Vec<f64>,
     /// Their time derivatives (with [`Options::derivatives`]).
     slopes: Vec<f64>,
+    /// values - h slopes: the line through the values, at the start of the step.
+    shifted: Vec<f64>,
 }
 
 impl Link {
@@ -337,6 +348,7 @@ impl Link {
             inputs,
             values: vec![0.0; n],
             slopes: vec![0.0; n],
+            shifted: vec![0.0; n],
         })
     }
 }
@@ -364,7 +376,7 @@ impl<'a> Loop<'a> {
     ) -> Result<Self, LoopError> {
         if opts.derivatives && opts.order == Order::Jacobi {
             return Err(LoopError::Setup(
-                "derivatives are passed in the Gauss-Seidel order only".into(),
+                "derivatives are passed in the sequential and feedthrough orders only".into(),
             ));
         }
         let start = |c: Role| {
@@ -407,7 +419,21 @@ impl<'a> Loop<'a> {
         for c in [Role::Plant, Role::Ctrl] {
             let i = lp.instance(c);
             lp.check(c, "fmi2EnterInitializationMode", i.enter_init())?;
+        }
+        let mut lp = lp;
+        if opts.order == Order::Sequential {
+            // u at t = 0 from the initial outputs: reading after setting is allowed in
+            // Initialization Mode.
+            lp.exchange_feedthrough()?;
+        }
+        for c in [Role::Plant, Role::Ctrl] {
+            let i = lp.instance(c);
             lp.check(c, "fmi2ExitInitializationMode", i.exit_init())?;
+        }
+        if opts.order == Order::Sequential && opts.derivatives {
+            let cp = &mut lp.to_plant;
+            let s = lp.ctrl.get_output_derivatives(&cp.outputs, &mut cp.slopes);
+            lp.check(Role::Ctrl, "fmi2GetRealOutputDerivatives", s)?;
         }
         Ok(lp)
     }
@@ -451,17 +477,34 @@ impl<'a> Loop<'a> {
             .ok_or_else(|| LoopError::Setup(format!("{} sends no output {name:?}", c.name())))
     }
 
-    /// Exchange the signals at the current communication point (Gauss-Seidel: plant
-    /// outputs, then the controller's outputs from them; Jacobi: every output read first).
+    /// Exchange the signals at the current communication point (feedthrough: plant
+    /// outputs, then the controller's outputs from them; Jacobi: every output read first;
+    /// sequential: nothing, the signals were read after the last steps).
     pub fn exchange(&mut self) -> Result<(), LoopError> {
-        match self.exchange_calls() {
+        if self.opts.order == Order::Sequential {
+            return Ok(());
+        }
+        match self.exchange_calls(self.opts.order) {
             Ok(()) => Ok(()),
             Err((c, call, status)) => self.check(c, call, status),
         }
     }
 
-    /// The calls of [`Loop::exchange`]; the first that failed.
-    fn exchange_calls(&mut self) -> Result<(), (Role, &'static str, u32)> {
+    /// The feedthrough exchange (without derivatives), for the first u of the sequential
+    /// order in Initialization Mode.
+    fn exchange_feedthrough(&mut self) -> Result<(), LoopError> {
+        let derivatives = self.opts.derivatives;
+        self.opts.derivatives = false;
+        let r = self.exchange_calls(Order::Feedthrough);
+        self.opts.derivatives = derivatives;
+        match r {
+            Ok(()) => Ok(()),
+            Err((c, call, status)) => self.check(c, call, status),
+        }
+    }
+
+    /// The calls of [`Loop::exchange`] in `order`; the first that failed.
+    fn exchange_calls(&mut self, order: Order) -> Result<(), (Role, &'static str, u32)> {
         use Role::{Ctrl, Plant};
         let ok = |c: Role, call: &'static str, s: u32| {
             if s <= WARNING {
@@ -477,7 +520,7 @@ impl<'a> Loop<'a> {
             "fmi2GetReal",
             p.get_real(&pc.outputs, &mut pc.values),
         )?;
-        if opts.order == Order::Jacobi {
+        if order == Order::Jacobi {
             ok(Ctrl, "fmi2GetReal", c.get_real(&cp.outputs, &mut cp.values))?;
             ok(Ctrl, "fmi2SetReal", c.set_real(&pc.inputs, &pc.values))?;
         } else {
@@ -500,12 +543,63 @@ impl<'a> Loop<'a> {
         Ok(())
     }
 
-    /// Step both FMUs from the current communication point over `h`.
+    /// Step both FMUs from the current communication point over `h` (sequential: the
+    /// plant with its inputs, its outputs to the controller, the controller, its outputs).
     pub fn step(&mut self, h: f64) -> Result<(), LoopError> {
-        let (sp, sc) = (self.plant.do_step(self.t, h), self.ctrl.do_step(self.t, h));
-        self.check(Role::Plant, "fmi2DoStep", sp)?;
-        self.check(Role::Ctrl, "fmi2DoStep", sc)?;
+        if self.opts.order == Order::Sequential {
+            if let Err((c, call, status)) = self.step_sequential(h) {
+                self.check(c, call, status)?;
+            }
+        } else {
+            let (sp, sc) = (self.plant.do_step(self.t, h), self.ctrl.do_step(self.t, h));
+            self.check(Role::Plant, "fmi2DoStep", sp)?;
+            self.check(Role::Ctrl, "fmi2DoStep", sc)?;
+        }
         self.t += h;
+        Ok(())
+    }
+
+    /// The calls of one sequential step; the first that failed.
+    fn step_sequential(&mut self, h: f64) -> Result<(), (Role, &'static str, u32)> {
+        use Role::{Ctrl, Plant};
+        let ok = |c: Role, call: &'static str, s: u32| {
+            if s <= WARNING {
+                Ok(())
+            } else {
+                Err((c, call, s))
+            }
+        };
+        let (p, c, t, d) = (&self.plant, &self.ctrl, self.t, self.opts.derivatives);
+        let (pc, cp) = (&mut self.to_ctrl, &mut self.to_plant);
+        ok(Plant, "fmi2SetReal", p.set_real(&cp.inputs, &cp.values))?;
+        if d {
+            let s = p.set_input_derivatives(&cp.inputs, &cp.slopes);
+            ok(Plant, "fmi2SetRealInputDerivatives", s)?;
+        }
+        ok(Plant, "fmi2DoStep", p.do_step(t, h))?;
+        ok(
+            Plant,
+            "fmi2GetReal",
+            p.get_real(&pc.outputs, &mut pc.values),
+        )?;
+        if d {
+            let s = p.get_output_derivatives(&pc.outputs, &mut pc.slopes);
+            ok(Plant, "fmi2GetRealOutputDerivatives", s)?;
+            for ((b, v), s) in pc.shifted.iter_mut().zip(&pc.values).zip(&pc.slopes) {
+                *b = v - h * s;
+            }
+            ok(Ctrl, "fmi2SetReal", c.set_real(&pc.inputs, &pc.shifted))?;
+            let s = c.set_input_derivatives(&pc.inputs, &pc.slopes);
+            ok(Ctrl, "fmi2SetRealInputDerivatives", s)?;
+        } else {
+            ok(Ctrl, "fmi2SetReal", c.set_real(&pc.inputs, &pc.values))?;
+        }
+        ok(Ctrl, "fmi2DoStep", c.do_step(t, h))?;
+        ok(Ctrl, "fmi2GetReal", c.get_real(&cp.outputs, &mut cp.values))?;
+        if d {
+            let s = c.get_output_derivatives(&cp.outputs, &mut cp.slopes);
+            ok(Ctrl, "fmi2GetRealOutputDerivatives", s)?;
+        }
         Ok(())
     }
 

@@ -7,7 +7,7 @@
 //! status worse than fmi2Warning, and prints the communication steps per second.
 //!
 //! usage: tora-cosim [--plant dist/tora_plant.fmu] [--ctrl dist/tora_ctrl.fmu] [--stop 300]
-//!        [--step 0.01] [--tol T] [--order gauss-seidel|jacobi] [--out loop.csv]
+//!        [--step 0.01] [--tol T] [--order sequential|jacobi|feedthrough] [--out loop.csv]
 //!        [--set plant.NAME=V]... [--set ctrl.NAME=V]... [--case 1|2] [--workdir DIR]
 //!        [--derivatives]   (pass first-order derivatives both ways: inputs interpolated)
 
@@ -24,7 +24,7 @@ struct Args {
     stop: f64,
     step: f64,
     tol: Option<f64>,
-    jacobi: bool,
+    order: Order,
     derivatives: bool,
     out: Option<String>,
     /// The paper's case, applied before the --set settings.
@@ -41,7 +41,7 @@ fn parse() -> Result<Args, String> {
         stop: 300.0,
         step: 0.01,
         tol: None,
-        jacobi: false,
+        order: Order::Sequential,
         derivatives: false,
         out: None,
         case: None,
@@ -65,10 +65,18 @@ fn parse() -> Result<Args, String> {
             "--workdir" => a.workdir = Some(v()?),
             "--derivatives" => a.derivatives = true,
             "--order" => {
-                a.jacobi = match v()?.as_str() {
-                    "jacobi" => true,
-                    "gauss-seidel" => false,
-                    o => return Err(format!("--order {o}: gauss-seidel or jacobi")),
+                a.order = match v()?.as_str() {
+                    "sequential" => Order::Sequential,
+                    "jacobi" => Order::Jacobi,
+                    "feedthrough" => Order::Feedthrough,
+                    "gauss-seidel" => {
+                        return Err("--order gauss-seidel is now feedthrough (it reads u right \
+                                    after setting the controller's inputs, which FMI 2.0 \
+                                    Co-Simulation forbids); the conformant Gauss-Seidel is \
+                                    sequential, the default"
+                            .into());
+                    }
+                    o => return Err(format!("--order {o}: sequential, jacobi or feedthrough")),
                 }
             }
             "--case" => a.case = Some(v()?),
@@ -137,11 +145,7 @@ fn run() -> Result<(), String> {
     let opts = Options {
         tol: a.tol,
         stop: Some(a.stop),
-        order: if a.jacobi {
-            Order::Jacobi
-        } else {
-            Order::GaussSeidel
-        },
+        order: a.order,
         derivatives: a.derivatives,
     };
     let mut lp = Loop::new(&system, fmus, &sets, opts)?;

@@ -1,7 +1,8 @@
 //! Issue 22 B2: a point is settled only if |y - r| stays in the band for the last
 //! `MIN_HOLD` (10 %) of the horizon: case 1, r = -1.2, eps = 0.2, band 1e-3, h = 0.01
 //! enters the band just before t = 300 (it was reported ok with t_settle 299.5) and settles
-//! for good at 373.74; the same point over a long horizon gives that settling time.
+//! for good later (373.74 in the issue, with the feedthrough order; 380.13 with the
+//! sequential order the runner uses now); two long horizons give the same settling time.
 
 #![allow(clippy::unwrap_used)]
 
@@ -29,10 +30,13 @@ fn a_last_moment_dip_into_the_band_is_not_settling() {
     );
     let long = run(&plant, &ctrl, &point(1500.0));
     assert_eq!(long.status, Status::Ok, "{long:?}");
-    // 373.74, as the horizons 400 (without the hold) and 1500 both gave.
     let t_true = long.t_settle.unwrap();
-    assert!((t_true - 373.74).abs() < 1e-6, "{long:?}");
     assert!(t_true < 1500.0 * (1.0 - MIN_HOLD));
+    // The settling time does not depend on the horizon once the band holds long enough.
+    let mid = run(&plant, &ctrl, &point(800.0));
+    assert_eq!(mid.t_settle, Some(t_true), "{mid:?}");
+    // It lies past 300, so over 300 the dip into the band is not settling.
+    assert!(t_true > 300.0, "{long:?}");
     let short = run(&plant, &ctrl, &point(300.0));
     assert_eq!(short.status, Status::NotSettled, "{short:?}");
     assert_eq!(short.t_settle, None);
