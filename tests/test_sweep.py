@@ -34,8 +34,8 @@ eps = [0.3]
 [[cases]]
 case = 1
 horizon = 20
-r = [1.55]
-eps = [0.95]
+r = [1.56]
+eps = [0.98]
 """
 
 
@@ -63,10 +63,12 @@ def test_points_agree_with_the_monolithic_loop(local):
     table = rows(local)
     assert [(int(t["case"]), float(t["r"]), float(t["eps"]), float(t["omega"])) for t in table] == [
         (1, r, e, w) for r in (-0.5, 0.3) for e in (0.2, 0.5) for w in (2.0, 1.0)] + [(2, 0.4, 0.3, 2.0),
-                                                                                    (1, 1.55, 0.95, 2.0)]
+                                                                                    (1, 1.56, 0.98, 2.0)]
     for t in table:
-        if float(t["r"]) == 1.55:
-            # Close to |r| = pi/2 with strong coupling the loop leaves: a row, not a crash.
+        if float(t["r"]) == 1.56:
+            # Close to |r| = pi/2 with strong coupling the co-simulation at h = 0.01 leaves
+            # (the monolithic loop stays bounded there: the coupling's instability, not the
+            # design's): a row, not a crash.
             assert t["status"] == "diverged" and "diverged at t =" in t["message"], t
             continue
         if float(t["omega"]) == 1.0:

@@ -421,15 +421,18 @@ impl<'a> Loop<'a> {
             lp.check(c, "fmi2EnterInitializationMode", i.enter_init())?;
         }
         let mut lp = lp;
-        if opts.order == Order::Sequential {
-            // u at t = 0 from the initial outputs: reading after setting is allowed in
-            // Initialization Mode.
-            lp.exchange_feedthrough()?;
-        }
+        // u at t = 0 from the initial outputs (sequential): reading after setting is
+        // allowed in Initialization Mode. A design the FMU refuses makes these reads
+        // fmi2Discard; fmi2ExitInitializationMode then says why, as in the other orders.
+        let first = match opts.order {
+            Order::Sequential => lp.exchange_feedthrough(),
+            _ => Ok(()),
+        };
         for c in [Role::Plant, Role::Ctrl] {
             let i = lp.instance(c);
             lp.check(c, "fmi2ExitInitializationMode", i.exit_init())?;
         }
+        first?;
         if opts.order == Order::Sequential && opts.derivatives {
             let cp = &mut lp.to_plant;
             let s = lp.ctrl.get_output_derivatives(&cp.outputs, &mut cp.slopes);
