@@ -342,6 +342,7 @@ impl Fmu {
             return Err((format!("fmi2Instantiate returned NULL: {msgs:?}"), msgs));
         }
         Ok(Instance {
+            calls: core::cell::RefCell::new(None),
             fmu: self,
             c,
             log: sink,
@@ -354,6 +355,8 @@ pub struct Instance<'a> {
     pub fmu: &'a Fmu,
     pub c: sys::fmi2Component,
     pub log: Box<LogSink>,
+    /// The names of the calls made, in order, while recording ([`Instance::record_calls`]).
+    calls: core::cell::RefCell<Option<Vec<&'static str>>>,
 }
 
 // The standard allows an instance to be used from one thread at a time, any thread.
@@ -369,7 +372,22 @@ impl Instance<'_> {
     fn l(&self) -> &Fmi2Binding {
         &self.fmu.lib
     }
+    /// From now on, keep the name of every call made through this instance (a master's
+    /// call sequence, for the tests that check it against the standard).
+    pub fn record_calls(&self) {
+        *self.calls.borrow_mut() = Some(Vec::new());
+    }
+    /// The calls recorded so far.
+    pub fn calls(&self) -> Vec<&'static str> {
+        self.calls.borrow().clone().unwrap_or_default()
+    }
+    fn note(&self, call: &'static str) {
+        if let Some(c) = self.calls.borrow_mut().as_mut() {
+            c.push(call);
+        }
+    }
     pub fn setup(&self, tol: Option<f64>, start: f64, stop: Option<f64>) -> u32 {
+        self.note("fmi2SetupExperiment");
         // SAFETY: valid handle.
         unsafe {
             self.l().fmi2SetupExperiment(
@@ -383,10 +401,12 @@ impl Instance<'_> {
         }
     }
     pub fn enter_init(&self) -> u32 {
+        self.note("fmi2EnterInitializationMode");
         // SAFETY: valid handle.
         unsafe { self.l().fmi2EnterInitializationMode(self.c) }
     }
     pub fn exit_init(&self) -> u32 {
+        self.note("fmi2ExitInitializationMode");
         // SAFETY: valid handle.
         unsafe { self.l().fmi2ExitInitializationMode(self.c) }
     }
@@ -397,6 +417,7 @@ impl Instance<'_> {
             .max(self.exit_init())
     }
     pub fn set_real(&self, vr: &[u32], v: &[f64]) -> u32 {
+        self.note("fmi2SetReal");
         assert_eq!(vr.len(), v.len());
         // SAFETY: arrays of matching length.
         unsafe {
@@ -405,6 +426,7 @@ impl Instance<'_> {
         }
     }
     pub fn set_integer(&self, vr: &[u32], v: &[i32]) -> u32 {
+        self.note("fmi2SetInteger");
         assert_eq!(vr.len(), v.len());
         // SAFETY: arrays of matching length.
         unsafe {
@@ -413,6 +435,7 @@ impl Instance<'_> {
         }
     }
     pub fn set_boolean(&self, vr: &[u32], v: &[bool]) -> u32 {
+        self.note("fmi2SetBoolean");
         let b: Vec<i32> = v.iter().map(|&x| i32::from(x)).collect();
         // SAFETY: arrays of matching length.
         unsafe {
@@ -421,6 +444,7 @@ impl Instance<'_> {
         }
     }
     pub fn get_real(&self, vr: &[u32], out: &mut [f64]) -> u32 {
+        self.note("fmi2GetReal");
         assert_eq!(vr.len(), out.len());
         // SAFETY: arrays of matching length.
         unsafe {
@@ -439,10 +463,12 @@ impl Instance<'_> {
         v[0]
     }
     pub fn do_step(&self, t: f64, h: f64) -> u32 {
+        self.note("fmi2DoStep");
         // SAFETY: valid handle.
         unsafe { self.l().fmi2DoStep(self.c, t, h, 1) }
     }
     pub fn last_successful_time(&self) -> (u32, f64) {
+        self.note("fmi2GetRealStatus");
         let mut t = f64::NAN;
         // SAFETY: valid handle and out pointer.
         let s = unsafe {
@@ -452,15 +478,18 @@ impl Instance<'_> {
         (s, t)
     }
     pub fn terminate(&self) -> u32 {
+        self.note("fmi2Terminate");
         // SAFETY: valid handle.
         unsafe { self.l().fmi2Terminate(self.c) }
     }
     pub fn reset(&self) -> u32 {
+        self.note("fmi2Reset");
         // SAFETY: valid handle.
         unsafe { self.l().fmi2Reset(self.c) }
     }
     /// fmi2GetRealOutputDerivatives of order 1 (at most 8 outputs at once).
     pub fn get_output_derivatives(&self, vr: &[u32], out: &mut [f64]) -> u32 {
+        self.note("fmi2GetRealOutputDerivatives");
         assert!(vr.len() == out.len() && vr.len() <= 8);
         // SAFETY: arrays of matching length.
         unsafe {
@@ -475,6 +504,7 @@ impl Instance<'_> {
     }
     /// fmi2SetRealInputDerivatives of order 1 (at most 8 inputs at once).
     pub fn set_input_derivatives(&self, vr: &[u32], v: &[f64]) -> u32 {
+        self.note("fmi2SetRealInputDerivatives");
         assert!(vr.len() == v.len() && vr.len() <= 8);
         // SAFETY: arrays of matching length.
         unsafe {
@@ -489,6 +519,7 @@ impl Instance<'_> {
     }
     /// fmi2GetFMUstate into `state` (NULL: a new state object).
     pub fn get_state(&self, state: &mut sys::fmi2FMUstate) -> u32 {
+        self.note("fmi2GetFMUstate");
         // SAFETY: valid handle and pointer to the handle variable.
         unsafe { self.l().fmi2GetFMUstate(self.c, state) }
     }
@@ -496,16 +527,19 @@ impl Instance<'_> {
     // instance handles; these wrappers pass them through like the C API does.
     #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn set_state(&self, state: sys::fmi2FMUstate) -> u32 {
+        self.note("fmi2SetFMUstate");
         // SAFETY: valid handle; the FMU checks the state handle.
         unsafe { self.l().fmi2SetFMUstate(self.c, state) }
     }
     pub fn free_state(&self, state: &mut sys::fmi2FMUstate) -> u32 {
+        self.note("fmi2FreeFMUstate");
         // SAFETY: valid handle and pointer to the handle variable.
         unsafe { self.l().fmi2FreeFMUstate(self.c, state) }
     }
     /// fmi2SerializedFMUstateSize + fmi2SerializeFMUstate.
     #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize_state(&self, state: sys::fmi2FMUstate) -> Result<Vec<u8>, u32> {
+        self.note("fmi2SerializedFMUstateSize");
         let mut n = 0usize;
         // SAFETY: valid handle, out pointer and a buffer of the announced size.
         unsafe {
@@ -525,6 +559,7 @@ impl Instance<'_> {
     }
     /// fmi2DeSerializeFMUstate into `state` (NULL: a new state object).
     pub fn deserialize_state(&self, bytes: &[u8], state: &mut sys::fmi2FMUstate) -> u32 {
+        self.note("fmi2DeSerializeFMUstate");
         // SAFETY: valid handle, a buffer of bytes.len() bytes and the handle variable.
         unsafe {
             self.l()
