@@ -12,6 +12,7 @@
 pub mod closed_loop;
 pub mod controller;
 pub mod plant;
+pub mod rtac;
 
 /// The largest number of disturbance frequencies a plant or controller accepts.
 pub const MAX_FREQ: usize = 8;
