@@ -21,7 +21,7 @@ PER_FMU = ["test_fmpy_validate_reports_no_problems", "test_zip_is_deterministic_
            "test_cycles_under_valgrind_leak_nothing"]
 LOOPING = ["test_every_fmu_has_both_platforms_and_documents_them",
            "test_linux_binaries_need_glibc_2_17_at_most_and_only_system_libraries",
-           "test_windows_dlls_export_only_fmi2_and_import_only_system_dlls",
+           "test_windows_dlls_export_only_their_fmi_version_and_import_only_system_dlls",
            "test_binaries_are_lean_with_no_debug_info_or_build_paths"]
 
 
