@@ -85,3 +85,134 @@ def test_fmi3_build_is_bitwise_the_fmi2_one():
 def test_a_non_physical_parameter_is_refused_by_name(md):
     with pytest.raises(Exception):
         simulate_fmu(str(FMU), start_values={"k": -1.0}, stop_time=0.1)
+
+
+CTRL = DIST / "rtac_ctrl.fmu"
+
+
+def _scales(md):
+    M, m, e, I, k = (start(md, n) for n in ("M", "m", "e", "I", "k"))
+    eps = m * e / np.sqrt((I + m * e * e) * (M + m))
+    return eps, np.sqrt(k / (M + m))
+
+
+def _physical_loop(plant_fmu, ctrl_fmu, stop, h, tol=None):
+    """The physical pair through fmpy, sequential (per FMU set, step, get; plant first),
+    connected by the physical names: q..theta_dot to the controller, N back."""
+    from tora.cosim import Slave
+
+    p, c = Slave("plant", str(plant_fmu)).open(), Slave("ctrl", str(ctrl_fmu)).open()
+    try:
+        for s in (p, c):
+            s.fmu.setupExperiment(tolerance=tol, startTime=0.0)
+            s.fmu.enterInitializationMode()
+        meas = ["q", "q_dot", "theta", "theta_dot"]
+        pm, cm, pn, cn = p.refs(meas), c.refs(meas), p.refs(["N"]), c.refs(["N"])
+        c.fmu.setReal(cm, p.fmu.getReal(pm))
+        torque = c.fmu.getReal(cn)
+        p.fmu.setReal(pn, torque)
+        for s in (p, c):
+            s.fmu.exitInitializationMode()
+        n = int(round(stop / h))
+        theta = [p.fmu.getReal(p.refs(["theta"]))[0]]
+        for k in range(n):
+            t = k * h
+            p.fmu.setReal(pn, torque)
+            p.fmu.doStep(t, h)
+            y = p.fmu.getReal(pm)
+            c.fmu.setReal(cm, y)
+            c.fmu.doStep(t, h)
+            torque = c.fmu.getReal(cn)
+            theta.append(y[2])
+        return np.array(theta)
+    finally:
+        p.close()
+        c.close()
+
+
+def test_the_physical_loop_is_the_normalized_loop_mapped_to_si(md, fmus):
+    """The paper's case 1 in SI (the FMUs' defaults: the benchmark's parameters, the case 1
+    disturbance and r = 0.5) at h = 0.01 / omega_n against the normalized loop at h = 0.01
+    with the same eps, time mapped by tau = omega_n t. The two hold different things over a
+    step (the torque N, or the paper's u, which N stands for only at the step's start), so
+    they differ by O(h): well below the co-simulation error itself (7e-4 at h = 0.01), and
+    halving with h (the mapping is exact, only the hold differs). Both track r."""
+    from tora import cosim
+
+    eps, wn = _scales(md)
+    pp, cp = {"eps": eps}, {"eps": eps}
+    diff = {}
+    for h, stop in ((0.01, 300.0), (0.005, 30.0), (0.01, 30.0)):
+        theta = _physical_loop(FMU, CTRL, stop / wn, h / wn)
+        norm = cosim.run_loop(fmus["plant"], fmus["ctrl"], stop, h, pp, cp)
+        diff[(h, stop)] = float(np.max(np.abs(theta - norm["x3"])))
+        if stop == 300.0:
+            final = abs(theta[-1] - 0.5)
+            assert final < 1e-3 and abs(norm["x3"][-1] - 0.5) < 1e-3
+    print(f"eps {eps:.6f}, omega_n {wn:.4f} rad/s: max |theta(t) - x3(omega_n t)| {diff}, final |theta - r| {final:.2e}")
+    assert diff[(0.01, 300.0)] < 1e-4
+    ratio = diff[(0.01, 30.0)] / diff[(0.005, 30.0)]
+    assert 1.8 < ratio < 2.2, ratio
+
+
+def test_the_physical_controller_tracks_r_on_a_plant_written_here(md):
+    """rtac_ctrl against the benchmark's equations integrated here (RK4, 4 substeps per
+    communication step, the force of the default disturbance), not against an FMU: the
+    rotor angle reaches r = 0.5 rad within 1e-3 by t = 300 / omega_n."""
+    from tora.cosim import Slave
+
+    M, m, e, I, k = (start(md, n) for n in ("M", "m", "e", "I", "k"))
+    omega, amp = start(md, "omega[1]"), start(md, "amp[1]")
+    eps, wn = _scales(md)
+
+    def rhs(t, x, torque):
+        q, qd, th, thd = x
+        A = np.array([[M + m, m * e * np.cos(th)], [m * e * np.cos(th), I + m * e * e]])
+        b = np.array([-k * q + m * e * thd ** 2 * np.sin(th) + amp * np.sin(omega * t), torque])
+        qdd, thdd = np.linalg.solve(A, b)
+        return np.array([qd, qdd, thd, thdd])
+
+    c = Slave("ctrl", str(CTRL)).open()
+    try:
+        c.fmu.setupExperiment(startTime=0.0)
+        c.fmu.enterInitializationMode()
+        meas = c.refs(["q", "q_dot", "theta", "theta_dot"])
+        x = np.zeros(4)
+        c.fmu.setReal(meas, list(x))
+        torque = c.fmu.getReal(c.refs(["N"]))[0]
+        c.fmu.exitInitializationMode()
+        h, n = 0.01 / wn, 30000
+        peak = 0.0
+        for kk in range(n):
+            t = kk * h
+            dt = h / 4
+            for j in range(4):
+                s = t + j * dt
+                k1 = rhs(s, x, torque)
+                k2 = rhs(s + dt / 2, x + dt / 2 * k1, torque)
+                k3 = rhs(s + dt / 2, x + dt / 2 * k2, torque)
+                k4 = rhs(s + dt, x + dt * k3, torque)
+                x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+            c.fmu.setReal(meas, list(x))
+            c.fmu.doStep(t, h)
+            torque = c.fmu.getReal(c.refs(["N"]))[0]
+            peak = max(peak, abs(torque))
+        print(f"physical plant written here: theta(300 / omega_n) = {x[2]:.6f}, peak |N| = {peak:.3e} N.m")
+        assert abs(x[2] - 0.5) < 1e-3 and np.all(np.abs(x) < 10)
+    finally:
+        c.close()
+
+
+def test_remark_5_speaks_of_the_spring_frequency(md):
+    from tora.cosim import CosimError, Slave
+
+    _, wn = _scales(md)
+    c = Slave("ctrl", str(CTRL)).open(logging_on=True)
+    try:
+        c.fmu.setupExperiment(startTime=0.0)
+        c.set("omega[1]", wn)
+        c.fmu.enterInitializationMode()
+        with pytest.raises(CosimError, match="spring's natural frequency"):
+            c.call("fmi2ExitInitializationMode", c.fmu.exitInitializationMode)
+    finally:
+        c.close()

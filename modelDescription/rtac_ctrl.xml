@@ -1,0 +1,491 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="rtac_ctrl" guid="{c39349a1-3d05-237d-d18f-9007f2d495cc}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="rtac_ctrl" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="rtac_ctrl" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events and mode changes (initialization, termination, reset)"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="Every message"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-8" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="q" valueReference="0" description="measured cart position" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot" valueReference="1" description="measured cart velocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="2" description="measured rotor angle" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_dot" valueReference="3" description="measured rotor angular velocity" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r" valueReference="4" description="reference for the rotor angle theta, |r| &lt; pi/2" causality="input" variability="continuous">
+      <Real unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="N" valueReference="5" description="torque on the rotor: the paper's u through the inverse input transformation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="u" valueReference="6" description="the paper's control u (normalized, transformed), eq. (RTACmodelcontroller)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="F_d_hat" valueReference="7" description="disturbance force estimate, in N (Theorem 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="M" valueReference="8" description="cart mass of the nominal plant" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.0" start="1.3608"/>
+    </ScalarVariable>
+    <ScalarVariable name="m" valueReference="9" description="rotor mass of the nominal plant" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.0" start="0.096"/>
+    </ScalarVariable>
+    <ScalarVariable name="e" valueReference="10" description="eccentricity of the nominal plant's rotor" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0592"/>
+    </ScalarVariable>
+    <ScalarVariable name="I" valueReference="11" description="rotor inertia of the nominal plant" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.0002175"/>
+    </ScalarVariable>
+    <ScalarVariable name="k" valueReference="12" description="spring constant of the nominal plant" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" start="186.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="a" valueReference="13" description="filter constant a &gt; 0 of e_p" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="K[1]" valueReference="14" description="state feedback gain K1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="K[2]" valueReference="15" description="state feedback gain K2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="K[3]" valueReference="16" description="state feedback gain K3" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="K[4]" valueReference="17" description="state feedback gain K4" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="l1" valueReference="18" description="disturbance observer gain l1 &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="l2" valueReference="19" description="disturbance observer gain l2 &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="20" description="backstepping gain; 0 selects the paper's rule b = 0.75 * 2(1 - 2|r|/pi), recomputed when r changes" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[1]" valueReference="21" description="internal-model frequency 1 in rad/s (&gt; 0, not sqrt(k/(M+m)))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="22.617075964985634"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[2]" valueReference="22" description="internal-model frequency 2 in rad/s (&gt; 0, not sqrt(k/(M+m)))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[3]" valueReference="23" description="internal-model frequency 3 in rad/s (&gt; 0, not sqrt(k/(M+m)))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[4]" valueReference="24" description="internal-model frequency 4 in rad/s (&gt; 0, not sqrt(k/(M+m)))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[5]" valueReference="25" description="internal-model frequency 5 in rad/s (&gt; 0, not sqrt(k/(M+m)))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[6]" valueReference="26" description="internal-model frequency 6 in rad/s (&gt; 0, not sqrt(k/(M+m)))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[7]" valueReference="27" description="internal-model frequency 7 in rad/s (&gt; 0, not sqrt(k/(M+m)))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[8]" valueReference="28" description="internal-model frequency 8 in rad/s (&gt; 0, not sqrt(k/(M+m)))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[1]" valueReference="29" description="disturbance observer state 1" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[2]" valueReference="30" description="disturbance observer state 2" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[3]" valueReference="31" description="disturbance observer state 3" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[4]" valueReference="32" description="disturbance observer state 4" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[5]" valueReference="33" description="disturbance observer state 5" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[6]" valueReference="34" description="disturbance observer state 6" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[7]" valueReference="35" description="disturbance observer state 7" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[8]" valueReference="36" description="disturbance observer state 8" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[9]" valueReference="37" description="disturbance observer state 9" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[10]" valueReference="38" description="disturbance observer state 10" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[11]" valueReference="39" description="disturbance observer state 11" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[12]" valueReference="40" description="disturbance observer state 12" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[13]" valueReference="41" description="disturbance observer state 13" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[14]" valueReference="42" description="disturbance observer state 14" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[15]" valueReference="43" description="disturbance observer state 15" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="w_hat[16]" valueReference="44" description="disturbance observer state 16" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x4_hat" valueReference="45" description="disturbance observer estimate of x4" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[1]" valueReference="46" description="internal model state 1" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[2]" valueReference="47" description="internal model state 2" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[3]" valueReference="48" description="internal model state 3" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[4]" valueReference="49" description="internal model state 4" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[5]" valueReference="50" description="internal model state 5" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[6]" valueReference="51" description="internal model state 6" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[7]" valueReference="52" description="internal model state 7" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[8]" valueReference="53" description="internal model state 8" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[9]" valueReference="54" description="internal model state 9" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[10]" valueReference="55" description="internal model state 10" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[11]" valueReference="56" description="internal model state 11" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[12]" valueReference="57" description="internal model state 12" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[13]" valueReference="58" description="internal model state 13" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[14]" valueReference="59" description="internal model state 14" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[15]" valueReference="60" description="internal model state 15" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[16]" valueReference="61" description="internal model state 16" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="xi[17]" valueReference="62" description="internal model state 17" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_s[1]" valueReference="63" description="secondary state estimate 1" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_s[2]" valueReference="64" description="secondary state estimate 2" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_s[3]" valueReference="65" description="secondary state estimate 3" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_s[4]" valueReference="66" description="secondary state estimate 4" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[1])" valueReference="67" description="derivative of w_hat[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[2])" valueReference="68" description="derivative of w_hat[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="31"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[3])" valueReference="69" description="derivative of w_hat[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="32"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[4])" valueReference="70" description="derivative of w_hat[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="33"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[5])" valueReference="71" description="derivative of w_hat[5]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="34"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[6])" valueReference="72" description="derivative of w_hat[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="35"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[7])" valueReference="73" description="derivative of w_hat[7]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="36"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[8])" valueReference="74" description="derivative of w_hat[8]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="37"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[9])" valueReference="75" description="derivative of w_hat[9]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="38"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[10])" valueReference="76" description="derivative of w_hat[10]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="39"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[11])" valueReference="77" description="derivative of w_hat[11]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[12])" valueReference="78" description="derivative of w_hat[12]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="41"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[13])" valueReference="79" description="derivative of w_hat[13]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="42"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[14])" valueReference="80" description="derivative of w_hat[14]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="43"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[15])" valueReference="81" description="derivative of w_hat[15]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="44"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_hat[16])" valueReference="82" description="derivative of w_hat[16]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="45"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x4_hat)" valueReference="83" description="derivative of x4_hat" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="46"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[1])" valueReference="84" description="derivative of xi[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="47"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[2])" valueReference="85" description="derivative of xi[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="48"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[3])" valueReference="86" description="derivative of xi[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="49"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[4])" valueReference="87" description="derivative of xi[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[5])" valueReference="88" description="derivative of xi[5]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="51"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[6])" valueReference="89" description="derivative of xi[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="52"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[7])" valueReference="90" description="derivative of xi[7]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="53"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[8])" valueReference="91" description="derivative of xi[8]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="54"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[9])" valueReference="92" description="derivative of xi[9]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="55"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[10])" valueReference="93" description="derivative of xi[10]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="56"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[11])" valueReference="94" description="derivative of xi[11]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="57"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[12])" valueReference="95" description="derivative of xi[12]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="58"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[13])" valueReference="96" description="derivative of xi[13]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="59"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[14])" valueReference="97" description="derivative of xi[14]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[15])" valueReference="98" description="derivative of xi[15]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="61"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[16])" valueReference="99" description="derivative of xi[16]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="62"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(xi[17])" valueReference="100" description="derivative of xi[17]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="63"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_s[1])" valueReference="101" description="derivative of x_s[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="64"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_s[2])" valueReference="102" description="derivative of x_s[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="65"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_s[3])" valueReference="103" description="derivative of x_s[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="66"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_s[4])" valueReference="104" description="derivative of x_s[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="67"/>
+    </ScalarVariable>
+    <ScalarVariable name="n_freq" valueReference="0" description="number of internal-model frequencies" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="8" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="6" dependencies="1 2 3 4 5 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="1 2 3 4 5 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
