@@ -319,7 +319,7 @@ impl Model for RtacCtrlFmu {
             let s = self.ctrl.derivatives_of(z, &x, r, dz);
             let wn = self.p.omega_n();
             for d in dz.iter_mut() {
-                *d = *d * wn;
+                *d *= wn;
             }
             s
         } else {
