@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="rtac_ctrl" guid="{c39349a1-3d05-237d-d18f-9007f2d495cc}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="rtac_ctrl" guid="{280fab0f-3619-b609-cdf2-9e04047c9687}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="rtac_ctrl" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="rtac_ctrl" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -39,7 +39,7 @@
     <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
     <Category name="logAll" description="Every message"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-8" stepSize="0.001"/>
+  <DefaultExperiment startTime="0.0" stopTime="1.0" tolerance="1e-8" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="q" valueReference="0" description="measured cart position" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>

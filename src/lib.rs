@@ -18,9 +18,10 @@ pub mod rtac;
 pub const MAX_FREQ: usize = 8;
 
 /// The default experiment both FMUs declare (one place for both), as [start time, stop
-/// time, tolerance, step size]: 100 time units sampled at 0.01, with a tolerance that
-/// keeps the integration error far below the tracking error.
-pub const DEFAULT_EXPERIMENT: [f64; 4] = [0.0, 100.0, 1e-8, 0.01];
+/// time, tolerance, step size]: 10 time units at a step of 0.01, with a tolerance that
+/// keeps the integration error far below the tracking error. 1000 steps: fmpy, which
+/// doubles the output interval until at most 1000 steps remain, then runs the declared one.
+pub const DEFAULT_EXPERIMENT: [f64; 4] = [0.0, 10.0, 1e-8, 0.01];
 
 /// A parameter or design condition that does not hold, with the culprit named.
 #[derive(Debug, Clone, PartialEq)]

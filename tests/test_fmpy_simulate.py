@@ -6,8 +6,14 @@ from fmpy import simulate_fmu
 
 
 def test_simulate_with_defaults(all_fmus, any_fmu):
+    """`fmpy simulate` with the FMU's DefaultExperiment runs its declared step (fmpy doubles
+    the output interval until at most 1000 steps remain: the defaults fit)."""
+    from fmpy import read_model_description
+
     res = simulate_fmu(any_fmu)
-    assert res["time"][-1] > 0
+    x = read_model_description(any_fmu).defaultExperiment
+    assert res["time"][-1] == pytest.approx(float(x.stopTime))
+    assert np.allclose(np.diff(res["time"]), float(x.stepSize), rtol=1e-9, atol=0), np.diff(res["time"])[:3]
     for n in res.dtype.names:
         assert np.all(np.isfinite(res[n])), n
 

@@ -20,6 +20,21 @@ PLANT = fmu("tora_plant")
 CTRL = fmu("tora_ctrl")
 
 
-def tool(name: str) -> Path:
-    """A release binary of the workspace (cargo build --release)."""
-    return RELEASE / name
+# The package that builds each release tool the Python side runs.
+TOOL_PACKAGE = {"tora-batch": "tora-cosim", "tora-cosim": "tora-cosim", "tora-linearize": "tora-cosim",
+                "tora-closed-loop": "tora-fmu"}
+
+
+def tool(name: str, build: bool = True) -> Path:
+    """A release binary of the workspace; built on first use (cargo build --release) when
+    missing, so every command works right after ./scripts/demo.sh."""
+    exe = RELEASE / name
+    if build and not exe.exists() and name in TOOL_PACKAGE:
+        import subprocess
+        import sys
+
+        print(f"building {name} (cargo build --release -p {TOOL_PACKAGE[name]} --bin {name}) ...", file=sys.stderr,
+              flush=True)
+        subprocess.run(["cargo", "build", "--release", "--quiet", "-p", TOOL_PACKAGE[name], "--bin", name],
+                       cwd=ROOT, check=True)
+    return exe

@@ -77,7 +77,7 @@ impl Model for RtacCtrlFmu {
         model_identifier: env!("CARGO_CRATE_NAME"),
         description: "Additive-state-decomposition tracking controller (Quan & Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out",
         version: env!("CARGO_PKG_VERSION"),
-        experiment: DefaultExperiment::from_array([0.0, 10.0, 1e-8, 0.001]),
+        experiment: DefaultExperiment::from_array([0.0, 1.0, 1e-8, 0.001]),
         equations_html: EQUATIONS,
         exact_derivatives: true,
     };

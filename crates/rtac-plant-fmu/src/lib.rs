@@ -75,8 +75,9 @@ impl Model for RtacPlantFmu {
         model_identifier: env!("CARGO_CRATE_NAME"),
         description: "The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force",
         version: env!("CARGO_PKG_VERSION"),
-        // 10 s at 1 ms: about 113 time units of the paper's normalized time.
-        experiment: DefaultExperiment::from_array([0.0, 10.0, 1e-8, 0.001]),
+        // 1 s at 1 ms (11.3 time units of the paper's normalized time): 1000 steps, which
+        // fmpy runs as declared.
+        experiment: DefaultExperiment::from_array([0.0, 1.0, 1e-8, 0.001]),
         equations_html: EQUATIONS,
         exact_derivatives: true,
     };
