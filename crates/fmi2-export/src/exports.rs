@@ -11,7 +11,7 @@ use crate::sys::*;
 use core::ffi::c_char;
 use fmu_core::Instance as Core;
 use fmu_core::boundary::{arr, arr_mut, contained, install_quiet_panic_hook, opt_str, panic_text};
-use fmu_core::{Category, FmuState, FmuType, Logger, Status};
+use fmu_core::{Category, FmuType, Logger, Status};
 
 unsafe extern "Rust" {
     /// Defined by the FMU crate with `fmi2_export::bind_model!`.
