@@ -5,10 +5,10 @@
 #![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
 
 use crate::instance::{Instance, Raw, StatusKind};
-use crate::model::Exported;
 use crate::state_machine::Call;
 use crate::sys::*;
 use core::ffi::c_char;
+use fmu_core::Exported;
 use fmu_core::Instance as Core;
 use fmu_core::boundary::{arr, arr_mut, contained, install_quiet_panic_hook, opt_str, panic_text};
 use fmu_core::{Category, FmuType, Logger, Status};

@@ -2,10 +2,10 @@
 //! FMI 2.0 call table and the Co-Simulation status queries. Everything else an instance
 //! does is the core's ([`fmu_core::Instance`], reached through `Deref`).
 
-use crate::model::Exported;
 use crate::state_machine::{self, Call};
 use crate::sys;
 use core::ops::{Deref, DerefMut};
+use fmu_core::Exported;
 use fmu_core::{Dialect, FmuType, Logger, State, Status};
 
 /// FMI 2.0's names for what the core's messages refer to.
@@ -84,7 +84,7 @@ impl Instance {
         guid: &str,
         log: Logger,
     ) -> Result<Box<Instance>, Refusal> {
-        let own_guid = match bound.guid() {
+        let own_guid = match bound.id() {
             Ok(g) => g,
             Err(e) => {
                 let msg = format!("the model's variable table is invalid: {e}");

@@ -20,8 +20,8 @@ pub mod state_machine;
 pub mod xml;
 
 pub use fmi_sys::fmi2 as sys;
+pub use fmu_core::{Export, Exported};
 pub use instance::Instance;
-pub use model::{Export, Exported};
 // The core's model-facing API, for the FMU crates and their tests.
 pub use fmu_core::{
     About, Causality, Check, DefaultExperiment, Dual64, DynModel, Factory, FmuType, Initial, Model,
@@ -38,7 +38,7 @@ macro_rules! bind_model {
         /// The model this FMU exports; resolved by the fmi2* functions at link time.
         #[unsafe(no_mangle)]
         pub fn bound_model_factory() -> &'static dyn $crate::Exported {
-            static BOUND: $crate::Export<$model> = $crate::Export::new();
+            static BOUND: $crate::Export<$model> = $crate::Export::new($crate::model::checked_guid);
             &BOUND
         }
     };

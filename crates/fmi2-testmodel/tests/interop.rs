@@ -222,9 +222,10 @@ fn a_caught_panic_reaches_the_logger_and_not_the_host_stderr() {
 #[test]
 fn the_guid_is_computed_once_and_kept() {
     use fmi2_export::Exported;
-    static F: fmi2_export::Export<fmi2_testmodel::Oscillator> = fmi2_export::Export::new();
-    let a = F.guid().unwrap();
-    let b = F.guid().unwrap();
+    static F: fmi2_export::Export<fmi2_testmodel::Oscillator> =
+        fmi2_export::Export::new(fmi2_export::model::checked_guid);
+    let a = F.id().unwrap();
+    let b = F.id().unwrap();
     assert_eq!(a.as_ptr(), b.as_ptr(), "the second call built a new string");
     assert_eq!(a, common::load("guid").desc.guid);
 }

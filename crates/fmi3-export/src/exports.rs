@@ -7,10 +7,10 @@
 use crate::handle::{Handle, Intermediate};
 use crate::instance::{Callback, Instance};
 use crate::logging::raw;
-use crate::model::Exported;
 use crate::state_machine::{Call, Kind};
 use crate::sys::*;
 use core::ffi::c_char;
+use fmu_core::Exported;
 use fmu_core::boundary::{arr, arr_mut, contained, install_quiet_panic_hook, opt_str, panic_text};
 use fmu_core::{Category, FmuType, Logger, Status};
 

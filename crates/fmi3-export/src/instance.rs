@@ -3,10 +3,10 @@
 //! core's scalars) and what FMI 3.0 adds to the calls (value counts, Event Mode in
 //! Co-Simulation, the flags of fmi3DoStep and fmi3UpdateDiscreteStates).
 
-use crate::model::Exported;
 use crate::state_machine::{self, Call};
 use crate::vars::{Ty, View};
 use core::ops::{Deref, DerefMut};
+use fmu_core::Exported;
 use fmu_core::{Causality, Dialect, FmuType, Logger, State, Status};
 
 /// FMI 3.0's names for what the core's messages refer to.
@@ -75,7 +75,7 @@ impl Instance {
         event_mode_used: bool,
         callback: Option<Callback>,
     ) -> Result<Instance, Refusal> {
-        let own = match bound.token() {
+        let own = match bound.id() {
             Ok(g) => g,
             Err(e) => {
                 let msg = format!("the model's variable table is invalid: {e}");

@@ -23,8 +23,8 @@ pub mod vars;
 pub mod xml;
 
 pub use fmi_sys::fmi3 as sys;
+pub use fmu_core::{Export, Exported};
 pub use instance::Instance;
-pub use model::{Export, Exported};
 
 /// Bind one model type to the exported fmi3* functions of this cdylib. Use once, in the
 /// FMU crate's lib.rs, with the `exports` feature of this crate turned on.
@@ -34,7 +34,8 @@ macro_rules! bind_model {
         /// The model this FMU exports through FMI 3.0; resolved by the fmi3* functions.
         #[unsafe(no_mangle)]
         pub fn bound_fmi3_model() -> &'static dyn $crate::Exported {
-            static BOUND: $crate::Export<$model> = $crate::Export::new();
+            static BOUND: $crate::Export<$model> =
+                $crate::Export::new($crate::model::checked_token);
             &BOUND
         }
     };

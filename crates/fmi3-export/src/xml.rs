@@ -9,7 +9,6 @@ use fmu_core::logging::CATEGORIES;
 use fmu_core::{Causality, Initial, ModelInfo, VarKind, Variability, Variable};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
-use sha2::{Digest, Sha256};
 
 /// The generationTool attribute: this shell and its version.
 pub const GENERATION_TOOL: &str = concat!("fmi3-export ", env!("CARGO_PKG_VERSION"));
@@ -403,20 +402,10 @@ fn document(info: &ModelInfo, token: &str) -> Result<String, String> {
     Doc { info, view: &view }.write(token)
 }
 
-/// The instantiation token of a model: a SHA-256 of its modelDescription.xml with an
-/// empty token, cut to 128 bits and written as {8-4-4-4-12} hex digits.
+/// The instantiation token of a model: the content id of its modelDescription.xml written
+/// with an empty token.
 pub fn token(info: &ModelInfo) -> Result<String, String> {
-    let d = Sha256::digest(document(info, "")?.as_bytes());
-    let h: String = d.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    let p = |a: usize, b: usize| h.get(a..b).unwrap_or("");
-    Ok(format!(
-        "{{{}-{}-{}-{}-{}}}",
-        p(0, 8),
-        p(8, 12),
-        p(12, 16),
-        p(16, 20),
-        p(20, 32)
-    ))
+    Ok(fmu_core::variables::content_id(&document(info, "")?))
 }
 
 /// The complete FMI 3.0 modelDescription.xml of a model.

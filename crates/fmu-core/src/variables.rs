@@ -443,6 +443,23 @@ pub struct ModelInfo {
     pub exact_derivatives: bool,
 }
 
+/// The id of a generated document (FMI 2.0's GUID, FMI 3.0's instantiation token): a
+/// SHA-256 of `text`, cut to 128 bits and written as {8-4-4-4-12} hex digits.
+pub fn content_id(text: &str) -> String {
+    use sha2::{Digest, Sha256};
+    let d = Sha256::digest(text.as_bytes());
+    let h: String = d.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    let p = |a: usize, b: usize| h.get(a..b).unwrap_or("");
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        p(0, 8),
+        p(8, 12),
+        p(12, 16),
+        p(16, 20),
+        p(20, 32)
+    )
+}
+
 /// "[lo, hi]" or "(lo, hi)", with -inf / inf for a missing bound.
 pub fn range_text(min: Option<f64>, max: Option<f64>, open: bool) -> String {
     let (l, r) = if open { ('(', ')') } else { ('[', ']') };
