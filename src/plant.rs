@@ -38,6 +38,29 @@ impl Exosystem {
     pub const N_STATES: usize = 1 + 2 * MAX_FREQ;
 
     /// The paper's case 2: omega = (2, 1.5), amplitudes 0.02 (NOTES.md item 11).
+    /// The exosystem of the given parameters (the FMUs' bias, n_freq, omega, amp, phase),
+    /// validated; the error names the culprit.
+    pub fn from_parts(
+        bias: f64,
+        n_freq: i32,
+        omega: [f64; MAX_FREQ],
+        amp: [f64; MAX_FREQ],
+        phase: [f64; MAX_FREQ],
+    ) -> Result<Self, ParamError> {
+        let n = usize::try_from(n_freq).map_err(|_| {
+            ParamError::new("n_freq", n_freq, format!("an integer in 0..{MAX_FREQ}"))
+        })?;
+        let e = Exosystem {
+            bias,
+            n_freq: n,
+            omega,
+            amp,
+            phase,
+        };
+        e.validate()?;
+        Ok(e)
+    }
+
     pub fn paper_case2() -> Self {
         let mut e = Exosystem {
             n_freq: 2,

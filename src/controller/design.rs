@@ -12,6 +12,18 @@ pub fn b_bound(r: f64) -> f64 {
     2.0 * (1.0 - 2.0 * r.abs() / core::f64::consts::PI)
 }
 
+/// The warning when a new reference `r_new` (from `r_old`) leaves an explicitly set
+/// backstepping gain `b` (0: the paper's rule, recomputed) at or above Theorem 3's bound.
+pub fn b_warning(b: f64, r_old: f64, r_new: f64) -> Option<String> {
+    (r_new != r_old && b != 0.0 && b >= b_bound(r_new)).then(|| {
+        format!(
+            "b = {b} is not below the bound 2(1 - 2|r|/pi) = {} for the new r = {r_new} (Theorem 3): \
+             convergence is not guaranteed",
+            b_bound(r_new)
+        )
+    })
+}
+
 /// A design is refused when max Re eig(A_a) > -MARGIN_RTOL ||A_a||_F: below that the sign
 /// of the computed eigenvalue is rounding (with room for the sensitivity of the nearly
 /// defective eigenvalues near +-j), and settling would take over 10^9 time units anyway.

@@ -12,7 +12,7 @@ pub mod secondary_observer;
 
 use crate::{MAX_FREQ, ParamError, Scalar, c, gamma};
 use core::cell::Cell;
-pub use design::{Design, b_bound};
+pub use design::{Design, b_bound, b_warning};
 
 /// Offsets of the parts of the controller state.
 pub const W_HAT: usize = 0;

@@ -200,19 +200,14 @@ impl Model for RtacPlantFmu {
             k,
         };
         p.validate("").map_err(|e| e.to_string())?;
-        let n = v.i(r.n_freq);
-        let mut exo = Exosystem {
-            bias: v.r(r.bias),
-            n_freq: usize::try_from(n)
-                .map_err(|_| format!("n_freq = {n} is not allowed: an integer in 0..{MAX_FREQ}"))?,
-            ..Exosystem::default()
-        };
-        for i in 0..MAX_FREQ {
-            exo.omega[i] = v.r(r.omega[i]);
-            exo.amp[i] = v.r(r.amp[i]);
-            exo.phase[i] = v.r(r.phase[i]);
-        }
-        exo.validate().map_err(|e| e.to_string())?;
+        let exo = Exosystem::from_parts(
+            v.r(r.bias),
+            v.i(r.n_freq),
+            r.omega.map(|vr| v.r(vr)),
+            r.amp.map(|vr| v.r(vr)),
+            r.phase.map(|vr| v.r(vr)),
+        )
+        .map_err(|e| e.to_string())?;
         let x0 = r.x0.map(|vr| v.r(vr));
         if let Some(i) = x0.iter().position(|v| !v.is_finite()) {
             return Err(

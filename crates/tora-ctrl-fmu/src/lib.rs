@@ -6,7 +6,7 @@ use fmu_core::{
     About, Check, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable,
     units,
 };
-use tora_fmu::controller::{self, Controller, ControllerParams, b_bound};
+use tora_fmu::controller::{self, Controller, ControllerParams, b_warning};
 use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
@@ -252,17 +252,15 @@ impl Model for CtrlFmu {
     }
 
     fn check_real(r: &Refs, vr: u32, value: f64, current: &Values) -> Check {
-        // Ranges (eps in (0, 1), |r| < pi/2) are the table's; only the rule that joins two
-        // variables is here. A new reference may leave an explicitly set b above the bound of Theorem 3.
-        let b = current.r(r.b);
-        if vr == r.r && value != current.r(r.r) && b != 0.0 && b >= b_bound(value) {
-            return Check::Warn(format!(
-                "b = {b} is not below the bound 2(1 - 2|r|/pi) = {} for the new r = {value} (Theorem 3): \
-                 convergence is not guaranteed",
-                b_bound(value)
-            ));
+        // Ranges (|r| < pi/2, ...) are the table's; only the rule that joins two variables
+        // is here: a new reference may leave an explicitly set b above Theorem 3's bound.
+        match (vr == r.r)
+            .then(|| b_warning(current.r(r.b), current.r(r.r), value))
+            .flatten()
+        {
+            Some(w) => Check::Warn(w),
+            None => Check::Ok,
         }
-        Check::Ok
     }
 
     fn initial_state(&self, _t: f64, _v: &Values, z: &mut [f64]) {

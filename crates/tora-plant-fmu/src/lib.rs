@@ -169,19 +169,14 @@ impl Model for PlantFmu {
     }
 
     fn build(r: &Refs, v: &Values, _warnings: &mut Vec<String>) -> Result<Self, String> {
-        let mut exo = Exosystem {
-            bias: v.r(r.bias),
-            n_freq: 0,
-            ..Exosystem::default()
-        };
-        let n = v.i(r.n_freq);
-        exo.n_freq = usize::try_from(n)
-            .map_err(|_| format!("n_freq = {n} is not allowed: an integer in 0..{MAX_FREQ}"))?;
-        for i in 0..MAX_FREQ {
-            exo.omega[i] = v.r(r.omega[i]);
-            exo.amp[i] = v.r(r.amp[i]);
-            exo.phase[i] = v.r(r.phase[i]);
-        }
+        let exo = Exosystem::from_parts(
+            v.r(r.bias),
+            v.i(r.n_freq),
+            r.omega.map(|vr| v.r(vr)),
+            r.amp.map(|vr| v.r(vr)),
+            r.phase.map(|vr| v.r(vr)),
+        )
+        .map_err(|e| e.to_string())?;
         let plant = Plant::new(PlantParams {
             eps: v.r(r.eps),
             x0: r.x0.map(|vr| v.r(vr)),
