@@ -40,7 +40,7 @@ fn the_monolithic_loop_of_case_1_matches_the_independent_reference() {
         let x = lp.x();
         let got = [x[0], x[1], x[2], x[3], u];
         for k in 0..5 {
-            worst[k] = worst[k].max((got[k] - want[k]).abs());
+            worst[k] = fmi2_testkit::compare::max_nan(worst[k], (got[k] - want[k]).abs());
         }
     }
     eprintln!("max |monolithic - reference| over 0..300 (x1..x4, u): {worst:?}");

@@ -121,7 +121,7 @@ pub fn max_rel_diff(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
         .flatten()
         .zip(b.iter().flatten())
         .map(|(x, y)| (x - y).abs() / y.abs().max(1.0))
-        .fold(0.0, f64::max)
+        .fold(0.0, crate::compare::max_nan)
 }
 
 /// An instance at a random point: Model Exchange in Continuous-Time Mode with random

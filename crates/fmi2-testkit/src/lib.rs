@@ -2,6 +2,7 @@
 //! layer's state table, randomized call sequences, and criterion helpers.
 
 pub mod bench;
+pub mod compare;
 pub mod conformance;
 pub mod derivatives;
 pub mod random;

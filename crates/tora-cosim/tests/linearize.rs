@@ -87,7 +87,7 @@ fn the_slowest_closed_loop_mode_matches_finite_differences_of_the_monolithic_loo
         .complex_eigenvalues()
         .iter()
         .map(|z| z.re)
-        .fold(f64::NEG_INFINITY, f64::max);
+        .fold(f64::NEG_INFINITY, fmi2_testkit::compare::max_nan);
     eprintln!(
         "slowest closed-loop eigenvalue: from directional derivatives {:.9} {:+.9}j, from finite differences {max_re:.9}; max |J_ad - J_fd| = {diff:.2e}",
         slowest.0, slowest.1

@@ -92,7 +92,7 @@ fn max_error(tag: &str, steps: &[f64]) -> f64 {
         t += h;
         assert_eq!(i.get_real(&R.x, &mut x), OK);
         for k in 0..4 {
-            worst = worst.max((x[k] - want[k]).abs());
+            worst = fmi2_testkit::compare::max_nan(worst, (x[k] - want[k]).abs());
         }
     }
     worst

@@ -214,7 +214,7 @@ fn an_input_with_its_derivative_is_interpolated_over_the_step() {
     }
     let mut x = [0.0; 4];
     assert_eq!(i.get_real(&R.x, &mut x), OK);
-    let err = (0..4).map(|j| (x[j] - want[j]).abs()).fold(0.0, f64::max);
+    let err = fmi2_testkit::compare::worst((0..4).map(|j| (x[j] - want[j]).abs()));
     eprintln!("ramp input interpolated over steps of 0.5: max |x - x_ref| = {err:.2e}");
     assert!(err < 1e-8, "{x:?} vs {want:?}");
     // Held (no derivative): the same run is off by the ramp's zero-order hold.

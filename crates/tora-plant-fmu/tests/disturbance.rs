@@ -89,7 +89,7 @@ fn a_bias_acts_at_its_full_value_against_an_independent_solution() {
         }
         let mut x = [0.0; 4];
         assert_eq!(i.get_real(&R.x, &mut x), OK);
-        let err = (0..4).map(|j| (x[j] - want[j]).abs()).fold(0.0, f64::max);
+        let err = fmi2_testkit::compare::worst((0..4).map(|j| (x[j] - want[j]).abs()));
         eprintln!("bias 0.05, h = {h}: max |x - x_ref| at t = 20: {err:.2e}");
         assert!(err < 1e-8, "h = {h}: {x:?} vs {want:?}");
     }
@@ -139,7 +139,7 @@ fn the_disturbance_is_exact_at_a_large_step_a_loose_tolerance_and_a_long_horizon
         let t = f64::from(k);
         assert_eq!(i.do_step(t, 1.0), OK);
         let f = i.real("F_d");
-        worst = worst.max((f - d.at(t + 1.0)).abs());
+        worst = fmi2_testkit::compare::max_nan(worst, (f - d.at(t + 1.0)).abs());
     }
     eprintln!("h = 1, tol 1e-6, 1e4 s: max |F_d - closed form| = {worst:.2e}");
     assert!(worst < 1e-12, "{worst:e}");
