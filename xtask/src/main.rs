@@ -4,6 +4,7 @@
 
 use std::io::Write;
 
+mod compat;
 mod ssp;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -380,6 +381,10 @@ fn dist() -> Result<()> {
             let out = out_dir.join(format!("{id}.fmu"));
             write_zip(stage, &out)?;
             println!("wrote {}", out.display());
+            if v.feature == "fmi2" {
+                let work = target_dir().join("compat-work");
+                compat::write(&dist, &out, id, env!("CARGO_PKG_VERSION"), &work)?;
+            }
         }
     }
     for sys in &systems {
