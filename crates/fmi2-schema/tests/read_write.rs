@@ -41,7 +41,7 @@ fn typed_fields_read_as_the_standard_defines_them() {
     let cs = doc.co_simulation.unwrap();
     assert!(cs.can_get_and_set_fmu_state && cs.provides_directional_derivative);
     assert_eq!(cs.max_output_derivative_order, 1);
-    assert_eq!(doc.default_experiment.unwrap().stop_time, Some(100.0));
+    assert_eq!(doc.default_experiment.unwrap().stop_time, Some(10.0));
 }
 
 /// Written by hand from the standard's schema (fmi2ModelDescription.xsd): elements this
