@@ -3,6 +3,9 @@
 
 use crate::table::{Table, UNASSIGNED};
 
+mod unit;
+pub use unit::{BaseUnit, Unit};
+
 /// Causality (FMI 2.0 section 2.2.7, FMI 3.0 section 2.4.7.4); absent means local.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(
@@ -301,95 +304,6 @@ impl Variable {
     }
 }
 
-/// A unit: its name and its SI base unit (FMI 2.0 section 2.2.2: a value v in this unit
-/// is factor * v + offset in the base unit kg^kg m^m s^s A^A K^K mol^mol cd^cd rad^rad).
-/// Built with const methods, so a model defines the units it needs in its own crate:
-/// `Unit::new("N.m").kg(1).m(2).s(-2)`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Unit {
-    pub name: &'static str,
-    pub base: BaseUnit,
-}
-
-/// The exponents of the SI base units (0: absent), with factor and offset.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BaseUnit {
-    pub kg: i32,
-    pub m: i32,
-    pub s: i32,
-    pub a: i32,
-    pub k: i32,
-    pub mol: i32,
-    pub cd: i32,
-    pub rad: i32,
-    pub factor: f64,
-    pub offset: f64,
-}
-
-impl BaseUnit {
-    /// The dimensionless base unit 1.
-    pub const ONE: BaseUnit = BaseUnit {
-        kg: 0,
-        m: 0,
-        s: 0,
-        a: 0,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad: 0,
-        factor: 1.0,
-        offset: 0.0,
-    };
-}
-
-impl Unit {
-    /// A unit named `name`, dimensionless until exponents are given.
-    pub const fn new(name: &'static str) -> Unit {
-        Unit {
-            name,
-            base: BaseUnit::ONE,
-        }
-    }
-    pub const fn kg(mut self, e: i32) -> Unit {
-        self.base.kg = e;
-        self
-    }
-    pub const fn m(mut self, e: i32) -> Unit {
-        self.base.m = e;
-        self
-    }
-    pub const fn s(mut self, e: i32) -> Unit {
-        self.base.s = e;
-        self
-    }
-    pub const fn ampere(mut self, e: i32) -> Unit {
-        self.base.a = e;
-        self
-    }
-    pub const fn kelvin(mut self, e: i32) -> Unit {
-        self.base.k = e;
-        self
-    }
-    pub const fn mol(mut self, e: i32) -> Unit {
-        self.base.mol = e;
-        self
-    }
-    pub const fn cd(mut self, e: i32) -> Unit {
-        self.base.cd = e;
-        self
-    }
-    pub const fn rad(mut self, e: i32) -> Unit {
-        self.base.rad = e;
-        self
-    }
-    /// value in the base unit = factor * value + offset.
-    pub const fn scaled(mut self, factor: f64, offset: f64) -> Unit {
-        self.base.factor = factor;
-        self.base.offset = offset;
-        self
-    }
-}
-
 /// `<DefaultExperiment>`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DefaultExperiment {
@@ -597,102 +511,4 @@ impl ModelInfo {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::table::units;
-
-    pub(crate) fn info(vars: Vec<Variable>) -> ModelInfo {
-        ModelInfo {
-            model_name: "m",
-            model_identifier: "m",
-            description: "",
-            version: "0",
-            units: vec![units::RAD],
-            experiment: DefaultExperiment {
-                start: 0.0,
-                stop: 1.0,
-                tolerance: 1e-6,
-                step: 0.1,
-            },
-            variables: vars,
-            equations_html: "",
-            exact_derivatives: false,
-        }
-    }
-
-    /// A hand-numbered variable, to build inconsistent tables.
-    fn at(mut v: Variable, vr: u32) -> Variable {
-        v.vr = vr;
-        v
-    }
-
-    /// The packager writes no FMU whose table is inconsistent: validate (which every XML
-    /// writer calls first) refuses.
-    #[test]
-    fn inconsistent_tables_are_refused_with_the_reason() {
-        let ok = || {
-            vec![
-                at(Variable::output("x", ""), 0),
-                at(Variable::derivative("der(x)", 0, ""), 1),
-            ]
-        };
-        assert!(info(ok()).validate().is_ok());
-        let cases: Vec<(Vec<Variable>, &str)> = vec![
-            (
-                {
-                    let mut v = ok();
-                    v.push(at(Variable::input("x", 0.0, ""), 2));
-                    v
-                },
-                "used twice",
-            ),
-            (
-                {
-                    let mut v = ok();
-                    v.push(at(Variable::input("u", 0.0, ""), 5));
-                    v
-                },
-                "not 0..3",
-            ),
-            (
-                {
-                    let mut v = ok();
-                    v.push(at(Variable::parameter("p", 5.0, "").range(0.0, 1.0), 2));
-                    v
-                },
-                "outside [min, max]",
-            ),
-            (
-                {
-                    let mut v = ok();
-                    v.push(at(
-                        Variable::parameter("p", 0.0, "").unit(units::RAD_PER_S),
-                        2,
-                    ));
-                    v
-                },
-                "does not declare so",
-            ),
-            (
-                {
-                    let mut v = ok();
-                    v.push(at(Variable::derivative("der(q)", 9, ""), 2));
-                    v
-                },
-                "unknown Real 9",
-            ),
-            (
-                {
-                    let mut v = ok();
-                    v.push(at(Variable::output("y", "").depends_on(&[0]), 2));
-                    v
-                },
-                "not a Real input",
-            ),
-        ];
-        for (vars, want) in cases {
-            let e = info(vars).validate().unwrap_err();
-            assert!(e.contains(want), "{e}");
-        }
-    }
-}
+mod tests;

@@ -156,3 +156,55 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
     );
     guarded(c, CALL, |inst| refuse(inst, NO_PER_ELEMENT))
 }
+
+// ---- the variable types this FMU has none of (the macro is in exports.rs) ------------
+
+none_of!(fmi3GetFloat32, fmi3SetFloat32, fmi3Float32, "Float32");
+none_of!(fmi3GetInt8, fmi3SetInt8, fmi3Int8, "Int8");
+none_of!(fmi3GetUInt8, fmi3SetUInt8, fmi3UInt8, "UInt8");
+none_of!(fmi3GetInt16, fmi3SetInt16, fmi3Int16, "Int16");
+none_of!(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16, "UInt16");
+none_of!(fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32, "UInt32");
+none_of!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, "Int64");
+none_of!(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, "UInt64");
+none_of!(fmi3GetString, fmi3SetString, fmi3String, "String");
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetBinary(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    valueSizes: *mut usize,
+    values: *mut fmi3Binary,
+    nValues: usize,
+) -> fmi3Status {
+    const CALL: Call = Call::new("fmi3GetBinary", Kind::Get);
+    let _ = (valueSizes, values, nValues);
+    guarded(c, CALL, |inst| {
+        // SAFETY: an importer-provided array of the given length.
+        match unsafe { arr(valueReferences, nValueReferences) } {
+            Some(vrs) => inst.no_variables_of("Binary", vrs),
+            None => null_arg(inst, CALL, "valueReferences", nValueReferences),
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetBinary(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    valueSizes: *const usize,
+    values: *const fmi3Binary,
+    nValues: usize,
+) -> fmi3Status {
+    const CALL: Call = Call::new("fmi3SetBinary", Kind::Set);
+    let _ = (valueSizes, values, nValues);
+    guarded(c, CALL, |inst| {
+        // SAFETY: an importer-provided array of the given length.
+        match unsafe { arr(valueReferences, nValueReferences) } {
+            Some(vrs) => inst.no_variables_of("Binary", vrs),
+            None => null_arg(inst, CALL, "valueReferences", nValueReferences),
+        }
+    })
+}
