@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="rtac_ctrl" guid="{280fab0f-3619-b609-cdf2-9e04047c9687}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="rtac_ctrl" guid="{5e6de67d-e00b-5243-b740-923a07c88d9a}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="rtac_ctrl" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="rtac_ctrl" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -29,6 +29,9 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -358,6 +361,42 @@
     </ScalarVariable>
     <ScalarVariable name="n_freq" valueReference="0" description="number of internal-model frequencies" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="8" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sample_period" valueReference="105" description="0: continuous; &gt; 0: the controller samples q, q_dot, theta, theta_dot and r at t_start + k sample_period and holds N in between" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="N_max" valueReference="106" description="torque limit |N| &lt;= N_max; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="anti_windup" valueReference="0" description="with N_max: the observers see the applied torque and the internal model integrates conditionally; false: plain clipping" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_sigma[1]" valueReference="107" description="standard deviation of Gaussian noise on the measured q at each sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_sigma[2]" valueReference="108" description="standard deviation of Gaussian noise on the measured q_dot at each sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_sigma[3]" valueReference="109" description="standard deviation of Gaussian noise on the measured theta at each sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_sigma[4]" valueReference="110" description="standard deviation of Gaussian noise on the measured theta_dot at each sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quantization[1]" valueReference="111" description="quantization step (resolution) of the measured q; 0: none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quantization[2]" valueReference="112" description="quantization step (resolution) of the measured q_dot; 0: none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quantization[3]" valueReference="113" description="quantization step (resolution) of the measured theta; 0: none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quantization[4]" valueReference="114" description="quantization step (resolution) of the measured theta_dot; 0: none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_seed" valueReference="1" description="seed of the sensor noise (ChaCha8; sample k draws from stream k)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tora_ctrl" guid="{3c6487e8-4a8e-8c70-d080-a99bccf0d1f3}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tora_ctrl" guid="{f3e079d4-fd7b-5ed9-6085-38315ff82bdd}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="tora_ctrl" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="tora_ctrl" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -335,6 +335,45 @@
     <ScalarVariable name="n_freq" valueReference="0" description="number of internal-model frequencies" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="8" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="v" valueReference="104" description="the dimensionless torque u stands for: (1 - eps^2 cos^2 x3) u - eps cos x3 (x1 - eps sin x3 (1 + x4^2)) (RTAC-NOTES.md)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="sample_period" valueReference="105" description="0: continuous (the paper's); &gt; 0: the controller samples x1..x4 and r at t_start + k sample_period and holds u in between" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_max" valueReference="106" description="limit on the dimensionless torque |v| that u stands for; 0: no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="anti_windup" valueReference="0" description="with u_max: the observers see the applied control and the internal model integrates conditionally; false: plain clipping" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_sigma[1]" valueReference="107" description="standard deviation of Gaussian noise on the measured x1 at each sample" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_sigma[2]" valueReference="108" description="standard deviation of Gaussian noise on the measured x2 at each sample" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_sigma[3]" valueReference="109" description="standard deviation of Gaussian noise on the measured x3 at each sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_sigma[4]" valueReference="110" description="standard deviation of Gaussian noise on the measured x4 at each sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quantization[1]" valueReference="111" description="quantization step of the measured x1 (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quantization[2]" valueReference="112" description="quantization step of the measured x2 (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quantization[3]" valueReference="113" description="quantization step of the measured x3 (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quantization[4]" valueReference="114" description="quantization step of the measured x4 (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_seed" valueReference="1" description="seed of the sensor noise (ChaCha8; sample k draws from stream k)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -348,6 +387,7 @@
       <Unknown index="13" dependencies="10 11 12 13 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="14" dependencies="1 2 3 4 5 10 11 12 13 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="15" dependencies="1 2 3 4 5 10 11 12 13 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 10 11 12 13 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="67"/>
@@ -472,6 +512,7 @@
       <Unknown index="102"/>
       <Unknown index="103"/>
       <Unknown index="104"/>
+      <Unknown index="106"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

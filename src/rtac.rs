@@ -137,22 +137,29 @@ pub fn from_paper_state<T: Scalar>(p: &RtacParams, x: &[T], q: &mut [T]) {
     q[3] = x[3] * wn;
 }
 
-/// The torque N [N m] that the paper's input u stands for at the paper's state x:
-/// v = (1 - eps^2 cos^2 x3) u - eps cos x3 (x1 - eps sin x3 (1 + x4^2)), N = v / torque_scale.
-pub fn torque_of_u<T: Scalar>(p: &RtacParams, x: &[T], u: T) -> T {
-    let eps = p.eps();
+/// The dimensionless torque v that the paper's input u stands for at the paper's state x
+/// (RTAC-NOTES.md): v = (1 - eps^2 cos^2 x3) u - eps cos x3 (x1 - eps sin x3 (1 + x4^2)).
+pub fn v_of_u<T: Scalar>(eps: f64, x: &[T], u: T) -> T {
     let (s, co) = x[2].sin_cos();
-    let v =
-        u * (-(co * co * (eps * eps)) + 1.0) - co * eps * (x[0] - s * eps * (x[3] * x[3] + 1.0));
-    v * (1.0 / p.torque_scale())
+    u * (-(co * co * (eps * eps)) + 1.0) - co * eps * (x[0] - s * eps * (x[3] * x[3] + 1.0))
+}
+
+/// The paper's u for a dimensionless torque v at the paper's state x (the inverse of
+/// [`v_of_u`]; 1 - eps^2 cos^2 x3 >= 1 - eps^2 > 0).
+pub fn u_of_v<T: Scalar>(eps: f64, x: &[T], v: T) -> T {
+    let (s, co) = x[2].sin_cos();
+    (co * eps * (x[0] - s * eps * (x[3] * x[3] + 1.0)) + v) / (-(co * co * (eps * eps)) + 1.0)
+}
+
+/// The torque N [N m] that the paper's input u stands for at the paper's state x:
+/// N = v / torque_scale with v of [`v_of_u`].
+pub fn torque_of_u<T: Scalar>(p: &RtacParams, x: &[T], u: T) -> T {
+    v_of_u(p.eps(), x, u) * (1.0 / p.torque_scale())
 }
 
 /// The paper's u for a torque N at the paper's state x (the inverse of [`torque_of_u`]).
 pub fn u_of_torque<T: Scalar>(p: &RtacParams, x: &[T], torque: T) -> T {
-    let eps = p.eps();
-    let (s, co) = x[2].sin_cos();
-    let v = torque * p.torque_scale();
-    (co * eps * (x[0] - s * eps * (x[3] * x[3] + 1.0)) + v) / (-(co * co * (eps * eps)) + 1.0)
+    u_of_v(p.eps(), x, torque * p.torque_scale())
 }
 
 /// The paper's F_d for a physical force F [N]: w = force_scale F.

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="rtac_ctrl" instantiationToken="{f8d961aa-5ec2-0e2f-06a9-ca86ce468017}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="rtac_ctrl" instantiationToken="{b2037ba6-2a23-460e-81e4-b40f5cf51d21}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="rtac_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="rtac_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -29,6 +29,9 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -86,6 +89,16 @@
       <Dimension start="4"/>
     </Float64>
     <Int32 name="n_freq" valueReference="28" description="number of internal-model frequencies" causality="parameter" variability="fixed" initial="exact" min="0" max="8" start="1"/>
+    <Float64 name="sample_period" valueReference="29" description="0: continuous; &gt; 0: the controller samples q, q_dot, theta, theta_dot and r at t_start + k sample_period and holds N in between" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" start="0.0"/>
+    <Float64 name="N_max" valueReference="30" description="torque limit |N| &lt;= N_max; 0: no limit" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="0.0" start="0.0"/>
+    <Boolean name="anti_windup" valueReference="31" description="with N_max: the observers see the applied torque and the internal model integrates conditionally; false: plain clipping" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="noise_sigma" valueReference="32" description="standard deviation of Gaussian noise on the measured q at each sample [m]; standard deviation of Gaussian noise on the measured q_dot at each sample [m/s]; standard deviation of Gaussian noise on the measured theta at each sample [rad]; standard deviation of Gaussian noise on the measured theta_dot at each sample [rad/s]" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.0 0.0 0.0 0.0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="quantization" valueReference="33" description="quantization step (resolution) of the measured q; 0: none [m]; quantization step (resolution) of the measured q_dot; 0: none [m/s]; quantization step (resolution) of the measured theta; 0: none [rad]; quantization step (resolution) of the measured theta_dot; 0: none [rad/s]" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.0 0.0 0.0 0.0">
+      <Dimension start="4"/>
+    </Float64>
+    <Int32 name="noise_seed" valueReference="34" description="seed of the sensor noise (ChaCha8; sample k draws from stream k)" causality="parameter" variability="fixed" initial="exact" min="0" max="2147483647" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="6" dependencies="1 2 3 4 5 20 21 22 23" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>

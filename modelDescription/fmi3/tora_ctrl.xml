@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="tora_ctrl" instantiationToken="{c61795e6-8c8b-251b-f69a-b6c6a88ca423}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="tora_ctrl" instantiationToken="{114ef6ce-b178-aa0b-4d40-a1fd48765dc8}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="tora_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="tora_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -64,6 +64,17 @@
       <Dimension start="4"/>
     </Float64>
     <Int32 name="n_freq" valueReference="27" description="number of internal-model frequencies" causality="parameter" variability="fixed" initial="exact" min="0" max="8" start="1"/>
+    <Float64 name="v" valueReference="28" description="the dimensionless torque u stands for: (1 - eps^2 cos^2 x3) u - eps cos x3 (x1 - eps sin x3 (1 + x4^2)) (RTAC-NOTES.md)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="sample_period" valueReference="29" description="0: continuous (the paper&apos;s); &gt; 0: the controller samples x1..x4 and r at t_start + k sample_period and holds u in between" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.0"/>
+    <Float64 name="u_max" valueReference="30" description="limit on the dimensionless torque |v| that u stands for; 0: no limit" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.0"/>
+    <Boolean name="anti_windup" valueReference="31" description="with u_max: the observers see the applied control and the internal model integrates conditionally; false: plain clipping" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="noise_sigma" valueReference="32" description="standard deviation of Gaussian noise on the measured x1 at each sample; standard deviation of Gaussian noise on the measured x2 at each sample; standard deviation of Gaussian noise on the measured x3 at each sample [rad]; standard deviation of Gaussian noise on the measured x4 at each sample [rad/s]" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.0 0.0 0.0 0.0">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="quantization" valueReference="33" description="quantization step of the measured x1 (0: none); quantization step of the measured x2 (0: none); quantization step of the measured x3 (0: none) [rad]; quantization step of the measured x4 (0: none) [rad/s]" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.0 0.0 0.0 0.0">
+      <Dimension start="4"/>
+    </Float64>
+    <Int32 name="noise_seed" valueReference="34" description="seed of the sensor noise (ChaCha8; sample k draws from stream k)" causality="parameter" variability="fixed" initial="exact" min="0" max="2147483647" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="6" dependencies="1 2 3 4 5 10 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -73,6 +84,7 @@
     <Output valueReference="10" dependencies="10 20 21 22" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="11" dependencies="1 2 3 4 5 10 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="12" dependencies="1 2 3 4 5 10 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="28" dependencies="1 2 3 4 5 10 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="23"/>
     <ContinuousStateDerivative valueReference="24"/>
     <ContinuousStateDerivative valueReference="25"/>
@@ -91,5 +103,6 @@
     <InitialUnknown valueReference="24"/>
     <InitialUnknown valueReference="25"/>
     <InitialUnknown valueReference="26"/>
+    <InitialUnknown valueReference="28"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -55,13 +55,13 @@ def phi2(y, ydot):
     return EPS * math.sin(y) - EPS * (y + A_FILT * ydot)
 
 
-def control(s):
-    """u of eq. (RTACmodelcontroller) and the controller's state derivatives."""
-    x, w_hat, x4_hat, xi, xs = s[0:4], s[6:8], s[8], s[9:12], s[12:16]
+def law(x, z):
+    """u of eq. (RTACmodelcontroller) and its v_s at the measurement x and the controller
+    state z = [w hat (2), x4 hat, xi (3), x_s hat (4)]."""
+    w_hat, xi, xs = z[0:2], z[3:6], z[6:10]
     g = gamma(x[2])
     f_d_hat = L1_GAIN * C_D @ w_hat
     x_p = x - xs  # Theorem 4
-    e_p = (C + A_FILT * B) @ x_p - R
     v_p = L2 @ x_p + L3 @ xi  # eq. (controllerforpri)
     # Theorem 3, eq. (RTAC_controlforsecon), with psi dot per NOTES.md item 3.
     s1, s2, s3, s4 = xs
@@ -75,21 +75,44 @@ def control(s):
     x4p = x3p + s4 + psi
     v_s = x3p - 2 * x4p - K @ xs - psi_dot
     u = K @ x + v_p + v_s + g * f_d_hat
+    return u, v_s
+
+
+def dynamics(x, z, u, v_s):
+    """The controller's state derivatives at the measurement x, fed the control u and v_s
+    (those of law(x, z) in the continuous loop; the held ones between samples)."""
+    w_hat, x4_hat, xi, xs = z[0:2], z[2], z[3:6], z[6:10]
+    g = gamma(x[2])
+    y, ydot = x[2], x[3]
+    e_p = (C + A_FILT * B) @ (x - xs) - R
     # Theorem 1 (the observer sees the applied u, NOTES.md item 7).
     dw_hat = S @ w_hat + L1_GAIN * g * C_D * (x4_hat - x[3])
     dx4_hat = -L2_GAIN * (x4_hat - x[3]) - L1_GAIN * g * (C_D @ w_hat) + u
     dxi = S_A @ xi + L1 * e_p
     dxs = A @ xs + B * v_s
     dxs[1] += phi2(y, ydot) - phi2(R, 0.0)
-    return u, dw_hat, dx4_hat, dxi, dxs
+    return dw_hat, dx4_hat, dxi, dxs
+
+
+def control(s):
+    """u of eq. (RTACmodelcontroller) and the controller's state derivatives."""
+    x, z = s[0:4], s[6:16]
+    u, v_s = law(x, z)
+    return (u, *dynamics(x, z, u, v_s))
+
+
+def plant(x, w, u):
+    """The paper's plant (RTACmodel1-4) and the exosystem: dx/dt, dw/dt."""
+    f_d = C_D @ w
+    dx = [x[1], -x[0] + EPS * math.sin(x[2]) + f_d, x[3], u - gamma(x[2]) * f_d]
+    return dx, S @ w
 
 
 def rhs(_t, s):
     x, w = s[0:4], s[4:6]
     u, dw_hat, dx4_hat, dxi, dxs = control(s)
-    f_d = C_D @ w
-    dx = [x[1], -x[0] + EPS * math.sin(x[2]) + f_d, x[3], u - gamma(x[2]) * f_d]
-    return np.concatenate((dx, S @ w, dw_hat, [dx4_hat], dxi, dxs))
+    dx, dw = plant(x, w, u)
+    return np.concatenate((dx, dw, dw_hat, [dx4_hat], dxi, dxs))
 
 
 def solve():

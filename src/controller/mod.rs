@@ -7,12 +7,14 @@
 pub mod design;
 pub mod disturbance_observer;
 pub mod primary_controller;
+pub mod rig;
 pub mod secondary_controller;
 pub mod secondary_observer;
 
 use crate::{MAX_FREQ, ParamError, Scalar, c, gamma};
 use core::cell::Cell;
 pub use design::{Design, b_bound, b_warning};
+pub use rig::{Rig, RigNames};
 
 /// Offsets of the parts of the controller state.
 pub const W_HAT: usize = 0;
@@ -80,6 +82,28 @@ pub struct Signals<T = f64> {
     pub v_s: T,
     pub x_p: [T; 4],
     pub x_s: [T; 4],
+    /// What the rig's torque limit makes of u (u itself without a limit).
+    pub applied: Applied<T>,
+}
+
+/// The control under the rig's torque limit and what the controller's own dynamics are
+/// fed. With anti-windup the observers see the applied control ("observer-based"
+/// anti-windup: K. J. Astrom, B. Wittenmark, Computer-Controlled Systems, 3rd ed. 1997,
+/// section 9.4: an observer fed the saturated input stays consistent with the plant),
+/// the cut entering the secondary system, whose observer carries the control the
+/// primary design does not (Theorem 4); and the internal model integrates conditionally,
+/// held while the limit acts (K. J. Astrom, T. Hagglund, Advanced PID Control, ISA 2006,
+/// section 3.5). Plain clipping feeds them the computed control.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Applied<T = f64> {
+    /// The u of the limited torque: the output.
+    pub u: T,
+    /// The u of eq. (observer).
+    pub u_observed: T,
+    /// The v_s of eq. (systemobserver).
+    pub v_s_observed: T,
+    /// The internal model xi holds (its derivative is 0).
+    pub hold_internal_model: bool,
 }
 
 /// The terms of the control law that depend only on the measurement x and the reference
@@ -109,6 +133,8 @@ struct Cached {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Controller {
     pub d: Design,
+    /// Sampling, torque limit, sensors: none by default.
+    pub rig: Rig,
     cache: Cell<Cached>,
 }
 
@@ -126,7 +152,48 @@ impl Controller {
                 kx: 0.0,
             },
         });
-        Ok((Controller { d, cache }, warnings))
+        Ok((
+            Controller {
+                d,
+                rig: Rig::default(),
+                cache,
+            },
+            warnings,
+        ))
+    }
+
+    /// The controller on a rig (see [`Rig::validate`]).
+    pub fn with_rig(mut self, rig: Rig, names: &RigNames) -> Result<Self, ParamError> {
+        rig.validate(names)?;
+        self.rig = rig;
+        Ok(self)
+    }
+
+    /// The rig's torque limit applied to the control law's u at measurement x.
+    pub fn applied_of<T: Scalar>(&self, x: &[T; 4], u: T, v_s: T) -> Applied<T> {
+        let free = Applied {
+            u,
+            u_observed: u,
+            v_s_observed: v_s,
+            hold_internal_model: false,
+        };
+        let Some(v_max) = self.rig.v_max else {
+            return free;
+        };
+        let v = crate::rtac::v_of_u(self.d.p.eps, x, u);
+        if v.re().abs() <= v_max {
+            return free;
+        }
+        let u_sat = crate::rtac::u_of_v(self.d.p.eps, x, c::<T>(v_max.copysign(v.re())));
+        if !self.rig.anti_windup {
+            return Applied { u: u_sat, ..free };
+        }
+        Applied {
+            u: u_sat,
+            u_observed: u_sat,
+            v_s_observed: v_s + (u_sat - u),
+            hold_internal_model: true,
+        }
     }
 
     /// NOTES.md item 5: w_hat(0) = 0, x4_hat(0) = 0, xi(0) = 0, x_s_hat(0) = 0.
@@ -219,6 +286,7 @@ impl Controller {
             v_s,
             x_p,
             x_s,
+            applied: self.applied_of(x, u, v_s),
         }
     }
 
@@ -258,6 +326,26 @@ impl Controller {
         self.measured_of(x, r)
     }
 
+    /// Between two samples of a sampled controller: the derivatives with the sampled
+    /// measurement x and reference r and with what the sample fed its dynamics (`held`),
+    /// held.
+    pub fn derivatives_held_of<T: Scalar + 'static>(
+        &self,
+        z: &[T],
+        x: &[T; 4],
+        r: T,
+        held: &Applied<f64>,
+        dz: &mut [T],
+    ) -> Signals<T> {
+        let held = Applied {
+            u: T::from(held.u),
+            u_observed: T::from(held.u_observed),
+            v_s_observed: T::from(held.v_s_observed),
+            hold_internal_model: held.hold_internal_model,
+        };
+        self.derivatives_fed(z, x, r, &self.measured_cached(x, r), Some(held), dz)
+    }
+
     fn derivatives_with<T: Scalar>(
         &self,
         z: &[T],
@@ -266,14 +354,39 @@ impl Controller {
         m: &Measured<T>,
         dz: &mut [T],
     ) -> Signals<T> {
+        self.derivatives_fed(z, x, r, m, None, dz)
+    }
+
+    /// The derivatives, the dynamics fed `fed` (None: what the control law computes now).
+    fn derivatives_fed<T: Scalar>(
+        &self,
+        z: &[T],
+        x: &[T; 4],
+        r: T,
+        m: &Measured<T>,
+        fed: Option<Applied<T>>,
+        dz: &mut [T],
+    ) -> Signals<T> {
         let s = self.signals_with(z, x, r, m);
+        let a = fed.unwrap_or(s.applied);
         let p = &self.d.p;
-        disturbance_observer::derivatives(p, &z[W_HAT..XI], x[3], m.gamma, s.u, &mut dz[W_HAT..XI]);
-        primary_controller::xi_derivatives(&self.d, &z[XI..XS_HAT], s.e_p, &mut dz[XI..XS_HAT]);
+        disturbance_observer::derivatives(
+            p,
+            &z[W_HAT..XI],
+            x[3],
+            m.gamma,
+            a.u_observed,
+            &mut dz[W_HAT..XI],
+        );
+        if a.hold_internal_model {
+            dz[XI..XS_HAT].fill(c(0.0));
+        } else {
+            primary_controller::xi_derivatives(&self.d, &z[XI..XS_HAT], s.e_p, &mut dz[XI..XS_HAT]);
+        }
         secondary_observer::derivatives(
             &self.d,
             &s.x_s,
-            s.v_s,
+            a.v_s_observed,
             m.phi_diff,
             &mut dz[XS_HAT..N_STATES],
         );

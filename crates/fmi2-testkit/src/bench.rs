@@ -73,10 +73,9 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(tag: &str, h: f64) -> Result<(),
             let r = fmi2_export::DynModel::integrate(
                 &model,
                 &mut solver,
-                t,
-                t + h,
+                (t, t + h),
                 &mut x,
-                &values,
+                (&values, &[]),
                 &io,
                 fmu_core::Inputs {
                     vrs: &inputs,

@@ -5,6 +5,7 @@
 mod common;
 
 use fmi2_host::{ERROR, Instance, Kind, OK};
+use fmu_core::STATE_FORMAT_VERSION;
 
 /// The value references, as the table hands them out.
 static R: std::sync::LazyLock<fmi2_testmodel::Refs> =
@@ -176,6 +177,7 @@ fn bad_blobs_are_refused_with_the_failed_check_and_change_nothing() {
     let payload_at = guid_at + 38 + 8;
     let mut flipped = blob.clone();
     flipped[payload_at + 20] ^= 0x40;
+    let newer = format!("format version {} is newer", STATE_FORMAT_VERSION + 1);
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         ("empty", Vec::new(), "is empty"),
         (
@@ -197,8 +199,8 @@ fn bad_blobs_are_refused_with_the_failed_check_and_change_nothing() {
         ("magic", patched(&blob, 0, b"XXXXXXXX"), "wrong magic"),
         (
             "newer",
-            patched(&blob, 8, &3u32.to_le_bytes()),
-            "format version 3 is newer",
+            patched(&blob, 8, &(STATE_FORMAT_VERSION + 1).to_le_bytes()),
+            &newer,
         ),
         (
             "model",

@@ -17,6 +17,7 @@ mod lifecycle;
 mod modex;
 mod parts;
 pub(crate) mod persist;
+mod sampling;
 mod state_handles;
 mod values;
 pub use fmu_state::{FmuState, STATE_FORMAT_VERSION, tagged, tagged_ref};

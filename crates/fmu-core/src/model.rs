@@ -159,6 +159,9 @@ pub struct Point<'a, S> {
     values: Vals<'a>,
     io: &'a IoMap,
     need: Need,
+    /// The discrete state of a sampled model (what its last sample computed): constants
+    /// of the evaluation.
+    d: &'a [f64],
 }
 
 impl<'a, S: Scalar> Point<'a, S> {
@@ -183,7 +186,19 @@ impl<'a, S: Scalar> Point<'a, S> {
             values: Vals::Shared(values),
             io,
             need,
+            d: &[],
         }
+    }
+    /// The point with the discrete state `d` of a sampled model.
+    #[inline(always)]
+    pub fn with_discrete(mut self, d: &'a [f64]) -> Self {
+        self.d = d;
+        self
+    }
+    /// The discrete state (see [`Model::sample`]); empty for a continuous model.
+    #[inline(always)]
+    pub fn discrete(&self) -> &[f64] {
+        self.d
     }
     /// Time.
     #[inline]
@@ -262,6 +277,7 @@ impl<'a> Point<'a, f64> {
             values: Vals::Exclusive(values),
             io,
             need: Need::Outputs,
+            d: &[],
         }
     }
 }
@@ -333,6 +349,69 @@ pub trait Model: Sized + Send + 'static {
     /// The natural scale of each state for this build, as the FMU reports it (importers
     /// scale their absolute tolerances by it). `nominal` arrives holding the table's values.
     fn nominals(&self, _nominal: &mut [f64]) {}
+    /// The sample period of a sampled model (a digital controller, say), or None for a
+    /// continuous one. A sampled model takes a sample at t_k = start + k T ([`Model::sample`]):
+    /// it writes its discrete state (sampled inputs, values it holds until the next
+    /// sample), which every evaluation then reads ([`Point::discrete`]). Between samples
+    /// its derivatives and outputs must depend on the inputs only through the discrete
+    /// state: Co-Simulation integrates each sample interval from its start, so that the
+    /// result at a sample does not depend on how the importer splits the interval.
+    fn sample_period(&self) -> Option<f64> {
+        None
+    }
+    /// The length of the discrete state of this build.
+    fn discrete_len(&self) -> usize {
+        0
+    }
+    /// Take sample `s.k` at time `s.t`: the inputs and continuous states now in, the
+    /// discrete state out.
+    fn sample(&self, _s: &mut Sample<'_>) {}
+}
+
+/// One sample of a sampled model ([`Model::sample`]).
+pub struct Sample<'a> {
+    /// The sample's index, counted from 0 at the start time.
+    pub k: u64,
+    pub t: f64,
+    /// The continuous states.
+    pub x: &'a [f64],
+    /// The discrete state to write (it holds the previous sample's).
+    pub d: &'a mut [f64],
+    u: &'a [f64],
+    values: &'a Values,
+    io: &'a IoMap,
+}
+
+impl<'a> Sample<'a> {
+    /// A sample with the Real inputs `u` (table order) at time `t`.
+    pub fn new(
+        (k, t): (u64, f64),
+        x: &'a [f64],
+        u: &'a [f64],
+        d: &'a mut [f64],
+        values: &'a Values,
+        io: &'a IoMap,
+    ) -> Self {
+        Sample {
+            k,
+            t,
+            x,
+            d,
+            u,
+            values,
+            io,
+        }
+    }
+    /// The Real input `vr` at the sample (NaN if `vr` is not a Real input).
+    pub fn input(&self, vr: u32) -> f64 {
+        (self.io.input(vr).and_then(|j| self.u.get(j)))
+            .copied()
+            .unwrap_or(f64::NAN)
+    }
+    /// A parameter.
+    pub fn param(&self, vr: u32) -> f64 {
+        self.values.r(vr)
+    }
 }
 
 /// The verdict of [`Model::check_real`].
@@ -381,7 +460,7 @@ pub fn integrate_held(
         ramps: None,
         provider: None,
     };
-    m.integrate(solver, t0, t1, x, v, &io, held, None)
+    m.integrate(solver, (t0, t1), x, (v, &[]), &io, held, None)
 }
 
 /// A built model, type-erased.
@@ -393,19 +472,22 @@ pub trait DynModel: Send {
     fn exact_states(&self, exact: &mut [bool]);
     fn exact_flow(&self, t: f64, x: &mut [f64]);
     fn nominals(&self, nominal: &mut [f64]);
+    fn sample_period(&self) -> Option<f64>;
+    fn discrete_len(&self) -> usize;
+    fn sample(&self, s: &mut Sample<'_>);
     /// Integrate from t0 to t1 with the inputs of `inputs` (held, or interpolated). Here,
     /// not in the caller, so that the right-hand side is called statically (and inlined)
     /// by the integrator: one dynamic call per step instead of one per evaluation. With
     /// `exact`, the states of [`Model::exact_states`] are set from their flow in every
     /// stage (through `exact`, a work array of the state's length) and at the end.
+    /// `values` are the stored values and the discrete state.
     #[allow(clippy::too_many_arguments)]
     fn integrate(
         &self,
         solver: &mut ode::Dopri5,
-        t0: f64,
-        t1: f64,
+        span: (f64, f64),
         x: &mut [f64],
-        v: &Values,
+        values: (&Values, &[f64]),
         io: &IoMap,
         inputs: Inputs<'_, '_>,
         exact: Option<&mut [f64]>,
@@ -434,13 +516,21 @@ impl<M: Model> DynModel for M {
     fn nominals(&self, nominal: &mut [f64]) {
         Model::nominals(self, nominal)
     }
+    fn sample_period(&self) -> Option<f64> {
+        Model::sample_period(self)
+    }
+    fn discrete_len(&self) -> usize {
+        Model::discrete_len(self)
+    }
+    fn sample(&self, s: &mut Sample<'_>) {
+        Model::sample(self, s)
+    }
     fn integrate(
         &self,
         solver: &mut ode::Dopri5,
-        t0: f64,
-        t1: f64,
+        (t0, t1): (f64, f64),
         x: &mut [f64],
-        v: &Values,
+        (v, d): (&Values, &[f64]),
         io: &IoMap,
         inputs: Inputs<'_, '_>,
         mut exact: Option<&mut [f64]>,
@@ -456,7 +546,8 @@ impl<M: Model> DynModel for M {
             // The common case, kept monomorphic and branch-free: held inputs are read
             // where they are stored.
             let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-                let mut p = Point::new(t, x, dx, None, &mut no_outputs, v, io, Need::Derivatives);
+                let mut p = Point::new(t, x, dx, None, &mut no_outputs, v, io, Need::Derivatives)
+                    .with_discrete(d);
                 Model::eval(self, &mut p);
                 true
             };
@@ -489,7 +580,8 @@ impl<M: Model> DynModel for M {
                 }
                 None => x,
             };
-            let mut p = Point::new(t, x, dx, u, &mut no_outputs, v, io, Need::Derivatives);
+            let mut p =
+                Point::new(t, x, dx, u, &mut no_outputs, v, io, Need::Derivatives).with_discrete(d);
             Model::eval(self, &mut p);
             true
         };

@@ -8,7 +8,7 @@ use fmu_core::{
     About, Check, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable,
     units,
 };
-use tora_fmu::controller::{self, Controller, ControllerParams, b_warning};
+use tora_fmu::controller::{self, Controller, ControllerParams, Rig, RigNames, b_warning, rig};
 use tora_fmu::rtac::{RtacParams, to_paper_state, torque_of_u};
 use tora_fmu::{MAX_FREQ, ParamError};
 
@@ -32,6 +32,20 @@ pub struct Refs {
     pub omega: [u32; MAX_FREQ],
     pub blocks: [StateBlockAny; 4],
     pub n_freq: u32,
+    pub rig: RigRefs,
+}
+
+/// The rig's parameters (see `tora_fmu::controller::Rig`), in SI.
+#[derive(Debug, Clone, Copy)]
+pub struct RigRefs {
+    pub sample_period: u32,
+    /// N_max [N.m].
+    pub limit: u32,
+    pub anti_windup: u32,
+    pub noise_sigma: [u32; 4],
+    pub quantization: [u32; 4],
+    /// Integer.
+    pub noise_seed: u32,
 }
 
 /// A state block's place, whatever its length.
@@ -212,6 +226,52 @@ impl Model for RtacCtrlFmu {
             MAX_FREQ as i32,
             "number of internal-model frequencies",
         ));
+        let sample_period = t.add(
+            Variable::parameter(
+                "sample_period",
+                0.0,
+                "0: continuous; > 0: the controller samples q, q_dot, theta, theta_dot and r at t_start + k sample_period and holds N in between",
+            )
+            .min(0.0)
+            .unit(units::S),
+        );
+        let limit = t.add(
+            Variable::parameter("N_max", 0.0, "torque limit |N| <= N_max; 0: no limit")
+                .min(0.0)
+                .unit(units::N_M),
+        );
+        let anti_windup = t.add(Variable::bool_parameter(
+            "anti_windup",
+            true,
+            "with N_max: the observers see the applied torque and the internal model integrates conditionally; false: plain clipping",
+        ));
+        let noise_sigma: [u32; 4] = t.array(|i| {
+            let (n, u, _) = MEAS[i];
+            Variable::parameter(
+                format!("noise_sigma[{}]", i + 1),
+                0.0,
+                &format!("standard deviation of Gaussian noise on the measured {n} at each sample"),
+            )
+            .min(0.0)
+            .unit(u)
+        });
+        let quantization: [u32; 4] = t.array(|i| {
+            let (n, u, _) = MEAS[i];
+            Variable::parameter(
+                format!("quantization[{}]", i + 1),
+                0.0,
+                &format!("quantization step (resolution) of the measured {n}; 0: none"),
+            )
+            .min(0.0)
+            .unit(u)
+        });
+        let noise_seed = t.add(Variable::int_parameter(
+            "noise_seed",
+            1,
+            0,
+            i32::MAX,
+            "seed of the sensor noise (ChaCha8; sample k draws from stream k)",
+        ));
         Refs {
             meas,
             r,
@@ -227,6 +287,14 @@ impl Model for RtacCtrlFmu {
             omega,
             blocks,
             n_freq,
+            rig: RigRefs {
+                sample_period,
+                limit,
+                anti_windup,
+                noise_sigma,
+                quantization,
+                noise_seed,
+            },
         }
     }
 
@@ -283,6 +351,13 @@ impl Model for RtacCtrlFmu {
             }
         }
         let (ctrl, w) = Controller::new(cp, v.r(r.r)).map_err(|e| e.to_string())?;
+        let names = RigNames {
+            limit: "N_max",
+            limit_per_v: 1.0 / p.torque_scale(),
+            sensors: ["q", "q_dot", "theta", "theta_dot"],
+        };
+        let ctrl = ctrl.with_rig(rig_of(&r.rig, v, names.limit_per_v), &names);
+        let ctrl = ctrl.map_err(|e| e.to_string())?;
         warnings.extend(w);
         Ok(RtacCtrlFmu { ctrl, p, r: *r })
     }
@@ -307,16 +382,49 @@ impl Model for RtacCtrlFmu {
         self.ctrl.active_states(active);
     }
 
-    /// The measurements mapped to the paper's x, the controller's derivatives in t
-    /// (omega_n times those in tau), u mapped to the torque.
-    fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
-        let q = self.r.meas.map(|vr| p.input(vr));
-        let r = p.input(self.r.r);
-        let mut x = [S::from(0.0); 4];
+    fn sample_period(&self) -> Option<f64> {
+        let t = self.ctrl.rig.sample_period;
+        (t > 0.0).then_some(t)
+    }
+
+    fn discrete_len(&self) -> usize {
+        if self.ctrl.rig.sample_period > 0.0 {
+            rig::HELD_LEN
+        } else {
+            0
+        }
+    }
+
+    /// The sensors read at sample k (noise and quantization in SI), mapped to the
+    /// paper's x; the control law there, held until the next sample.
+    fn sample(&self, s: &mut fmu_core::Sample<'_>) {
+        let mut q = self.r.meas.map(|vr| s.input(vr));
+        self.ctrl.rig.measure(s.k, &mut q);
+        let mut x = [0.0; 4];
         to_paper_state(&self.p, &q, &mut x);
+        self.ctrl.hold(s.x, &x, s.input(self.r.r), s.d);
+    }
+
+    /// The measurements mapped to the paper's x, the controller's derivatives in t
+    /// (omega_n times those in tau), u mapped to the torque. Sampled: the sample's x and
+    /// r, and the control held.
+    fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
+        let held = rig::held(p.discrete());
+        let (x, r) = match &held {
+            Some((x, r, _)) => (x.map(S::from), S::from(*r)),
+            None => {
+                let q = self.r.meas.map(|vr| p.input(vr));
+                let mut x = [S::from(0.0); 4];
+                to_paper_state(&self.p, &q, &mut x);
+                (x, p.input(self.r.r))
+            }
+        };
         let s = if p.wants_derivatives() {
             let (z, dz) = p.x_dx();
-            let s = self.ctrl.derivatives_of(z, &x, r, dz);
+            let s = match &held {
+                Some((_, _, h)) => self.ctrl.derivatives_held_of(z, &x, r, h, dz),
+                None => self.ctrl.derivatives_of(z, &x, r, dz),
+            };
             let wn = self.p.omega_n();
             for d in dz.iter_mut() {
                 *d *= wn;
@@ -326,10 +434,33 @@ impl Model for RtacCtrlFmu {
             self.ctrl.signals_of(p.x(), &x, r)
         };
         if p.wants_outputs() {
-            p.output(self.r.torque, torque_of_u(&self.p, &x, s.u));
-            p.output(self.r.u, s.u);
+            let u = held.map_or(s.applied.u, |(_, _, h)| S::from(h.u));
+            let mut torque = torque_of_u(&self.p, &x, u);
+            if let Some(v_max) = self.ctrl.rig.v_max {
+                // The limit is exact: the map through v and back may round past it.
+                let n_max = v_max / self.p.torque_scale();
+                if torque.re().abs() > n_max {
+                    torque = S::from(n_max.copysign(torque.re()));
+                }
+            }
+            p.output(self.r.torque, torque);
+            p.output(self.r.u, u);
             p.output(self.r.f_d_hat, s.f_d_hat * (1.0 / self.p.force_scale()));
         }
+    }
+}
+
+/// The rig's settings from the parameters; `limit_per_v`: N.m per unit of the
+/// dimensionless torque v.
+fn rig_of(r: &RigRefs, v: &Values, limit_per_v: f64) -> Rig {
+    let limit = v.r(r.limit);
+    Rig {
+        sample_period: v.r(r.sample_period),
+        v_max: (limit != 0.0).then(|| limit / limit_per_v),
+        anti_windup: v.b(r.anti_windup),
+        noise_sigma: r.noise_sigma.map(|vr| v.r(vr)),
+        quantization: r.quantization.map(|vr| v.r(vr)),
+        noise_seed: u64::try_from(v.i(r.noise_seed)).unwrap_or(0),
     }
 }
 

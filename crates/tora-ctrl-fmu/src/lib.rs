@@ -6,7 +6,8 @@ use fmu_core::{
     About, Check, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable,
     units,
 };
-use tora_fmu::controller::{self, Controller, ControllerParams, b_warning};
+use tora_fmu::controller::{self, Controller, ControllerParams, Rig, RigNames, b_warning, rig};
+use tora_fmu::rtac::v_of_u;
 use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
@@ -40,7 +41,30 @@ pub struct Refs {
     pub blocks: Blocks,
     /// Integer.
     pub n_freq: u32,
+    /// The rig: sampling, torque limit, sensors.
+    pub rig: RigRefs,
+    /// The dimensionless torque v that u stands for (output).
+    pub v: u32,
 }
+
+/// The rig's parameters (see `tora_fmu::controller::Rig`).
+#[derive(Debug, Clone, Copy)]
+pub struct RigRefs {
+    pub sample_period: u32,
+    pub limit: u32,
+    pub anti_windup: u32,
+    pub noise_sigma: [u32; 4],
+    pub quantization: [u32; 4],
+    /// Integer.
+    pub noise_seed: u32,
+}
+
+/// The rig's names in this FMU.
+const RIG_NAMES: RigNames = RigNames {
+    limit: "u_max",
+    limit_per_v: 1.0,
+    sensors: ["x1", "x2", "x3", "x4"],
+};
 
 /// Where the controller's states sit in the state vector.
 #[derive(Debug, Clone, Copy)]
@@ -201,6 +225,62 @@ impl Model for CtrlFmu {
             MAX_FREQ as i32,
             "number of internal-model frequencies",
         ));
+        let v = t.add(
+            Variable::output(
+                "v",
+                "the dimensionless torque u stands for: (1 - eps^2 cos^2 x3) u - eps cos x3 (x1 - eps sin x3 (1 + x4^2)) (RTAC-NOTES.md)",
+            )
+            .depends_on(&inputs),
+        );
+        let sample_period = t.add(
+            Variable::parameter(
+                "sample_period",
+                0.0,
+                "0: continuous (the paper's); > 0: the controller samples x1..x4 and r at t_start + k sample_period and holds u in between",
+            )
+            .min(0.0),
+        );
+        let limit = t.add(
+            Variable::parameter(
+                "u_max",
+                0.0,
+                "limit on the dimensionless torque |v| that u stands for; 0: no limit",
+            )
+            .min(0.0),
+        );
+        let anti_windup = t.add(Variable::bool_parameter(
+            "anti_windup",
+            true,
+            "with u_max: the observers see the applied control and the internal model integrates conditionally; false: plain clipping",
+        ));
+        let noise_sigma: [u32; 4] = t.array(|i| {
+            Variable::parameter(
+                format!("noise_sigma[{}]", i + 1),
+                0.0,
+                &format!(
+                    "standard deviation of Gaussian noise on the measured x{} at each sample",
+                    i + 1
+                ),
+            )
+            .min(0.0)
+            .unit_if(xu[i])
+        });
+        let quantization: [u32; 4] = t.array(|i| {
+            Variable::parameter(
+                format!("quantization[{}]", i + 1),
+                0.0,
+                &format!("quantization step of the measured x{} (0: none)", i + 1),
+            )
+            .min(0.0)
+            .unit_if(xu[i])
+        });
+        let noise_seed = t.add(Variable::int_parameter(
+            "noise_seed",
+            1,
+            0,
+            i32::MAX,
+            "seed of the sensor noise (ChaCha8; sample k draws from stream k)",
+        ));
         Refs {
             x,
             r,
@@ -223,6 +303,15 @@ impl Model for CtrlFmu {
             xi,
             blocks,
             n_freq,
+            rig: RigRefs {
+                sample_period,
+                limit,
+                anti_windup,
+                noise_sigma,
+                quantization,
+                noise_seed,
+            },
+            v,
         }
     }
 
@@ -247,6 +336,8 @@ impl Model for CtrlFmu {
         };
         r.blocks.check()?;
         let (ctrl, w) = Controller::new(p, v.r(r.r)).map_err(|e| e.to_string())?;
+        let ctrl =
+            (ctrl.with_rig(rig_of(&r.rig, v, 1.0), &RIG_NAMES)).map_err(|e| e.to_string())?;
         warnings.extend(w);
         Ok(CtrlFmu { ctrl, r: *r })
     }
@@ -271,25 +362,71 @@ impl Model for CtrlFmu {
         self.ctrl.active_states(active);
     }
 
+    fn sample_period(&self) -> Option<f64> {
+        let t = self.ctrl.rig.sample_period;
+        (t > 0.0).then_some(t)
+    }
+
+    fn discrete_len(&self) -> usize {
+        if self.ctrl.rig.sample_period > 0.0 {
+            rig::HELD_LEN
+        } else {
+            0
+        }
+    }
+
+    /// The sensors read at sample k (noise, quantization), the control law evaluated
+    /// there, its applied u and what it feeds the dynamics held until the next sample.
+    fn sample(&self, s: &mut fmu_core::Sample<'_>) {
+        let mut x = self.r.x.map(|vr| s.input(vr));
+        self.ctrl.rig.measure(s.k, &mut x);
+        let r = s.input(self.r.r);
+        self.ctrl.hold(s.x, &x, r, s.d);
+    }
+
     /// Theorem 5: the observers' and the internal model's derivatives with the plant state
     /// x and the reference r as inputs; u (eq. RTACmodelcontroller) and the signals.
+    /// Sampled: the sample's x and r, and the control held.
     fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
-        let x = self.r.x.map(|vr| p.input(vr));
-        let r = p.input(self.r.r);
-        let s = if p.wants_derivatives() {
-            let (z, dz) = p.x_dx();
-            self.ctrl.derivatives_of(z, &x, r, dz)
-        } else {
-            self.ctrl.signals_of(p.x(), &x, r)
+        let (x, r, held) = match rig::held(p.discrete()) {
+            Some((x, r, held)) => (x.map(S::from), S::from(r), Some(held)),
+            None => (self.r.x.map(|vr| p.input(vr)), p.input(self.r.r), None),
+        };
+        let s = match (p.wants_derivatives(), &held) {
+            (true, Some(h)) => {
+                let (z, dz) = p.x_dx();
+                self.ctrl.derivatives_held_of(z, &x, r, h, dz)
+            }
+            (true, None) => {
+                let (z, dz) = p.x_dx();
+                self.ctrl.derivatives_of(z, &x, r, dz)
+            }
+            (false, _) => self.ctrl.signals_of(p.x(), &x, r),
         };
         if p.wants_outputs() {
-            p.output(self.r.u, s.u);
+            let u = held.map_or(s.applied.u, |h| S::from(h.u));
+            p.output(self.r.u, u);
+            p.output(self.r.v, v_of_u(self.ctrl.d.p.eps, &x, u));
             p.output(self.r.f_d_hat, s.f_d_hat);
             p.output(self.r.e_p, s.e_p);
             p.output(self.r.y_p, s.x_p[2]);
             p.output(self.r.v_p, s.v_p);
             p.output(self.r.v_s, s.v_s);
         }
+    }
+}
+
+/// The rig's settings from the parameters; `limit_per_v`: the limit parameter's unit per
+/// unit of the dimensionless torque v.
+fn rig_of(r: &RigRefs, v: &Values, limit_per_v: f64) -> Rig {
+    let limit = v.r(r.limit);
+    Rig {
+        sample_period: v.r(r.sample_period),
+        v_max: (limit != 0.0).then(|| limit / limit_per_v),
+        anti_windup: v.b(r.anti_windup),
+        noise_sigma: r.noise_sigma.map(|vr| v.r(vr)),
+        quantization: r.quantization.map(|vr| v.r(vr)),
+        noise_seed: u64::try_from(v.i(r.noise_seed)).unwrap_or(0),
     }
 }
 

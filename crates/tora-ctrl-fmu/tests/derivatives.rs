@@ -31,7 +31,12 @@ fn the_dual_numbers_see_inputs_and_outputs_in_table_order() {
     let xs: Vec<u32> = V.x_s.to_vec();
     assert_eq!(
         info.real_outputs(),
-        [vec![V.u, V.f_d_hat, V.e_p, V.y_p], xs, vec![V.v_p, V.v_s]].concat()
+        [
+            vec![V.u, V.f_d_hat, V.e_p, V.y_p],
+            xs,
+            vec![V.v_p, V.v_s, V.v]
+        ]
+        .concat()
     );
 }
 

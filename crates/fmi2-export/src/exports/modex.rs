@@ -20,8 +20,12 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
         let Some(info) = (unsafe { arr_mut(fmi2eventInfo, 1) }).and_then(|v| v.first_mut()) else {
             return null_arg(inst, Call::NewDiscreteStates, "eventInfo", 1);
         };
-        // No events: nothing discrete, no time events.
+        // No state events; a sampled model's samples are time events.
         *info = fmi2EventInfo::default();
+        if let Some(t_next) = inst.update_samples() {
+            info.nextEventTimeDefined = 1;
+            info.nextEventTime = t_next;
+        }
         Status::Ok
     })
 }

@@ -88,10 +88,11 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
         if flags.iter().any(|p| p.is_null()) || nextEventTime.is_null() {
             return null_arg(inst, CALL, "an output flag or nextEventTime", 1);
         }
-        for (p, v) in flags.into_iter().zip(inst.update_discrete_states()) {
+        let (values, t_next) = inst.update_discrete_states();
+        for (p, v) in flags.into_iter().zip(values) {
             put(p, v);
         }
-        put(nextEventTime, 0.0);
+        put(nextEventTime, t_next);
         Status::Ok
     })
 }

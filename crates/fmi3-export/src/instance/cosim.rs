@@ -81,10 +81,14 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi3UpdateDiscreteStates: no discrete states, clocks or time events, so nothing
-    /// changes and no further iteration is needed. [discreteStatesNeedUpdate,
-    /// terminateSimulation, nominalsChanged, valuesChanged, nextEventTimeDefined].
-    pub fn update_discrete_states(&mut self) -> [bool; 5] {
-        [false; 5]
+    /// fmi3UpdateDiscreteStates: a sampled model takes the sample due now and reports
+    /// the next as a time event; otherwise nothing is discrete. No further iteration is
+    /// needed. ([discreteStatesNeedUpdate, terminateSimulation, nominalsChanged,
+    /// valuesChanged, nextEventTimeDefined], nextEventTime.)
+    pub fn update_discrete_states(&mut self) -> ([bool; 5], f64) {
+        match self.core.update_samples() {
+            Some(t_next) => ([false, false, false, false, true], t_next),
+            None => ([false; 5], 0.0),
+        }
     }
 }

@@ -70,6 +70,11 @@ impl Instance {
             self.solver.rtol = self.live.tolerance;
             self.solver.atol = self.live.tolerance;
         }
+        if let Some(period) = self.sample_period() {
+            self.sync_sample();
+            let result = self.step_sampled(period, t_end, provider);
+            return self.step_result(result, ccp, h, t_end);
+        }
         // Inputs with derivatives follow their ramp from the time they were set.
         let Restorable {
             t,
@@ -89,14 +94,24 @@ impl Instance {
         };
         let result = model.integrate(
             &mut self.solver,
-            *t,
-            t_end,
+            (*t, t_end),
             x,
-            values,
+            (values, &[]),
             &self.layout.io,
             inputs,
             self.built.exact_scratch.as_deref_mut(),
         );
+        self.step_result(result, ccp, h, t_end)
+    }
+
+    /// The status of a step that ended with `result`.
+    fn step_result(
+        &mut self,
+        result: Result<(), ode::Failure>,
+        ccp: f64,
+        h: f64,
+        t_end: f64,
+    ) -> Status {
         self.cache.invalidate();
         match result {
             Ok(()) => {
@@ -105,7 +120,9 @@ impl Instance {
                 Status::Ok
             }
             Err(f) => {
-                self.live.t = f.last_good_time();
+                // A sampled model integrates from its interval's start: never report a
+                // time before the step's.
+                self.live.t = f.last_good_time().max(ccp);
                 self.live.last_successful_time = self.live.t;
                 self.solver.restart();
                 let msg = format!(

@@ -71,7 +71,8 @@ impl Instance {
             &self.live.values,
             &self.layout.io,
             Need::All,
-        );
+        )
+        .with_discrete(&self.live.discrete);
         m.eval_dual(&mut p);
         // The outputs that are states are the states.
         for (j, k) in &self.layout.state_outputs {
@@ -94,6 +95,7 @@ impl Instance {
         if let Err(s) = self.require_exact().and_then(|_| self.ensure_model()) {
             return s;
         }
+        self.sync_sample();
         self.load_point();
         let me = self.is_model_exchange();
         for (vr, seed) in knowns.iter().zip(dv_known) {

@@ -29,7 +29,7 @@ use sha2::{Digest, Sha256};
 /// The version of the byte form written; blobs of another version are refused. Version 2:
 /// the payload is [`Saved`] in its field order (version 1, before the state was declared
 /// once, ordered the same values differently).
-pub const STATE_FORMAT_VERSION: u32 = 2;
+pub const STATE_FORMAT_VERSION: u32 = 3;
 const MAGIC: &[u8; 8] = b"FMUSTATE";
 const CHECKSUM_LEN: usize = 32;
 /// "fmi2stat": the first word of every state object of this layer.
@@ -372,6 +372,10 @@ mod tests {
                 x: vec![0.1, 0.2],
                 input_slopes: vec![0.0, 4.0],
                 input_since: vec![0.5, 1.0],
+                discrete: vec![0.25, -1.0, 2.0],
+                next_sample: 3,
+                segment_t: 1.0,
+                segment_x: vec![0.05, 0.15],
             },
             solver: ode::Memory {
                 h_next: 0.01,
@@ -404,7 +408,7 @@ mod tests {
         let base = sample();
         assert_eq!(round_trip(&base).as_ref(), Some(&base));
         let n_live = Restorable::FIELDS.len();
-        assert_eq!(n_live, 10, "a new field: this test covers it by itself");
+        assert_eq!(n_live, 14, "a new field: this test covers it by itself");
         let mut covered = 0;
         for i in 0..Saved::FIELDS.len() + n_live {
             let mut s = base.clone();

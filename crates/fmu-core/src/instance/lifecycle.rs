@@ -83,10 +83,17 @@ impl Instance {
         if initial_state {
             m.initial_state(self.live.t, &self.live.values, &mut self.live.x);
         }
+        let n_discrete = m.discrete_len();
         self.built.nominals.clone_from(&self.layout.table_nominals);
         m.nominals(&mut self.built.nominals);
         self.built.model = Some(m);
         self.built.dirty = false;
+        if initial_state {
+            self.start_samples();
+        } else {
+            // A tunable parameter changed (or a state was restored): the samples go on.
+            self.live.discrete.resize(n_discrete, 0.0);
+        }
         self.cache.invalidate();
         Ok(())
     }

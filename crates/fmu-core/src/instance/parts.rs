@@ -135,6 +135,14 @@ restorable! {
         pub input_slopes: Vec<f64>,
         /// The time each Real input's value and slope were set.
         pub input_since: Vec<f64>,
+        /// A sampled model's discrete state (what its last sample computed).
+        pub discrete: Vec<f64>,
+        /// The index of the next sample to take (t_k = start_time + k T).
+        pub next_sample: u64,
+        /// The time and continuous states of the last sample: Co-Simulation integrates
+        /// each sample interval from there (see sampling.rs).
+        pub segment_t: f64,
+        pub segment_x: Vec<f64>,
     }
 }
 
@@ -153,6 +161,10 @@ impl Restorable {
             x: vec![0.0; layout.n_states()],
             input_slopes: vec![0.0; layout.real_inputs.len()],
             input_since: vec![start; layout.real_inputs.len()],
+            discrete: Vec::new(),
+            next_sample: 0,
+            segment_t: start,
+            segment_x: vec![0.0; layout.n_states()],
         }
     }
 }

@@ -11,6 +11,7 @@ impl Instance {
 
     pub(super) fn refresh_outputs(&mut self) -> Result<(), Status> {
         self.ensure_model()?;
+        self.sync_sample();
         if !self.cache.outputs_valid {
             self.eval_here(Need::Outputs);
         }
@@ -19,6 +20,7 @@ impl Instance {
 
     pub(super) fn refresh_derivatives(&mut self) -> Result<(), Status> {
         self.ensure_model()?;
+        self.sync_sample();
         if !self.cache.derivs_valid {
             self.eval_here(Need::Derivatives);
         }
@@ -60,7 +62,8 @@ impl Instance {
                 &mut self.cache.dx,
                 &mut self.live.values,
                 &self.layout.io,
-            );
+            )
+            .with_discrete(&self.live.discrete);
             m.eval_f64(&mut p);
             self.cache.outputs_valid = true;
             return;
@@ -74,7 +77,8 @@ impl Instance {
             &self.live.values,
             &self.layout.io,
             need,
-        );
+        )
+        .with_discrete(&self.live.discrete);
         m.eval_f64(&mut p);
         if need != Need::Outputs {
             self.cache.derivs_valid = true;

@@ -1,0 +1,218 @@
+//! Sampled models (a digital controller): samples at t_k = start_time + k T, the discrete
+//! state they write, Co-Simulation steps split at the sample instants, Model Exchange
+//! time events.
+//!
+//! When a sample is taken: in Co-Simulation at its first use at or after t_k (a read of
+//! an output or a derivative, or the doStep that starts there), so that inputs set at t_k
+//! before that use are the samples: the master that sets the sampled measurements and
+//! reads the output at once sees the output computed from them. A sample instant inside
+//! a step takes the inputs there (held, along their derivatives, or from the importer's
+//! Intermediate Update). In Model Exchange at the time event (fmi2NewDiscreteStates,
+//! fmi3UpdateDiscreteStates), so that the importer's solver sees the held sample up to
+//! t_k. In Initialization Mode every read recomputes sample 0 from the current inputs
+//! without taking it.
+//!
+//! Co-Simulation integrates every sample interval from its start (the states saved at
+//! the sample, with a restarted integrator): the states at t_(k+1), and so every output,
+//! do not depend on how the master splits the interval into communication steps.
+use super::{Instance, Status};
+use crate::model::{Inputs, Sample};
+use crate::state::Num;
+
+/// Two times closer than this (relative, at least 1 absolute) are the same instant.
+const SAME_INSTANT: f64 = 1e-9;
+
+fn same_instant(a: f64, b: f64) -> bool {
+    (a - b).abs() <= SAME_INSTANT * a.abs().max(b.abs()).max(1.0)
+}
+
+impl Instance {
+    /// The sample period of the built model, if it is sampled.
+    pub(super) fn sample_period(&self) -> Option<f64> {
+        self.built.model.as_deref().and_then(|m| m.sample_period())
+    }
+
+    /// t_k = start_time + k T (never accumulated).
+    fn sample_time(&self, period: f64, k: u64) -> f64 {
+        self.live.start_time + k as f64 * period
+    }
+
+    /// Size the discrete state for a new build (zeros where it grows) and start the
+    /// samples from 0 at the current time (initialization).
+    pub(super) fn start_samples(&mut self) {
+        let n = self.built.model.as_deref().map_or(0, |m| m.discrete_len());
+        self.live.discrete.resize(n, 0.0);
+        self.live.next_sample = 0;
+        self.live.segment_t = self.live.t;
+        self.live.segment_x.clone_from(&self.live.x);
+        if self.sample_period().is_some() {
+            // Sample 0 as the inputs are now, until it is taken.
+            self.compute_sample(0, None, false);
+        }
+    }
+
+    /// Compute sample `k` at the current time from the Real inputs `u` (table order; None:
+    /// the inputs now) into the discrete state; with `take`, it becomes the start of the
+    /// sample interval.
+    fn compute_sample(&mut self, k: u64, u: Option<&[f64]>, take: bool) {
+        if u.is_none() {
+            for j in 0..self.layout.real_inputs.len() {
+                let v = self.input_now(j);
+                if let Some(c) = self.cache.u.get_mut(j) {
+                    *c = v;
+                }
+            }
+        }
+        let Some(m) = self.built.model.as_deref() else {
+            return;
+        };
+        let u = u.unwrap_or(&self.cache.u);
+        let mut s = Sample::new(
+            (k, self.live.t),
+            &self.live.x,
+            u,
+            &mut self.live.discrete,
+            &self.live.values,
+            &self.layout.io,
+        );
+        m.sample(&mut s);
+        if take {
+            self.live.next_sample = k + 1;
+            // The interval starts at t_k itself, not at the master's rounding of it.
+            let t_k = m
+                .sample_period()
+                .map_or(self.live.t, |p| self.sample_time(p, k));
+            self.live.segment_t = t_k;
+            self.live.segment_x.clone_from(&self.live.x);
+        }
+        self.cache.invalidate();
+    }
+
+    /// Before an evaluation: in Initialization Mode recompute sample 0; in Co-Simulation
+    /// take the sample due now (the last one, if the time passed several: that only
+    /// happens when a master sets the time past them, and is logged).
+    pub(super) fn sync_sample(&mut self) {
+        let Some(period) = self.sample_period() else {
+            return;
+        };
+        if self.initializing() {
+            self.compute_sample(0, None, false);
+            return;
+        }
+        if self.is_model_exchange() {
+            return;
+        }
+        let k = self.live.next_sample;
+        let t_k = self.sample_time(period, k);
+        if self.live.t < t_k && !same_instant(self.live.t, t_k) {
+            return;
+        }
+        let due = self.due_index(period);
+        if due > k {
+            self.skipped(k, due);
+        }
+        self.compute_sample(due, None, true);
+    }
+
+    /// The index of the last sample at or before the current time.
+    fn due_index(&self, period: f64) -> u64 {
+        let n = ((self.live.t - self.live.start_time) / period + SAME_INSTANT).floor();
+        if n > 0.0 { n as u64 } else { 0 }
+    }
+
+    fn skipped(&self, k: u64, due: u64) {
+        let msg = format!(
+            "samples {k}..{} were not taken (the time moved past them to {}); sample {due} is taken now",
+            due - 1,
+            Num(self.live.t)
+        );
+        self.report(Status::Warning, &msg);
+    }
+
+    /// The event update (fmi2NewDiscreteStates, fmi3UpdateDiscreteStates): take the
+    /// sample due now; the next sample time, if the model is sampled.
+    pub fn update_samples(&mut self) -> Option<f64> {
+        let period = self.sample_period()?;
+        let k = self.live.next_sample;
+        let t_k = self.sample_time(period, k);
+        if self.live.t >= t_k || same_instant(self.live.t, t_k) {
+            let due = self.due_index(period);
+            if due > k {
+                self.skipped(k, due);
+            }
+            self.compute_sample(due, None, true);
+        }
+        Some(self.sample_time(period, self.live.next_sample))
+    }
+
+    /// A Co-Simulation step of a sampled model from the current time to `t_end`: each
+    /// piece of a sample interval integrated from the interval's start, the samples
+    /// inside the step taken with the inputs there.
+    pub(super) fn step_sampled(
+        &mut self,
+        period: f64,
+        t_end: f64,
+        mut provider: Option<crate::model::Provider<'_, '_>>,
+    ) -> Result<(), ode::Failure> {
+        loop {
+            let t_k = self.sample_time(period, self.live.next_sample);
+            let at_sample = same_instant(t_k, t_end);
+            let inside = t_k < t_end && !at_sample;
+            let to = if inside { t_k } else { t_end };
+            // A step that ends at a sample ends at t_k exactly, whatever the master's
+            // rounding of its time: the interval is integrated over [t_(k-1), t_k].
+            self.integrate_segment(if at_sample { t_k } else { to })?;
+            self.live.t = to;
+            if !inside {
+                return Ok(());
+            }
+            // A sample inside the step: the inputs at t_k.
+            let k = self.live.next_sample;
+            let mut u = core::mem::take(&mut self.cache.u);
+            let ok = match provider.as_mut() {
+                Some(give) => give(to, &mut u),
+                None => {
+                    for (j, c) in u.iter_mut().enumerate() {
+                        *c = self.input_now(j);
+                    }
+                    true
+                }
+            };
+            if !ok {
+                self.cache.u = u;
+                return Err(ode::Failure::RhsFailed { t: to });
+            }
+            self.compute_sample(k, Some(&u), true);
+            self.cache.u = u;
+        }
+    }
+
+    /// The states at `to` from those of the current sample interval's start, with a
+    /// restarted integrator and the inputs held (the model reads its discrete state).
+    fn integrate_segment(&mut self, to: f64) -> Result<(), ode::Failure> {
+        self.live.x.clone_from(&self.live.segment_x);
+        let t0 = self.live.segment_t;
+        if to <= t0 {
+            return Ok(());
+        }
+        let Some(model) = self.built.model.as_deref() else {
+            return Ok(());
+        };
+        self.solver.restart();
+        let inputs = Inputs {
+            vrs: &self.layout.real_inputs,
+            u: &mut self.cache.u,
+            ramps: None,
+            provider: None,
+        };
+        model.integrate(
+            &mut self.solver,
+            (t0, to),
+            &mut self.live.x,
+            (&self.live.values, &self.live.discrete),
+            &self.layout.io,
+            inputs,
+            self.built.exact_scratch.as_deref_mut(),
+        )
+    }
+}

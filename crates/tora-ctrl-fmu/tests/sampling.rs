@@ -1,0 +1,164 @@
+//! The sampled controller (sample_period > 0) through its C ABI: samples taken where the
+//! master sets them, outputs held between samples and independent of how the master
+//! splits a sample interval, sensor noise reproducible through rollback and the byte
+//! form of FMU state, and the rig's parameters checked with the culprit named.
+#![allow(clippy::unwrap_used)]
+
+use fmi2_host::{ERROR, Fmu, Instance, Kind, OK};
+use tora_ctrl::CtrlFmu;
+
+static V: std::sync::LazyLock<tora_ctrl::Refs> =
+    std::sync::LazyLock::new(<CtrlFmu as fmi2_export::Model>::refs);
+
+const T_S: f64 = 0.05;
+
+fn load(tag: &str) -> Fmu {
+    fmi2_testkit::load::<CtrlFmu>(tag).unwrap()
+}
+
+/// A plant-like measurement at time t (smooth, moving, every component nonzero).
+fn measurement(t: f64) -> [f64; 4] {
+    [
+        0.1 * (1.3 * t).sin(),
+        0.13 * (1.3 * t).cos(),
+        0.5 * (1.0 - (-t).exp()),
+        0.5 * (-t).exp(),
+    ]
+}
+
+/// A Co-Simulation instance with the sample period and, optionally, noise.
+fn sampled<'a>(fmu: &'a Fmu, name: &str, noise: f64) -> Instance<'a> {
+    let i = fmu.instantiate(name, Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.setup(Some(1e-10), 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.set_real(&[V.rig.sample_period], &[T_S]), OK);
+    if noise > 0.0 {
+        assert_eq!(i.set_real(&V.rig.noise_sigma, &[noise; 4]), OK);
+        assert_eq!(i.set_real(&V.rig.quantization, &[1e-4; 4]), OK);
+    }
+    assert_eq!(i.exit_init(), OK);
+    i
+}
+
+/// Run `n` samples with `sub` communication steps per sample interval: at each sample the
+/// master sets the measurement and reads u at once; between samples it only steps (and
+/// checks that u holds). The u read at each sample.
+fn run(i: &Instance, from: usize, n: usize, sub: usize) -> Vec<f64> {
+    let h = T_S / sub as f64;
+    let mut us = Vec::new();
+    let mut y = [0.0];
+    for k in from..from + n {
+        let t_k = k as f64 * T_S;
+        assert_eq!(i.set_real(&V.x, &measurement(t_k)), OK);
+        assert_eq!(i.get_real(&[V.u], &mut y), OK);
+        us.push(y[0]);
+        for j in 0..sub {
+            let t = t_k + j as f64 * h;
+            assert_eq!(i.do_step(t, h), OK);
+            if j + 1 < sub {
+                let mut held = [0.0];
+                assert_eq!(i.get_real(&[V.u], &mut held), OK);
+                assert_eq!(held[0].to_bits(), y[0].to_bits(), "u moved between samples");
+            }
+        }
+    }
+    us
+}
+
+#[test]
+fn fed_the_same_samples_the_outputs_are_bitwise_the_same_for_every_step_dividing_the_period() {
+    let fmu = load("sampled-split");
+    let whole = run(&sampled(&fmu, "whole", 0.0), 0, 200, 1);
+    assert!(whole.iter().any(|u| *u != whole[0]), "u never changes");
+    for sub in [2, 5] {
+        let split = run(&sampled(&fmu, "split", 0.0), 0, 200, sub);
+        let same = whole
+            .iter()
+            .zip(&split)
+            .all(|(a, b)| a.to_bits() == b.to_bits());
+        assert!(same, "h = T_s/{sub}: the outputs differ from h = T_s");
+    }
+}
+
+#[test]
+fn a_sample_inside_a_step_takes_the_input_held_there() {
+    // One step over two sample periods with the input held: the same as two steps over
+    // one period each with the same input, bitwise.
+    let fmu = load("sampled-inside");
+    let (a, b) = (sampled(&fmu, "a", 0.0), sampled(&fmu, "b", 0.0));
+    let x = measurement(0.3);
+    for i in [&a, &b] {
+        assert_eq!(i.set_real(&V.x, &x), OK);
+    }
+    assert_eq!(a.do_step(0.0, 2.0 * T_S), OK);
+    assert_eq!(b.do_step(0.0, T_S), OK);
+    let mut held = [0.0; 2];
+    assert_eq!(b.get_real(&[V.u], &mut held[..1]), OK);
+    assert_eq!(b.do_step(T_S, T_S), OK);
+    let (mut ua, mut ub) = ([0.0], [0.0]);
+    assert_eq!(a.get_real(&[V.u], &mut ua), OK);
+    assert_eq!(b.get_real(&[V.u], &mut ub), OK);
+    assert_eq!(ua[0].to_bits(), ub[0].to_bits());
+}
+
+#[test]
+fn noise_is_reproducible_through_rollback_and_the_serialized_state() {
+    let fmu = load("sampled-noise");
+    let i = sampled(&fmu, "noisy", 0.01);
+    let first = run(&i, 0, 20, 2);
+    let mut s = std::ptr::null_mut();
+    assert_eq!(i.get_state(&mut s), OK);
+    let bytes = i.serialize_state(s).unwrap();
+    let after = run(&i, 20, 30, 2);
+    // Rollback in the same instance.
+    assert_eq!(i.set_state(s), OK);
+    let again = run(&i, 20, 30, 2);
+    assert_eq!(
+        bits(&after),
+        bits(&again),
+        "rollback changed the noisy outputs"
+    );
+    // A fresh instance restored from the bytes.
+    let j = sampled(&fmu, "restored", 0.01);
+    let mut s2 = std::ptr::null_mut();
+    assert_eq!(j.deserialize_state(&bytes, &mut s2), OK);
+    assert_eq!(j.set_state(s2), OK);
+    assert_eq!(bits(&after), bits(&run(&j, 20, 30, 2)));
+    // The noise acts: a clean run differs, and the same seed in a new instance repeats.
+    let clean = run(&sampled(&fmu, "clean", 0.0), 0, 20, 2);
+    assert_ne!(bits(&first), bits(&clean));
+    assert_eq!(
+        bits(&first),
+        bits(&run(&sampled(&fmu, "repeat", 0.01), 0, 20, 2))
+    );
+    for st in [&mut s, &mut s2] {
+        assert_eq!(i.free_state(st), OK);
+    }
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+#[test]
+fn rig_parameters_out_of_range_are_refused_with_the_culprit_named() {
+    let fmu = load("sampled-bad");
+    let cases: [(&[u32], f64, &str); 2] = [
+        // Noise without samples: the sensors are read at the samples.
+        (&V.rig.noise_sigma[..1], 0.01, "noise_sigma[1]"),
+        (&V.rig.quantization[2..3], 0.001, "quantization[3]"),
+    ];
+    for (vr, v, name) in cases {
+        let i = fmu.instantiate("bad", Kind::CoSimulation, true).unwrap();
+        assert_eq!(i.setup(None, 0.0, None), OK);
+        assert_eq!(i.enter_init(), OK);
+        assert_eq!(i.set_real(vr, &[v]), OK);
+        assert_eq!(i.exit_init(), ERROR, "{name}");
+        let m = i.log.take();
+        assert!(
+            m.iter()
+                .any(|m| m.text.contains(name) && m.text.contains("sample_period")),
+            "{name}: {m:?}"
+        );
+    }
+}
