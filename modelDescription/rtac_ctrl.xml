@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="rtac_ctrl" guid="{5e6de67d-e00b-5243-b740-923a07c88d9a}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="rtac_ctrl" guid="{759bc3fd-3c35-21ae-85af-8186f374566e}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="rtac_ctrl" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="rtac_ctrl" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -368,7 +368,7 @@
     <ScalarVariable name="N_max" valueReference="106" description="torque limit |N| &lt;= N_max; 0: no limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="anti_windup" valueReference="0" description="with N_max: the observers see the applied torque and the internal model integrates conditionally; false: plain clipping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anti_windup" valueReference="0" description="with N_max: the observers see the applied torque and the internal model's integrator tracks the limit (back-calculation); false: plain clipping" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="noise_sigma[1]" valueReference="107" description="standard deviation of Gaussian noise on the measured q at each sample" causality="parameter" variability="fixed" initial="exact">

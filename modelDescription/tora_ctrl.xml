@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tora_ctrl" guid="{f3e079d4-fd7b-5ed9-6085-38315ff82bdd}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tora_ctrl" guid="{ce8ec01f-d35b-5183-a4f4-8ad9b264e500}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="tora_ctrl" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="tora_ctrl" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -344,7 +344,7 @@
     <ScalarVariable name="u_max" valueReference="106" description="limit on the dimensionless torque |v| that u stands for; 0: no limit" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="anti_windup" valueReference="0" description="with u_max: the observers see the applied control and the internal model integrates conditionally; false: plain clipping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="anti_windup" valueReference="0" description="with u_max: the observers see the applied control and the internal model's integrator tracks the limit (back-calculation); false: plain clipping" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="noise_sigma[1]" valueReference="107" description="standard deviation of Gaussian noise on the measured x1 at each sample" causality="parameter" variability="fixed" initial="exact">

@@ -47,7 +47,7 @@ impl ClosedLoop {
         let (dxp, dxc) = ds.split_at_mut(Plant::N_STATES);
         let x = [xp[0], xp[1], xp[2], xp[3]];
         let sig = ctrl.derivatives(xc, &x, r, dxc);
-        plant.derivatives(xp, sig.u, 0.0, dxp);
+        plant.derivatives(xp, sig.applied.u, 0.0, dxp);
         sig
     }
 

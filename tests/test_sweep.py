@@ -158,6 +158,10 @@ def test_a_rerun_computes_only_what_is_missing(local, tmp_path):
                          "eps = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]"), "communication steps in all"),
     # Issue 22 B3: 1.0 == 1 in Python, but the runner reads an integer: refused up front.
     (lambda g: g.replace("case = 2", "case = 2.0"), "cases[1].case = 2.0: the paper's case 1 or 2, an integer"),
+    # Issue 21: the rig's axes are checked too.
+    (lambda g: g.replace("r = [0.4]", "r = [0.4]\nnoise_sigma = [0.001]"), "noise needs every sample_period > 0"),
+    (lambda g: g.replace("r = [0.4]", "r = [0.4]\nsample_period = [-0.1]"), "cases[1].sample_period[0] = -0.1"),
+    (lambda g: g.replace("r = [0.4]", "r = [0.4]\nanti_windup = 1"), "cases[1].anti_windup = 1: true, false"),
 ])
 def test_bad_grids_are_refused_before_any_work(tmp_path, edit, message):
     out = tmp_path / "bad"
@@ -189,14 +193,20 @@ def test_the_maps_are_drawn_for_any_mix_of_statuses(tmp_path):
     from tora.sweep.run import COLUMNS
 
     table = tmp_path / "sweep.csv"
+    base = ["case", "r", "eps", "omega", "horizon", "step", "settle_tol", "t_settle", "peak_abs_u",
+            "final_abs_err", "status", "message"]
     with open(table, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(COLUMNS)
-        w.writerow(["1", "0.1", "0.2", "2.0", "10.0", "0.01", "0.05", "3.5", "0.4", "0.001", "ok", ""])
+        w = csv.DictWriter(f, COLUMNS, restval="")
+        w.writeheader()
+
+        def row(*vals):
+            w.writerow(dict(zip(base, vals)))
+
+        row("1", "0.1", "0.2", "2.0", "10.0", "0.01", "0.05", "3.5", "0.4", "0.001", "ok", "")
         for k, st in enumerate(["not_settled", "design_refused", "diverged", "failed"]):
-            w.writerow(["1", f"0.{k + 2}", "0.2", "2.0", "10.0", "0.01", "0.05", "", "nan", "nan", st, "why"])
-        w.writerow(["2", "0.1", "0.2", "2.0", "10.0", "0.01", "0.05", "", "nan", "nan", "failed", "why"])
-        w.writerow(["x", "", "", "", "", "", "", "", "", "", "failed", "why"])
+            row("1", f"0.{k + 2}", "0.2", "2.0", "10.0", "0.01", "0.05", "", "nan", "nan", st, "why")
+        row("2", "0.1", "0.2", "2.0", "10.0", "0.01", "0.05", "", "nan", "nan", "failed", "why")
+        row("x", "", "", "", "", "", "", "", "", "", "failed", "why")
     written = write_maps(table, tmp_path)
     assert sorted(p.name for p in written) == ["peak_u_case1_omega2.png", "peak_u_case2_omega2.png",
                                                "settling_case1_omega2.png", "settling_case2_omega2.png"]

@@ -91,9 +91,12 @@ pub struct Signals<T = f64> {
 /// anti-windup: K. J. Astrom, B. Wittenmark, Computer-Controlled Systems, 3rd ed. 1997,
 /// section 9.4: an observer fed the saturated input stays consistent with the plant),
 /// the cut entering the secondary system, whose observer carries the control the
-/// primary design does not (Theorem 4); and the internal model integrates conditionally,
-/// held while the limit acts (K. J. Astrom, T. Hagglund, Advanced PID Control, ISA 2006,
-/// section 3.5). Plain clipping feeds them the computed control.
+/// primary design does not (Theorem 4); and the internal model's integrator xi[0] tracks
+/// the limit by back-calculation (K. J. Astrom, T. Hagglund, Advanced PID Control, ISA
+/// 2006, section 3.5: xi[0]' gains (u_sat - u) / (T_t L3[0]), so that L3[0] xi[0], its
+/// share of u, moves toward the applied control with the tracking time T_t = 1). Every
+/// term is continuous in the state, so a continuous controller at the limit gives the
+/// integrator no switching to chatter on. Plain clipping feeds them the computed control.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Applied<T = f64> {
     /// The u of the limited torque: the output.
@@ -102,9 +105,12 @@ pub struct Applied<T = f64> {
     pub u_observed: T,
     /// The v_s of eq. (systemobserver).
     pub v_s_observed: T,
-    /// The internal model xi holds (its derivative is 0).
-    pub hold_internal_model: bool,
+    /// u_sat - u fed back to the internal model's integrator (0 without anti-windup).
+    pub back_calculation: T,
 }
+
+/// The tracking time T_t of the back-calculation, in the paper's time.
+pub const TRACKING_TIME: f64 = 1.0;
 
 /// The terms of the control law that depend only on the measurement x and the reference
 /// r. A co-simulation holds both over a communication step, so in f64 they are computed
@@ -175,7 +181,7 @@ impl Controller {
             u,
             u_observed: u,
             v_s_observed: v_s,
-            hold_internal_model: false,
+            back_calculation: c(0.0),
         };
         let Some(v_max) = self.rig.v_max else {
             return free;
@@ -192,7 +198,7 @@ impl Controller {
             u: u_sat,
             u_observed: u_sat,
             v_s_observed: v_s + (u_sat - u),
-            hold_internal_model: true,
+            back_calculation: u_sat - u,
         }
     }
 
@@ -341,7 +347,7 @@ impl Controller {
             u: T::from(held.u),
             u_observed: T::from(held.u_observed),
             v_s_observed: T::from(held.v_s_observed),
-            hold_internal_model: held.hold_internal_model,
+            back_calculation: T::from(held.back_calculation),
         };
         self.derivatives_fed(z, x, r, &self.measured_cached(x, r), Some(held), dz)
     }
@@ -378,10 +384,9 @@ impl Controller {
             a.u_observed,
             &mut dz[W_HAT..XI],
         );
-        if a.hold_internal_model {
-            dz[XI..XS_HAT].fill(c(0.0));
-        } else {
-            primary_controller::xi_derivatives(&self.d, &z[XI..XS_HAT], s.e_p, &mut dz[XI..XS_HAT]);
+        primary_controller::xi_derivatives(&self.d, &z[XI..XS_HAT], s.e_p, &mut dz[XI..XS_HAT]);
+        if let Some(a) = (self.rig.v_max.is_some() && self.rig.anti_windup).then_some(a) {
+            dz[XI] += a.back_calculation * (1.0 / (TRACKING_TIME * self.d.l3[0]));
         }
         secondary_observer::derivatives(
             &self.d,

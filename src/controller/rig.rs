@@ -19,7 +19,7 @@ pub struct Rig {
     /// |v| <= v_max on the dimensionless torque v the output stands for; None: no limit.
     pub v_max: Option<f64>,
     /// With a limit: the observers see the applied control and the internal model
-    /// integrates conditionally (see [`super::Applied`]); without: plain clipping.
+    /// tracks the limit by back-calculation (see [`super::Applied`]); without: plain clipping.
     pub anti_windup: bool,
     /// Per sensor (the four measured states): the standard deviation of additive
     /// Gaussian noise and the quantization step (0: none), applied at each sample.
@@ -116,7 +116,7 @@ const D_R: usize = 4;
 const D_U: usize = 5;
 const D_U_OBSERVED: usize = 6;
 const D_VS_OBSERVED: usize = 7;
-const D_HOLD: usize = 8;
+const D_BACK: usize = 8;
 /// The length of a sampled controller's discrete state.
 pub const HELD_LEN: usize = 9;
 
@@ -125,7 +125,6 @@ impl Controller {
     /// measurement x and reference r, held in `d` (length [`HELD_LEN`]).
     pub fn hold(&self, z: &[f64], x: &[f64; 4], r: f64, d: &mut [f64]) {
         let a = self.signals(z, x, r).applied;
-        let hold = f64::from(u8::from(a.hold_internal_model));
         let vals = [
             x[0],
             x[1],
@@ -135,7 +134,7 @@ impl Controller {
             a.u,
             a.u_observed,
             a.v_s_observed,
-            hold,
+            a.back_calculation,
         ];
         for (di, v) in d.iter_mut().zip(vals) {
             *di = v;
@@ -152,7 +151,170 @@ pub fn held(d: &[f64]) -> Option<([f64; 4], f64, Applied)> {
         u: d[D_U],
         u_observed: d[D_U_OBSERVED],
         v_s_observed: d[D_VS_OBSERVED],
-        hold_internal_model: d[D_HOLD] != 0.0,
+        back_calculation: d[D_BACK],
     };
     Some((x, d[D_R], a))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::closed_loop::ClosedLoop;
+    use crate::controller::ControllerParams;
+    use crate::plant::{Plant, PlantParams};
+    use crate::rtac::v_of_u;
+
+    const NAMES: RigNames = RigNames {
+        limit: "u_max",
+        limit_per_v: 1.0,
+        sensors: ["x1", "x2", "x3", "x4"],
+    };
+
+    fn ctrl(rig: Rig) -> Controller {
+        let (c, _) = Controller::new(ControllerParams::default(), 0.5).unwrap();
+        c.with_rig(rig, &NAMES).unwrap()
+    }
+
+    /// The paper's case 1 in one ODE, continuous, with this rig: the peak |v| over the run.
+    fn run(rig: Rig, t_end: f64) -> (ClosedLoop, f64) {
+        let mut lp = ClosedLoop::new(
+            Plant::new(PlantParams::default()).unwrap(),
+            ctrl(rig),
+            0.5,
+            1e-10,
+        );
+        let mut peak = 0.0f64;
+        let mut ds = vec![0.0; crate::closed_loop::N_STATES];
+        for k in 1..=(t_end / 0.01) as usize {
+            lp.advance(k as f64 * 0.01).unwrap();
+            let s = ClosedLoop::rhs(&lp.plant, &lp.ctrl, 0.5, &lp.state.clone(), &mut ds);
+            peak = peak.max(v_of_u(0.2, &lp.x(), s.applied.u).abs());
+        }
+        (lp, peak)
+    }
+
+    #[test]
+    fn the_noise_of_a_sample_is_a_function_of_the_seed_and_the_sample_alone() {
+        let rig = Rig {
+            sample_period: 0.1,
+            noise_sigma: [0.01, 0.0, 0.02, 0.0],
+            quantization: [0.0, 0.0, 0.0, 0.005],
+            noise_seed: 42,
+            ..Rig::default()
+        };
+        let at = |rig: &Rig, k| {
+            let mut x = [0.1, 0.2, 0.3, 0.4];
+            rig.measure(k, &mut x);
+            x
+        };
+        assert_eq!(at(&rig, 7), at(&rig, 7));
+        assert_ne!(at(&rig, 7), at(&rig, 8));
+        let other = Rig {
+            noise_seed: 43,
+            ..rig.clone()
+        };
+        assert_ne!(at(&rig, 7), at(&other, 7));
+        // Sensors without noise read the value (quantized where asked).
+        let x = at(&rig, 3);
+        assert_eq!(x[1], 0.2);
+        assert_eq!(x[3], 0.4);
+        // The draws are standard normal: over 4000 samples, mean ~0 and deviation ~sigma.
+        let d: Vec<f64> = (0..4000).map(|k| at(&rig, k)[0] - 0.1).collect();
+        let mean = d.iter().sum::<f64>() / d.len() as f64;
+        let sd = (d.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / d.len() as f64).sqrt();
+        assert!(
+            mean.abs() < 0.01 * 0.05 && (sd / 0.01 - 1.0).abs() < 0.05,
+            "{mean} {sd}"
+        );
+        // Quantization: a multiple of the step.
+        let mut q = [0.0, 0.0, 0.0, 0.4123];
+        rig.measure(1, &mut q);
+        assert!((q[3] / 0.005 - (q[3] / 0.005).round()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_limit_above_the_peak_is_no_limit_and_one_below_holds() {
+        let (free, peak) = run(Rig::default(), 20.0);
+        let (capped, _) = run(
+            Rig {
+                v_max: Some(1.5 * peak),
+                ..Rig::default()
+            },
+            20.0,
+        );
+        assert_eq!(
+            free.state, capped.state,
+            "a limit that never acts changed the loop"
+        );
+        for aw in [true, false] {
+            let (tight, p) = run(
+                Rig {
+                    v_max: Some(0.5 * peak),
+                    anti_windup: aw,
+                    ..Rig::default()
+                },
+                20.0,
+            );
+            assert!(p <= 0.5 * peak * (1.0 + 1e-12), "{p} > {}", 0.5 * peak);
+            assert_ne!(tight.state, free.state);
+        }
+        eprintln!("case 1: unsaturated peak |v| = {peak:.6} over t in [0, 20]");
+    }
+
+    #[test]
+    fn anti_windup_feeds_the_observers_the_applied_control() {
+        let c = ctrl(Rig {
+            v_max: Some(0.01),
+            anti_windup: true,
+            ..Rig::default()
+        });
+        let x = [0.1, 0.0, 0.2, 0.0];
+        let a = c.applied_of(&x, 1.0, 0.3);
+        assert!((v_of_u(0.2, &x, a.u) - 0.01f64).abs() < 1e-15);
+        assert_eq!(a.u_observed, a.u);
+        assert_eq!(a.v_s_observed, 0.3 + (a.u - 1.0));
+        assert_eq!(a.back_calculation, a.u - 1.0);
+        let plain = ctrl(Rig {
+            v_max: Some(0.01),
+            anti_windup: false,
+            ..Rig::default()
+        })
+        .applied_of(&x, 1.0, 0.3);
+        assert_eq!(
+            (plain.u, plain.u_observed, plain.v_s_observed),
+            (a.u, 1.0, 0.3)
+        );
+        assert_eq!(plain.back_calculation, 0.0);
+    }
+
+    #[test]
+    fn settings_out_of_range_name_the_culprit() {
+        let bad = [
+            (
+                Rig {
+                    sample_period: -1.0,
+                    ..Rig::default()
+                },
+                "sample_period",
+            ),
+            (
+                Rig {
+                    v_max: Some(f64::NAN),
+                    ..Rig::default()
+                },
+                "u_max",
+            ),
+            (
+                Rig {
+                    noise_sigma: [0.0, 0.1, 0.0, 0.0],
+                    ..Rig::default()
+                },
+                "noise_sigma[2]",
+            ),
+        ];
+        for (rig, name) in bad {
+            let e = rig.validate(&NAMES).unwrap_err();
+            assert_eq!(e.name, name);
+        }
+    }
 }

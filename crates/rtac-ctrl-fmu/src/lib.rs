@@ -243,7 +243,7 @@ impl Model for RtacCtrlFmu {
         let anti_windup = t.add(Variable::bool_parameter(
             "anti_windup",
             true,
-            "with N_max: the observers see the applied torque and the internal model integrates conditionally; false: plain clipping",
+            "with N_max: the observers see the applied torque and the internal model's integrator tracks the limit (back-calculation); false: plain clipping",
         ));
         let noise_sigma: [u32; 4] = t.array(|i| {
             let (n, u, _) = MEAS[i];

@@ -10,7 +10,7 @@ use fmi2_host::Fmu;
 /// The line protocol of `tora-batch` (and of the Python sweep, which checks it against
 /// `tora-batch --fields`): the fields of an input line, whitespace-separated, and of an
 /// output line, tab-separated.
-pub const INPUT_FIELDS: [&str; 8] = [
+pub const INPUT_FIELDS: [&str; 12] = [
     "id",
     "case",
     "r",
@@ -19,6 +19,10 @@ pub const INPUT_FIELDS: [&str; 8] = [
     "horizon",
     "step",
     "settle_tol",
+    "sample_period",
+    "u_max",
+    "anti_windup",
+    "noise_sigma",
 ];
 pub const OUTPUT_FIELDS: [&str; 6] = [
     "id",
@@ -40,6 +44,13 @@ pub struct Point {
     pub horizon: f64,
     pub step: f64,
     pub settle_tol: f64,
+    /// The rig (the controller's parameters of the same names; 0 / true / 0 are the
+    /// paper's controller): its sample period, its limit on the torque v, whether it
+    /// uses anti-windup, and the noise on each of its four sensors.
+    pub sample_period: f64,
+    pub u_max: f64,
+    pub anti_windup: bool,
+    pub noise_sigma: f64,
 }
 
 /// How a point ended.
@@ -93,9 +104,21 @@ pub fn settings(fmus: &Fmus<'_>, p: &Point) -> Result<Vec<Set>, LoopError> {
         (Role::Ctrl, "r", p.r),
         (Role::Plant, "omega[1]", p.omega),
         (Role::Ctrl, "omega[1]", p.omega),
+        (Role::Ctrl, "sample_period", p.sample_period),
+        (Role::Ctrl, "u_max", p.u_max),
     ] {
         s.push(fmus.real(role, name, value)?);
     }
+    if p.noise_sigma != 0.0 {
+        for i in 1..=4 {
+            s.push(fmus.real(Role::Ctrl, &format!("noise_sigma[{i}]"), p.noise_sigma)?);
+        }
+    }
+    s.push(fmus.typed(&crate::Setting {
+        component: Role::Ctrl.name().into(),
+        variable: "anti_windup".into(),
+        value: p.anti_windup.to_string(),
+    })?);
     Ok(s)
 }
 

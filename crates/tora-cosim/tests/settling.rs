@@ -19,6 +19,10 @@ fn point(horizon: f64) -> Point {
         horizon,
         step: 0.01,
         settle_tol: 0.001,
+        sample_period: 0.0,
+        u_max: 0.0,
+        anti_windup: true,
+        noise_sigma: 0.0,
     }
 }
 

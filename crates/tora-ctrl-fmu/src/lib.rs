@@ -251,7 +251,7 @@ impl Model for CtrlFmu {
         let anti_windup = t.add(Variable::bool_parameter(
             "anti_windup",
             true,
-            "with u_max: the observers see the applied control and the internal model integrates conditionally; false: plain clipping",
+            "with u_max: the observers see the applied control and the internal model's integrator tracks the limit (back-calculation); false: plain clipping",
         ));
         let noise_sigma: [u32; 4] = t.array(|i| {
             Variable::parameter(

@@ -14,7 +14,7 @@ TOP_KEYS = {"step", "settle_tol", "cases"}
 # no point runs without bound) and in all (about 10^10 steps: hours on a few cores).
 MAX_STEPS_PER_POINT = 10**8
 MAX_STEPS = 10**10
-CASE_KEYS = {"case", "horizon", "r", "eps", "omega"}
+CASE_KEYS = {"case", "horizon", "r", "eps", "omega", "sample_period", "u_max", "anti_windup", "noise_sigma"}
 
 
 def _range(xml: str, name: str) -> tuple[float, float]:
@@ -43,6 +43,13 @@ class Point:
     horizon: float
     step: float
     settle_tol: float
+    # The rig (the controller's parameters of the same names; the defaults are the
+    # paper's controller): sample period, limit on the torque v, anti-windup (1) or plain
+    # clipping (0), noise on each sensor.
+    sample_period: float = 0.0
+    u_max: float = 0.0
+    anti_windup: int = 1
+    noise_sigma: float = 0.0
 
     def key(self):
         return tuple(getattr(self, f) for f in POINT_FIELDS)
@@ -69,7 +76,8 @@ def _axis(where, v, rule, ok):
 
 
 def parse_grid(text: str) -> list[Point]:
-    """The points of a grid, in a deterministic order: cases as written, then r, eps, omega."""
+    """The points of a grid, in a deterministic order: cases as written, then r, eps, omega,
+    sample_period, u_max, anti_windup, noise_sigma."""
     try:
         g = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
@@ -111,8 +119,20 @@ def parse_grid(text: str) -> list[Point]:
         es = _axis(f"{w}.eps", c["eps"], f"eps in the open interval ({EPS[0]:g}, {EPS[1]:g})",
                    lambda v: EPS[0] < v < EPS[1])
         ws = _axis(f"{w}.omega", c.get("omega", [2.0]), "a frequency > 0", lambda v: v > 0)
-        for r, e, om in itertools.product(rs, es, ws):
-            points.append(Point(case, r, e, om, horizon, step, tol))
+        periods = _axis(f"{w}.sample_period", c.get("sample_period", [0.0]),
+                        "0 (continuous) or a sample period > 0", lambda v: v >= 0)
+        limits = _axis(f"{w}.u_max", c.get("u_max", [0.0]), "0 (no limit) or a torque limit > 0", lambda v: v >= 0)
+        noises = _axis(f"{w}.noise_sigma", c.get("noise_sigma", [0.0]), "a standard deviation >= 0",
+                       lambda v: v >= 0)
+        aws = c.get("anti_windup", [True])
+        aws = aws if isinstance(aws, list) else [aws]
+        if not aws or any(type(a) is not bool for a in aws):
+            raise GridError(f"{w}.anti_windup = {c.get('anti_windup')!r}: true, false or a list of them")
+        if any(n > 0 for n in noises) and any(p == 0 for p in periods):
+            raise GridError(f"{w}: noise_sigma > 0 with sample_period = 0: the sensors are read at the samples, "
+                            "so noise needs every sample_period > 0")
+        for r, e, om, per, lim, aw, ns in itertools.product(rs, es, ws, periods, limits, aws, noises):
+            points.append(Point(case, r, e, om, horizon, step, tol, per, lim, int(aw), ns))
     work = sum(p.horizon / p.step for p in points)
     if work > MAX_STEPS:
         raise GridError(f"the grid asks for {len(points)} points and {work:.3g} communication steps in all: "

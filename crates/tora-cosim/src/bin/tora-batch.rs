@@ -4,7 +4,8 @@
 //!
 //! usage: tora-batch [--plant dist/tora_plant.fmu] [--ctrl dist/tora_ctrl.fmu] < points
 //!        tora-batch --fields    (the line protocol, for the Python sweep's check)
-//! input line:  id case r eps omega horizon step settle_tol      (whitespace-separated)
+//! input line:  id case r eps omega horizon step settle_tol sample_period u_max anti_windup
+//!              noise_sigma                                       (whitespace-separated)
 //! output line: id TAB status TAB t_settle TAB peak_abs_u TAB final_abs_err TAB message
 //! (t_settle empty when the loop does not settle; numbers in shortest round-trip form)
 
@@ -27,7 +28,21 @@ fn main() {
 
 fn parse(line: &str) -> Result<(String, Point), String> {
     let f: Vec<&str> = line.split_whitespace().collect();
-    let [id, case, r, eps, omega, horizon, step, tol] = f.as_slice() else {
+    let [
+        id,
+        case,
+        r,
+        eps,
+        omega,
+        horizon,
+        step,
+        tol,
+        period,
+        u_max,
+        aw,
+        noise,
+    ] = f.as_slice()
+    else {
         return Err(format!(
             "expected {} fields ({}): {line:?}",
             INPUT_FIELDS.len(),
@@ -50,6 +65,14 @@ fn parse(line: &str) -> Result<(String, Point), String> {
             horizon: num(horizon, "horizon")?,
             step: num(step, "step")?,
             settle_tol: num(tol, "settle_tol")?,
+            sample_period: num(period, "sample_period")?,
+            u_max: num(u_max, "u_max")?,
+            anti_windup: match *aw {
+                "1" | "true" | "True" => true,
+                "0" | "false" | "False" => false,
+                _ => return Err(format!("anti_windup = {aw:?} is not 1 or 0")),
+            },
+            noise_sigma: num(noise, "noise_sigma")?,
         },
     ))
 }
