@@ -57,6 +57,23 @@ def test_ssp_loads_in_fmpy_and_the_closed_loop_runs_from_it(fmus):
     assert abs(y[-1] - 0.5) < 1e-3, y[-1]
 
 
+def test_the_physical_loop_ssp_runs_in_fmpy_and_tracks(fmus):
+    """dist/rtac_loop.ssp: the physical pair connected by its SI names (q..theta_dot, N);
+    fmpy's SSP master runs it and the rotor angle reaches r = 0.5 rad."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import read_ssd
+
+    ssp = fmus["plant"].replace("tora_plant.fmu", "rtac_loop.ssp")
+    ssd = read_ssd(ssp)
+    conns = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections}
+    want = {("plant", x, "ctrl", x) for x in ("q", "q_dot", "theta", "theta_dot")} | {("ctrl", "N", "plant", "N")}
+    assert conns == want
+    wn = 11.3085
+    res = simulate_ssp(ssp, stop_time=300.0 / wn, step_size=0.01 / wn)
+    theta = res["plant.theta"] if "plant.theta" in res.dtype.names else res["theta"]
+    assert abs(theta[-1] - 0.5) < 1e-3, theta[-1]
+
+
 def test_packaging_is_deterministic(all_fmus):
     """Packaging again gives byte-identical FMUs (sorted entries, fixed timestamps)."""
     import hashlib

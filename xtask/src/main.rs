@@ -60,15 +60,29 @@ fn meta_field(p: &serde_json::Value, table: &str, k: &str) -> Result<String> {
         ))
 }
 
-/// Every workspace package with a `[package.metadata.ssp]` table.
+/// Every system of the workspace's packages: a `[package.metadata.ssp]` table or an array
+/// of them (`[[package.metadata.ssp]]`).
 fn ssp_crates(packages: &[serde_json::Value]) -> Result<Vec<SspCrate>> {
     let mut out = Vec::new();
     for p in packages.iter().filter(|p| !p["metadata"]["ssp"].is_null()) {
-        out.push(SspCrate {
-            package: p["name"].as_str().unwrap_or_default().to_string(),
-            name: meta_field(p, "ssp", "name")?,
-            describe: meta_field(p, "ssp", "describe")?,
-        });
+        let meta = &p["metadata"]["ssp"];
+        let tables = meta
+            .as_array()
+            .cloned()
+            .unwrap_or_else(|| vec![meta.clone()]);
+        for t in tables {
+            let field = |k: &str| {
+                t[k].as_str().map(str::to_string).ok_or(format!(
+                    "{}: [package.metadata.ssp] needs a string {k}",
+                    p["name"]
+                ))
+            };
+            out.push(SspCrate {
+                package: p["name"].as_str().unwrap_or_default().to_string(),
+                name: field("name")?,
+                describe: field("describe")?,
+            });
+        }
     }
     Ok(out)
 }

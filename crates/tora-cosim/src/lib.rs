@@ -86,6 +86,45 @@ pub fn system() -> System {
     }
 }
 
+/// The physical RTAC's loop (rtac_plant and rtac_ctrl in SI, README "From the paper to a
+/// rig"): the measurements by their physical names, the torque N back; the paper's case 1,
+/// the FMUs' defaults, over 300 units of the paper's time (300 / omega_n s).
+pub fn rtac_system() -> System {
+    let link = |from: &str, output: &str, to: &str, input: &str| Connection {
+        from: from.into(),
+        output: output.into(),
+        to: to.into(),
+        input: input.into(),
+    };
+    let mut connections: Vec<Connection> = ["q", "q_dot", "theta", "theta_dot"]
+        .iter()
+        .map(|x| link(PLANT, x, CTRL, x))
+        .collect();
+    connections.push(link(CTRL, "N", PLANT, "N"));
+    let wn = tora_fmu::rtac::RtacParams::default().omega_n();
+    System {
+        name: "rtac_loop".into(),
+        description:
+            "The physical RTAC (SI) under the ASD tracking controller behind its physical interface"
+                .into(),
+        components: [(PLANT, "rtac_plant"), (CTRL, "rtac_ctrl")]
+            .iter()
+            .map(|(n, id)| Component {
+                name: n.to_string(),
+                model_identifier: id.to_string(),
+            })
+            .collect(),
+        connections,
+        // Whole milliseconds: 300 time units of the paper.
+        stop_time: (300.0 / wn * 1000.0).round() / 1000.0,
+        cases: vec![Case {
+            name: "1".into(),
+            description: "the paper's case 1 in SI: the FMUs' defaults".into(),
+            settings: Vec::new(),
+        }],
+    }
+}
+
 /// Ok for fmi2OK and fmi2Warning; else what `what` returned, with the FMU's messages.
 pub fn check(i: &Instance, what: &str, s: u32) -> Result<(), String> {
     match failure(i, s) {

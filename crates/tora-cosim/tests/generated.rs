@@ -6,9 +6,17 @@ use fmi2_host::system::System;
 
 #[test]
 fn generated_system_matches_the_committed_copy() {
-    let sys = tora_cosim::system();
+    check(tora_cosim::system(), "modelDescription/tora_loop.json");
+}
+
+#[test]
+fn generated_physical_system_matches_the_committed_copy() {
+    check(tora_cosim::rtac_system(), "modelDescription/rtac_loop.json");
+}
+
+fn check(sys: System, committed: &str) {
     let json = sys.to_json().unwrap();
-    fmi2_export::build_support::check_committed("modelDescription/tora_loop.json", &json).unwrap();
+    fmi2_export::build_support::check_committed(committed, &json).unwrap();
     // It reads back as the same system, and names only what the FMUs have.
     assert_eq!(System::from_json(&json).unwrap(), sys);
     for (fmu, var) in sys

@@ -5,7 +5,7 @@ import sys
 
 from .grid import GridError, load_grid
 from .maps import write_maps
-from .run import sweep
+from .run import COLUMNS, sweep
 
 
 def main(argv=None) -> int:
@@ -36,8 +36,9 @@ def main(argv=None) -> int:
         return 2
     maps = write_maps(f"{a.out}/sweep.csv", a.out)
     counts = {}
+    at = COLUMNS.index("status")
     for row in st["rows"]:
-        counts[row[10]] = counts.get(row[10], 0) + 1
+        counts[row[at]] = counts.get(row[at], 0) + 1
     summary = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
     print(f"{st['points']} points ({st['computed']} computed in {st['wall_time']:.1f} s on {st['workers']} workers, "
           f"{st['cluster_start']:.1f} s of it to connect or start the cluster): "

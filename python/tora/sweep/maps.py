@@ -17,7 +17,8 @@ MARKS = {"design_refused": ("R", "design refused"), "diverged": ("X", "diverged"
 # The coordinates of a row, and the rig's values of a table written before the rig existed.
 COORDS = ("case", "omega", "r", "eps", "sample_period", "u_max", "anti_windup", "noise_sigma")
 RIG_DEFAULTS = {"sample_period": "0.0", "u_max": "0.0", "anti_windup": "1", "noise_sigma": "0.0"}
-# (x axis, y axis, labels, quantities, whether drawn when each axis has one value).
+# (x axis, y axis, labels, quantities, whether drawn when each axis has one value: the
+# r x eps maps are, for the paper's controller).
 MAPS = [
     ("r", "eps", "reference r", "coupling eps",
      (("t_settle", "settling time", "settling"), ("peak_abs_u", "peak |u|", "peak_u")), True),
@@ -88,9 +89,11 @@ def write_maps(table, out_dir) -> list[Path]:
             groups.setdefault(tuple(key[id(r)][k] for k in fixed_keys), []).append(r)
         for g in sorted(groups):
             sel = groups[g]
-            if not always and (len({key[id(r)][xa] for r in sel}) < 2 or len({key[id(r)][ya] for r in sel}) < 2):
-                continue
             fixed = dict(zip(fixed_keys, g))
+            paper = all(f"{fixed.get(k, 0.0):g}" == f"{_float(v):g}" for k, v in RIG_DEFAULTS.items() if k in fixed)
+            n_x, n_y = len({key[id(r)][xa] for r in sel}), len({key[id(r)][ya] for r in sel})
+            if not (always and paper) and (n_x < 2 and n_y < 2 if always else n_x < 2 or n_y < 2):
+                continue
             title = ", ".join(f"{k} = {v:g}" for k, v in fixed.items() if k in ("case", "omega", "r", "eps")
                               or f"{v:g}" != f"{_float(RIG_DEFAULTS[k]):g}")
             for quantity, label, fname in quantities:
