@@ -22,8 +22,12 @@ if ! ls /usr/lib/llvm-*/lib/libclang.so* /usr/lib/llvm-*/lib/libclang-[0-9]*.so*
   fi
 fi
 
+# TORA_DEMO=1 (scripts/demo.sh): only what the demo needs; the test-only tools (valgrind,
+# the win64 cross toolchain) are installed by the scripts that use them.
+DEMO_ONLY="${TORA_DEMO:-0}"
+
 # valgrind runs the leak check of the FMUs (tests/test_memory.py).
-if ! command -v valgrind >/dev/null; then
+if [ "$DEMO_ONLY" != 1 ] && ! command -v valgrind >/dev/null; then
   echo "valgrind not found: installing it" >&2
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq valgrind >/dev/null \
@@ -47,8 +51,8 @@ apt_need() {
 }
 
 # win64 binaries: the MinGW-w64 cross compiler and Rust's target for it.
-apt_need x86_64-w64-mingw32-gcc gcc-mingw-w64-x86-64-win32
-if ! rustup target list --installed 2>/dev/null | grep -qx x86_64-pc-windows-gnu; then
+[ "$DEMO_ONLY" = 1 ] || apt_need x86_64-w64-mingw32-gcc gcc-mingw-w64-x86-64-win32
+if [ "$DEMO_ONLY" != 1 ] && ! rustup target list --installed 2>/dev/null | grep -qx x86_64-pc-windows-gnu; then
   command -v rustup >/dev/null || die "rustup is missing: the win64 build needs 'rustup target add x86_64-pc-windows-gnu'"
   echo "adding the Rust target x86_64-pc-windows-gnu" >&2
   rustup target add x86_64-pc-windows-gnu >/dev/null || die "rustup target add x86_64-pc-windows-gnu failed"

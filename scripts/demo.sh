@@ -1,6 +1,14 @@
 #!/usr/bin/env bash
 # Build the FMUs and run the paper's two cases in closed loop through them:
 # results/case{1,2}.csv and results/case{1,2}.png, final |y - r| printed.
-source "$(dirname "$0")/bootstrap.sh"
-cargo xtask dist
+# Only what the demo needs: the FMI 2.0 FMUs for this machine (cargo xtask dist --quick);
+# ./scripts/test.sh (or cargo xtask dist) builds every platform and FMI 3.0.
+start=$SECONDS
+step() { echo; echo "== [$((SECONDS - start)) s] $*"; }
+step "tools and the Python venv"
+TORA_DEMO=1 source "$(dirname "$0")/bootstrap.sh"
+step "cargo xtask dist --quick (the FMUs for this machine)"
+cargo xtask dist --quick
+step "the paper's cases through the FMUs"
 "$VPY" python/demo.py
+step "done"

@@ -159,14 +159,31 @@ const VERSIONS: [Version; 2] = [
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let r = match args.first().map(String::as_str) {
-        Some("dist") => dist(),
-        _ => Err("usage: cargo xtask dist".into()),
+    let r = match (
+        args.first().map(String::as_str),
+        args.get(1).map(String::as_str),
+    ) {
+        (Some("dist"), None) => dist(Mode::Full),
+        (Some("dist"), Some("--quick")) => dist(Mode::Quick),
+        _ => Err(USAGE.into()),
     };
     if let Err(e) = r {
         eprintln!("xtask: {e}");
         std::process::exit(1);
     }
+}
+
+const USAGE: &str = "usage: cargo xtask dist [--quick]
+  dist          every FMU for every platform (linux64 for glibc 2.17, win64) and both FMI
+                versions, the SSPs and the compatibility folder
+  dist --quick  the FMI 2.0 FMUs for this machine only (linux64, release build) and their
+                SSPs: what ./scripts/demo.sh needs, in a fraction of the time";
+
+/// What `dist` builds.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    Full,
+    Quick,
 }
 
 fn root() -> PathBuf {
@@ -239,8 +256,21 @@ fn build_platform(
     p: &fmu_core::platforms::Platform,
     fmus: &[FmuCrate],
     v: &Version,
+    quick: bool,
 ) -> Result<PathBuf> {
     let root = root();
+    if quick {
+        // This machine's target, in the release profile the describe tools already built
+        // the dependencies for: no cross toolchain, no second dependency build.
+        let mut c = Command::new(cargo);
+        c.current_dir(&root).args(["build", "--release", "--lib"]);
+        c.args(["--no-default-features", "--features", v.feature]);
+        for f in fmus {
+            c.args(["-p", &f.package]);
+        }
+        run(&mut c)?;
+        return Ok(target_dir().join("release"));
+    }
     let mut cmd = match p.fmi_name {
         "linux64" => {
             // An old glibc: zig's linker against the manylinux2014 baseline.
@@ -320,7 +350,11 @@ fn mingw_gcc_include() -> Option<PathBuf> {
     dirs.pop()
 }
 
-fn dist() -> Result<()> {
+fn dist(mode: Mode) -> Result<()> {
+    let quick = mode == Mode::Quick;
+    if quick && !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+        return Err("dist --quick builds linux64 FMUs on an x86_64 Linux machine only".into());
+    }
     let root = root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     // The describe tools run on this machine; the FMU binaries are never loaded here.
@@ -339,7 +373,16 @@ fn dist() -> Result<()> {
     run(&mut describe)?;
     let release = target_dir().join("release");
     let dist = root.join("dist");
-    for v in &VERSIONS {
+    let versions: &[Version] = if quick { &VERSIONS[..1] } else { &VERSIONS };
+    let platforms: Vec<&fmu_core::platforms::Platform> = (fmu_core::platforms::PLATFORMS.iter())
+        .filter(|p| !quick || p.fmi_name == "linux64")
+        .collect();
+    if quick {
+        println!(
+            "dist --quick: FMI 2.0, linux64 for this machine only (cargo xtask dist builds all)"
+        );
+    }
+    for v in versions {
         // Build every platform, copying each binary into its FMU's stage at once (the
         // next version's build overwrites the cargo output).
         let stages: Vec<PathBuf> = (fmus.iter())
@@ -354,8 +397,8 @@ fn dist() -> Result<()> {
             let _ = std::fs::remove_dir_all(stage);
             std::fs::create_dir_all(stage).map_err(|e| e.to_string())?;
         }
-        for p in fmu_core::platforms::PLATFORMS {
-            let dir = build_platform(&cargo, p, &fmus, v)?;
+        for p in &platforms {
+            let dir = build_platform(&cargo, p, &fmus, v, quick)?;
             for (f, stage) in fmus.iter().zip(&stages) {
                 let id = &f.model_identifier;
                 let folder = if v.feature == "fmi3" {
@@ -395,7 +438,7 @@ fn dist() -> Result<()> {
             let out = out_dir.join(format!("{id}.fmu"));
             write_zip(stage, &out)?;
             println!("wrote {}", out.display());
-            if v.feature == "fmi2" {
+            if v.feature == "fmi2" && !quick {
                 let work = target_dir().join("compat-work");
                 compat::write(&dist, &out, id, env!("CARGO_PKG_VERSION"), &work)?;
             }
@@ -408,7 +451,7 @@ fn dist() -> Result<()> {
             std::fs::read_to_string(&json).map_err(|e| format!("{}: {e}", json.display()))?;
         let system = fmi2_host::system::System::from_json(&text)?;
         // One .ssp per FMI version, of that version's FMUs.
-        for v in &VERSIONS {
+        for v in versions {
             let dir = dist.join(v.dist_dir);
             let ssp = dir.join(format!("{}.ssp", sys.name));
             ssp::write_ssp(&dir, &fmus, &system, &ssp)?;
