@@ -50,6 +50,64 @@ const MEASURED: [&str; 4] = ["x1", "x2", "x3", "x4"];
 /// native runner (here), the Python master (its JSON form, committed as
 /// modelDescription/tora_loop.json) and the SSP writer of `cargo xtask dist`.
 pub fn system() -> System {
+    let mut s = feedback(
+        (
+            "tora_loop",
+            "TORA plant under the ASD tracking controller (Quan & Cai, Theorem 5)",
+        ),
+        ["tora_plant", "tora_ctrl"],
+        &MEASURED,
+        "u",
+    );
+    s.stop_time = 300.0;
+    s.cases = vec![
+        Case {
+            name: "1".into(),
+            description: "one disturbance frequency: the FMUs' defaults".into(),
+            settings: Vec::new(),
+        },
+        Case {
+            name: "2".into(),
+            description: "two disturbance frequencies (Section 4; NOTES.md item 11)".into(),
+            settings: case2_settings(),
+        },
+    ];
+    s
+}
+
+/// The physical RTAC's loop (rtac_plant and rtac_ctrl in SI, README "From the paper to a
+/// rig"): the measurements by their physical names, the torque N back; the paper's case 1,
+/// the FMUs' defaults, over 300 units of the paper's time (300 / omega_n s).
+pub fn rtac_system() -> System {
+    let mut s = feedback(
+        (
+            "rtac_loop",
+            "The physical RTAC (SI) under the ASD tracking controller behind its physical interface",
+        ),
+        ["rtac_plant", "rtac_ctrl"],
+        &["q", "q_dot", "theta", "theta_dot"],
+        "N",
+    );
+    let wn = tora_fmu::rtac::RtacParams::default().omega_n();
+    // Whole milliseconds: 300 time units of the paper.
+    s.stop_time = (300.0 / wn * 1000.0).round() / 1000.0;
+    s.cases = vec![Case {
+        name: "1".into(),
+        description: "the paper's case 1 in SI: the FMUs' defaults".into(),
+        settings: Vec::new(),
+    }];
+    s
+}
+
+/// A plant (models[0]) under a controller (models[1]): the plant's `measured` outputs to
+/// the controller's inputs of the same names, the controller's `control` back to the
+/// plant's input of that name. No cases yet, stop time 0.
+fn feedback(
+    (name, description): (&str, &str),
+    models: [&str; 2],
+    measured: &[&str],
+    control: &str,
+) -> System {
     let link = |from: &str, output: &str, to: &str, input: &str| Connection {
         from: from.into(),
         output: output.into(),
@@ -57,71 +115,22 @@ pub fn system() -> System {
         input: input.into(),
     };
     let mut connections: Vec<Connection> =
-        MEASURED.iter().map(|x| link(PLANT, x, CTRL, x)).collect();
-    connections.push(link(CTRL, "u", PLANT, "u"));
+        measured.iter().map(|x| link(PLANT, x, CTRL, x)).collect();
+    connections.push(link(CTRL, control, PLANT, control));
     System {
-        name: "tora_loop".into(),
-        description: "TORA plant under the ASD tracking controller (Quan & Cai, Theorem 5)".into(),
-        components: [(PLANT, "tora_plant"), (CTRL, "tora_ctrl")]
+        name: name.into(),
+        description: description.into(),
+        components: [PLANT, CTRL]
             .iter()
+            .zip(models)
             .map(|(n, id)| Component {
                 name: n.to_string(),
                 model_identifier: id.to_string(),
             })
             .collect(),
         connections,
-        stop_time: 300.0,
-        cases: vec![
-            Case {
-                name: "1".into(),
-                description: "one disturbance frequency: the FMUs' defaults".into(),
-                settings: Vec::new(),
-            },
-            Case {
-                name: "2".into(),
-                description: "two disturbance frequencies (Section 4; NOTES.md item 11)".into(),
-                settings: case2_settings(),
-            },
-        ],
-    }
-}
-
-/// The physical RTAC's loop (rtac_plant and rtac_ctrl in SI, README "From the paper to a
-/// rig"): the measurements by their physical names, the torque N back; the paper's case 1,
-/// the FMUs' defaults, over 300 units of the paper's time (300 / omega_n s).
-pub fn rtac_system() -> System {
-    let link = |from: &str, output: &str, to: &str, input: &str| Connection {
-        from: from.into(),
-        output: output.into(),
-        to: to.into(),
-        input: input.into(),
-    };
-    let mut connections: Vec<Connection> = ["q", "q_dot", "theta", "theta_dot"]
-        .iter()
-        .map(|x| link(PLANT, x, CTRL, x))
-        .collect();
-    connections.push(link(CTRL, "N", PLANT, "N"));
-    let wn = tora_fmu::rtac::RtacParams::default().omega_n();
-    System {
-        name: "rtac_loop".into(),
-        description:
-            "The physical RTAC (SI) under the ASD tracking controller behind its physical interface"
-                .into(),
-        components: [(PLANT, "rtac_plant"), (CTRL, "rtac_ctrl")]
-            .iter()
-            .map(|(n, id)| Component {
-                name: n.to_string(),
-                model_identifier: id.to_string(),
-            })
-            .collect(),
-        connections,
-        // Whole milliseconds: 300 time units of the paper.
-        stop_time: (300.0 / wn * 1000.0).round() / 1000.0,
-        cases: vec![Case {
-            name: "1".into(),
-            description: "the paper's case 1 in SI: the FMUs' defaults".into(),
-            settings: Vec::new(),
-        }],
+        stop_time: 0.0,
+        cases: Vec::new(),
     }
 }
 
