@@ -411,7 +411,7 @@ fn dist(mode: Mode) -> Result<()> {
                 let from = dir.join(format!("{}{id}.{}", p.lib_prefix, p.lib_ext));
                 let to = bin_dir.join(format!("{id}.{}", p.lib_ext));
                 std::fs::copy(&from, &to).map_err(|e| format!("{}: {e}", from.display()))?;
-                check_exports(&to, v)?;
+                check_exports(&to, v, quick)?;
             }
         }
         for (f, stage) in fmus.iter().zip(&stages) {
@@ -464,7 +464,12 @@ fn dist(mode: Mode) -> Result<()> {
 /// Only the version's fmi2* or fmi3* symbols may be exported (FMI 2.0 section 2.1, FMI 3.0
 /// section 2.5.1.1; avoids clashes between FMUs):
 /// nm -D for an ELF, the PE export table (objdump -p) for a DLL.
-fn check_exports(lib: &Path, v: &Version) -> Result<()> {
+///
+/// A quick build links with the system's GNU ld, which keeps the model binding
+/// (`bound_*`) exported: rustc lists it by name, and an exact name outranks the version
+/// script's pattern. The shipped builds (zig's lld, MinGW with link-win64.sh) hide it; a
+/// quick build is allowed it, and says so.
+fn check_exports(lib: &Path, v: &Version, quick: bool) -> Result<()> {
     let is_dll = lib.extension().is_some_and(|e| e == "dll");
     let out = if is_dll {
         Command::new("x86_64-w64-mingw32-objdump")
@@ -494,7 +499,16 @@ fn check_exports(lib: &Path, v: &Version) -> Result<()> {
             .filter_map(|l| l.split_whitespace().nth(2))
             .collect()
     };
-    let bad: Vec<&&str> = names.iter().filter(|s| !s.starts_with(v.feature)).collect();
+    let binding = |s: &str| quick && s.starts_with("bound_");
+    if names.iter().any(|s| binding(s)) {
+        println!(
+            "note: {} also exports its model binding (GNU ld; cargo xtask dist hides it)",
+            lib.display()
+        );
+    }
+    let bad: Vec<&&str> = (names.iter())
+        .filter(|s| !s.starts_with(v.feature) && !binding(s))
+        .collect();
     if names.len() < v.n_functions {
         Err(format!(
             "{} exports only {} {} functions",

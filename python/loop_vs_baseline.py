@@ -1,0 +1,95 @@
+"""The native closed loop against a pinned baseline commit (issue 23 B), in the same run:
+10^6 communication steps of paper case 1 (h = 0.01) through tora-cosim and the two FMUs,
+each side built from its own tree the same way (cargo build --release: the runner and the
+FMU cdylibs, packaged with that tree's committed modelDescription.xml), run alternately on
+one core; the best of each side's runs.
+
+    python python/loop_vs_baseline.py [--base 941af5b] [--runs 3] [--stop 10000]
+
+The baseline tree comes from `git archive` (the repository is not touched) and is built
+once into target/baseline-<commit>/.
+"""
+
+import argparse
+import re
+import shutil
+import subprocess
+import sys
+import tarfile
+import tempfile
+import zipfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+MODELS = ("tora_plant", "tora_ctrl")
+
+
+def build(tree: Path, target: Path, out: Path) -> Path:
+    """Build tree's runner and FMUs into `target`; the FMUs packaged into `out`. The runner."""
+    cmd = ["cargo", "build", "--release", "--quiet", "-p", "tora-cosim", "--bin", "tora-cosim",
+           "-p", "tora-plant-fmu", "-p", "tora-ctrl-fmu"]
+    subprocess.run(cmd, cwd=tree, check=True, env={**_env(), "CARGO_TARGET_DIR": str(target)})
+    out.mkdir(parents=True, exist_ok=True)
+    for m in MODELS:
+        with zipfile.ZipFile(out / f"{m}.fmu", "w", zipfile.ZIP_DEFLATED) as z:
+            z.write(tree / "modelDescription" / f"{m}.xml", "modelDescription.xml")
+            z.write(target / "release" / f"lib{m}.so", f"binaries/linux64/{m}.so")
+    return target / "release" / "tora-cosim"
+
+
+def _env():
+    import os
+
+    return dict(os.environ)
+
+
+def baseline(commit: str) -> tuple[Path, Path]:
+    base = ROOT / "target" / f"baseline-{commit}"
+    tree = base / "src"
+    if not (tree / "Cargo.toml").exists():
+        shutil.rmtree(tree, ignore_errors=True)
+        tree.mkdir(parents=True)
+        with tempfile.TemporaryFile() as f:
+            subprocess.run(["git", "archive", commit], cwd=ROOT, stdout=f, check=True)
+            f.seek(0)
+            with tarfile.open(fileobj=f) as t:
+                t.extractall(tree, filter="data")
+    runner = build(tree, base / "target", base / "fmus")
+    return runner, base / "fmus"
+
+
+def run(runner: Path, fmus: Path, stop: float) -> float:
+    cmd = [str(runner), "--plant", str(fmus / "tora_plant.fmu"), "--ctrl", str(fmus / "tora_ctrl.fmu"),
+           "--stop", str(stop), "--step", "0.01"]
+    if shutil.which("taskset"):
+        cmd = ["taskset", "-c", "0", *cmd]
+    p = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    m = re.search(r"in ([0-9.]+) s", p.stdout + p.stderr)
+    if not m:
+        raise RuntimeError(f"no time in the output of {runner}: {p.stdout}{p.stderr}")
+    return float(m.group(1))
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--base", default="941af5b")
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--stop", type=float, default=10000.0)
+    a = ap.parse_args(argv)
+    print(f"building the baseline {a.base} and this tree (cargo build --release) ...", flush=True)
+    base_runner, base_fmus = baseline(a.base)
+    here = ROOT / "target" / "baseline-here"
+    here_runner = build(ROOT, ROOT / "target", here / "fmus")
+    times = {"base": [], "here": []}
+    for _ in range(a.runs):
+        times["base"].append(run(base_runner, base_fmus, a.stop))
+        times["here"].append(run(here_runner, here / "fmus", a.stop))
+    b, h = min(times["base"]), min(times["here"])
+    n = int(round(a.stop / 0.01))
+    print(f"{n} steps: {a.base} {b:.3f} s (runs {times['base']}), this tree {h:.3f} s (runs {times['here']})")
+    print(f"RATIO native loop, this tree / {a.base}: {h / b:.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
