@@ -214,3 +214,17 @@ def test_the_sweep_maps_the_rig_and_its_points_are_the_sampled_data_loop(tmp_pat
     print(f"sweep final |y - r| {float(row['final_abs_err']):.6e}, sampled-data loop here {err_ref:.6e}")
     assert abs(float(row["final_abs_err"]) - err_ref) < 1e-6
     assert sorted(p.name for p in out.glob("settling_rig_*.png")) == ["settling_rig_case1_omega2_r0.5_eps0.2.png"]
+
+
+def test_fmi3_event_mode_with_a_sampled_controller_is_the_same_sampled_loop():
+    """FMI 3.0 with Event Mode (the controller's feedthrough used legally: set x, read u at
+    each communication point) runs the sampled loop that FMI 2.0 runs."""
+    from tora import cosim3
+
+    fmi3 = DIST / "fmi3"
+    ev = cosim3.run_loop(str(fmi3 / "tora_plant.fmu"), str(fmi3 / "tora_ctrl.fmu"), 20.0, T_S,
+                         ctrl_params={"sample_period": T_S}, tolerance=1e-10)
+    two = loop(T_S, {"sample_period": T_S})
+    d = np.max(np.abs(ev["x3"] - two["x3"]))
+    print(f"FMI 3.0 Event Mode vs FMI 2.0, sampled controller: max |dx3| {d:.2e}")
+    assert d < 1e-12
