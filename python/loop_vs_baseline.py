@@ -26,9 +26,9 @@ MODELS = ("tora_plant", "tora_ctrl")
 
 def build(tree: Path, target: Path, out: Path) -> Path:
     """Build tree's runner and FMUs into `target`; the FMUs packaged into `out`. The runner."""
-    cmd = ["cargo", "build", "--release", "--quiet", "-p", "tora-cosim", "--bin", "tora-cosim",
-           "-p", "tora-plant-fmu", "-p", "tora-ctrl-fmu"]
-    subprocess.run(cmd, cwd=tree, check=True, env={**_env(), "CARGO_TARGET_DIR": str(target)})
+    env = {**_env(), "CARGO_TARGET_DIR": str(target)}
+    for what in (["-p", "tora-cosim", "--bin", "tora-cosim"], ["-p", "tora-plant-fmu", "-p", "tora-ctrl-fmu", "--lib"]):
+        subprocess.run(["cargo", "build", "--release", "--quiet", *what], cwd=tree, check=True, env=env)
     out.mkdir(parents=True, exist_ok=True)
     for m in MODELS:
         with zipfile.ZipFile(out / f"{m}.fmu", "w", zipfile.ZIP_DEFLATED) as z:
