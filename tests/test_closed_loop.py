@@ -99,7 +99,7 @@ def test_master_writes_a_csv_of_every_signal(fmus, tmp_path):
     lines = out.read_text().splitlines()
     # Every output of both FMUs, in the order of their interfaces (README: connect by name).
     assert lines[0].split(",") == ["time", "r", "x1", "x2", "x3", "x4", "y", "F_d", "u", "F_d_hat", "e_p", "y_p",
-                                   "x_s[1]", "x_s[2]", "x_s[3]", "x_s[4]", "v_p", "v_s"]
+                                   "x_s[1]", "x_s[2]", "x_s[3]", "x_s[4]", "v_p", "v_s", "v"]
     assert len(lines) == 12
 
 
