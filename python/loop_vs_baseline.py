@@ -2,7 +2,8 @@
 10^6 communication steps of paper case 1 (h = 0.01) through tora-cosim and the two FMUs,
 each side built from its own tree the same way (cargo build --release: the runner and the
 FMU cdylibs, packaged with that tree's committed modelDescription.xml), run alternately on
-one core; the best of each side's runs.
+one core; the best of each side's runs, and the instructions per step under callgrind
+(deterministic where the clock of a shared machine is not).
 
     python python/loop_vs_baseline.py [--base 941af5b] [--runs 3] [--stop 10000]
 
@@ -70,6 +71,25 @@ def run(runner: Path, fmus: Path, stop: float) -> float:
     return float(m.group(1))
 
 
+def instructions_per_step(runner: Path, fmus: Path) -> float | None:
+    """Instructions per communication step under callgrind (deterministic, unlike a clock on
+    a shared machine): the difference of a 200- and a 100-time-unit run over 10^4 steps, so
+    that unpacking and loading the FMUs cancel. None without valgrind."""
+    if not shutil.which("valgrind"):
+        return None
+    counts = []
+    for stop in (100.0, 200.0):
+        cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", str(runner),
+               "--plant", str(fmus / "tora_plant.fmu"), "--ctrl", str(fmus / "tora_ctrl.fmu"),
+               "--stop", str(stop), "--step", "0.01"]
+        p = subprocess.run(cmd, capture_output=True, text=True, check=True)
+        m = re.search(r"refs:\s+([0-9,]+)", p.stderr)
+        if not m:
+            raise RuntimeError(f"no instruction count from callgrind: {p.stderr[-500:]}")
+        counts.append(int(m.group(1).replace(",", "")))
+    return (counts[1] - counts[0]) / 10000
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--base", default="941af5b")
@@ -88,6 +108,10 @@ def main(argv=None):
     n = int(round(a.stop / 0.01))
     print(f"{n} steps: {a.base} {b:.3f} s (runs {times['base']}), this tree {h:.3f} s (runs {times['here']})")
     print(f"RATIO native loop, this tree / {a.base}: {h / b:.3f}")
+    ib, ih = instructions_per_step(base_runner, base_fmus), instructions_per_step(here_runner, here / "fmus")
+    if ib and ih:
+        print(f"instructions per closed-loop step (callgrind): {a.base} {ib:.0f}, this tree {ih:.0f}")
+        print(f"RATIO instructions per step, this tree / {a.base}: {ih / ib:.3f}")
     return 0
 
 

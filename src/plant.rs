@@ -112,6 +112,16 @@ impl Exosystem {
         }
     }
 
+    /// Of [`Exosystem::state_at`], only what F_d = C_d^T w reads (w[1] and the sine
+    /// components): an integrator stage needs no more, and this halves its trigonometry.
+    /// The cosine components keep whatever they held.
+    pub fn output_states_at(&self, t: f64, w: &mut [f64]) {
+        w[0] = self.bias;
+        for i in 0..self.n_freq {
+            w[1 + 2 * i] = self.amp[i] * (self.omega[i] * t + self.phase[i]).sin();
+        }
+    }
+
     /// The natural scale of each state: |bias| for the bias state, amp_i for the pair of
     /// frequency i, 1 where that is 0 (a state identically 0 needs no scale).
     pub fn nominals(&self, nominal: &mut [f64]) {

@@ -346,6 +346,13 @@ pub trait Model: Sized + Send + 'static {
     fn exact_states(&self, _exact: &mut [bool]) {}
     /// Write the exact value at time `t` of the states marked by [`Model::exact_states`].
     fn exact_flow(&self, _t: f64, _x: &mut [f64]) {}
+    /// What an integrator stage at time `t` needs of the exact states: those the
+    /// derivatives of the other states read. The integrator holds the exact states frozen
+    /// (their own derivatives are not used) and sets them all with [`Model::exact_flow`]
+    /// at the end of a step, so a model may write only part of them here. Default: all.
+    fn exact_stage(&self, t: f64, x: &mut [f64]) {
+        self.exact_flow(t, x)
+    }
     /// The natural scale of each state for this build, as the FMU reports it (importers
     /// scale their absolute tolerances by it). `nominal` arrives holding the table's values.
     fn nominals(&self, _nominal: &mut [f64]) {}
@@ -553,6 +560,34 @@ impl<M: Model> DynModel for M {
             };
             return solver.integrate(rhs, t0, t1, x);
         }
+        if let (Some(scratch), None, None) = (exact.as_deref_mut(), ramps, provider.as_ref()) {
+            // The Co-Simulation case of a model with exact states: held inputs again, the
+            // exact states written into a copy of the stage's x.
+            let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
+                scratch.copy_from_slice(x);
+                Model::exact_stage(self, t, scratch);
+                let mut p = Point::new(
+                    t,
+                    scratch,
+                    dx,
+                    None,
+                    &mut no_outputs,
+                    v,
+                    io,
+                    Need::Derivatives,
+                )
+                .with_discrete(d);
+                Model::eval(self, &mut p);
+                true
+            };
+            let r = solver.integrate(rhs, t0, t1, x);
+            let t_end = match &r {
+                Ok(()) => t1,
+                Err(f) => f.last_good_time(),
+            };
+            Model::exact_flow(self, t_end, x);
+            return r;
+        }
         let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
             let u: Option<&[f64]> = match (provider.as_mut(), ramps) {
                 (Some(give), _) => {
@@ -575,7 +610,7 @@ impl<M: Model> DynModel for M {
                     for (s, xi) in scratch.iter_mut().zip(x) {
                         *s = *xi;
                     }
-                    Model::exact_flow(self, t, scratch);
+                    Model::exact_stage(self, t, scratch);
                     scratch
                 }
                 None => x,

@@ -235,6 +235,12 @@ impl Model for RtacPlantFmu {
         self.exo.state_at(t, &mut x[4..4 + Exosystem::N_STATES]);
     }
 
+    /// A stage's derivatives read the exosystem only through F_d.
+    fn exact_stage(&self, t: f64, x: &mut [f64]) {
+        self.exo
+            .output_states_at(t, &mut x[4..4 + Exosystem::N_STATES]);
+    }
+
     fn nominals(&self, nominal: &mut [f64]) {
         self.exo.nominals(&mut nominal[4..4 + Exosystem::N_STATES]);
     }

@@ -209,6 +209,14 @@ impl Model for PlantFmu {
             .state_at(t, &mut x[self.plant.exosystem_states()]);
     }
 
+    /// A stage's derivatives read the exosystem only through F_d.
+    fn exact_stage(&self, t: f64, x: &mut [f64]) {
+        self.plant
+            .p
+            .exo
+            .output_states_at(t, &mut x[self.plant.exosystem_states()]);
+    }
+
     fn nominals(&self, nominal: &mut [f64]) {
         self.plant
             .p
