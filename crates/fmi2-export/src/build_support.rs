@@ -67,28 +67,33 @@ pub fn describe_into<M: fmu_core::Model>(dir: &std::path::Path) -> Result<(), St
 }
 
 /// For a drift test: `committed` (a path relative to the workspace root) must hold exactly
-/// `generated`. With `UPDATE_GENERATED=1` in the environment the committed copy is
-/// rewritten instead (then review and commit it).
+/// `generated`. With `UPDATE_GENERATED=1` in the environment a stale copy is rewritten
+/// (then review and commit it), and the test still fails: a run with the variable set
+/// passes only where nothing was stale.
 pub fn check_committed(committed: &str, generated: &str) -> Result<(), String> {
     let root = workspace_root();
     let path = root.join(committed);
+    let on_disk = std::fs::read_to_string(&path).ok();
+    if on_disk.as_deref() == Some(generated) {
+        return Ok(());
+    }
     if std::env::var_os("UPDATE_GENERATED").is_some() {
-        return std::fs::write(&path, generated).map_err(|e| format!("{}: {e}", path.display()));
+        std::fs::write(&path, generated).map_err(|e| format!("{}: {e}", path.display()))?;
+        return Err(format!(
+            "{committed} was stale and is rewritten (UPDATE_GENERATED is set): review and \
+             commit it; the next run passes"
+        ));
     }
-    let on_disk = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    if on_disk == generated {
-        Ok(())
-    } else {
-        let line = on_disk
-            .lines()
-            .zip(generated.lines())
-            .position(|(a, b)| a != b)
-            .map_or(0, |i| i + 1);
-        Err(format!(
-            "{committed} is stale (first difference near line {line}): regenerate it with \
-             `UPDATE_GENERATED=1 cargo test --workspace generated` and commit the result"
-        ))
-    }
+    let on_disk = on_disk.ok_or_else(|| format!("{}: cannot read it", path.display()))?;
+    let line = on_disk
+        .lines()
+        .zip(generated.lines())
+        .position(|(a, b)| a != b)
+        .map_or(0, |i| i + 1);
+    Err(format!(
+        "{committed} is stale (first difference near line {line}): regenerate it with \
+         `UPDATE_GENERATED=1 cargo test --workspace generated` and commit the result"
+    ))
 }
 
 /// The model description of `M`, checked against its committed copy
