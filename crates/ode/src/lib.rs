@@ -501,17 +501,33 @@ mod tests {
 
     #[test]
     fn fifth_order_convergence_on_fixed_grid() {
-        // Error ratio between tolerance settings shows the method works as a 5th order one.
-        let run = |tol: f64| {
-            let mut s = Dopri5::new(2, tol, tol);
+        // One step per call under a tolerance no step can miss: a fixed grid of n steps
+        // (the first call also climbs from the cautious initial step; it is integrated
+        // with the reference's accuracy, so only the grid's error counts).
+        // Halving the step must divide the global error by about 2^5 (order 5; a 4th-order
+        // method would give 16, a 6th-order one 64).
+        let run = |n: u32| {
+            let h = 10.0 / f64::from(n);
             let mut y = [0.0, 1.0];
-            s.integrate(oscillator, 0.0, 10.0, &mut y).unwrap();
-            ((y[0] - 10f64.sin()).abs(), s.stats.rhs_evals)
+            let mut warm = Dopri5::new(2, 1e-13, 1e-13);
+            warm.integrate(oscillator, 0.0, h, &mut y).unwrap();
+            let mut s = Dopri5::new(2, 1e6, 1e6);
+            s.integrate(oscillator, h, 2.0 * h, &mut y).unwrap();
+            let before = s.stats.accepted;
+            for k in 2..n {
+                let t = f64::from(k) * h;
+                s.integrate(oscillator, t, t + h, &mut y).unwrap();
+            }
+            let steps = (s.stats.accepted - before, s.stats.rejected);
+            assert_eq!(steps, (u64::from(n - 2), 0), "not one step per call");
+            (y[0] - 10f64.sin()).hypot(y[1] - 10f64.cos())
         };
-        let (e1, n1) = run(1e-6);
-        let (e2, n2) = run(1e-9);
-        assert!(e2 < e1 / 100.0, "{e1} {e2}");
-        assert!(n2 > n1);
+        let (e1, e2) = (run(40), run(80));
+        let order = (e1 / e2).log2();
+        assert!(
+            (4.7..5.3).contains(&order),
+            "errors {e1:e} {e2:e}: order {order}"
+        );
     }
 }
 
