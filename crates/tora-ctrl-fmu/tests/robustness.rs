@@ -86,7 +86,7 @@ fn init_with(fmu: &Fmu, set: &[(u32, f64)]) -> (u32, String) {
 #[test]
 fn design_checks_fail_initialization_with_their_reason() {
     let fmu = load("design");
-    let cases: [(&[(u32, f64)], &str); 5] = [
+    let cases: [(&[(u32, f64)], &str); 6] = [
         (
             &[(V.omega[0], 1.0)],
             "omega[1] = 1 is not allowed: any frequency but 1",
@@ -94,7 +94,13 @@ fn design_checks_fail_initialization_with_their_reason() {
         (&[(V.omega[0], 0.0)], "omega[1] = 0 is not allowed: > 0"),
         (&[(V.a, 0.0)], "a = 0 is not allowed: a finite number > 0"),
         (&[(V.k[2], 1.0)], "max Re eig(A) ="),
-        (&[(V.k[3], 0.5), (V.k[2], 0.3)], "Hurwitz"),
+        (&[(V.k[3], 0.5), (V.k[2], 0.3)], "max Re eig(A) ="),
+        // With A Hurwitz, Proposition 1's gains leave A_a Hurwitz for every frequency but
+        // 1 (Remark 5): what the A_a check can refuse is a margin at rounding level.
+        (
+            &[(V.omega[0], 1.0 + 1.5e-6)],
+            "an internal model making A_a Hurwitz by more than rounding",
+        ),
     ];
     for (set, want) in cases {
         let (s, m) = init_with(&fmu, set);
