@@ -114,6 +114,39 @@ fn fixed_parameters_are_refused_after_initialization() {
     assert!(i.real("x").is_finite());
 }
 
+/// README: a currentCommunicationPoint within 1e-9 max(|t|, 1) of the FMU's time is
+/// accepted, one just outside is refused, at both scales of the window.
+#[test]
+fn the_communication_point_window_has_its_documented_edge() {
+    let fmu = common::load("window");
+    for (start, edge) in [(0.0, 1e-9), (1000.0, 1e-6)] {
+        for (k, (offset, want)) in [(0.99 * edge, OK), (1.01 * edge, ERROR)]
+            .into_iter()
+            .enumerate()
+        {
+            let i = fmu
+                .instantiate(&format!("w{start}-{k}"), Kind::CoSimulation, false)
+                .unwrap();
+            assert_eq!(i.setup(None, start, None), OK);
+            assert_eq!(i.enter_init(), OK);
+            assert_eq!(i.exit_init(), OK);
+            assert_eq!(
+                i.do_step(start + offset, 0.5),
+                want,
+                "start {start}, offset {offset:e}"
+            );
+            if want == ERROR {
+                assert!(
+                    i.log
+                        .take()
+                        .iter()
+                        .any(|m| m.text.contains("is not the FMU's time"))
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn step_rules_are_enforced() {
     let fmu = common::load("steps");

@@ -1,12 +1,12 @@
 //! Co-Simulation accuracy of the plant FMU through its C ABI: with tolerance 1e-10, under
 //! a held open-loop input u = 0.1 sin(0.7 t_k), the trajectory matches an independent
-//! solution (classical RK4 on a fine grid, not the FMU's Dormand-Prince) to 1e-8 over
+//! solution (classical RK4 on a fine grid of the paper's equations written here, not the
+//! FMU's Dormand-Prince nor the math crate's right-hand side) to 1e-8 over
 //! 100 s, for communication steps 1e-3, 1e-2, 0.1 and an irregular sequence.
 
 #![allow(clippy::unwrap_used)]
 
 use fmi2_host::{Kind, OK};
-use tora_fmu::plant::{Plant, PlantParams};
 use tora_plant::PlantFmu;
 
 /// The value references, as the table hands them out.
@@ -35,44 +35,42 @@ fn steps_irregular(t_end: f64) -> Vec<f64> {
     v
 }
 
+/// Eqs. (RTACmodel1)-(RTACmodel4) of the paper, written here from the paper (not the
+/// math crate's `Plant`), with the disturbance of its case 1 in closed form,
+/// F_d = 0.02 sin 2t, and eps = 0.2: the FMU's defaults.
+fn paper_rhs(t: f64, x: &[f64; 4], u: f64) -> [f64; 4] {
+    let eps = 0.2;
+    let f_d = 0.02 * (2.0 * t).sin();
+    let c3 = x[2].cos();
+    [
+        x[1],
+        -x[0] + eps * x[2].sin() + f_d,
+        x[3],
+        u - eps * c3 / (1.0 - eps * eps * c3 * c3) * f_d,
+    ]
+}
+
 fn rk4_reference(steps: &[f64], u: impl Fn(f64) -> f64) -> Vec<[f64; 4]> {
-    let plant = Plant::new(PlantParams::default()).unwrap();
-    let n = Plant::N_STATES;
-    let mut x = vec![0.0; n];
-    plant.initial_state(&mut x);
-    let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (
-        vec![0.0; n],
-        vec![0.0; n],
-        vec![0.0; n],
-        vec![0.0; n],
-        vec![0.0; n],
-    );
+    let mut x = [0.0; 4];
     let mut out = Vec::with_capacity(steps.len());
     let mut t = 0.0;
+    let axpy = |x: &[f64; 4], a: f64, k: &[f64; 4]| core::array::from_fn(|i| x[i] + a * k[i]);
     for &h in steps {
         let uk = u(t);
         let m = (h / 2.5e-4).ceil() as usize;
         let dt = h / m as f64;
-        for _ in 0..m {
-            plant.derivatives(&x, uk, 0.0, &mut k1);
-            for i in 0..n {
-                tmp[i] = x[i] + 0.5 * dt * k1[i];
-            }
-            plant.derivatives(&tmp, uk, 0.0, &mut k2);
-            for i in 0..n {
-                tmp[i] = x[i] + 0.5 * dt * k2[i];
-            }
-            plant.derivatives(&tmp, uk, 0.0, &mut k3);
-            for i in 0..n {
-                tmp[i] = x[i] + dt * k3[i];
-            }
-            plant.derivatives(&tmp, uk, 0.0, &mut k4);
-            for i in 0..n {
+        for j in 0..m {
+            let s = t + j as f64 * dt;
+            let k1 = paper_rhs(s, &x, uk);
+            let k2 = paper_rhs(s + 0.5 * dt, &axpy(&x, 0.5 * dt, &k1), uk);
+            let k3 = paper_rhs(s + 0.5 * dt, &axpy(&x, 0.5 * dt, &k2), uk);
+            let k4 = paper_rhs(s + dt, &axpy(&x, dt, &k3), uk);
+            for i in 0..4 {
                 x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
             }
         }
         t += h;
-        out.push([x[0], x[1], x[2], x[3]]);
+        out.push(x);
     }
     out
 }

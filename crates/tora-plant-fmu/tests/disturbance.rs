@@ -229,3 +229,36 @@ fn state_nominals_follow_the_disturbance_scale() {
     assert_eq!(&nom[4..9], &[0.05, 0.02, 0.02, 0.3, 0.3]);
     assert!(nom[9..].iter().all(|v| *v == 1.0), "{nom:?}");
 }
+
+/// README (inputs, parameters): F_ext adds to F_d over a whole step (held: set once, one
+/// step of 2), from the initial state x0. With eps = 1e-12 and no exosystem the cart is
+/// x1'' = -x1 + F_ext and the rotor turns freely: x1 = F + (x1_0 - F) cos t + x2_0 sin t,
+/// x3 = x3_0 + x4_0 t.
+#[test]
+fn f_ext_acts_over_the_step_from_x0() {
+    let fmu = load("f_ext");
+    let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
+    let x0 = [0.3, -0.1, 0.2, 0.1];
+    assert_eq!(i.set_real(&[R.eps, R.amp[0]], &[1e-12, 0.0]), OK);
+    assert_eq!(i.set_real(&R.x0, &x0), OK);
+    assert_eq!(i.init(Some(1e-12), None), OK);
+    let mut x = [0.0; 4];
+    assert_eq!(i.get_real(&R.x, &mut x), OK);
+    assert_eq!(x, x0, "the initial state is x0");
+    let f = 0.5;
+    assert_eq!(i.set_real(&[R.f_ext], &[f]), OK);
+    let mut f_d = [0.0];
+    assert_eq!(i.get_real(&[R.f_d], &mut f_d), OK);
+    assert_eq!(f_d[0], f, "F_d includes F_ext at once");
+    assert_eq!(i.do_step(0.0, 2.0), OK);
+    assert_eq!(i.get_real(&R.x, &mut x), OK);
+    let t: f64 = 2.0;
+    let want = [
+        f + (x0[0] - f) * t.cos() + x0[1] * t.sin(),
+        -(x0[0] - f) * t.sin() + x0[1] * t.cos(),
+        x0[2] + x0[3] * t,
+        x0[3],
+    ];
+    let err = fmi2_testkit::compare::worst(x.iter().zip(&want).map(|(a, b)| (a - b).abs()));
+    assert!(err < 1e-9, "x(2) = {x:?}, closed form {want:?}: {err:e}");
+}
