@@ -13,6 +13,7 @@ use ode::Dopri5;
 mod cosim;
 mod derivatives;
 mod fmu_state;
+mod init_derivatives;
 mod lifecycle;
 mod modex;
 mod parts;

@@ -153,3 +153,40 @@ fn du_dt_follows_the_controller_state_and_the_input_derivatives() {
     assert!((d - fd).abs() < 1e-6 * d.abs().max(1.0), "{d} vs {fd}");
     assert_eq!(i.free_state(&mut st), OK);
 }
+
+/// In Initialization Mode the exact parameters are knowns (FMI 2.0 section 2.2.8): du/dp
+/// for the design parameters eps, a, k[3] and k[4] (at the start the observers' and the
+/// internal model's states are 0, so the gains k give 0 there) against
+/// central differences of u read from separate instances initialized at p +- d.
+#[test]
+fn initialization_mode_differentiates_u_with_respect_to_design_parameters() {
+    let fmu = load("init_params");
+    let x = [0.1, -0.05, 0.2, 0.03];
+    let start = |set: &[(u32, f64)]| {
+        let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
+        assert_eq!(i.set_real(&V.x, &x), OK);
+        assert_eq!(i.set_real(&[V.r], &[0.5]), OK);
+        for (vr, v) in set {
+            assert_eq!(i.set_real(&[*vr], &[*v]), OK);
+        }
+        assert_eq!(i.setup(None, 0.0, None).max(i.enter_init()), OK);
+        i
+    };
+    let u_at = |set: &[(u32, f64)]| {
+        let i = start(set);
+        let mut u = [0.0];
+        assert_eq!(i.get_real(&[V.u], &mut u), OK);
+        u[0]
+    };
+    let i = start(&[]);
+    for (vr, p) in [(V.eps, 0.2), (V.a, 1.0), (V.k[2], -1.0), (V.k[3], -2.0)] {
+        let got = fmi2_testkit::derivatives::directional(&i, &[V.u], &[vr], &[1.0])[0];
+        let d = 1e-5 * p;
+        let want = (u_at(&[(vr, p + d)]) - u_at(&[(vr, p - d)])) / (2.0 * d);
+        assert!(
+            (got - want).abs() <= 1e-6 * want.abs().max(1e-3),
+            "du/d(vr {vr}) = {got}, differences of instances {want}"
+        );
+    }
+    assert_eq!(i.exit_init(), OK, "{:?}", i.log.take());
+}

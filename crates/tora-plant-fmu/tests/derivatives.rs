@@ -262,3 +262,117 @@ fn co_simulation_gives_directional_derivatives_of_state_derivatives() {
     }
     assert_eq!(i.do_step(0.0, 0.1), OK, "{:?}", i.log.take());
 }
+
+/// FMI 2.0 section 2.2.8 (InitialUnknowns): in Initialization Mode the knowns are the
+/// inputs and the exact parameters, the unknowns include the states. Expected values from
+/// eqs. (RTACmodel1)-(RTACmodel4) with F_d = bias: x = x0, so dx/dx0 = I;
+/// d der(x2)/d eps = sin x3; der(x4) = u - g(eps) bias with g = eps c / (1 - eps^2 c^2),
+/// c = cos x3, so d der(x4)/d eps = -bias c (1 + eps^2 c^2) / (1 - eps^2 c^2)^2,
+/// d der(x2)/d bias = 1, d der(x4)/d bias = -g.
+#[test]
+fn initialization_mode_differentiates_with_respect_to_exact_parameters() {
+    let (eps, bias, x0): (f64, f64, [f64; 4]) = (0.3, 0.05, [0.3, -0.1, 0.2, 0.1]);
+    let c = x0[2].cos();
+    let den = 1.0 - eps * eps * c * c;
+    let g = eps * c / den;
+    let dg = c * (1.0 + eps * eps * c * c) / (den * den);
+    for kind in [Kind::CoSimulation, Kind::ModelExchange] {
+        let fmu = load(&format!("init_params_{kind:?}"));
+        let i = fmu.instantiate("plant", kind, false).unwrap();
+        assert_eq!(i.set_real(&R.x0, &x0), OK);
+        assert_eq!(
+            i.set_real(&[R.eps, R.bias, R.amp[0]], &[eps, bias, 0.0]),
+            OK
+        );
+        assert_eq!(i.setup(None, 0.0, None).max(i.enter_init()), OK);
+        let v = Vrs::of(&PlantFmu::info());
+        let dx = jacobian(&i, &v.states[..4], &R.x0);
+        for (r, row) in dx.iter().enumerate() {
+            for (k, d) in row.iter().enumerate() {
+                let want = f64::from(u8::from(r == k));
+                assert!(
+                    (d - want).abs() < 1e-9,
+                    "{kind:?} dx{}/dx0[{}] = {d}",
+                    r + 1,
+                    k + 1
+                );
+            }
+        }
+        let der = [v.derivatives[1], v.derivatives[3]];
+        let j = jacobian(&i, &der, &[R.eps, R.bias, R.u]);
+        let want = [[x0[2].sin(), 1.0, 0.0], [-bias * dg, -g, 1.0]];
+        for (r, row) in want.iter().enumerate() {
+            for (k, w) in row.iter().enumerate() {
+                let got = j[r][k];
+                assert!(
+                    (got - w).abs() < 1e-9 * w.abs().max(1.0),
+                    "{kind:?} J[{r}][{k}] = {got}, want {w}"
+                );
+            }
+        }
+        // One call mixing an input (exact) and two parameters (differences): linear.
+        let mixed = directional(&i, &der, &[R.u, R.eps, R.bias], &[2.0, 1.0, -0.5]);
+        let want_mixed = [want[0][0] - 0.5, 2.0 - bias * dg + 0.5 * g];
+        for (got, w) in mixed.iter().zip(want_mixed) {
+            assert!((got - w).abs() < 1e-9, "{kind:?} mixed {got} want {w}");
+        }
+        // The instance is as it was: initialization ends and the states are x0.
+        assert_eq!(i.exit_init(), OK, "{:?}", i.log.take());
+        let mut x = [0.0; 4];
+        assert_eq!(i.get_real(&v.states[..4], &mut x), OK);
+        assert_eq!(x, x0);
+    }
+}
+
+/// Near the end of eps's range (0, 1) a central step would leave it: the derivative is
+/// one-sided there and still agrees with the closed form.
+#[test]
+fn a_parameter_at_the_edge_of_its_range_is_differentiated_one_sided() {
+    let fmu = load("init_edge");
+    let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
+    let (eps, bias) = (1.0 - 1e-9, 0.05);
+    assert_eq!(
+        i.set_real(&[R.eps, R.bias, R.amp[0]], &[eps, bias, 0.0]),
+        OK
+    );
+    assert_eq!(i.set_real(&[R.x0[2]], &[1.0]), OK);
+    assert_eq!(i.setup(None, 0.0, None).max(i.enter_init()), OK);
+    let v = Vrs::of(&PlantFmu::info());
+    let d = directional(&i, &[v.derivatives[3]], &[R.eps], &[1.0]);
+    let c = 1f64.cos();
+    let den = 1.0 - eps * eps * c * c;
+    let want = -bias * c * (1.0 + eps * eps * c * c) / (den * den);
+    assert!((d[0] - want).abs() < 1e-9, "{} want {want}", d[0]);
+}
+
+/// A calculated state is not a known in Initialization Mode (section 2.2.8): refused with
+/// the rule, where after initialization (Model Exchange) it is one.
+#[test]
+fn a_state_is_not_a_known_in_initialization_mode() {
+    let fmu = load("init_state_known");
+    let i = fmu
+        .instantiate("plant", Kind::ModelExchange, false)
+        .unwrap();
+    assert_eq!(i.setup(None, 0.0, None).max(i.enter_init()), OK);
+    let v = Vrs::of(&PlantFmu::info());
+    let mut out = [0.0];
+    // SAFETY: valid handle and arrays of the given lengths.
+    let s = unsafe {
+        i.fmu.lib.fmi2GetDirectionalDerivative(
+            i.c,
+            v.derivatives.as_ptr(),
+            1,
+            v.states.as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            out.as_mut_ptr(),
+        )
+    };
+    assert_eq!(s, fmi2_host::ERROR);
+    let log: Vec<String> = i.log.take().iter().map(|m| m.text.clone()).collect();
+    assert!(
+        log.iter()
+            .any(|m| m.contains("is not a known of Initialization Mode")),
+        "{log:?}"
+    );
+}

@@ -83,8 +83,11 @@ impl Instance {
     }
 
     /// fmi2GetDirectionalDerivative: dv_unknown = J dv_known, with J the Jacobian of the
-    /// unknowns (Real outputs; in Model Exchange also state derivatives) with respect to
-    /// the knowns (Real inputs; in Model Exchange also continuous states).
+    /// unknowns with respect to the knowns. After initialization (FMI 2.0 section 2.1.9) the
+    /// unknowns are the Real outputs and the state derivatives, the knowns the Real inputs
+    /// and, in Model Exchange, the continuous states. In Initialization Mode (section 2.2.8,
+    /// InitialUnknowns) the unknowns also include the states, and the knowns are the inputs
+    /// and the parameters with initial="exact" (see `init_derivatives`).
     pub fn get_directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -95,9 +98,11 @@ impl Instance {
         if let Err(s) = self.require_exact().and_then(|_| self.ensure_model()) {
             return s;
         }
+        let init = self.initializing();
         self.sync_sample();
         self.load_point();
         let me = self.is_model_exchange();
+        let mut params: Vec<(u32, f64)> = Vec::new();
         for (vr, seed) in knowns.iter().zip(dv_known) {
             let j = self.input_index(*vr);
             match (j, self.layout.slots.get(*vr as usize)) {
@@ -106,16 +111,25 @@ impl Instance {
                         d.eps += *seed;
                     }
                 }
-                (None, Some(Slot::State(k))) if me => {
+                (None, Some(Slot::State(k))) if me && !init => {
                     if let Some(d) = self.cache.dual.x.get_mut(*k) {
                         d.eps += *seed;
                     }
                 }
+                _ if init && self.is_exact_parameter(*vr) => params.push((*vr, *seed)),
                 _ => {
-                    let msg = format!(
-                        "vKnown_ref {vr} is not a Real input{}",
-                        if me { " or a continuous state" } else { "" }
-                    );
+                    let msg = if init {
+                        format!(
+                            "vKnown_ref {vr} is not a known of Initialization Mode: a Real input \
+                             or a Real parameter with initial=\"exact\" (FMI 2.0 section 2.2.8, \
+                             InitialUnknowns)"
+                        )
+                    } else {
+                        format!(
+                            "vKnown_ref {vr} is not a Real input{}",
+                            if me { " or a continuous state" } else { "" }
+                        )
+                    };
                     return self.report(Status::Error, &msg);
                 }
             }
@@ -130,14 +144,29 @@ impl Instance {
                 (None, Some(Slot::Derivative(k))) => {
                     self.cache.dual.dx.get(*k).map_or(f64::NAN, |d| d.eps)
                 }
+                // The states are InitialUnknowns; they follow the parameters, not the inputs.
+                (None, Some(Slot::State(_))) if init => 0.0,
                 _ => {
-                    let msg =
-                        format!("vUnknown_ref {vr} is not a Real output or a state derivative");
+                    let msg = format!(
+                        "vUnknown_ref {vr} is not a Real output{} or a state derivative",
+                        if init { ", a continuous state" } else { "" }
+                    );
                     return self.report(Status::Error, &msg);
                 }
             };
         }
-        Status::Ok
+        if params.is_empty() {
+            return Status::Ok;
+        }
+        match self.parameter_directional_derivative(unknowns, &params) {
+            Ok(d) => {
+                for (o, v) in dv_unknown.iter_mut().zip(d) {
+                    *o += v;
+                }
+                Status::Ok
+            }
+            Err(s) => s,
+        }
     }
 
     /// fmi3GetAdjointDerivative: dv_known = J^T dv_unknown, with J the Jacobian of
