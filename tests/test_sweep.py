@@ -162,6 +162,9 @@ def test_a_rerun_computes_only_what_is_missing(local, tmp_path):
     (lambda g: g.replace("r = [0.4]", "r = [0.4]\nnoise_sigma = [0.001]"), "noise needs every sample_period > 0"),
     (lambda g: g.replace("r = [0.4]", "r = [0.4]\nsample_period = [-0.1]"), "cases[1].sample_period[0] = -0.1"),
     (lambda g: g.replace("r = [0.4]", "r = [0.4]\nanti_windup = 1"), "cases[1].anti_windup = 1: true, false"),
+    # The coupling and the FMUs' tolerance.
+    (lambda g: g.replace("step = 0.01", "step = 0.01\ncoupling = \"jacobi\""), "coupling = 'jacobi': one of ['derivatives', 'sequential']"),
+    (lambda g: g.replace("step = 0.01", "step = 0.01\ntolerance = 1.5"), "tolerance = 1.5"),
 ])
 def test_bad_grids_are_refused_before_any_work(tmp_path, edit, message):
     out = tmp_path / "bad"
@@ -211,3 +214,30 @@ def test_the_maps_are_drawn_for_any_mix_of_statuses(tmp_path):
     assert sorted(p.name for p in written) == ["peak_u_case1_omega2.png", "peak_u_case2_omega2.png",
                                                "settling_case1_omega2.png", "settling_case2_omega2.png"]
     assert all(p.stat().st_size > 0 for p in written)
+
+
+def test_the_derivatives_coupling_agrees_with_the_monolithic_loop_more_closely(tmp_path):
+    """coupling = "derivatives" passes the FMUs' input derivatives both ways: the settling time
+    and the final error of a point agree with the monolithic loop at a step 5 x coarser, closer
+    than the sequential coupling at the fine step (an order more accurate per step)."""
+    grid = ("step = {step}\nsettle_tol = 0.05\ncoupling = \"{c}\"\n{tol}[[cases]]\ncase = 1\nhorizon = 20\n"
+            "r = [0.3]\neps = [0.2]\n")
+    args = ["--case", "1", "--stop", "20", "--dt", "0.01", "--r", "0.3", "--eps", "0.2", "--omega", "2.0"]
+    m = np.genfromtxt(io.StringIO(subprocess.run([str(MONO), *args], capture_output=True, text=True,
+                                                 check=True).stdout), delimiter=",", names=True)
+    err = np.abs(m["x3"] - 0.3)
+    bad = np.nonzero(err >= 0.05)[0]
+    t_mono = m["time"][bad[-1] + 1]
+    got = {}
+    for name, step, c, tol in [("seq", 0.01, "sequential", ""), ("der", 0.05, "derivatives", ""),
+                               ("der_tol", 0.05, "derivatives", "tolerance = 1e-6\n")]:
+        out = tmp_path / name
+        r = sweep(grid.format(step=step, c=c, tol=tol), out, "--workers", "1")
+        assert r.returncode == 0, r.stdout + r.stderr
+        [row] = rows(out)
+        assert row["status"] == "ok" and row["derivatives"] == str(int(c == "derivatives")), row
+        got[name] = (abs(float(row["t_settle"]) - t_mono), abs(float(row["final_abs_err"]) - err[-1]))
+    # t_settle is on the point's own grid (0.05): within one coarse step of the monolithic one.
+    assert got["der"][0] <= 0.05 and got["der_tol"][0] <= 0.05, got
+    assert got["der"][1] < got["seq"][1] and got["der"][1] < 2e-4, got
+    assert abs(got["der_tol"][1] - got["der"][1]) < 1e-5, got

@@ -10,7 +10,7 @@ use fmi2_host::Fmu;
 /// The line protocol of `tora-batch` (and of the Python sweep, which checks it against
 /// `tora-batch --fields`): the fields of an input line, whitespace-separated, and of an
 /// output line, tab-separated.
-pub const INPUT_FIELDS: [&str; 12] = [
+pub const INPUT_FIELDS: [&str; 14] = [
     "id",
     "case",
     "r",
@@ -23,6 +23,8 @@ pub const INPUT_FIELDS: [&str; 12] = [
     "u_max",
     "anti_windup",
     "noise_sigma",
+    "derivatives",
+    "tolerance",
 ];
 pub const OUTPUT_FIELDS: [&str; 6] = [
     "id",
@@ -51,6 +53,12 @@ pub struct Point {
     pub u_max: f64,
     pub anti_windup: bool,
     pub noise_sigma: f64,
+    /// The coupling: the conformant sequential scheme, with (true) or without the FMUs'
+    /// first-order input derivatives passed both ways ([`Options::derivatives`]): at the
+    /// same step far more accurate, so a map may take a coarser step.
+    pub derivatives: bool,
+    /// The FMUs' integration tolerance (fmi2SetupExperiment), or 0 for their default.
+    pub tolerance: f64,
 }
 
 /// How a point ended.
@@ -137,7 +145,12 @@ pub fn run(plant: &Fmu, ctrl: &Fmu, p: &Point) -> Outcome {
         Ok(s) => s,
         Err(e) => return failed(Status::Failed, e.to_string()),
     };
-    let mut lp = match Loop::new(&system, fmus, &sets, Options::default()) {
+    let opts = Options {
+        derivatives: p.derivatives,
+        tol: (p.tolerance > 0.0).then_some(p.tolerance),
+        ..Options::default()
+    };
+    let mut lp = match Loop::new(&system, fmus, &sets, opts) {
         Ok(lp) => lp,
         // The controller checks the design when initialization ends (Theorems 1-5).
         Err(e) if e.is_refused_design() => return failed(Status::DesignRefused, e.to_string()),

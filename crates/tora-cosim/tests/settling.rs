@@ -23,6 +23,8 @@ fn point(horizon: f64) -> Point {
         u_max: 0.0,
         anti_windup: true,
         noise_sigma: 0.0,
+        derivatives: false,
+        tolerance: 0.0,
     }
 }
 

@@ -9,7 +9,11 @@ from fmpy import read_model_description
 
 from tora import paths
 
-TOP_KEYS = {"step", "settle_tol", "cases"}
+TOP_KEYS = {"step", "settle_tol", "coupling", "tolerance", "cases"}
+# How the two FMUs are coupled (tora-batch): the conformant sequential scheme, or that
+# scheme with the first-order input derivatives passed both ways (FMI 2.0
+# canInterpolateInputs / fmi2GetRealOutputDerivatives), an order more accurate per step.
+COUPLINGS = {"sequential": 0, "derivatives": 1}
 # The work a grid may ask for: communication steps per point (tora-batch refuses more, so
 # no point runs without bound) and in all (about 10^10 steps: hours on a few cores).
 MAX_STEPS_PER_POINT = 10**8
@@ -50,6 +54,10 @@ class Point:
     u_max: float = 0.0
     anti_windup: int = 1
     noise_sigma: float = 0.0
+    # 1: the coupling passes input derivatives (grid key coupling = "derivatives").
+    derivatives: int = 0
+    # The FMUs' integration tolerance (grid key tolerance; 0: their default, 1e-8).
+    tolerance: float = 0.0
 
     def key(self):
         return tuple(getattr(self, f) for f in POINT_FIELDS)
@@ -90,6 +98,11 @@ def parse_grid(text: str) -> list[Point]:
             raise GridError(f"{k} is missing")
     step = _number("step", g["step"], "the communication step must be > 0", lambda v: v > 0)
     tol = _number("settle_tol", g["settle_tol"], "the settling band must be > 0", lambda v: v > 0)
+    coupling = g.get("coupling", "sequential")
+    if not isinstance(coupling, str) or coupling not in COUPLINGS:
+        raise GridError(f"coupling = {coupling!r}: one of {sorted(COUPLINGS)}")
+    rtol = _number("tolerance", g.get("tolerance", 0.0), "0 (the FMUs' default) or a tolerance in (0, 1)",
+                   lambda v: 0 <= v < 1)
     cases = g.get("cases")
     if not isinstance(cases, list) or not cases:
         raise GridError("[[cases]] is missing or empty: give at least one case table")
@@ -132,7 +145,7 @@ def parse_grid(text: str) -> list[Point]:
             raise GridError(f"{w}: noise_sigma > 0 with sample_period = 0: the sensors are read at the samples, "
                             "so noise needs every sample_period > 0")
         for r, e, om, per, lim, aw, ns in itertools.product(rs, es, ws, periods, limits, aws, noises):
-            points.append(Point(case, r, e, om, horizon, step, tol, per, lim, int(aw), ns))
+            points.append(Point(case, r, e, om, horizon, step, tol, per, lim, int(aw), ns, COUPLINGS[coupling], rtol))
     work = sum(p.horizon / p.step for p in points)
     if work > MAX_STEPS:
         raise GridError(f"the grid asks for {len(points)} points and {work:.3g} communication steps in all: "

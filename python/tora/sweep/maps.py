@@ -15,8 +15,8 @@ import numpy as np  # noqa: E402
 MARKS = {"design_refused": ("R", "design refused"), "diverged": ("X", "diverged"),
          "not_settled": ("-", "not settled"), "failed": ("F", "failed")}
 # The coordinates of a row, and the rig's values of a table written before the rig existed.
-COORDS = ("case", "omega", "r", "eps", "sample_period", "u_max", "anti_windup", "noise_sigma")
-RIG_DEFAULTS = {"sample_period": "0.0", "u_max": "0.0", "anti_windup": "1", "noise_sigma": "0.0"}
+COORDS = ("case", "omega", "r", "eps", "sample_period", "u_max", "anti_windup", "noise_sigma", "derivatives", "tolerance")
+RIG_DEFAULTS = {"sample_period": "0.0", "u_max": "0.0", "anti_windup": "1", "noise_sigma": "0.0", "derivatives": "0", "tolerance": "0.0"}
 # (x axis, y axis, labels, quantities, whether drawn when each axis has one value: the
 # r x eps maps are, for the paper's controller).
 MAPS = [

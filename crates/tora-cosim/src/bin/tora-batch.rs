@@ -5,7 +5,7 @@
 //! usage: tora-batch [--plant dist/tora_plant.fmu] [--ctrl dist/tora_ctrl.fmu] < points
 //!        tora-batch --fields    (the line protocol, for the Python sweep's check)
 //! input line:  id case r eps omega horizon step settle_tol sample_period u_max anti_windup
-//!              noise_sigma                                       (whitespace-separated)
+//!              noise_sigma derivatives tolerance                 (whitespace-separated)
 //! output line: id TAB status TAB t_settle TAB peak_abs_u TAB final_abs_err TAB message
 //! (t_settle empty when the loop does not settle; numbers in shortest round-trip form)
 
@@ -41,6 +41,8 @@ fn parse(line: &str) -> Result<(String, Point), String> {
         u_max,
         aw,
         noise,
+        derivatives,
+        tolerance,
     ] = f.as_slice()
     else {
         return Err(format!(
@@ -52,6 +54,11 @@ fn parse(line: &str) -> Result<(String, Point), String> {
     let num = |s: &str, what: &str| {
         s.parse::<f64>()
             .map_err(|_| format!("{what} = {s:?} is not a number"))
+    };
+    let flag = |s: &str, what: &str| match s {
+        "1" | "true" | "True" => Ok(true),
+        "0" | "false" | "False" => Ok(false),
+        _ => Err(format!("{what} = {s:?} is not 1 or 0")),
     };
     Ok((
         id.to_string(),
@@ -67,12 +74,10 @@ fn parse(line: &str) -> Result<(String, Point), String> {
             settle_tol: num(tol, "settle_tol")?,
             sample_period: num(period, "sample_period")?,
             u_max: num(u_max, "u_max")?,
-            anti_windup: match *aw {
-                "1" | "true" | "True" => true,
-                "0" | "false" | "False" => false,
-                _ => return Err(format!("anti_windup = {aw:?} is not 1 or 0")),
-            },
+            anti_windup: flag(aw, "anti_windup")?,
             noise_sigma: num(noise, "noise_sigma")?,
+            derivatives: flag(derivatives, "derivatives")?,
+            tolerance: num(tolerance, "tolerance")?,
         },
     ))
 }
