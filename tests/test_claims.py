@@ -1,0 +1,64 @@
+"""README's claims about the FMUs' interfaces, read from the packaged FMUs as an importer
+reads them: capability flags of both interfaces, the controller's direct feedthrough in
+ModelStructure, the plant's state vector, and documentation/index.html's variable list."""
+
+import re
+import zipfile
+from html import unescape
+
+import pytest
+from fmpy import read_model_description
+
+# README: FMU state and exact derivatives in both FMUs and both interfaces, input
+# derivatives and output derivatives of order 1, any positive communication step.
+MODELS = ("tora_plant", "tora_ctrl", "rtac_plant", "rtac_ctrl")
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_every_capability_readme_names_is_declared_in_both_interfaces(all_fmus, model):
+    md = read_model_description(all_fmus[model])
+    for kind in (md.modelExchange, md.coSimulation):
+        assert kind is not None, f"{model}: both interfaces"
+        assert kind.modelIdentifier == model
+        assert kind.canGetAndSetFMUstate and kind.canSerializeFMUstate, model
+        assert kind.providesDirectionalDerivative, model
+        assert kind.canNotUseMemoryManagementFunctions, model
+    cs = md.coSimulation
+    assert cs.canHandleVariableCommunicationStepSize and cs.canInterpolateInputs, model
+    assert cs.maxOutputDerivativeOrder == 1, model
+    assert not cs.canBeInstantiatedOnlyOncePerProcess, model
+
+
+def test_the_controller_output_u_feeds_through_from_x1_to_x4_and_r(all_fmus):
+    md = read_model_description(all_fmus["tora_ctrl"])
+    by_name = {v.name: v for v in md.modelVariables}
+    u = next(o for o in md.outputs if o.variable.name == "u")
+    deps = {d.name for d in u.dependencies}
+    assert {"x1", "x2", "x3", "x4", "r"} <= deps, sorted(deps)
+    assert all(by_name[n].causality == "input" for n in ("x1", "x2", "x3", "x4", "r"))
+
+
+def test_the_plant_states_are_x1_to_x4_and_the_17_exosystem_states(all_fmus):
+    md = read_model_description(all_fmus["tora_plant"])
+    states = [d.variable.derivative.name for d in md.derivatives]
+    assert states == ["x1", "x2", "x3", "x4"] + [f"w[{i}]" for i in range(1, 18)], states
+    assert md.numberOfContinuousStates == 21
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_the_documentation_lists_every_variable_with_its_value_reference_and_unit(all_fmus, model):
+    md = read_model_description(all_fmus[model])
+    with zipfile.ZipFile(all_fmus[model]) as z:
+        html = z.read("documentation/index.html").decode()
+    rows = {}
+    for row in re.findall(r"<tr>(.*?)</tr>", html, flags=re.S):
+        cells = [unescape(re.sub(r"<[^>]+>", "", c)).strip() for c in re.findall(r"<td[^>]*>(.*?)</td>", row, flags=re.S)]
+        if cells:
+            rows[cells[0]] = cells
+    assert len(rows) == len(md.modelVariables), f"{model}: {len(rows)} rows for {len(md.modelVariables)} variables"
+    for v in md.modelVariables:
+        cells = rows.get(v.name)
+        assert cells, f"{model}: {v.name} is not documented"
+        # name, vr, type, causality, variability, start, range, unit, description
+        assert cells[1] == str(v.valueReference), f"{model}: {v.name}: {cells}"
+        assert cells[7] == (v.unit or ""), f"{model}: {v.name} [{v.unit}]: {cells}"
