@@ -246,10 +246,12 @@ pub const RULES: &[Rule] = &[
     rule!(GetDerivatives, ME_GET, 0),
     rule!(GetEventIndicators, ME_GET, 0),
     rule!(GetContinuousStates, ME_GET, 0),
+    // Section 3.2.3: also in Initialization Mode (the table's scales until the model is built).
     rule!(
         GetNominalsOfContinuousStates,
         mask(&[
             Instantiated,
+            InitializationMode,
             EventMode,
             ContinuousTimeMode,
             Terminated,

@@ -1,11 +1,12 @@
-//! Conformance generated from the layer's state table: every function in every reachable
-//! state, for both interfaces. Legal calls succeed (or, for a capability the XML declares
+//! Conformance from the standard's tables (`crate::standard`, written out from FMI 2.0
+//! sections 3.2.3 and 4.2.4): every function in every reachable state, for both interfaces. Legal calls succeed (or, for a capability the XML declares
 //! false, fail with a message that says so); illegal calls return fmi2Error and log why,
 //! and the instance then still answers getters and fmi2Reset.
 #![allow(clippy::missing_safety_doc, clippy::panic, clippy::unwrap_used)]
 
+use crate::standard::{legal, lenient, table_allows};
 use fmi_sys::fmi2 as sys;
-use fmi2_export::state_machine::{Call, RULES, State, allowed, states_of};
+use fmi2_export::state_machine::{Call, RULES, State, states_of};
 use fmi2_host::{DISCARD, ERROR, Fmi2Binding, Fmu, Instance, Kind, OK, WARNING};
 
 /// What the conformance run needs to know about a model.
@@ -214,7 +215,16 @@ pub fn every_call_in_every_state(fmu: &Fmu, kind: Kind, spec: &Spec) -> usize {
             } else {
                 inst.log.take()
             };
-            let legal = allowed(rule.call, state, me);
+            // The standard's table (crate::standard), not the guard's: the guard must meet
+            // it, or be lenient where `lenient` says so and why.
+            // SetReal sets a continuous input (a rule per variable); SetInteger and SetString
+            // set no variable, SetBoolean an input or tunable parameter if there is one.
+            let by_standard = match rule.call {
+                Call::SetReal => legal(rule.call, state, me, spec.n_states),
+                _ => table_allows(rule.call, state, me, spec.n_states),
+            };
+            let leniency = lenient(rule.call, state, me);
+            let legal = by_standard || leniency.is_some();
             let ctx = format!(
                 "{} in {state:?} ({kind:?}): status {status}, log {msgs:?}",
                 rule.name

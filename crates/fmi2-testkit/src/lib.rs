@@ -6,6 +6,7 @@ pub mod compare;
 pub mod conformance;
 pub mod derivatives;
 pub mod random;
+pub mod standard;
 
 pub use conformance::Spec;
 pub mod alloc;
