@@ -106,7 +106,18 @@ mod tests {
     fn case1_tracks_reference_by_300s() {
         let (cl, max_abs) = run(Exosystem::default(), ControllerParams::default(), 300.0);
         let e = (cl.x()[2] - 0.5).abs();
-        assert!(e < 1e-3, "|y - r| at 300 s = {e:e}");
+        // The independent reference (python/tora/reference.py, scipy DOP853 at rtol 1e-12):
+        // its last row is t = 300. |y - r| there is 5.07e-5 (README); NOTES.md's misprints
+        // would move it by ~1e-3.
+        let csv = include_str!("../docs/reference/case1_ref.csv");
+        let last = csv.lines().last().unwrap_or_default();
+        let cols: Vec<f64> = last.split(',').filter_map(|c| c.parse().ok()).collect();
+        assert_eq!(cols.first(), Some(&300.0), "{last}");
+        let e_ref = (cols[3] - 0.5).abs();
+        assert!(
+            (e - e_ref).abs() < 1e-8,
+            "|y - r| at 300 s = {e:e}, reference {e_ref:e}"
+        );
         assert!(max_abs < 100.0, "a state grew to {max_abs}");
     }
 
@@ -118,7 +129,8 @@ mod tests {
             400.0,
         );
         let e = (cl.x()[2] - 0.5).abs();
-        assert!(e < 1e-3, "|y - r| at 400 s = {e:e}");
+        // README's figure for case 2: 1.6e-4 (1.594e-4 measured).
+        assert!(e < 1.7e-4, "|y - r| at 400 s = {e:e}");
         assert!(max_abs < 100.0, "a state grew to {max_abs}");
     }
 

@@ -82,19 +82,26 @@ fn the_slowest_closed_loop_mode_matches_finite_differences_of_the_monolithic_loo
         .collect();
     assert_eq!(keep.len(), cl.states.len(), "{:?}", cl.states);
     let j = DMatrix::from_fn(keep.len(), keep.len(), |a, b| jac[(keep[a], keep[b])]);
-    let diff = (&j - &cl.a).abs().max();
+    let diff = (&j - &cl.a)
+        .iter()
+        .map(|v| v.abs())
+        .fold(0.0, fmi2_testkit::compare::max_nan);
     let max_re = j
         .complex_eigenvalues()
         .iter()
         .map(|z| z.re)
         .fold(f64::NEG_INFINITY, fmi2_testkit::compare::max_nan);
     eprintln!(
-        "slowest closed-loop eigenvalue: from directional derivatives {:.9} {:+.9}j, from finite differences {max_re:.9}; max |J_ad - J_fd| = {diff:.2e}",
-        slowest.0, slowest.1
+        "slowest closed-loop eigenvalue: from directional derivatives {:.9} {:+.9}j, from finite differences {max_re:.9} (differ by {:.1e}; design max Re eig(A_a) differs by {:.1e}); max |J_ad - J_fd| = {diff:.2e}",
+        slowest.0,
+        slowest.1,
+        (slowest.0 - max_re).abs(),
+        (slowest.0 - c.d.max_re_aa).abs()
     );
-    assert!(diff < 1e-6, "{diff:e}");
+    // Central differences at h = 1e-6: truncation ~1e-12, rounding ~1e-10 (3.4e-11 measured).
+    assert!(diff < 1e-9, "{diff:e}");
     assert!(
-        (slowest.0 - max_re).abs() < 1e-7,
+        (slowest.0 - max_re).abs() < 1e-10,
         "{} vs {max_re}",
         slowest.0
     );
@@ -104,7 +111,7 @@ fn the_slowest_closed_loop_mode_matches_finite_differences_of_the_monolithic_loo
     assert!((gain - 1.0).abs() < 1e-9, "DC gain r -> y = {gain}");
     // And it is the design's max Re eig(A_a) of case 1 (NOTES.md item 4).
     assert!(
-        (slowest.0 - c.d.max_re_aa).abs() < 1e-5,
+        (slowest.0 - c.d.max_re_aa).abs() < 1e-12,
         "{} vs {}",
         slowest.0,
         c.d.max_re_aa
