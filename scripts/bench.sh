@@ -29,3 +29,12 @@ echo
 echo "== robustness-map sweep: 10^3 points, 1 vs 2 LocalCluster workers (cluster start included)"
 cargo build --release --quiet -p tora-cosim --bin tora-batch
 "$VPY" python/sweep_bench.py
+
+echo
+echo "== a sweep's coupling, step and tolerance against a fine reference (README, Robustness maps)"
+"$VPY" python/sweep_accuracy.py --points 60
+
+echo
+echo "== the 10^4-point x 300 sweep (examples/grid_10k.toml; goal: under 5 minutes on 2 cores)"
+rm -rf results/sweep10k
+time "$VPY" -m tora.sweep --grid examples/grid_10k.toml --out results/sweep10k

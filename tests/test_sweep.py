@@ -241,3 +241,14 @@ def test_the_derivatives_coupling_agrees_with_the_monolithic_loop_more_closely(t
     assert got["der"][0] <= 0.05 and got["der_tol"][0] <= 0.05, got
     assert got["der"][1] < got["seq"][1] and got["der"][1] < 2e-4, got
     assert abs(got["der_tol"][1] - got["der"][1]) < 1e-5, got
+
+
+@pytest.mark.parametrize("grid", sorted((ROOT / "examples").glob("*.toml")), ids=lambda p: p.name)
+def test_the_example_grids_pass_the_check(grid):
+    """Every grid README names is valid (the check runs before any work)."""
+    from tora.sweep.grid import parse_grid
+    points = parse_grid(grid.read_text())
+    assert points, grid
+    if grid.name == "grid_10k.toml":
+        assert len(points) == 10_000
+        assert {(p.derivatives, p.tolerance) for p in points} == {(0, 1e-6)}
