@@ -196,3 +196,39 @@ fn reading_u_during_initialization_with_a_bad_design_is_not_fatal() {
     assert_eq!(i.exit_init(), OK);
     assert_eq!(i.do_step(0.0, 0.01), OK);
 }
+
+/// README: b = 0 selects the paper's rule b = 0.75 * 2(1 - 2|r|/pi), recomputed when r
+/// changes. In Model Exchange the outputs are a function of the states, inputs and
+/// parameters, so with the same states set after r changed from 0.5 to 1.2, the controller
+/// with the rule gives bitwise the outputs of one with the explicit b of the rule at 1.2, and
+/// not those of one with the rule's value at 0.5.
+#[test]
+fn the_rule_for_b_is_recomputed_when_r_changes() {
+    let fmu = load("b-rule");
+    let rule = |r: f64| 0.75 * 2.0 * (1.0 - 2.0 * r.abs() / core::f64::consts::PI);
+    let n = CtrlFmu::info().states().len();
+    let z: Vec<f64> = (0..n).map(|k| 0.01 * ((k % 5) as f64 - 2.0)).collect();
+    let run = |b: f64| {
+        let i = fmu.instantiate("c", Kind::ModelExchange, false).unwrap();
+        assert_eq!(i.set_real(&[V.b], &[b]), OK);
+        assert_eq!(i.set_real(&V.x, &[0.1, -0.05, 0.2, 0.03]), OK);
+        assert_eq!(i.init(None, None), OK);
+        // SAFETY: valid handle, n states.
+        unsafe {
+            assert_eq!(i.fmu.lib.fmi2EnterContinuousTimeMode(i.c), OK);
+            assert_eq!(i.fmu.lib.fmi2SetContinuousStates(i.c, z.as_ptr(), n), OK);
+        }
+        // An explicit b above the new bound (the rule's value at 0.5) warns; the rule does not.
+        let s = i.set_real(&[V.r], &[1.2]);
+        assert_eq!(s, if b > rule(1.2) { WARNING } else { OK });
+        let mut out = [0.0; 2];
+        assert_eq!(i.get_real(&[V.u, V.v_s], &mut out), OK);
+        out
+    };
+    let (by_rule, explicit_new, explicit_old) = (run(0.0), run(rule(1.2)), run(rule(0.5)));
+    assert_eq!(by_rule, explicit_new);
+    assert!(
+        (by_rule[1] - explicit_old[1]).abs() > 1e-6,
+        "{by_rule:?} {explicit_old:?}"
+    );
+}
