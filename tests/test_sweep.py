@@ -189,10 +189,22 @@ def test_a_rerun_retries_failed_points(local, tmp_path):
     assert (out / "sweep.csv").read_text() == (local / "sweep.csv").read_text()
 
 
-def test_the_maps_are_drawn_for_any_mix_of_statuses(tmp_path):
+def test_the_maps_are_drawn_for_any_mix_of_statuses(tmp_path, monkeypatch):
     """Issue 22 B3: every status, a group with no value at all, and a row whose coordinates
-    do not read (a case "1.0" of an older table): maps, not a ValueError."""
+    do not read (a case "1.0" of an older table): maps, not a ValueError. README: the cells
+    are marked R (design refused), X (diverged), F (failed) and - (not settled), an ok cell
+    is not (the marks drawn are recorded from matplotlib's Axes.text)."""
+    import matplotlib.axes
     from tora.sweep.maps import write_maps
+
+    drawn = []
+    text = matplotlib.axes.Axes.text
+
+    def record(self, x, y, s, *a, **k):
+        drawn.append((self.get_title(), x, y, s))
+        return text(self, x, y, s, *a, **k)
+
+    monkeypatch.setattr(matplotlib.axes.Axes, "text", record)
     from tora.sweep.run import COLUMNS
 
     table = tmp_path / "sweep.csv"
@@ -214,6 +226,12 @@ def test_the_maps_are_drawn_for_any_mix_of_statuses(tmp_path):
     assert sorted(p.name for p in written) == ["peak_u_case1_omega2.png", "peak_u_case2_omega2.png",
                                                "settling_case1_omega2.png", "settling_case2_omega2.png"]
     assert all(p.stat().st_size > 0 for p in written)
+    # The marks are drawn before the title is set: the first 4 + 4 are case 1's settling and
+    # peak maps, at r = 0.2 .. 0.5 (columns 1..4); r = 0.1 (column 0, ok) has none.
+    marks = [(x, y, t) for _, x, y, t in drawn]
+    assert marks[:4] == [(1, 0, "-"), (2, 0, "R"), (3, 0, "X"), (4, 0, "F")], drawn
+    assert marks[4:8] == marks[:4], drawn
+    assert all(x != 0 or t == "F" for x, _, t in marks), drawn
 
 
 def test_the_derivatives_coupling_agrees_with_the_monolithic_loop_more_closely(tmp_path):
