@@ -1,11 +1,18 @@
 //! Generates the C header of the exported fmi2* functions (include/fmi2_exports.h) with
 //! cbindgen into OUT_DIR, as crates/fmi2-export/cbindgen.toml specifies, from the export
 //! layer's src/exports.rs and every file of src/exports/ (a new capability's file is
-//! picked up without an edit here); tests/generated.rs checks the committed copy.
-
-use std::path::PathBuf;
+//! picked up without an edit here); tests/generated.rs checks the committed copy. Only with
+//! the feature "header" (this package's default; see Cargo.toml).
 
 fn main() {
+    println!("cargo:rerun-if-changed=build.rs");
+    #[cfg(feature = "header")]
+    header();
+}
+
+#[cfg(feature = "header")]
+fn header() {
+    use std::path::PathBuf;
     let krate = PathBuf::from("crates/fmi2-export");
     let dir = krate.join("src/exports");
     let mut parts: Vec<PathBuf> = std::fs::read_dir(&dir)
@@ -21,7 +28,6 @@ fn main() {
     for p in srcs.iter().chain([&dir, &krate.join("cbindgen.toml")]) {
         println!("cargo:rerun-if-changed={}", p.display());
     }
-    println!("cargo:rerun-if-changed=build.rs");
     let fail = |what: String| -> ! {
         println!("cargo:warning={what}");
         std::process::exit(1);

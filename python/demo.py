@@ -46,8 +46,9 @@ def derivative_study(plant, ctrl, out):
     import subprocess
 
     mono_exe = ROOT / "target" / "release" / "tora-closed-loop"
-    subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "tora-fmu", "--bin", "tora-closed-loop"],
-                   cwd=ROOT, check=True)
+    # --no-default-features: the tool needs no C header (the root's feature "header", cbindgen).
+    subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "tora-fmu", "--no-default-features",
+                    "--bin", "tora-closed-loop"], cwd=ROOT, check=True)
     hs = [0.1, 0.05, 0.025, 0.01, 0.005]
     rows = []
     for h in hs:

@@ -61,11 +61,20 @@ fi
 PY="${PYTHON:-python3}"
 command -v "$PY" >/dev/null || die "python3 is missing"
 VENV="$ROOT/.venv"
-if [ ! -x "$VENV/bin/python" ] || ! cmp -s python/requirements.txt "$VENV/.requirements"; then
-  echo "setting up the Python venv in .venv (pinned: python/requirements.txt)" >&2
+# The demo installs only its own pins (python/requirements-demo.txt, a subset, without their
+# build-time dependencies: --no-deps), unless the venv has everything already; the other
+# scripts complete it from python/requirements.txt.
+REQ=python/requirements.txt
+PIP_FLAGS=()
+if [ "$DEMO_ONLY" = 1 ] && ! cmp -s "$REQ" "$VENV/.requirements" 2>/dev/null; then
+  REQ=python/requirements-demo.txt
+  PIP_FLAGS=(--no-deps)
+fi
+if [ ! -x "$VENV/bin/python" ] || ! cmp -s "$REQ" "$VENV/.requirements"; then
+  echo "setting up the Python venv in .venv (pinned: $REQ)" >&2
   "$PY" -m venv "$VENV" || die "cannot create a venv (Debian: apt-get install python3-venv)"
-  "$VENV/bin/pip" install -q --disable-pip-version-check -r python/requirements.txt || die "pip install failed"
-  cp python/requirements.txt "$VENV/.requirements"
+  "$VENV/bin/pip" install -q --disable-pip-version-check "${PIP_FLAGS[@]}" -r "$REQ" || die "pip install failed"
+  cp "$REQ" "$VENV/.requirements"
 fi
 VPY="$VENV/bin/python"
 # python/ on the venv's path, so that the package `tora` (`.venv/bin/python -m tora.sweep`) imports from anywhere

@@ -4,10 +4,13 @@ ModelStructure, the plant's state vector, and documentation/index.html's variabl
 
 import re
 import zipfile
+from pathlib import Path
 from html import unescape
 
 import pytest
 from fmpy import read_model_description
+
+ROOT = Path(__file__).resolve().parent.parent
 
 # README: FMU state and exact derivatives in both FMUs and both interfaces, input
 # derivatives and output derivatives of order 1, any positive communication step.
@@ -62,3 +65,13 @@ def test_the_documentation_lists_every_variable_with_its_value_reference_and_uni
         # name, vr, type, causality, variability, start, range, unit, description
         assert cells[1] == str(v.valueReference), f"{model}: {v.name}: {cells}"
         assert cells[7] == (v.unit or ""), f"{model}: {v.name} [{v.unit}]: {cells}"
+
+
+def test_the_demo_pins_are_the_full_pins():
+    """python/requirements-demo.txt (the demo's venv) pins a subset of requirements.txt,
+    each at the same version, so the demo and the tests run the same packages."""
+    def pins(name):
+        lines = (ROOT / "python" / name).read_text().splitlines()
+        return {ln.split("==")[0].lower(): ln.split("==")[1] for ln in lines if ln and not ln.startswith("#")}
+    full, demo = pins("requirements.txt"), pins("requirements-demo.txt")
+    assert demo and all(full.get(k) == v for k, v in demo.items()), {k: (v, full.get(k)) for k, v in demo.items()}

@@ -121,6 +121,21 @@ const D_BACK: usize = 8;
 pub const HELD_LEN: usize = 9;
 
 impl Controller {
+    /// The sample period T_s, or None for the paper's continuous controller.
+    pub fn sample_period(&self) -> Option<f64> {
+        let t = self.rig.sample_period;
+        (t > 0.0).then_some(t)
+    }
+
+    /// The length of the discrete state: [`HELD_LEN`] when sampled, else 0.
+    pub fn discrete_len(&self) -> usize {
+        if self.sample_period().is_some() {
+            HELD_LEN
+        } else {
+            0
+        }
+    }
+
     /// Take a sample: the control law at the controller's state z with the sampled
     /// measurement x and reference r, held in `d` (length [`HELD_LEN`]).
     pub fn hold(&self, z: &[f64], x: &[f64; 4], r: f64, d: &mut [f64]) {

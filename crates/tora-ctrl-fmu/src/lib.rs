@@ -363,16 +363,11 @@ impl Model for CtrlFmu {
     }
 
     fn sample_period(&self) -> Option<f64> {
-        let t = self.ctrl.rig.sample_period;
-        (t > 0.0).then_some(t)
+        self.ctrl.sample_period()
     }
 
     fn discrete_len(&self) -> usize {
-        if self.ctrl.rig.sample_period > 0.0 {
-            rig::HELD_LEN
-        } else {
-            0
-        }
+        self.ctrl.discrete_len()
     }
 
     /// The sensors read at sample k (noise, quantization), the control law evaluated
