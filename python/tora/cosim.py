@@ -105,6 +105,7 @@ class Slave:
     tmpdir: str = ""
 
     def open(self, logging_on: bool = False):
+        paths.built(self.path)  # this checkout's dist/ FMUs: packaged on first use
         self.md = read_model_description(self.path)
         self.tmpdir = tempfile.mkdtemp(prefix=f"tora-{self.label}-")
         unzipdir = extract(self.path, self.tmpdir)

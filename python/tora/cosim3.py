@@ -55,6 +55,7 @@ class Slave3:
     def open(self, event_mode: bool, intermediate_inputs: list | None = None):
         """intermediate_inputs: the inputs the master sets in Intermediate Update Mode, by
         name (then the FMU calls `self.on_intermediate(t)` at each of its evaluation times)."""
+        paths.built(self.path)  # this checkout's dist/ FMUs: packaged on first use
         self.md = read_model_description(self.path)
         if self.md.fmiVersion != "3.0":
             raise CosimError(f"{self.label}: {self.path} is FMI {self.md.fmiVersion}, not 3.0")

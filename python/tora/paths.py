@@ -20,6 +20,22 @@ PLANT = fmu("tora_plant")
 CTRL = fmu("tora_ctrl")
 
 
+def built(path) -> Path:
+    """`path`, packaged on first use when it is one of this checkout's dist/ FMUs and missing
+    (`cargo xtask dist --quick`, with `--fmi3` under dist/fmi3/), so that every command works
+    right after ./scripts/demo.sh, which packages only the FMI 2.0 FMUs."""
+    path = Path(path)
+    if path.exists() or path.suffix != ".fmu" or path.resolve().parent not in (DIST, DIST / "fmi3"):
+        return path
+    import subprocess
+    import sys
+
+    args = ["cargo", "xtask", "dist", "--quick"] + (["--fmi3"] if path.resolve().parent == DIST / "fmi3" else [])
+    print(f"packaging {path.name} ({' '.join(args)}) ...", file=sys.stderr, flush=True)
+    subprocess.run(args, cwd=ROOT, check=True)
+    return path
+
+
 # The package that builds each release tool the Python side runs.
 TOOL_PACKAGE = {"tora-batch": "tora-cosim", "tora-cosim": "tora-cosim", "tora-linearize": "tora-cosim",
                 "tora-closed-loop": "tora-fmu"}

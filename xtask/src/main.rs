@@ -164,7 +164,11 @@ fn main() {
         args.get(1).map(String::as_str),
     ) {
         (Some("dist"), None) => dist(Mode::Full),
-        (Some("dist"), Some("--quick")) => dist(Mode::Quick),
+        (Some("dist"), Some("--quick")) => match args.get(2).map(String::as_str) {
+            None => dist(Mode::Quick { fmi3: false }),
+            Some("--fmi3") => dist(Mode::Quick { fmi3: true }),
+            Some(_) => Err(USAGE.into()),
+        },
         _ => Err(USAGE.into()),
     };
     if let Err(e) = r {
@@ -173,17 +177,22 @@ fn main() {
     }
 }
 
-const USAGE: &str = "usage: cargo xtask dist [--quick]
+const USAGE: &str = "usage: cargo xtask dist [--quick [--fmi3]]
   dist          every FMU for every platform (linux64 for glibc 2.17, win64) and both FMI
                 versions, the SSPs and the compatibility folder
   dist --quick  the FMI 2.0 FMUs for this machine only (linux64, release build) and their
-                SSPs: what ./scripts/demo.sh needs, in a fraction of the time";
+                SSPs: what ./scripts/demo.sh needs, in a fraction of the time
+  dist --quick --fmi3
+                the same for FMI 3.0 (dist/fmi3/; the Python master builds it on first use)";
 
 /// What `dist` builds.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Mode {
     Full,
-    Quick,
+    /// linux64 for this machine, one FMI version.
+    Quick {
+        fmi3: bool,
+    },
 }
 
 fn root() -> PathBuf {
@@ -351,7 +360,7 @@ fn mingw_gcc_include() -> Option<PathBuf> {
 }
 
 fn dist(mode: Mode) -> Result<()> {
-    let quick = mode == Mode::Quick;
+    let quick = matches!(mode, Mode::Quick { .. });
     if quick && !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
         return Err("dist --quick builds linux64 FMUs on an x86_64 Linux machine only".into());
     }
@@ -373,13 +382,18 @@ fn dist(mode: Mode) -> Result<()> {
     run(&mut describe)?;
     let release = target_dir().join("release");
     let dist = root.join("dist");
-    let versions: &[Version] = if quick { &VERSIONS[..1] } else { &VERSIONS };
+    let versions: &[Version] = match mode {
+        Mode::Full => &VERSIONS,
+        Mode::Quick { fmi3: false } => &VERSIONS[..1],
+        Mode::Quick { fmi3: true } => &VERSIONS[1..],
+    };
     let platforms: Vec<&fmu_core::platforms::Platform> = (fmu_core::platforms::PLATFORMS.iter())
         .filter(|p| !quick || p.fmi_name == "linux64")
         .collect();
     if quick {
+        let v = versions.first().map_or("", |v| v.fmi_version);
         println!(
-            "dist --quick: FMI 2.0, linux64 for this machine only (cargo xtask dist builds all)"
+            "dist --quick: FMI {v}, linux64 for this machine only (cargo xtask dist builds all)"
         );
     }
     for v in versions {

@@ -22,8 +22,8 @@ def defaults():
     """The runner and the FMUs of this checkout (what a worker needs at the same paths)."""
     return {
         "runner": str(paths.tool("tora-batch")),
-        "plant": str(paths.PLANT),
-        "ctrl": str(paths.CTRL),
+        "plant": str(paths.built(paths.PLANT)),
+        "ctrl": str(paths.built(paths.CTRL)),
     }
 
 
