@@ -7,11 +7,8 @@ start=$SECONDS
 step() { echo; echo "== [$((SECONDS - start)) s] $*"; }
 step "tools and the Python venv"
 TORA_DEMO=1 source "$(dirname "$0")/bootstrap.sh"
-# The demo's builds use the release profile without link-time optimisation, with 16 codegen
-# units and no debug info: on 2 cores they take about 30 % less time (148 s against 219 s,
-# measured from an empty target directory), and, with no fast-math in Rust, the FMUs
-# compute the same numbers. The shipped profile is ./scripts/test.sh's (cargo xtask dist).
-export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=0
+# The demo's builds: the release profile without LTO (scripts/demo-profile.env says why).
+set -a; source "$(dirname "$0")/demo-profile.env"; set +a
 step "cargo xtask dist --quick (the FMUs for this machine)"
 cargo xtask dist --quick
 step "the paper's cases through the FMUs"

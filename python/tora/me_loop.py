@@ -14,9 +14,11 @@ import numpy as np
 from ctypes import c_double
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Model
-from scipy.integrate import solve_ivp
-
 from tora import paths
+
+paths.complete_venv("scipy")  # the demo's venv has no scipy
+from scipy.integrate import solve_ivp  # noqa: E402
+
 from tora.cosim import C2P, P2C, paper_case
 
 

@@ -32,8 +32,21 @@ def built(path) -> Path:
 
     args = ["cargo", "xtask", "dist", "--quick"] + (["--fmi3"] if path.resolve().parent == DIST / "fmi3" else [])
     print(f"packaging {path.name} ({' '.join(args)}) ...", file=sys.stderr, flush=True)
-    subprocess.run(args, cwd=ROOT, check=True)
+    subprocess.run(args, cwd=ROOT, check=True, env=_build_env())
     return path
+
+
+def _build_env() -> dict:
+    """The environment of a build on first use: the demo's profile (scripts/demo-profile.env),
+    so that it reuses what ./scripts/demo.sh built instead of building everything again."""
+    import os
+
+    env = dict(os.environ)
+    for line in (ROOT / "scripts" / "demo-profile.env").read_text().splitlines():
+        if line and not line.startswith("#") and "=" in line:
+            k, v = line.split("=", 1)
+            env.setdefault(k, v)
+    return env
 
 
 # The package that builds each release tool the Python side runs.
@@ -52,5 +65,30 @@ def tool(name: str, build: bool = True) -> Path:
         print(f"building {name} (cargo build --release -p {TOOL_PACKAGE[name]} --bin {name}) ...", file=sys.stderr,
               flush=True)
         subprocess.run(["cargo", "build", "--release", "--quiet", "-p", TOOL_PACKAGE[name], "--bin", name],
-                       cwd=ROOT, check=True)
+                       cwd=ROOT, check=True, env=_build_env())
     return exe
+
+
+def complete_venv(module: str) -> None:
+    """Make `module` importable: ./scripts/demo.sh installs only its own subset of the pins
+    (python/requirements-demo.txt), so a command that needs more (scipy, Dask) completes this
+    checkout's venv from python/requirements.txt on first use, as the release tools are
+    built on first use. Another interpreter is left alone: the ImportError says what to do."""
+    import importlib
+    import importlib.util
+    import sys
+
+    if importlib.util.find_spec(module) is not None:
+        return
+    venv = ROOT / ".venv"
+    if Path(sys.prefix).resolve() != venv.resolve():
+        raise ImportError(f"{module} is missing: pip install -r {ROOT / 'python' / 'requirements.txt'}")
+    import shutil
+    import subprocess
+
+    req = ROOT / "python" / "requirements.txt"
+    print(f"{module} is not in the demo's venv: completing .venv from {req} ...", file=sys.stderr, flush=True)
+    subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--disable-pip-version-check", "-r", str(req)],
+                   check=True)
+    shutil.copyfile(req, venv / ".requirements")
+    importlib.invalidate_caches()

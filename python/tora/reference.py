@@ -16,7 +16,10 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from scipy.integrate import solve_ivp
+from tora import paths
+
+paths.complete_venv("scipy")  # the demo's venv has no scipy
+from scipy.integrate import solve_ivp  # noqa: E402
 
 from tora.paths import ROOT
 # Section 4, case 1.

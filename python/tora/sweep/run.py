@@ -117,6 +117,7 @@ def sweep(points: list[Point], out_dir, workers=None, scheduler=None, runner=Non
     t0 = time.time()
     stats = {"points": len(points), "computed": len(todo), "wall_time": 0.0, "workers": 0, "cluster_start": 0.0}
     if todo:
+        paths.complete_venv("distributed")  # the demo's venv has no Dask
         from dask.distributed import Client, LocalCluster, as_completed
 
         cluster = None
