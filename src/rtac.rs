@@ -18,6 +18,19 @@ pub struct RtacParams {
     pub k: f64,
 }
 
+impl RtacParams {
+    /// From [M, m, e, I, k] in that order (the FMUs' parameter arrays).
+    pub fn from_array([m_cart, m_rotor, e, inertia, k]: [f64; 5]) -> Self {
+        RtacParams {
+            m_cart,
+            m_rotor,
+            e,
+            inertia,
+            k,
+        }
+    }
+}
+
 impl Default for RtacParams {
     /// The benchmark's values (Bupp, Bernstein, Coppola 1998).
     fn default() -> Self {

@@ -90,6 +90,13 @@ pub enum Check {
     Refuse(String),
 }
 
+impl Check {
+    /// A warning with the message if there is one, else Ok.
+    pub fn warn_if(message: Option<String>) -> Check {
+        message.map_or(Check::Ok, Check::Warn)
+    }
+}
+
 /// What fills the Real inputs at an evaluation time during a step (FMI 3.0 Intermediate
 /// Update: the importer sets them from its own approximation); `false` fails the step.
 pub type Provider<'a, 'p> = &'a mut (dyn FnMut(f64, &mut [f64]) -> bool + 'p);

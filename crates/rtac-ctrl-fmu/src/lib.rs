@@ -8,7 +8,9 @@ use fmu_core::{
     About, Check, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable,
     units,
 };
-use tora_fmu::controller::{self, Controller, ControllerParams, Rig, RigNames, b_warning, rig};
+use tora_fmu::controller::{
+    self, Controller, ControllerParams, Rig, RigNames, RigRefs, b_warning, rig,
+};
 use tora_fmu::rtac::{RtacParams, to_paper_state, torque_of_u};
 use tora_fmu::{MAX_FREQ, ParamError};
 
@@ -33,19 +35,6 @@ pub struct Refs {
     pub blocks: [StateBlockAny; 4],
     pub n_freq: u32,
     pub rig: RigRefs,
-}
-
-/// The rig's parameters (see `tora_fmu::controller::Rig`), in SI.
-#[derive(Debug, Clone, Copy)]
-pub struct RigRefs {
-    pub sample_period: u32,
-    /// N_max [N.m].
-    pub limit: u32,
-    pub anti_windup: u32,
-    pub noise_sigma: [u32; 4],
-    pub quantization: [u32; 4],
-    /// Integer.
-    pub noise_seed: u32,
 }
 
 /// A state block's place, whatever its length.
@@ -299,14 +288,7 @@ impl Model for RtacCtrlFmu {
     }
 
     fn build(r: &Refs, v: &Values, warnings: &mut Vec<String>) -> Result<Self, String> {
-        let [m_cart, m_rotor, e, inertia, k] = r.params.map(|vr| v.r(vr));
-        let p = RtacParams {
-            m_cart,
-            m_rotor,
-            e,
-            inertia,
-            k,
-        };
+        let p = RtacParams::from_array(r.params.map(|vr| v.r(vr)));
         p.validate("").map_err(|e| e.to_string())?;
         let wn = p.omega_n();
         let n = v.i(r.n_freq);
@@ -356,7 +338,16 @@ impl Model for RtacCtrlFmu {
             limit_per_v: 1.0 / p.torque_scale(),
             sensors: ["q", "q_dot", "theta", "theta_dot"],
         };
-        let ctrl = ctrl.with_rig(rig_of(&r.rig, v, names.limit_per_v), &names);
+        let ctrl = ctrl.with_rig(
+            Rig::from_values(
+                &r.rig,
+                |vr| v.r(vr),
+                |vr| v.b(vr),
+                |vr| v.i(vr),
+                names.limit_per_v,
+            ),
+            &names,
+        );
         let ctrl = ctrl.map_err(|e| e.to_string())?;
         warnings.extend(w);
         Ok(RtacCtrlFmu { ctrl, p, r: *r })
@@ -365,13 +356,11 @@ impl Model for RtacCtrlFmu {
     fn check_real(r: &Refs, vr: u32, value: f64, current: &Values) -> Check {
         // Ranges (|r| < pi/2, ...) are the table's; only the rule that joins two variables
         // is here: a new reference may leave an explicitly set b above Theorem 3's bound.
-        match (vr == r.r)
-            .then(|| b_warning(current.r(r.b), current.r(r.r), value))
-            .flatten()
-        {
-            Some(w) => Check::Warn(w),
-            None => Check::Ok,
-        }
+        Check::warn_if(
+            (vr == r.r)
+                .then(|| b_warning(current.r(r.b), current.r(r.r), value))
+                .flatten(),
+        )
     }
 
     fn initial_state(&self, _t: f64, _v: &Values, z: &mut [f64]) {
@@ -442,20 +431,6 @@ impl Model for RtacCtrlFmu {
             p.output(self.r.u, u);
             p.output(self.r.f_d_hat, s.f_d_hat * (1.0 / self.p.force_scale()));
         }
-    }
-}
-
-/// The rig's settings from the parameters; `limit_per_v`: N.m per unit of the
-/// dimensionless torque v.
-fn rig_of(r: &RigRefs, v: &Values, limit_per_v: f64) -> Rig {
-    let limit = v.r(r.limit);
-    Rig {
-        sample_period: v.r(r.sample_period),
-        v_max: (limit != 0.0).then(|| limit / limit_per_v),
-        anti_windup: v.b(r.anti_windup),
-        noise_sigma: r.noise_sigma.map(|vr| v.r(vr)),
-        quantization: r.quantization.map(|vr| v.r(vr)),
-        noise_seed: u64::try_from(v.i(r.noise_seed)).unwrap_or(0),
     }
 }
 

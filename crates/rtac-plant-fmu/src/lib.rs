@@ -191,14 +191,7 @@ impl Model for RtacPlantFmu {
     }
 
     fn build(r: &Refs, v: &Values, _warnings: &mut Vec<String>) -> Result<Self, String> {
-        let [m_cart, m_rotor, e, inertia, k] = r.params.map(|vr| v.r(vr));
-        let p = RtacParams {
-            m_cart,
-            m_rotor,
-            e,
-            inertia,
-            k,
-        };
+        let p = RtacParams::from_array(r.params.map(|vr| v.r(vr)));
         p.validate("").map_err(|e| e.to_string())?;
         let exo = Exosystem::from_parts(
             v.r(r.bias),

@@ -6,7 +6,9 @@ use fmu_core::{
     About, Check, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable,
     units,
 };
-use tora_fmu::controller::{self, Controller, ControllerParams, Rig, RigNames, b_warning, rig};
+use tora_fmu::controller::{
+    self, Controller, ControllerParams, Rig, RigNames, RigRefs, b_warning, rig,
+};
 use tora_fmu::rtac::v_of_u;
 use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
 
@@ -45,18 +47,6 @@ pub struct Refs {
     pub rig: RigRefs,
     /// The dimensionless torque v that u stands for (output).
     pub v: u32,
-}
-
-/// The rig's parameters (see `tora_fmu::controller::Rig`).
-#[derive(Debug, Clone, Copy)]
-pub struct RigRefs {
-    pub sample_period: u32,
-    pub limit: u32,
-    pub anti_windup: u32,
-    pub noise_sigma: [u32; 4],
-    pub quantization: [u32; 4],
-    /// Integer.
-    pub noise_seed: u32,
 }
 
 /// The rig's names in this FMU.
@@ -336,8 +326,11 @@ impl Model for CtrlFmu {
         };
         r.blocks.check()?;
         let (ctrl, w) = Controller::new(p, v.r(r.r)).map_err(|e| e.to_string())?;
-        let ctrl =
-            (ctrl.with_rig(rig_of(&r.rig, v, 1.0), &RIG_NAMES)).map_err(|e| e.to_string())?;
+        let ctrl = (ctrl.with_rig(
+            Rig::from_values(&r.rig, |vr| v.r(vr), |vr| v.b(vr), |vr| v.i(vr), 1.0),
+            &RIG_NAMES,
+        ))
+        .map_err(|e| e.to_string())?;
         warnings.extend(w);
         Ok(CtrlFmu { ctrl, r: *r })
     }
@@ -345,13 +338,11 @@ impl Model for CtrlFmu {
     fn check_real(r: &Refs, vr: u32, value: f64, current: &Values) -> Check {
         // Ranges (|r| < pi/2, ...) are the table's; only the rule that joins two variables
         // is here: a new reference may leave an explicitly set b above Theorem 3's bound.
-        match (vr == r.r)
-            .then(|| b_warning(current.r(r.b), current.r(r.r), value))
-            .flatten()
-        {
-            Some(w) => Check::Warn(w),
-            None => Check::Ok,
-        }
+        Check::warn_if(
+            (vr == r.r)
+                .then(|| b_warning(current.r(r.b), current.r(r.r), value))
+                .flatten(),
+        )
     }
 
     fn initial_state(&self, _t: f64, _v: &Values, z: &mut [f64]) {
@@ -408,20 +399,6 @@ impl Model for CtrlFmu {
             p.output(self.r.v_p, s.v_p);
             p.output(self.r.v_s, s.v_s);
         }
-    }
-}
-
-/// The rig's settings from the parameters; `limit_per_v`: the limit parameter's unit per
-/// unit of the dimensionless torque v.
-fn rig_of(r: &RigRefs, v: &Values, limit_per_v: f64) -> Rig {
-    let limit = v.r(r.limit);
-    Rig {
-        sample_period: v.r(r.sample_period),
-        v_max: (limit != 0.0).then(|| limit / limit_per_v),
-        anti_windup: v.b(r.anti_windup),
-        noise_sigma: r.noise_sigma.map(|vr| v.r(vr)),
-        quantization: r.quantization.map(|vr| v.r(vr)),
-        noise_seed: u64::try_from(v.i(r.noise_seed)).unwrap_or(0),
     }
 }
 
