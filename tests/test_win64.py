@@ -4,6 +4,7 @@ the linux64 result; a C conformance check of the layer (states, illegal calls, a
 runs on the test model's DLL. The wine prefix is the test's own: it gets a ProcessPrng
 shim (tests/c/wine/), which wine 8.0 lacks and real Windows has; no FMU ever ships it."""
 
+import math
 import os
 import shutil
 import subprocess
@@ -85,7 +86,8 @@ def test_paper_case_1_under_wine_matches_linux64(fmus, wine, fmi_headers, tmp_pa
     print(f"case 1, h = 0.01, t = 300: |y - r| linux64 {a['err']}, win64 under wine {b['err']}")
     assert float(a["t"]) == float(b["t"]) == pytest.approx(300.0)
     assert float(a["err"]) < 1e-4
-    assert abs(float(a["err"]) - float(b["err"])) < 1e-9
+    # README: bitwise the linux64 result (the printed shortest round-trip forms agree).
+    assert a["err"] == b["err"], (a, b)
     assert a["messages"] == b["messages"] == "0"
 
 
@@ -144,7 +146,9 @@ def test_fmi3_event_mode_loop_under_wine_matches_linux_and_the_fmi2_feedthrough_
           f"x86_64-windows under wine {b['err']}, FMI 2.0 feedthrough loop {c['err']}")
     assert float(a["t"]) == float(b["t"]) == pytest.approx(300.0)
     assert float(a["err"]) < 1e-4
-    assert abs(float(a["err"]) - float(b["err"])) < 1e-9
+    # Not bitwise across the two C runtimes' libm (1.1e-16 apart when measured): that much
+    # room, no more (the error is y - r with |r| = 0.5, so 1.1e-16 is one ulp of y).
+    assert abs(float(a["err"]) - float(b["err"])) <= 2 * math.ulp(0.5), (a, b)
     assert a["err"] == c["err"], (a, c)
     assert a["events"] == b["events"] == "30000"
     assert a["messages"] == b["messages"] == "0"
