@@ -86,8 +86,9 @@ def test_paper_case_1_under_wine_matches_linux64(fmus, wine, fmi_headers, tmp_pa
     print(f"case 1, h = 0.01, t = 300: |y - r| linux64 {a['err']}, win64 under wine {b['err']}")
     assert float(a["t"]) == float(b["t"]) == pytest.approx(300.0)
     assert float(a["err"]) < 1e-4
-    # README: bitwise the linux64 result (the printed shortest round-trip forms agree).
-    assert a["err"] == b["err"], (a, b)
+    # Not bitwise across the two C runtimes' libm (msvcrt's sin and glibc's differ in the last
+    # bit: measured one ulp of y apart): that much room, no more.
+    assert abs(float(a["err"]) - float(b["err"])) <= 2 * math.ulp(0.5), (a, b)
     assert a["messages"] == b["messages"] == "0"
 
 
