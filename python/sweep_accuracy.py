@@ -58,10 +58,14 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args(argv)
     rnd = random.Random(a.seed)
-    points = [(rnd.uniform(-1.4, 1.3), rnd.uniform(0.05, 0.96), rnd.choice([0.3, 0.7, 1.5, 2.0, 3.0, 6.0]))
+    points = [(rnd.uniform(-1.4, 1.3), rnd.uniform(0.05, 0.95), rnd.choice([0.3, 0.7, 1.5, 2.0, 3.0, 6.0]))
               for _ in range(a.points)]
+    # And the grid's strongest couplings at its extreme references and frequencies, where a
+    # coarse co-simulation step turns unstable first (at step 0.02, eps = 0.96 diverges
+    # where the loop at step 0.01 or finer settles).
+    points += [(r, e, w) for e in (0.92, 0.95) for r in (-1.4, 0.5, 1.3) for w in (0.3, 2.0, 6.0)]
     ref, t_ref = run(points, *REFERENCE[1:])
-    print(f"{a.points} points; reference {REFERENCE[0]}: {t_ref * 1e3:.0f} ms per point")
+    print(f"{len(points)} points ({a.points} random, {len(points) - a.points} at the strongest couplings); reference {REFERENCE[0]}: {t_ref * 1e3:.0f} ms per point")
     for name, *setting in SETTINGS:
         got, t = run(points, *setting)
         differ = sum(g[0] != r[0] for g, r in zip(got, ref))

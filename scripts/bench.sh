@@ -32,7 +32,7 @@ cargo build --release --quiet -p tora-cosim --bin tora-batch
 
 echo
 echo "== a sweep's coupling, step and tolerance against a fine reference (README, Robustness maps)"
-"$VPY" python/sweep_accuracy.py --points 60
+"$VPY" python/sweep_accuracy.py --points 40
 
 echo
 echo "== the 10^4-point x 300 sweep (examples/grid_10k.toml; goal: under 5 minutes on 2 cores)"
