@@ -13,6 +13,7 @@ pub mod closed_loop;
 pub mod controller;
 pub mod plant;
 pub mod rtac;
+pub mod trig;
 
 /// The largest number of disturbance frequencies a plant or controller accepts.
 pub const MAX_FREQ: usize = 8;
@@ -63,7 +64,7 @@ impl std::error::Error for ParamError {}
 /// gamma(x3) = eps cos x3 / (1 - eps^2 cos^2 x3), the coupling of F_d into x4 (eq. RTACmodel4).
 #[inline]
 pub fn gamma<T: Scalar>(eps: f64, x3: T) -> T {
-    gamma_of_cos(eps, x3.cos())
+    gamma_of_cos(eps, trig::cos(x3))
 }
 
 /// gamma from c = cos x3.

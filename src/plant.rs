@@ -106,19 +106,23 @@ impl Exosystem {
         w.fill(0.0);
         w[0] = self.bias;
         for i in 0..self.n_freq {
-            let (s, c) = (self.omega[i] * t + self.phase[i]).sin_cos();
+            let (s, c) = crate::trig::sin_cos(self.omega[i] * t + self.phase[i]);
             w[1 + 2 * i] = self.amp[i] * s;
             w[2 + 2 * i] = self.amp[i] * c;
         }
     }
 
-    /// Of [`Exosystem::state_at`], only what F_d = C_d^T w reads (w[1] and the sine
-    /// components): an integrator stage needs no more, and this halves its trigonometry.
-    /// The cosine components keep whatever they held.
-    pub fn output_states_at(&self, t: f64, w: &mut [f64]) {
+    /// Of [`Exosystem::state_at`] at `t`, only what F_d = C_d^T w reads (w[1] and the sine
+    /// components; the cosine components keep whatever they held), from the state `w1` at
+    /// `t1` as [`Exosystem::state_at`] wrote it: each frequency's pair rotated by
+    /// omega_i (t - t1), sin(theta1 + d) = sin(theta1) cos(d) + cos(theta1) sin(d). An
+    /// integrator stage lies within its step of `t1`, where cos(d) and sin(d) are short
+    /// series: no range reduction of omega_i t per stage, the result the same to rounding.
+    pub fn output_states_from(&self, t: f64, (t1, w1): (f64, &[f64]), w: &mut [f64]) {
         w[0] = self.bias;
         for i in 0..self.n_freq {
-            w[1 + 2 * i] = self.amp[i] * (self.omega[i] * t + self.phase[i]).sin();
+            let (s, c) = small_sin_cos(self.omega[i] * (t - t1));
+            w[1 + 2 * i] = w1[1 + 2 * i] * c + w1[2 + 2 * i] * s;
         }
     }
 
@@ -160,6 +164,26 @@ impl Exosystem {
             .sum::<f64>()
             + self.bias
     }
+}
+
+/// (sin d, cos d): for |d| <= 0.1 by their Taylor series to d^9 and d^10 (the first terms
+/// left out, d^11/11! and d^12/12!, are below 3e-19 |d| and 3e-21: under half an ulp),
+/// else by the library.
+#[inline]
+pub fn small_sin_cos(d: f64) -> (f64, f64) {
+    if d.abs() > 0.1 {
+        return crate::trig::sin_cos(d);
+    }
+    let d2 = d * d;
+    let s = d
+        * (1.0
+            + d2 * (-1.0 / 6.0
+                + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0 + d2 * (1.0 / 362_880.0)))));
+    let c = 1.0
+        + d2 * (-0.5
+            + d2 * (1.0 / 24.0
+                + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40_320.0 + d2 * (-1.0 / 3_628_800.0)))));
+    (s, c)
 }
 
 /// The plant's parameters.
@@ -257,7 +281,7 @@ impl Plant {
 /// Eqs. (RTACmodel1)-(RTACmodel4): the cart and the rotor under torque u and force F_d.
 #[inline]
 pub fn cart_derivatives<T: Scalar>(eps: f64, x: &[T], u: T, f_d: T, dx: &mut [T]) {
-    let (s3, c3) = x[2].sin_cos();
+    let (s3, c3) = crate::trig::sin_cos(x[2]);
     dx[0] = x[1];
     dx[1] = -x[0] + s3 * eps + f_d;
     dx[2] = x[3];
@@ -292,6 +316,40 @@ mod tests {
         .unwrap();
         let err = (exo.output(&w) - exo.closed_form(1000.0)).abs();
         assert!(err < 1e-9, "exosystem error after 1000 s: {err:e}");
+    }
+
+    #[test]
+    fn small_sin_cos_is_the_library_to_rounding() {
+        // Against the library's sin and cos on both sides of the switch at 0.1.
+        for k in -2000..=2000 {
+            let d = k as f64 * 1e-4 + 1e-7;
+            let (s, c) = small_sin_cos(d);
+            assert!(
+                (s - d.sin()).abs() <= 2.0 * f64::EPSILON * d.abs(),
+                "sin {d}"
+            );
+            assert!((c - d.cos()).abs() <= 2.0 * f64::EPSILON, "cos {d}");
+        }
+    }
+
+    #[test]
+    fn stage_values_from_the_end_of_the_step_are_the_closed_form() {
+        // A rotation back from w(t1) gives the closed form at any t of the step, also for
+        // steps too long for the series.
+        let mut exo = Exosystem::paper_case2();
+        exo.bias = 0.3;
+        exo.phase[1] = -0.7;
+        let (mut w1, mut w) = ([0.0; Exosystem::N_STATES], [0.0; Exosystem::N_STATES]);
+        for (t1, h) in [(250.0, 0.01), (3.0, 0.5), (1e4, 2.0)] {
+            exo.state_at(t1, &mut w1);
+            for j in 0..=10 {
+                let t = t1 - h * j as f64 / 10.0;
+                exo.output_states_from(t, (t1, &w1), &mut w);
+                let err = (exo.output(&w) - exo.closed_form(t)).abs();
+                // sin(omega t) itself is only known to ~omega t ulp at t = 1e4.
+                assert!(err < 4e-16 * t1.max(1.0), "t = {t}: {err:e}");
+            }
+        }
     }
 
     #[test]

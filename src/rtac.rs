@@ -111,7 +111,7 @@ impl RtacParams {
 /// (the benchmark's two equations with the coupling terms moved left; the determinant
 /// (M + m)(I + m e^2) - (m e cos theta)^2 > 0 for positive parameters).
 pub fn physical_derivatives<T: Scalar>(p: &RtacParams, x: &[T], torque: T, force: T, dx: &mut [T]) {
-    let (s, co) = x[2].sin_cos();
+    let (s, co) = crate::trig::sin_cos(x[2]);
     let (a, j, me) = (p.total_mass(), p.rotor_inertia(), p.m_rotor * p.e);
     let rhs_q = x[0] * (-p.k) + x[3] * x[3] * s * me + force;
     let b = co * me;
@@ -128,7 +128,7 @@ pub fn physical_derivatives<T: Scalar>(p: &RtacParams, x: &[T], torque: T, force
 /// x2 = xi' + eps (dtheta/dtau) cos theta, x3 = theta, x4 = dtheta/dtau.
 pub fn to_paper_state<T: Scalar>(p: &RtacParams, q: &[T], x: &mut [T]) {
     let (eps, wn, sc) = (p.eps(), p.omega_n(), p.position_scale());
-    let (s, co) = q[2].sin_cos();
+    let (s, co) = crate::trig::sin_cos(q[2]);
     let xi = q[0] * sc;
     let xi_dot = q[1] * (sc / wn);
     let th_dot = q[3] * (1.0 / wn);
@@ -141,7 +141,7 @@ pub fn to_paper_state<T: Scalar>(p: &RtacParams, q: &[T], x: &mut [T]) {
 /// The inverse of [`to_paper_state`].
 pub fn from_paper_state<T: Scalar>(p: &RtacParams, x: &[T], q: &mut [T]) {
     let (eps, wn, sc) = (p.eps(), p.omega_n(), p.position_scale());
-    let (s, co) = x[2].sin_cos();
+    let (s, co) = crate::trig::sin_cos(x[2]);
     let xi = x[0] - s * eps;
     let xi_dot = x[1] - x[3] * co * eps;
     q[0] = xi * (1.0 / sc);
@@ -153,14 +153,14 @@ pub fn from_paper_state<T: Scalar>(p: &RtacParams, x: &[T], q: &mut [T]) {
 /// The dimensionless torque v that the paper's input u stands for at the paper's state x
 /// (RTAC-NOTES.md): v = (1 - eps^2 cos^2 x3) u - eps cos x3 (x1 - eps sin x3 (1 + x4^2)).
 pub fn v_of_u<T: Scalar>(eps: f64, x: &[T], u: T) -> T {
-    let (s, co) = x[2].sin_cos();
+    let (s, co) = crate::trig::sin_cos(x[2]);
     u * (-(co * co * (eps * eps)) + 1.0) - co * eps * (x[0] - s * eps * (x[3] * x[3] + 1.0))
 }
 
 /// The paper's u for a dimensionless torque v at the paper's state x (the inverse of
 /// [`v_of_u`]; 1 - eps^2 cos^2 x3 >= 1 - eps^2 > 0).
 pub fn u_of_v<T: Scalar>(eps: f64, x: &[T], v: T) -> T {
-    let (s, co) = x[2].sin_cos();
+    let (s, co) = crate::trig::sin_cos(x[2]);
     (co * eps * (x[0] - s * eps * (x[3] * x[3] + 1.0)) + v) / (-(co * co * (eps * eps)) + 1.0)
 }
 

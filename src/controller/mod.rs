@@ -257,7 +257,7 @@ impl Controller {
             gamma: gamma(p.eps, x[2]),
             phi_diff: secondary_observer::phi2(p.eps, p.a, x[2], x[3])
                 - secondary_observer::phi2(p.eps, p.a, r, c(0.0)),
-            sin_r: r.sin(),
+            sin_r: crate::trig::sin(r),
             b: self.b_of(r),
             kx: p.k.iter().zip(x).map(|(k, x)| *x * *k).sum(),
         }

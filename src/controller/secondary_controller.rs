@@ -13,12 +13,12 @@ use crate::Scalar;
 pub fn v_s<T: Scalar>(p: &ControllerParams, b: T, s: &[T; 4], r: T, sin_r: T, phi_diff: T) -> T {
     let eps = p.eps;
     let q = s[1] * s[1] + 1.0;
-    let (sin_sr, cos_sr) = (s[2] + r).sin_cos();
+    let (sin_sr, cos_sr) = crate::trig::sin_cos(s[2] + r);
     // f = -s1 + eps sin(s3 + r) - eps sin r, psi = b f / (1 + s2^2).
     let f = -s[0] + sin_sr * eps - sin_r * eps;
     let psi = b * f / q;
     // eq. (RTAC_Transfer): x3s' = x3s + b atan x2s; eq. (Secondarysubsys2def1).
-    let x3p = s[2] + b * s[1].atan();
+    let x3p = s[2] + b * crate::trig::atan(s[1]);
     let x4p = x3p + s[3] + psi;
     let s2d = s2_dot(eps, p.a, s, phi_diff);
     let psi_dot = -(b * 2.0) * s[1] * f * s2d / (q * q) + b * (-s[1] + cos_sr * eps * s[3]) / q;

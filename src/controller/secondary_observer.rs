@@ -12,7 +12,7 @@ pub fn primary_estimate<T: Scalar>(x: &[T; 4], x_s: &[T; 4]) -> [T; 4] {
 /// phi(y, ydot) = [0, eps sin y - eps (y + a ydot), 0, 0]^T, second component only.
 #[inline]
 pub fn phi2<T: Scalar>(eps: f64, a: f64, y: T, ydot: T) -> T {
-    y.sin() * eps - (y + ydot * a) * eps
+    crate::trig::sin(y) * eps - (y + ydot * a) * eps
 }
 
 /// Row 2 of eq. (systemobserver): the only row where phi enters; it is s2 dot of NOTES.md

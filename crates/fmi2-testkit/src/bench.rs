@@ -63,7 +63,7 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(tag: &str, h: f64) -> Result<(),
         *a = *a && !*e;
     }
     solver.set_active(&active);
-    let mut scratch = exact.iter().any(|e| *e).then(|| vec![0.0; n]);
+    let mut scratch = fmu_core::ExactWork::new(&exact);
     let (inputs, outputs) = (info.real_inputs(), info.real_outputs());
     let io = fmu_core::IoMap::new(&inputs, &outputs, values.real.len());
     let mut u = vec![0.0; inputs.len()];
@@ -83,7 +83,7 @@ pub fn do_step_vs_direct<M: fmi2_export::Model>(tag: &str, h: f64) -> Result<(),
                     ramps: None,
                     provider: None,
                 },
-                scratch.as_deref_mut(),
+                scratch.as_mut(),
             );
             if r.is_err() {
                 std::process::abort();

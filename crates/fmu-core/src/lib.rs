@@ -20,8 +20,8 @@ pub use instance::{
 };
 pub use logging::{Category, Logger, Sink};
 pub use model::{
-    Bind, Check, DynModel, Export, Exported, Factory, Inputs, IoMap, Model, Need, Point, Provider,
-    Sample, Scalar, Values,
+    Bind, Check, DynModel, ExactWork, Export, Exported, Factory, Inputs, IoMap, Model, Need, Point,
+    Provider, Sample, Scalar, Values,
 };
 /// The dual number of [`Model::eval_dual`] (forward-mode automatic differentiation).
 pub use num_dual::Dual64;

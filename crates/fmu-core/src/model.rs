@@ -54,8 +54,12 @@ pub trait Model: Sized + Send + 'static {
     /// What an integrator stage at time `t` needs of the exact states: those the
     /// derivatives of the other states read. The integrator holds the exact states frozen
     /// (their own derivatives are not used) and sets them all with [`Model::exact_flow`]
-    /// at the end of a step, so a model may write only part of them here. Default: all.
-    fn exact_stage(&self, t: f64, x: &mut [f64]) {
+    /// at the end of a step, so a model may write only part of them here. `end` is the
+    /// span's end t1 with the states as [`Model::exact_flow`] wrote them there: a stage
+    /// lies before it, by at most the span, and may be computed from it (a rotation back
+    /// rather than a sine of the absolute time, say). Default: all, from `t`.
+    fn exact_stage(&self, t: f64, end: (f64, &[f64]), x: &mut [f64]) {
+        let _ = end;
         self.exact_flow(t, x)
     }
     /// The natural scale of each state for this build, as the FMU reports it (importers
@@ -114,6 +118,62 @@ pub struct Inputs<'a, 'p> {
     pub provider: Option<Provider<'a, 'p>>,
 }
 
+/// What a Co-Simulation step of a model with exact states ([`Model::exact_states`])
+/// needs beyond the integrator, sized once per build: the anchor of its stages and where
+/// the exact states sit.
+#[derive(Debug, Clone)]
+pub struct ExactWork {
+    /// The exact states at the end of the span (only those are written): the anchor of
+    /// every stage, and the step's result.
+    end: Vec<f64>,
+    /// The runs of consecutive exact states (the step's result is copied a run at once).
+    exact: Vec<core::ops::Range<usize>>,
+}
+
+impl ExactWork {
+    /// For the states marked `exact`; None if there are none.
+    pub fn new(exact: &[bool]) -> Option<ExactWork> {
+        let mut runs: Vec<core::ops::Range<usize>> = Vec::new();
+        for i in (exact.iter().enumerate()).filter_map(|(i, e)| e.then_some(i)) {
+            match runs.last_mut() {
+                Some(r) if r.end == i => r.end = i + 1,
+                _ => runs.push(i..i + 1),
+            }
+        }
+        (!runs.is_empty()).then(|| ExactWork {
+            end: vec![0.0; exact.len()],
+            exact: runs,
+        })
+    }
+
+    /// The anchor: the exact flow at `t1`, computed before the step so that no stage
+    /// needs a flow from the absolute time.
+    fn anchor<M: Model>(&mut self, m: &M, t1: f64) {
+        Model::exact_flow(m, t1, &mut self.end);
+    }
+
+    /// A stage at `t` of a span ending at `t1`: the exact states the derivatives read,
+    /// written into the stage's own state (the integrator never advances them, see
+    /// [`ode::Dopri5::integrate_staged`]).
+    #[inline(always)]
+    fn stage<M: Model>(&self, m: &M, (t, t1): (f64, f64), x: &mut [f64]) {
+        Model::exact_stage(m, t, (t1, &self.end), x);
+    }
+
+    /// After the span (or its failure at `t_end` before `t1`): the exact states of `x` at
+    /// the time it reached.
+    fn finish<M: Model>(&self, m: &M, t_end: f64, t1: f64, x: &mut [f64]) {
+        if t_end != t1 {
+            return Model::exact_flow(m, t_end, x);
+        }
+        for r in &self.exact {
+            if let (Some(to), Some(from)) = (x.get_mut(r.clone()), self.end.get(r.clone())) {
+                to.copy_from_slice(from);
+            }
+        }
+    }
+}
+
 /// Integrate a built model from `t0` to `t1` with its Real inputs held at their values in
 /// `v`, outside an instance (tests and tools; allocates its work arrays).
 pub fn integrate_held(
@@ -152,7 +212,7 @@ pub trait DynModel: Send {
     /// not in the caller, so that the right-hand side is called statically (and inlined)
     /// by the integrator: one dynamic call per step instead of one per evaluation. With
     /// `exact`, the states of [`Model::exact_states`] are set from their flow in every
-    /// stage (through `exact`, a work array of the state's length) and at the end.
+    /// stage (through `exact`'s work arrays) and at the end.
     /// `values` are the stored values and the discrete state.
     #[allow(clippy::too_many_arguments)]
     fn integrate(
@@ -163,7 +223,7 @@ pub trait DynModel: Send {
         values: (&Values, &[f64]),
         io: &IoMap,
         inputs: Inputs<'_, '_>,
-        exact: Option<&mut [f64]>,
+        exact: Option<&mut ExactWork>,
     ) -> Result<(), ode::Failure>;
 }
 
@@ -206,7 +266,7 @@ impl<M: Model> DynModel for M {
         (v, d): (&Values, &[f64]),
         io: &IoMap,
         inputs: Inputs<'_, '_>,
-        mut exact: Option<&mut [f64]>,
+        mut exact: Option<&mut ExactWork>,
     ) -> Result<(), ode::Failure> {
         let Inputs {
             vrs,
@@ -226,35 +286,26 @@ impl<M: Model> DynModel for M {
             };
             return solver.integrate(rhs, t0, t1, x);
         }
-        if let (Some(scratch), None, None) = (exact.as_deref_mut(), ramps, provider.as_ref()) {
+        if let (Some(work), None, None) = (exact.as_deref_mut(), ramps, provider.as_ref()) {
             // The Co-Simulation case of a model with exact states: held inputs again, the
             // exact states written into a copy of the stage's x.
-            let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
-                scratch.copy_from_slice(x);
-                Model::exact_stage(self, t, scratch);
-                let mut p = Point::new(
-                    t,
-                    scratch,
-                    dx,
-                    None,
-                    &mut no_outputs,
-                    v,
-                    io,
-                    Need::Derivatives,
-                )
-                .with_discrete(d);
+            work.anchor(self, t1);
+            let work = &*work;
+            let rhs = |t: f64, x: &mut [f64], dx: &mut [f64]| {
+                work.stage(self, (t, t1), x);
+                let mut p = Point::new(t, x, dx, None, &mut no_outputs, v, io, Need::Derivatives)
+                    .with_discrete(d);
                 Model::eval(self, &mut p);
                 true
             };
-            let r = solver.integrate(rhs, t0, t1, x);
-            let t_end = match &r {
-                Ok(()) => t1,
-                Err(f) => f.last_good_time(),
-            };
-            Model::exact_flow(self, t_end, x);
+            let r = solver.integrate_staged(rhs, t0, t1, x);
+            work.finish(self, reached(&r, t1), t1, x);
             return r;
         }
-        let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
+        if let Some(work) = exact.as_deref_mut() {
+            work.anchor(self, t1);
+        }
+        let rhs = |t: f64, x: &mut [f64], dx: &mut [f64]| {
             let u: Option<&[f64]> = match (provider.as_mut(), ramps) {
                 (Some(give), _) => {
                     if !give(t, u) {
@@ -270,31 +321,27 @@ impl<M: Model> DynModel for M {
                 }
                 (None, None) => None,
             };
-            let x: &[f64] = match exact.as_deref_mut() {
-                Some(scratch) => {
-                    // The solver holds the exact states frozen at their value at t0.
-                    for (s, xi) in scratch.iter_mut().zip(x) {
-                        *s = *xi;
-                    }
-                    Model::exact_stage(self, t, scratch);
-                    scratch
-                }
-                None => x,
-            };
+            if let Some(work) = exact.as_deref() {
+                work.stage(self, (t, t1), x);
+            }
             let mut p =
                 Point::new(t, x, dx, u, &mut no_outputs, v, io, Need::Derivatives).with_discrete(d);
             Model::eval(self, &mut p);
             true
         };
-        let r = solver.integrate(rhs, t0, t1, x);
-        if exact.is_some() {
-            let t_end = match &r {
-                Ok(()) => t1,
-                Err(f) => f.last_good_time(),
-            };
-            Model::exact_flow(self, t_end, x);
+        let r = solver.integrate_staged(rhs, t0, t1, x);
+        if let Some(work) = exact {
+            work.finish(self, reached(&r, t1), t1, x);
         }
         r
+    }
+}
+
+/// The time an integration to `t1` reached.
+fn reached(r: &Result<(), ode::Failure>, t1: f64) -> f64 {
+    match r {
+        Ok(()) => t1,
+        Err(f) => f.last_good_time(),
     }
 }
 

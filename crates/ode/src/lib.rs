@@ -243,6 +243,25 @@ impl Dopri5 {
     where
         F: FnMut(f64, &[f64], &mut [f64]) -> bool,
     {
+        self.integrate_staged(|t, y: &mut [f64], dy| f(t, y, dy), t0, t1, y)
+    }
+
+    /// [`Dopri5::integrate`] with a right-hand side that may rewrite the frozen components
+    /// of the stage state it is handed (never integrated, see [`Dopri5::set_active`]) before
+    /// it reads them: states whose value at the stage's time the caller knows in closed
+    /// form, set in place instead of in a copy. It must leave the integrated components
+    /// as they are. The stages after the first are the integrator's own arrays: the frozen
+    /// components of `y` are left as `f` wrote them at `t0`, for the caller to set.
+    pub fn integrate_staged<F>(
+        &mut self,
+        mut f: F,
+        t0: f64,
+        t1: f64,
+        y: &mut [f64],
+    ) -> Result<(), Failure>
+    where
+        F: FnMut(f64, &mut [f64], &mut [f64]) -> bool,
+    {
         let n = self.n.min(y.len());
         let mut t = t0;
         if t1 <= t0 || n == 0 {
@@ -375,9 +394,9 @@ impl Dopri5 {
     }
 }
 
-fn eval<F>(f: &mut F, t: f64, y: &[f64], dy: &mut [f64], stats: &mut Stats) -> bool
+fn eval<F>(f: &mut F, t: f64, y: &mut [f64], dy: &mut [f64], stats: &mut Stats) -> bool
 where
-    F: FnMut(f64, &[f64], &mut [f64]) -> bool,
+    F: FnMut(f64, &mut [f64], &mut [f64]) -> bool,
 {
     stats.rhs_evals += 1;
     // Non-finite stage values need no check here: they make the error estimate non-finite,
@@ -400,7 +419,7 @@ fn initial_step<F>(
     stats: &mut Stats,
 ) -> f64
 where
-    F: FnMut(f64, &[f64], &mut [f64]) -> bool,
+    F: FnMut(f64, &mut [f64], &mut [f64]) -> bool,
 {
     let n = y.len() as f64;
     let sc = |yi: f64| atol + rtol * yi.abs();
@@ -534,6 +553,24 @@ mod tests {
 #[cfg(test)]
 mod active_tests {
     use super::*;
+
+    #[test]
+    fn a_staged_right_hand_side_sets_a_frozen_component_at_each_stage_time() {
+        // x' = c with the frozen c set to cos t in every stage: x(t) = sin t, to the
+        // tolerance, as if c were the exact input; y's c is left as the stage at t0 wrote it.
+        let mut s = Dopri5::new(2, 1e-10, 1e-12);
+        s.set_active(&[true, false]);
+        let mut y = [0.0, 123.0];
+        let f = |t: f64, y: &mut [f64], dy: &mut [f64]| {
+            y[1] = t.cos();
+            dy[0] = y[1];
+            dy[1] = 0.0;
+            true
+        };
+        s.integrate_staged(f, 0.0, 2.0, &mut y).unwrap();
+        assert!((y[0] - 2f64.sin()).abs() < 1e-9, "{}", y[0]);
+        assert_eq!(y[1], 1.0);
+    }
 
     #[test]
     fn a_frozen_nonzero_component_acts_at_its_full_value_in_every_stage() {

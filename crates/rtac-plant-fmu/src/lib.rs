@@ -228,10 +228,12 @@ impl Model for RtacPlantFmu {
         self.exo.state_at(t, &mut x[4..4 + Exosystem::N_STATES]);
     }
 
-    /// A stage's derivatives read the exosystem only through F_d.
-    fn exact_stage(&self, t: f64, x: &mut [f64]) {
+    /// A stage's derivatives read the exosystem only through F_d: its terms rotated back
+    /// from the step's end.
+    fn exact_stage(&self, t: f64, (t1, x1): (f64, &[f64]), x: &mut [f64]) {
+        let w = 4..4 + Exosystem::N_STATES;
         self.exo
-            .output_states_at(t, &mut x[4..4 + Exosystem::N_STATES]);
+            .output_states_from(t, (t1, &x1[w.clone()]), &mut x[w]);
     }
 
     fn nominals(&self, nominal: &mut [f64]) {

@@ -99,7 +99,7 @@ impl Instance {
             (values, &[]),
             &self.layout.io,
             inputs,
-            self.built.exact_scratch.as_deref_mut(),
+            self.built.exact_scratch.as_mut(),
         );
         self.step_result(result, ccp, h, t_end)
     }

@@ -134,9 +134,7 @@ impl Instance {
         if !self.is_model_exchange() {
             m.exact_states(&mut self.built.exact);
         }
-        self.built.exact_scratch = (self.built.exact.iter())
-            .any(|e| *e)
-            .then(|| vec![0.0; self.live.x.len()]);
+        self.built.exact_scratch = crate::model::ExactWork::new(&self.built.exact);
         if active.iter().all(|a| *a) && self.built.exact_scratch.is_none() {
             return Ok(());
         }

@@ -177,8 +177,8 @@ pub(super) struct Built {
     pub nominals: Vec<f64>,
     /// The states the model advances by their exact flow in Co-Simulation.
     pub exact: Vec<bool>,
-    /// Work array for the exact flow (None when the model has no exact states).
-    pub exact_scratch: Option<Vec<f64>>,
+    /// Work arrays for the exact flow (None when the model has no exact states).
+    pub exact_scratch: Option<crate::model::ExactWork>,
     /// Warnings of the last build, reported when initialization ends.
     pub warnings: Vec<String>,
 }

@@ -212,7 +212,7 @@ impl Instance {
             (&self.live.values, &self.live.discrete),
             &self.layout.io,
             inputs,
-            self.built.exact_scratch.as_deref_mut(),
+            self.built.exact_scratch.as_mut(),
         )
     }
 }
