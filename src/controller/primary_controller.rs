@@ -15,7 +15,10 @@ pub fn filtered_error<T: Scalar>(a: f64, x_p: &[T; 4], r: T) -> T {
 #[inline]
 pub fn v_p<T: Scalar>(d: &Design, xi: &[T], x_p: &[T; 4]) -> T {
     let l2x: T = d.l2.iter().zip(x_p).map(|(l, x)| *x * *l).sum();
-    let l3xi: T = d.l3.iter().zip(xi).map(|(l, x)| *x * *l).sum();
+    // The integrator and the used frequency slots: the unused ones are 0 (and their
+    // gains too), which would add nothing.
+    let used = 1 + 2 * d.p.n_freq;
+    let l3xi: T = (d.l3.iter().zip(xi).take(used)).map(|(l, x)| *x * *l).sum();
     l2x + l3xi
 }
 

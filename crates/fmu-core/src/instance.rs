@@ -64,7 +64,7 @@ impl Instance {
         log: Logger,
     ) -> Instance {
         let info = factory.info();
-        let layout = Layout::new(&info);
+        let layout = Layout::new(&info, dialect);
         let live = Restorable::fresh(&info, &layout);
         Instance {
             log,

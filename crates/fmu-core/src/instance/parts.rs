@@ -5,7 +5,7 @@
 use super::derivatives::DualWork;
 use super::persist::restorable;
 use crate::model::{DynModel, IoMap, Values};
-use crate::state::State;
+use crate::state::{Dialect, State};
 use crate::variables::{Causality, ModelInfo, VarKind};
 
 /// Where a Real value lives.
@@ -42,10 +42,13 @@ pub(super) struct Layout {
     pub stored_outputs: Vec<(usize, u32)>,
     /// The nominals of the table, before the model refines them.
     pub table_nominals: Vec<f64>,
+    /// Per table index: the states in which the variable may be set (the per-variable
+    /// rule of sections 3.2.3 and 4.2.4, evaluated once; see values.rs `set_rule`).
+    pub settable_in: Vec<u16>,
 }
 
 impl Layout {
-    pub fn new(info: &ModelInfo) -> Layout {
+    pub fn new(info: &ModelInfo, dialect: &Dialect) -> Layout {
         let index = |ty: &str| {
             let mut m = Vec::new();
             for (i, v) in info.variables.iter().enumerate() {
@@ -105,6 +108,9 @@ impl Layout {
             int_var,
             bool_var,
             table_nominals,
+            settable_in: (info.variables.iter())
+                .map(|v| super::values::settable_in(v, dialect))
+                .collect(),
         }
     }
 

@@ -3,7 +3,7 @@
 use super::parts::set;
 use super::{Instance, Slot, Status};
 use crate::model::{Check, Need, Point, Values};
-use crate::state::State;
+use crate::state::{Dialect, State};
 use crate::variables::{Causality, Initial, Variability, Variable};
 
 impl Instance {
@@ -166,44 +166,7 @@ impl Instance {
 
     /// The per-variable rule of sections 3.2.3 and 4.2.4: may `v` be set now?
     pub fn settable(&self, v: &Variable) -> Result<(), String> {
-        let name = &v.name;
-        if v.variability == Variability::Constant {
-            return Err(format!("{name} is a constant and cannot be set"));
-        }
-        let is_param = v.causality == Causality::Parameter;
-        let is_input = v.causality == Causality::Input;
-        let has_start = matches!(v.initial, Some(Initial::Exact) | Some(Initial::Approx));
-        if !(is_input || (is_param && has_start)) {
-            return Err(format!(
-                "{name} has causality {:?}: only inputs and parameters can be set",
-                v.causality
-            ));
-        }
-        match self.live.state {
-            State::Instantiated | State::InitializationMode => Ok(()),
-            State::StepComplete | State::StepMode | State::EventMode => {
-                if is_input || v.variability == Variability::Tunable {
-                    Ok(())
-                } else {
-                    Err(format!(
-                        "{name} is a fixed parameter: it can only be set before {} \
-                         ({}); only inputs and tunable parameters can be set now",
-                        self.dialect.exit_initialization, self.dialect.standard
-                    ))
-                }
-            }
-            State::ContinuousTimeMode => {
-                if is_input && v.variability == Variability::Continuous {
-                    Ok(())
-                } else {
-                    Err(format!(
-                        "{name}: only continuous inputs can be set in Continuous-Time Mode ({})",
-                        self.dialect.standard
-                    ))
-                }
-            }
-            s => Err(format!("no variable can be set in state {s:?}")),
-        }
+        set_rule(v, self.live.state, self.dialect)
     }
 
     pub(super) fn after_set(&mut self, param_changed: bool) -> Status {
@@ -231,6 +194,11 @@ impl Instance {
             return Err(self.unknown_vr(T::NAME, vr));
         };
         let (idx, var) = var;
+        // The rule, precomputed per state (Layout::settable_in); its text only when refused.
+        let mask = self.layout.settable_in.get(idx).copied().unwrap_or(0);
+        if mask & state_bit(self.live.state) != 0 {
+            return Ok(idx);
+        }
         match self.settable(var) {
             Ok(()) => Ok(idx),
             Err(e) => Err(self.report(Status::Error, &e)),
@@ -246,10 +214,12 @@ impl Instance {
         vals: &[C],
     ) -> Result<Status, Status> {
         let mut warning = None;
+        let mut param = false;
         for (vr, c) in vrs.iter().zip(vals) {
             let idx = self.settable_index::<T>(*vr)?;
             let val = C::value(*c);
             let var = self.info.variables.get(idx);
+            param |= var.is_some_and(|v| v.causality == Causality::Parameter);
             if let Some(Err(why)) = var.map(|v| T::check(v, val)) {
                 let msg = format!("{} = {val} refused: {why}", self.var_name(idx));
                 return Err(self.report(Status::Discard, &msg));
@@ -262,12 +232,6 @@ impl Instance {
                 }
             }
         }
-        let param = vrs.iter().any(|vr| {
-            T::variables(self)
-                .get(*vr as usize)
-                .and_then(|i| self.info.variables.get(*i))
-                .is_some_and(|v| v.causality == Causality::Parameter)
-        });
         for (vr, c) in vrs.iter().zip(vals) {
             set(
                 T::stored_mut(&mut self.live.values),
@@ -414,4 +378,59 @@ impl ValueType for bool {
     fn variables(i: &Instance) -> &[usize] {
         &i.layout.bool_var
     }
+}
+
+/// The per-variable rule of sections 3.2.3 and 4.2.4: may `v` be set in `state`? `Err`
+/// says why not, in the terms of `dialect`.
+pub(super) fn set_rule(v: &Variable, state: State, dialect: &Dialect) -> Result<(), String> {
+    let name = &v.name;
+    if v.variability == Variability::Constant {
+        return Err(format!("{name} is a constant and cannot be set"));
+    }
+    let is_param = v.causality == Causality::Parameter;
+    let is_input = v.causality == Causality::Input;
+    let has_start = matches!(v.initial, Some(Initial::Exact) | Some(Initial::Approx));
+    if !(is_input || (is_param && has_start)) {
+        return Err(format!(
+            "{name} has causality {:?}: only inputs and parameters can be set",
+            v.causality
+        ));
+    }
+    match state {
+        State::Instantiated | State::InitializationMode => Ok(()),
+        State::StepComplete | State::StepMode | State::EventMode => {
+            if is_input || v.variability == Variability::Tunable {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{name} is a fixed parameter: it can only be set before {} \
+                     ({}); only inputs and tunable parameters can be set now",
+                    dialect.exit_initialization, dialect.standard
+                ))
+            }
+        }
+        State::ContinuousTimeMode => {
+            if is_input && v.variability == Variability::Continuous {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{name}: only continuous inputs can be set in Continuous-Time Mode ({})",
+                    dialect.standard
+                ))
+            }
+        }
+        s => Err(format!("no variable can be set in state {s:?}")),
+    }
+}
+
+/// The bit of `state` in a mask of states.
+pub(super) fn state_bit(state: State) -> u16 {
+    1 << state as u16
+}
+
+/// The states in which `v` may be set, as a mask of [`state_bit`]s.
+pub(super) fn settable_in(v: &Variable, dialect: &Dialect) -> u16 {
+    (State::ALL.iter())
+        .filter(|s| set_rule(v, **s, dialect).is_ok())
+        .fold(0, |m, s| m | state_bit(*s))
 }
