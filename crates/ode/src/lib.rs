@@ -106,8 +106,9 @@ const E7: f64 = -1.0 / 40.0;
 #[derive(Debug, Clone)]
 pub struct Dopri5 {
     n: usize,
-    /// The components integrated; the others are frozen (their derivative is zero).
-    active: Vec<usize>,
+    /// The components integrated, as runs of consecutive indices; the others are frozen
+    /// (their derivative is zero).
+    active: Vec<core::ops::Range<usize>>,
     k: [Vec<f64>; 7],
     y1: Vec<f64>,
     ytmp: Vec<f64>,
@@ -181,7 +182,7 @@ impl Dopri5 {
     pub fn new(n: usize, rtol: f64, atol: f64) -> Self {
         Dopri5 {
             n,
-            active: (0..n).collect(),
+            active: vec![0..n],
             k: core::array::from_fn(|_| vec![0.0; n]),
             y1: vec![0.0; n],
             ytmp: vec![0.0; n],
@@ -198,14 +199,18 @@ impl Dopri5 {
     /// zero derivative and keep their value. Cuts the arithmetic when a model of fixed
     /// dimension uses only part of its state (unused frequency slots, say).
     pub fn set_active(&mut self, active: &[bool]) {
-        self.active = (0..self.n)
-            .filter(|&i| active.get(i).copied().unwrap_or(true))
-            .collect();
+        self.active.clear();
+        for i in (0..self.n).filter(|&i| active.get(i).copied().unwrap_or(true)) {
+            match self.active.last_mut() {
+                Some(r) if r.end == i => r.end = i + 1,
+                _ => self.active.push(i..i + 1),
+            }
+        }
     }
 
     /// The number of integrated components.
     pub fn n_active(&self) -> usize {
-        self.active.len()
+        self.active.iter().map(|r| r.len()).sum()
     }
 
     /// What the integrator carries from one call to the next (the proposed step size, the
@@ -275,12 +280,12 @@ impl Dopri5 {
         let (y1, yt) = (&mut self.y1, &mut self.ytmp);
         // The stage loops write only the active components; the frozen ones must still
         // carry y's values into every stage, or the right-hand side reads stale numbers.
-        if idx.len() < n {
+        if self.active.len() != 1 || idx.first().is_none_or(|r| r.len() < n) {
             yt[..n].copy_from_slice(&y[..n]);
             y1[..n].copy_from_slice(&y[..n]);
         }
         // Inputs may have changed since the last call: the first stage is always fresh.
-        if !eval(&mut f, t, y, k1, &mut self.stats) || idx.iter().any(|&i| !k1[i].is_finite()) {
+        if !eval(&mut f, t, y, k1, &mut self.stats) || !all_finite(idx, n, k1) {
             return Err(Failure::RhsFailed { t });
         }
         let span = t1 - t0;
@@ -315,36 +320,36 @@ impl Dopri5 {
             if steps > budget {
                 return Err(Failure::TooManySteps { t });
             }
-            for &i in idx {
-                yt[i] = y[i] + hs * A21 * k1[i];
-            }
+            over_runs!(idx, n, (y, k1), (yt), |i| yt[i] = y[i] + hs * A21 * k1[i]);
             let ok2 = eval(&mut f, t + C2 * hs, yt, k2, &mut self.stats);
-            for &i in idx {
-                yt[i] = y[i] + hs * (A31 * k1[i] + A32 * k2[i]);
-            }
+            over_runs!(idx, n, (y, k1, k2), (yt), |i| yt[i] =
+                y[i] + hs * (A31 * k1[i] + A32 * k2[i]));
             let ok3 = ok2 && eval(&mut f, t + C3 * hs, yt, k3, &mut self.stats);
-            for &i in idx {
-                yt[i] = y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
-            }
+            over_runs!(idx, n, (y, k1, k2, k3), (yt), |i| yt[i] =
+                y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]));
             let ok4 = ok3 && eval(&mut f, t + C4 * hs, yt, k4, &mut self.stats);
-            for &i in idx {
-                yt[i] = y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
-            }
+            over_runs!(idx, n, (y, k1, k2, k3, k4), (yt), |i| yt[i] =
+                y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]));
             let ok5 = ok4 && eval(&mut f, t + C5 * hs, yt, k5, &mut self.stats);
-            for &i in idx {
-                yt[i] = y[i]
-                    + hs * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
-            }
+            over_runs!(idx, n, (y, k1, k2, k3, k4, k5), (yt), |i| yt[i] = y[i]
+                + hs * (A61 * k1[i]
+                    + A62 * k2[i]
+                    + A63 * k3[i]
+                    + A64 * k4[i]
+                    + A65 * k5[i]));
             let t_new = if last { t1 } else { t + hs };
             let ok6 = ok5 && eval(&mut f, t_new, yt, k6, &mut self.stats);
-            for &i in idx {
-                y1[i] = y[i]
-                    + hs * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
-            }
+            over_runs!(idx, n, (y, k1, k3, k4, k5, k6), (y1), |i| y1[i] = y[i]
+                + hs * (A71 * k1[i]
+                    + A73 * k3[i]
+                    + A74 * k4[i]
+                    + A75 * k5[i]
+                    + A76 * k6[i]));
             let ok7 = ok6 && eval(&mut f, t_new, y1, k7, &mut self.stats);
             let err = if ok7 {
                 let mut acc = 0.0;
-                for &i in idx {
+                let (atol, rtol) = (self.atol, self.rtol);
+                over_runs!(idx, n, (y, y1, k1, k3, k4, k5, k6, k7), (), |i| {
                     let e = hs
                         * (E1 * k1[i]
                             + E3 * k3[i]
@@ -352,12 +357,12 @@ impl Dopri5 {
                             + E5 * k5[i]
                             + E6 * k6[i]
                             + E7 * k7[i]);
-                    let sc = self.atol + self.rtol * y[i].abs().max(y1[i].abs());
+                    let sc = atol + rtol * y[i].abs().max(y1[i].abs());
                     acc += (e / sc) * (e / sc);
-                }
+                });
                 let err = (acc / n_norm).sqrt();
                 // An overflowing solution is never accepted, whatever the estimate says.
-                if idx.iter().any(|&i| !y1[i].is_finite()) {
+                if !all_finite(idx, n, y1) {
                     f64::INFINITY
                 } else {
                     err
@@ -367,9 +372,7 @@ impl Dopri5 {
             };
             if err <= 1.0 {
                 self.stats.accepted += 1;
-                for &i in idx {
-                    y[i] = y1[i];
-                }
+                over_runs!(idx, n, (y1), (y), |i| y[i] = y1[i]);
                 core::mem::swap(k1, k7);
                 t = t_new;
                 // A last step shortened to land on t1 says nothing about the step size the
@@ -392,6 +395,32 @@ impl Dopri5 {
             }
         }
     }
+}
+
+/// `body` for every integrated component `i` of the runs `runs` (clipped to `n`), with
+/// the arrays read (first list) and written (second list) resliced to the run: no bounds
+/// checks in the loops, which then vectorise. Components are visited in increasing order,
+/// as a plain loop would (the error norm's sum is the same, bitwise).
+macro_rules! over_runs {
+    ($runs:expr, $n:expr, ($($r:ident),*), ($($w:ident),*), |$i:ident| $body:expr) => {
+        for run in $runs {
+            let run = run.start.min($n)..run.end.min($n);
+            $(let $r = &$r[run.clone()];)*
+            $(let $w = &mut $w[run.clone()];)*
+            for $i in 0..run.len() {
+                $body;
+            }
+        }
+    };
+}
+use over_runs;
+
+/// Whether every integrated component of `a` is finite.
+fn all_finite(runs: &[core::ops::Range<usize>], n: usize, a: &[f64]) -> bool {
+    runs.iter().all(|r| {
+        a.get(r.start.min(n)..r.end.min(n))
+            .is_none_or(|s| s.iter().all(|v| v.is_finite()))
+    })
 }
 
 fn eval<F>(f: &mut F, t: f64, y: &mut [f64], dy: &mut [f64], stats: &mut Stats) -> bool
