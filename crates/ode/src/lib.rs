@@ -182,7 +182,7 @@ impl Dopri5 {
     pub fn new(n: usize, rtol: f64, atol: f64) -> Self {
         Dopri5 {
             n,
-            active: vec![0..n],
+            active: core::iter::once(0..n).collect(),
             k: core::array::from_fn(|_| vec![0.0; n]),
             y1: vec![0.0; n],
             ytmp: vec![0.0; n],
