@@ -237,15 +237,22 @@ impl Controller {
         }
     }
 
-    /// The (x, r)-only terms, from the cache when x and r are those of the last call.
-    #[inline]
+    /// The (x, r)-only terms, from the cache when x and r are those of the last call (as
+    /// in every stage of a step with held inputs but the first).
+    #[inline(always)]
     pub fn measured(&self, x: &[f64; 4], r: f64) -> Measured {
         let key = [x[0], x[1], x[2], x[3], r];
         let c = self.cache.get();
         if c.key == key {
             return c.m;
         }
-        let m = self.measured_of(x, r);
+        self.measure(key)
+    }
+
+    /// [`Controller::measured`] on a cache miss: computed and remembered.
+    #[inline(never)]
+    fn measure(&self, key: [f64; 5]) -> Measured {
+        let m = self.measured_of(&[key[0], key[1], key[2], key[3]], key[4]);
         self.cache.set(Cached { key, m });
         m
     }
@@ -315,7 +322,7 @@ impl Controller {
 
     /// The (x, r)-only terms: through the cache of [`Controller::measured`] in f64 (the
     /// type test is resolved at compile time), computed in any other scalar.
-    #[inline]
+    #[inline(always)]
     fn measured_cached<T: Scalar + 'static>(&self, x: &[T; 4], r: T) -> Measured<T> {
         use core::any::TypeId;
         if TypeId::of::<T>() == TypeId::of::<f64>() {
@@ -364,6 +371,8 @@ impl Controller {
     }
 
     /// The derivatives, the dynamics fed `fed` (None: what the control law computes now).
+    /// Inlined: returned by value through a call, its Signals are one more copy per stage.
+    #[inline(always)]
     fn derivatives_fed<T: Scalar>(
         &self,
         z: &[T],
