@@ -14,6 +14,7 @@ once into target/baseline-<commit>/.
 import argparse
 import re
 import shutil
+import statistics
 import subprocess
 import sys
 import tarfile
@@ -90,6 +91,26 @@ def instructions_per_step(runner: Path, fmus: Path) -> float | None:
     return (counts[1] - counts[0]) / 10000
 
 
+def cache_misses_per_step(runner: Path, fmus: Path) -> float | None:
+    """First-level instruction-cache misses per communication step under cachegrind's
+    cache model (the same difference of two runs): the loop steps two FMUs, each with its
+    own copy of the layer and the integrator, and a hot path that no longer fits the cache
+    costs time that instruction counts do not show. None without valgrind."""
+    if not shutil.which("valgrind"):
+        return None
+    counts = []
+    for stop in (100.0, 200.0):
+        cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=yes", "--cachegrind-out-file=/dev/null",
+               str(runner), "--plant", str(fmus / "tora_plant.fmu"), "--ctrl", str(fmus / "tora_ctrl.fmu"),
+               "--stop", str(stop), "--step", "0.01"]
+        p = subprocess.run(cmd, capture_output=True, text=True, check=True)
+        m = re.search(r"I1\s+misses:\s+([0-9,]+)", p.stderr)
+        if not m:
+            raise RuntimeError(f"no I1 miss count from cachegrind: {p.stderr[-500:]}")
+        counts.append(int(m.group(1).replace(",", "")))
+    return (counts[1] - counts[0]) / 10000
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--base", default="941af5b")
@@ -105,13 +126,17 @@ def main(argv=None):
         times["base"].append(run(base_runner, base_fmus, a.stop))
         times["here"].append(run(here_runner, here / "fmus", a.stop))
     b, h = min(times["base"]), min(times["here"])
+    mb_, mh_ = statistics.median(times["base"]), statistics.median(times["here"])
     n = int(round(a.stop / 0.01))
     print(f"{n} steps: {a.base} {b:.3f} s (runs {times['base']}), this tree {h:.3f} s (runs {times['here']})")
-    print(f"RATIO native loop, this tree / {a.base}: {h / b:.3f}")
+    print(f"RATIO native loop, this tree / {a.base}: {h / b:.3f} (best runs), {mh_ / mb_:.3f} (medians)")
     ib, ih = instructions_per_step(base_runner, base_fmus), instructions_per_step(here_runner, here / "fmus")
     if ib and ih:
         print(f"instructions per closed-loop step (callgrind): {a.base} {ib:.0f}, this tree {ih:.0f}")
         print(f"RATIO instructions per step, this tree / {a.base}: {ih / ib:.3f}")
+    mb, mh = cache_misses_per_step(base_runner, base_fmus), cache_misses_per_step(here_runner, here / "fmus")
+    if mb is not None and mh is not None:
+        print(f"I1 cache misses per closed-loop step (cachegrind): {a.base} {mb:.0f}, this tree {mh:.0f}")
     return 0
 
 

@@ -339,24 +339,25 @@ impl Controller {
         self.measured_of(x, r)
     }
 
-    /// Between two samples of a sampled controller: the derivatives with the sampled
-    /// measurement x and reference r and with what the sample fed its dynamics (`held`),
-    /// held.
+    /// [`Controller::derivatives_of`], or between two samples of a sampled controller
+    /// (`held` given) the derivatives with the sampled measurement x and reference r and
+    /// with what the sample fed its dynamics held. One call for both, so that the
+    /// evaluation holds one copy of the equations.
     pub fn derivatives_held_of<T: Scalar + 'static>(
         &self,
         z: &[T],
         x: &[T; 4],
         r: T,
-        held: &Applied<f64>,
+        held: Option<&Applied<f64>>,
         dz: &mut [T],
     ) -> Signals<T> {
-        let held = Applied {
-            u: T::from(held.u),
-            u_observed: T::from(held.u_observed),
-            v_s_observed: T::from(held.v_s_observed),
-            back_calculation: T::from(held.back_calculation),
-        };
-        self.derivatives_fed(z, x, r, &self.measured_cached(x, r), Some(held), dz)
+        let held = held.map(|h| Applied {
+            u: T::from(h.u),
+            u_observed: T::from(h.u_observed),
+            v_s_observed: T::from(h.v_s_observed),
+            back_calculation: T::from(h.back_calculation),
+        });
+        self.derivatives_fed(z, x, r, &self.measured_cached(x, r), held, dz)
     }
 
     fn derivatives_with<T: Scalar>(
@@ -371,8 +372,6 @@ impl Controller {
     }
 
     /// The derivatives, the dynamics fed `fed` (None: what the control law computes now).
-    /// Inlined: returned by value through a call, its Signals are one more copy per stage.
-    #[inline(always)]
     fn derivatives_fed<T: Scalar>(
         &self,
         z: &[T],

@@ -132,6 +132,14 @@ impl Instance {
         if state_machine::allowed(call, state, me) {
             return Ok(());
         }
+        Err(self.refuse_call(call, state, me))
+    }
+
+    /// The refusal of a call the state machine does not allow now (out of line: the
+    /// per-step calls keep only the table lookup on their path).
+    #[cold]
+    #[inline(never)]
+    fn refuse_call(&mut self, call: Call, state: State, me: bool) -> Status {
         let (section, iface) = if me {
             ("3.2.3", "Model Exchange")
         } else {
@@ -145,11 +153,11 @@ impl Instance {
         } else {
             format!("not allowed in state {state:?} (FMI 2.0 section {section})")
         };
-        Err(if state == State::Fatal {
+        if state == State::Fatal {
             Status::Fatal
         } else {
             self.report(Status::Error, &why)
-        })
+        }
     }
 
     /// The end of an fmi2* call: the state the call table gives for `call` and `status`.

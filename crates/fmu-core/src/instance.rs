@@ -82,6 +82,11 @@ impl Instance {
         }
     }
 
+    /// The Real variable with value reference `vr`, if there is one.
+    fn real_variable(&self, vr: u32) -> Option<&crate::variables::Variable> {
+        (self.layout.real_var.get(vr as usize)).and_then(|i| self.info.variables.get(*i))
+    }
+
     /// The position of Real `vr` among the Real inputs (the order of
     /// `ModelInfo::real_inputs`), if it is one.
     fn input_index(&self, vr: u32) -> Option<usize> {
@@ -155,6 +160,15 @@ impl Instance {
             }
         }
         status
+    }
+
+    /// [`Instance::report`] of a message built only now, out of line: the refusals of the
+    /// per-step calls (set, get, doStep) keep their formatting off the hot path, whose code
+    /// then stays compact (the loop of two FMUs is bound by the instruction cache).
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn refuse(&self, status: Status, msg: impl FnOnce() -> String) -> Status {
+        self.report(status, &msg())
     }
 
     fn event(&self, msg: &str) {

@@ -257,6 +257,7 @@ impl Dopri5 {
     /// form, set in place instead of in a copy. It must leave the integrated components
     /// as they are. The stages after the first are the integrator's own arrays: the frozen
     /// components of `y` are left as `f` wrote them at `t0`, for the caller to set.
+    #[inline(never)]
     pub fn integrate_staged<F>(
         &mut self,
         mut f: F,
@@ -320,18 +321,17 @@ impl Dopri5 {
             if steps > budget {
                 return Err(Failure::TooManySteps { t });
             }
-            over_runs!(idx, n, (y, k1), (yt), |i| yt[i] = y[i] + hs * A21 * k1[i]);
+            over_runs!(idx, n, |i| yt[i] = y[i] + hs * A21 * k1[i]);
             let ok2 = eval(&mut f, t + C2 * hs, yt, k2, &mut self.stats);
-            over_runs!(idx, n, (y, k1, k2), (yt), |i| yt[i] =
-                y[i] + hs * (A31 * k1[i] + A32 * k2[i]));
+            over_runs!(idx, n, |i| yt[i] = y[i] + hs * (A31 * k1[i] + A32 * k2[i]));
             let ok3 = ok2 && eval(&mut f, t + C3 * hs, yt, k3, &mut self.stats);
-            over_runs!(idx, n, (y, k1, k2, k3), (yt), |i| yt[i] =
+            over_runs!(idx, n, |i| yt[i] =
                 y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]));
             let ok4 = ok3 && eval(&mut f, t + C4 * hs, yt, k4, &mut self.stats);
-            over_runs!(idx, n, (y, k1, k2, k3, k4), (yt), |i| yt[i] =
+            over_runs!(idx, n, |i| yt[i] =
                 y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]));
             let ok5 = ok4 && eval(&mut f, t + C5 * hs, yt, k5, &mut self.stats);
-            over_runs!(idx, n, (y, k1, k2, k3, k4, k5), (yt), |i| yt[i] = y[i]
+            over_runs!(idx, n, |i| yt[i] = y[i]
                 + hs * (A61 * k1[i]
                     + A62 * k2[i]
                     + A63 * k3[i]
@@ -339,7 +339,7 @@ impl Dopri5 {
                     + A65 * k5[i]));
             let t_new = if last { t1 } else { t + hs };
             let ok6 = ok5 && eval(&mut f, t_new, yt, k6, &mut self.stats);
-            over_runs!(idx, n, (y, k1, k3, k4, k5, k6), (y1), |i| y1[i] = y[i]
+            over_runs!(idx, n, |i| y1[i] = y[i]
                 + hs * (A71 * k1[i]
                     + A73 * k3[i]
                     + A74 * k4[i]
@@ -349,7 +349,7 @@ impl Dopri5 {
             let err = if ok7 {
                 let mut acc = 0.0;
                 let (atol, rtol) = (self.atol, self.rtol);
-                over_runs!(idx, n, (y, y1, k1, k3, k4, k5, k6, k7), (), |i| {
+                over_runs!(idx, n, |i| {
                     let e = hs
                         * (E1 * k1[i]
                             + E3 * k3[i]
@@ -372,7 +372,7 @@ impl Dopri5 {
             };
             if err <= 1.0 {
                 self.stats.accepted += 1;
-                over_runs!(idx, n, (y1), (y), |i| y[i] = y1[i]);
+                over_runs!(idx, n, |i| y[i] = y1[i]);
                 core::mem::swap(k1, k7);
                 t = t_new;
                 // A last step shortened to land on t1 says nothing about the step size the
@@ -397,17 +397,15 @@ impl Dopri5 {
     }
 }
 
-/// `body` for every integrated component `i` of the runs `runs` (clipped to `n`), with
-/// the arrays read (first list) and written (second list) resliced to the run: no bounds
-/// checks in the loops, which then vectorise. Components are visited in increasing order,
-/// as a plain loop would (the error norm's sum is the same, bitwise).
+/// `body` for every integrated component `i`, run by run (clipped to `n`), in increasing
+/// order as a plain loop would (the error norm's sum is the same, bitwise). Plain indexed
+/// loops on purpose: resliced to each run they vectorise, with fewer instructions but about
+/// 2.5 KB more code per integrator, and the loop of two FMUs then misses the instruction
+/// cache twice as often (cachegrind: 411 against 226 misses per closed-loop step).
 macro_rules! over_runs {
-    ($runs:expr, $n:expr, ($($r:ident),*), ($($w:ident),*), |$i:ident| $body:expr) => {
+    ($runs:expr, $n:expr, |$i:ident| $body:expr) => {
         for run in $runs {
-            let run = run.start.min($n)..run.end.min($n);
-            $(let $r = &$r[run.clone()];)*
-            $(let $w = &mut $w[run.clone()];)*
-            for $i in 0..run.len() {
+            for $i in run.start.min($n)..run.end.min($n) {
                 $body;
             }
         }
@@ -423,6 +421,10 @@ fn all_finite(runs: &[core::ops::Range<usize>], n: usize, a: &[f64]) -> bool {
     })
 }
 
+/// Never inlined: the right-hand side is then compiled once per integrator, not into each
+/// of the seven stages (a model's equations seven times over would overflow the
+/// instruction cache of a loop that steps two FMUs).
+#[inline(never)]
 fn eval<F>(f: &mut F, t: f64, y: &mut [f64], dy: &mut [f64], stats: &mut Stats) -> bool
 where
     F: FnMut(f64, &mut [f64], &mut [f64]) -> bool,
@@ -433,8 +435,11 @@ where
     f(t, y, dy)
 }
 
-/// Hairer's starting step size guess (Solving ODEs I, sect. II.4).
+/// Hairer's starting step size guess (Solving ODEs I, sect. II.4). Out of line: only the
+/// first step of an integration (or one after a restart) needs it.
 #[allow(clippy::too_many_arguments)]
+#[cold]
+#[inline(never)]
 fn initial_step<F>(
     f: &mut F,
     t: f64,

@@ -378,16 +378,11 @@ impl Model for CtrlFmu {
             Some((x, r, held)) => (x.map(S::from), S::from(r), Some(held)),
             None => (self.r.x.map(|vr| p.input(vr)), p.input(self.r.r), None),
         };
-        let s = match (p.wants_derivatives(), &held) {
-            (true, Some(h)) => {
-                let (z, dz) = p.x_dx();
-                self.ctrl.derivatives_held_of(z, &x, r, h, dz)
-            }
-            (true, None) => {
-                let (z, dz) = p.x_dx();
-                self.ctrl.derivatives_of(z, &x, r, dz)
-            }
-            (false, _) => self.ctrl.signals_of(p.x(), &x, r),
+        let s = if p.wants_derivatives() {
+            let (z, dz) = p.x_dx();
+            self.ctrl.derivatives_held_of(z, &x, r, held.as_ref(), dz)
+        } else {
+            self.ctrl.signals_of(p.x(), &x, r)
         };
         if p.wants_outputs() {
             let u = held.map_or(s.applied.u, |h| S::from(h.u));

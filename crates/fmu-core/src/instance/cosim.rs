@@ -19,46 +19,49 @@ impl Instance {
         h: f64,
         provider: Option<crate::model::Provider<'_, '_>>,
     ) -> Status {
+        let t = self.live.t;
         if !(h > 0.0 && h.is_finite()) {
-            return self.report(
-                Status::Error,
-                &format!(
+            return self.refuse(Status::Error, || {
+                format!(
                     "communicationStepSize = {} must be a finite number > 0",
                     Num(h)
-                ),
-            );
+                )
+            });
         }
-        let scale = self.live.t.abs().max(ccp.abs()).max(1.0);
-        if !ccp.is_finite() || (ccp - self.live.t).abs() > 1e-9 * scale {
-            let msg = format!(
-                "currentCommunicationPoint = {} is not the FMU's time {}: steps must follow each other",
-                Num(ccp),
-                Num(self.live.t)
-            );
-            return self.report(Status::Error, &msg);
+        let scale = t.abs().max(ccp.abs()).max(1.0);
+        if !ccp.is_finite() || (ccp - t).abs() > 1e-9 * scale {
+            return self.refuse(Status::Error, || {
+                format!(
+                    "currentCommunicationPoint = {} is not the FMU's time {}: steps must follow each other",
+                    Num(ccp),
+                    Num(t)
+                )
+            });
         }
         // The master's clock ends the step; the FMU's own (a rounding away) starts it, and
         // time never runs backwards.
         let t_end = ccp + h;
-        if t_end <= self.live.t {
-            let msg = format!(
-                "the step from {} over {} would end at {}, not after the FMU's time {}: time cannot run backwards",
-                Num(ccp),
-                Num(h),
-                Num(t_end),
-                Num(self.live.t)
-            );
-            return self.report(Status::Error, &msg);
+        if t_end <= t {
+            return self.refuse(Status::Error, || {
+                format!(
+                    "the step from {} over {} would end at {}, not after the FMU's time {}: time cannot run backwards",
+                    Num(ccp),
+                    Num(h),
+                    Num(t_end),
+                    Num(t)
+                )
+            });
         }
         if let Some(stop) = self.live.stop_time
             && t_end > stop + 1e-9 * stop.abs().max(1.0)
         {
-            let msg = format!(
-                "the step would end at {}, past stopTime = {} of the experiment",
-                Num(t_end),
-                Num(stop)
-            );
-            return self.report(Status::Error, &msg);
+            return self.refuse(Status::Error, || {
+                format!(
+                    "the step would end at {}, past stopTime = {} of the experiment",
+                    Num(t_end),
+                    Num(stop)
+                )
+            });
         }
         if let Err(s) = self.ensure_model() {
             return s;
@@ -125,14 +128,15 @@ impl Instance {
                 self.live.t = f.last_good_time().max(ccp);
                 self.live.last_successful_time = self.live.t;
                 self.solver.restart();
-                let msg = format!(
-                    "the step from {} over {} failed: {f}; {} = {}",
-                    Num(ccp),
-                    Num(h),
-                    self.dialect.last_successful_time,
-                    Num(self.live.t)
-                );
-                self.report(Status::Discard, &msg)
+                let (name, reached) = (self.dialect.last_successful_time, self.live.t);
+                self.refuse(Status::Discard, || {
+                    format!(
+                        "the step from {} over {} failed: {f}; {name} = {}",
+                        Num(ccp),
+                        Num(h),
+                        Num(reached)
+                    )
+                })
             }
         }
     }

@@ -239,10 +239,7 @@ impl Instance {
 
     fn input_name(&self, j: usize) -> String {
         let vr = self.layout.real_inputs.get(j).copied().unwrap_or(u32::MAX);
-        self.layout
-            .real_var
-            .get(vr as usize)
-            .and_then(|i| self.info.variables.get(*i))
+        self.real_variable(vr)
             .map_or(format!("#{vr}"), |v| v.name.clone())
     }
 

@@ -14,12 +14,7 @@ use crate::variables::{Causality, Initial};
 impl Instance {
     /// A Real parameter with initial="exact" (the default of a parameter).
     pub(super) fn is_exact_parameter(&self, vr: u32) -> bool {
-        let var = self
-            .layout
-            .real_var
-            .get(vr as usize)
-            .and_then(|i| self.info.variables.get(*i));
-        var.is_some_and(|v| {
+        self.real_variable(vr).is_some_and(|v| {
             v.causality == Causality::Parameter && matches!(v.initial, None | Some(Initial::Exact))
         })
     }
@@ -100,13 +95,10 @@ impl Instance {
     /// Whether a set of `value` would be accepted: finite, in the variable's range and
     /// allowed by the model's own rule (a step must not leave the parameter's domain).
     fn admissible(&self, vr: u32, value: f64) -> bool {
-        let var = self
-            .layout
-            .real_var
-            .get(vr as usize)
-            .and_then(|i| self.info.variables.get(*i));
         value.is_finite()
-            && var.is_some_and(|v| v.check_range(value).is_ok())
+            && self
+                .real_variable(vr)
+                .is_some_and(|v| v.check_range(value).is_ok())
             && !matches!(
                 self.factory.check_real(vr, value, &self.live.values),
                 Check::Refuse(_)
@@ -114,10 +106,8 @@ impl Instance {
     }
 
     fn real_name(&self, vr: u32) -> String {
-        self.layout
-            .real_var
-            .get(vr as usize)
-            .map_or_else(|| vr.to_string(), |i| self.var_name(*i).to_string())
+        self.real_variable(vr)
+            .map_or_else(|| vr.to_string(), |v| v.name.clone())
     }
 }
 

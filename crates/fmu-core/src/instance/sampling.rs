@@ -147,7 +147,9 @@ impl Instance {
 
     /// A Co-Simulation step of a sampled model from the current time to `t_end`: each
     /// piece of a sample interval integrated from the interval's start, the samples
-    /// inside the step taken with the inputs there.
+    /// inside the step taken with the inputs there. Out of line: a continuous model's
+    /// doStep never takes this path.
+    #[inline(never)]
     pub(super) fn step_sampled(
         &mut self,
         period: f64,

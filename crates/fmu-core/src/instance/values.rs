@@ -94,10 +94,9 @@ impl Instance {
     }
 
     pub(super) fn unknown_vr(&mut self, ty: &str, vr: u32) -> Status {
-        self.report(
-            Status::Error,
-            &format!("unknown value reference {vr} for a variable of type {ty}"),
-        )
+        self.refuse(Status::Error, || {
+            format!("unknown value reference {vr} for a variable of type {ty}")
+        })
     }
 
     pub(super) fn var_name(&self, idx: usize) -> &str {
@@ -201,7 +200,7 @@ impl Instance {
         }
         match self.settable(var) {
             Ok(()) => Ok(idx),
-            Err(e) => Err(self.report(Status::Error, &e)),
+            Err(e) => Err(self.refuse(Status::Error, || e)),
         }
     }
 
@@ -221,15 +220,15 @@ impl Instance {
             let var = self.info.variables.get(idx);
             param |= var.is_some_and(|v| v.causality == Causality::Parameter);
             if let Some(Err(why)) = var.map(|v| T::check(v, val)) {
-                let msg = format!("{} = {val} refused: {why}", self.var_name(idx));
-                return Err(self.report(Status::Discard, &msg));
+                let name = self.var_name(idx);
+                return Err(
+                    self.refuse(Status::Discard, || format!("{name} = {val} refused: {why}"))
+                );
             }
             match T::model_check(self, *vr, val) {
                 Check::Ok => {}
                 Check::Warn(w) => warning = Some(w),
-                Check::Refuse(e) => {
-                    return Err(self.report(Status::Discard, &e));
-                }
+                Check::Refuse(e) => return Err(self.refuse(Status::Discard, || e)),
             }
         }
         for (vr, c) in vrs.iter().zip(vals) {
@@ -381,7 +380,9 @@ impl ValueType for bool {
 }
 
 /// The per-variable rule of sections 3.2.3 and 4.2.4: may `v` be set in `state`? `Err`
-/// says why not, in the terms of `dialect`.
+/// says why not, in the terms of `dialect`. Out of line: a set that is allowed asks the
+/// precomputed mask (Layout::settable_in), not this.
+#[inline(never)]
 pub(super) fn set_rule(v: &Variable, state: State, dialect: &Dialect) -> Result<(), String> {
     let name = &v.name;
     if v.variability == Variability::Constant {
