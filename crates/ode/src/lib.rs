@@ -348,8 +348,10 @@ impl Dopri5 {
             let ok7 = ok6 && eval(&mut f, t_new, y1, k7, &mut self.stats);
             let err = if ok7 {
                 let mut acc = 0.0;
+                let mut finite = true;
                 let (atol, rtol) = (self.atol, self.rtol);
                 over_runs!(idx, n, |i| {
+                    finite &= y1[i].is_finite();
                     let e = hs
                         * (E1 * k1[i]
                             + E3 * k3[i]
@@ -362,7 +364,7 @@ impl Dopri5 {
                 });
                 let err = (acc / n_norm).sqrt();
                 // An overflowing solution is never accepted, whatever the estimate says.
-                if !all_finite(idx, n, y1) {
+                if !finite {
                     f64::INFINITY
                 } else {
                     err
