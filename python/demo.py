@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from tora import cosim as tc  # noqa: E402
+from tora import paths  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 CASES = {1: 300.0, 2: 400.0}
@@ -45,10 +46,7 @@ def derivative_study(plant, ctrl, out):
     import io
     import subprocess
 
-    mono_exe = ROOT / "target" / "release" / "tora-closed-loop"
-    # --no-default-features: the tool needs no C header (the root's feature "header", cbindgen).
-    subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "tora-fmu", "--no-default-features",
-                    "--bin", "tora-closed-loop"], cwd=ROOT, check=True)
+    mono_exe = paths.tool("tora-closed-loop", fresh=True)
     hs = [0.1, 0.05, 0.025, 0.01, 0.005]
     rows = []
     for h in hs:

@@ -27,13 +27,18 @@ def built(path) -> Path:
     path = Path(path)
     if path.exists() or path.suffix != ".fmu" or path.resolve().parent not in (DIST, DIST / "fmi3"):
         return path
+    args = ["cargo", "xtask", "dist", "--quick"] + (["--fmi3"] if path.resolve().parent == DIST / "fmi3" else [])
+    _cargo(f"packaging {path.name}", args)
+    return path
+
+
+def _cargo(what: str, args: list) -> None:
+    """Run a cargo command on first use, saying so on stderr, in the demo's profile."""
     import subprocess
     import sys
 
-    args = ["cargo", "xtask", "dist", "--quick"] + (["--fmi3"] if path.resolve().parent == DIST / "fmi3" else [])
-    print(f"packaging {path.name} ({' '.join(args)}) ...", file=sys.stderr, flush=True)
+    print(f"{what} ({' '.join(args)}) ...", file=sys.stderr, flush=True)
     subprocess.run(args, cwd=ROOT, check=True, env=_build_env())
-    return path
 
 
 def _build_env() -> dict:
@@ -49,23 +54,20 @@ def _build_env() -> dict:
     return env
 
 
-# The package that builds each release tool the Python side runs.
-TOOL_PACKAGE = {"tora-batch": "tora-cosim", "tora-cosim": "tora-cosim", "tora-linearize": "tora-cosim",
-                "tora-closed-loop": "tora-fmu"}
+# The package (and its flags) that builds each release tool the Python side runs. The root
+# package's tool needs no C header: without its default feature "header" (cbindgen).
+TOOL_PACKAGE = {"tora-batch": ["-p", "tora-cosim"], "tora-cosim": ["-p", "tora-cosim"],
+                "tora-linearize": ["-p", "tora-cosim"],
+                "tora-closed-loop": ["-p", "tora-fmu", "--no-default-features"]}
 
 
-def tool(name: str, build: bool = True) -> Path:
+def tool(name: str, build: bool = True, fresh: bool = False) -> Path:
     """A release binary of the workspace; built on first use (cargo build --release) when
-    missing, so every command works right after ./scripts/demo.sh."""
+    missing, so every command works right after ./scripts/demo.sh; with `fresh`, built
+    whenever its sources changed (cargo's own check)."""
     exe = RELEASE / name
-    if build and not exe.exists() and name in TOOL_PACKAGE:
-        import subprocess
-        import sys
-
-        print(f"building {name} (cargo build --release -p {TOOL_PACKAGE[name]} --bin {name}) ...", file=sys.stderr,
-              flush=True)
-        subprocess.run(["cargo", "build", "--release", "--quiet", "-p", TOOL_PACKAGE[name], "--bin", name],
-                       cwd=ROOT, check=True, env=_build_env())
+    if build and (fresh or not exe.exists()) and name in TOOL_PACKAGE:
+        _cargo(f"building {name}", ["cargo", "build", "--release", "--quiet", *TOOL_PACKAGE[name], "--bin", name])
     return exe
 
 

@@ -364,11 +364,7 @@ impl Dopri5 {
                 });
                 let err = (acc / n_norm).sqrt();
                 // An overflowing solution is never accepted, whatever the estimate says.
-                if !finite {
-                    f64::INFINITY
-                } else {
-                    err
-                }
+                if !finite { f64::INFINITY } else { err }
             } else {
                 f64::INFINITY
             };
