@@ -106,9 +106,8 @@ const E7: f64 = -1.0 / 40.0;
 #[derive(Debug, Clone)]
 pub struct Dopri5 {
     n: usize,
-    /// The components integrated, as runs of consecutive indices; the others are frozen
-    /// (their derivative is zero).
-    active: Vec<core::ops::Range<usize>>,
+    /// The components integrated; the others are frozen (their derivative is zero).
+    active: Vec<usize>,
     k: [Vec<f64>; 7],
     y1: Vec<f64>,
     ytmp: Vec<f64>,
@@ -182,7 +181,7 @@ impl Dopri5 {
     pub fn new(n: usize, rtol: f64, atol: f64) -> Self {
         Dopri5 {
             n,
-            active: core::iter::once(0..n).collect(),
+            active: (0..n).collect(),
             k: core::array::from_fn(|_| vec![0.0; n]),
             y1: vec![0.0; n],
             ytmp: vec![0.0; n],
@@ -199,18 +198,14 @@ impl Dopri5 {
     /// zero derivative and keep their value. Cuts the arithmetic when a model of fixed
     /// dimension uses only part of its state (unused frequency slots, say).
     pub fn set_active(&mut self, active: &[bool]) {
-        self.active.clear();
-        for i in (0..self.n).filter(|&i| active.get(i).copied().unwrap_or(true)) {
-            match self.active.last_mut() {
-                Some(r) if r.end == i => r.end = i + 1,
-                _ => self.active.push(i..i + 1),
-            }
-        }
+        self.active = (0..self.n)
+            .filter(|&i| active.get(i).copied().unwrap_or(true))
+            .collect();
     }
 
     /// The number of integrated components.
     pub fn n_active(&self) -> usize {
-        self.active.iter().map(|r| r.len()).sum()
+        self.active.len()
     }
 
     /// What the integrator carries from one call to the next (the proposed step size, the
@@ -281,12 +276,12 @@ impl Dopri5 {
         let (y1, yt) = (&mut self.y1, &mut self.ytmp);
         // The stage loops write only the active components; the frozen ones must still
         // carry y's values into every stage, or the right-hand side reads stale numbers.
-        if self.active.len() != 1 || idx.first().is_none_or(|r| r.len() < n) {
+        if idx.len() < n {
             yt[..n].copy_from_slice(&y[..n]);
             y1[..n].copy_from_slice(&y[..n]);
         }
         // Inputs may have changed since the last call: the first stage is always fresh.
-        if !eval(&mut f, t, y, k1, &mut self.stats) || !all_finite(idx, n, k1) {
+        if !eval(&mut f, t, y, k1, &mut self.stats) || idx.iter().any(|&i| !k1[i].is_finite()) {
             return Err(Failure::RhsFailed { t });
         }
         let span = t1 - t0;
@@ -321,36 +316,38 @@ impl Dopri5 {
             if steps > budget {
                 return Err(Failure::TooManySteps { t });
             }
-            over_runs!(idx, n, |i| yt[i] = y[i] + hs * A21 * k1[i]);
+            for &i in idx {
+                yt[i] = y[i] + hs * A21 * k1[i];
+            }
             let ok2 = eval(&mut f, t + C2 * hs, yt, k2, &mut self.stats);
-            over_runs!(idx, n, |i| yt[i] = y[i] + hs * (A31 * k1[i] + A32 * k2[i]));
+            for &i in idx {
+                yt[i] = y[i] + hs * (A31 * k1[i] + A32 * k2[i]);
+            }
             let ok3 = ok2 && eval(&mut f, t + C3 * hs, yt, k3, &mut self.stats);
-            over_runs!(idx, n, |i| yt[i] =
-                y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]));
+            for &i in idx {
+                yt[i] = y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+            }
             let ok4 = ok3 && eval(&mut f, t + C4 * hs, yt, k4, &mut self.stats);
-            over_runs!(idx, n, |i| yt[i] =
-                y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]));
+            for &i in idx {
+                yt[i] = y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+            }
             let ok5 = ok4 && eval(&mut f, t + C5 * hs, yt, k5, &mut self.stats);
-            over_runs!(idx, n, |i| yt[i] = y[i]
-                + hs * (A61 * k1[i]
-                    + A62 * k2[i]
-                    + A63 * k3[i]
-                    + A64 * k4[i]
-                    + A65 * k5[i]));
+            for &i in idx {
+                yt[i] = y[i]
+                    + hs * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            }
             let t_new = if last { t1 } else { t + hs };
             let ok6 = ok5 && eval(&mut f, t_new, yt, k6, &mut self.stats);
-            over_runs!(idx, n, |i| y1[i] = y[i]
-                + hs * (A71 * k1[i]
-                    + A73 * k3[i]
-                    + A74 * k4[i]
-                    + A75 * k5[i]
-                    + A76 * k6[i]));
+            for &i in idx {
+                y1[i] = y[i]
+                    + hs * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            }
             let ok7 = ok6 && eval(&mut f, t_new, y1, k7, &mut self.stats);
             let err = if ok7 {
                 let mut acc = 0.0;
                 let mut finite = true;
                 let (atol, rtol) = (self.atol, self.rtol);
-                over_runs!(idx, n, |i| {
+                for &i in idx {
                     finite &= y1[i].is_finite();
                     let e = hs
                         * (E1 * k1[i]
@@ -361,7 +358,7 @@ impl Dopri5 {
                             + E7 * k7[i]);
                     let sc = atol + rtol * y[i].abs().max(y1[i].abs());
                     acc += (e / sc) * (e / sc);
-                });
+                }
                 let err = (acc / n_norm).sqrt();
                 // An overflowing solution is never accepted, whatever the estimate says.
                 if !finite { f64::INFINITY } else { err }
@@ -370,7 +367,9 @@ impl Dopri5 {
             };
             if err <= 1.0 {
                 self.stats.accepted += 1;
-                over_runs!(idx, n, |i| y[i] = y1[i]);
+                for &i in idx {
+                    y[i] = y1[i];
+                }
                 core::mem::swap(k1, k7);
                 t = t_new;
                 // A last step shortened to land on t1 says nothing about the step size the
@@ -393,30 +392,6 @@ impl Dopri5 {
             }
         }
     }
-}
-
-/// `body` for every integrated component `i`, run by run (clipped to `n`), in increasing
-/// order as a plain loop would (the error norm's sum is the same, bitwise). Plain indexed
-/// loops on purpose: resliced to each run they vectorise, with fewer instructions but about
-/// 2.5 KB more code per integrator, and the loop of two FMUs then misses the instruction
-/// cache twice as often (cachegrind: 411 against 226 misses per closed-loop step).
-macro_rules! over_runs {
-    ($runs:expr, $n:expr, |$i:ident| $body:expr) => {
-        for run in $runs {
-            for $i in run.start.min($n)..run.end.min($n) {
-                $body;
-            }
-        }
-    };
-}
-use over_runs;
-
-/// Whether every integrated component of `a` is finite.
-fn all_finite(runs: &[core::ops::Range<usize>], n: usize, a: &[f64]) -> bool {
-    runs.iter().all(|r| {
-        a.get(r.start.min(n)..r.end.min(n))
-            .is_none_or(|s| s.iter().all(|v| v.is_finite()))
-    })
 }
 
 /// Never inlined: the right-hand side is then compiled once per integrator, not into each
