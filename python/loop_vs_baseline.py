@@ -72,43 +72,38 @@ def run(runner: Path, fmus: Path, stop: float) -> float:
     return float(m.group(1))
 
 
-def instructions_per_step(runner: Path, fmus: Path) -> float | None:
-    """Instructions per communication step under callgrind (deterministic, unlike a clock on
-    a shared machine): the difference of a 200- and a 100-time-unit run over 10^4 steps, so
-    that unpacking and loading the FMUs cancel. None without valgrind."""
+def valgrind_per_step(runner: Path, fmus: Path, tool: list, pattern: str) -> float | None:
+    """A valgrind count (the first group of `pattern` in its report) per communication
+    step: the difference of a 200- and a 100-time-unit run over 10^4 steps, so that
+    unpacking and loading the FMUs cancel. None without valgrind."""
     if not shutil.which("valgrind"):
         return None
     counts = []
     for stop in (100.0, 200.0):
-        cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", str(runner),
-               "--plant", str(fmus / "tora_plant.fmu"), "--ctrl", str(fmus / "tora_ctrl.fmu"),
-               "--stop", str(stop), "--step", "0.01"]
+        cmd = ["valgrind", *tool, str(runner), "--plant", str(fmus / "tora_plant.fmu"),
+               "--ctrl", str(fmus / "tora_ctrl.fmu"), "--stop", str(stop), "--step", "0.01"]
         p = subprocess.run(cmd, capture_output=True, text=True, check=True)
-        m = re.search(r"refs:\s+([0-9,]+)", p.stderr)
+        m = re.search(pattern, p.stderr)
         if not m:
-            raise RuntimeError(f"no instruction count from callgrind: {p.stderr[-500:]}")
+            raise RuntimeError(f"no {pattern!r} in valgrind's report: {p.stderr[-500:]}")
         counts.append(int(m.group(1).replace(",", "")))
     return (counts[1] - counts[0]) / 10000
+
+
+def instructions_per_step(runner: Path, fmus: Path) -> float | None:
+    """Instructions per communication step under callgrind (deterministic, unlike a clock on
+    a shared machine)."""
+    return valgrind_per_step(runner, fmus, ["--tool=callgrind", "--callgrind-out-file=/dev/null"],
+                             r"refs:\s+([0-9,]+)")
 
 
 def cache_misses_per_step(runner: Path, fmus: Path) -> float | None:
     """First-level instruction-cache misses per communication step under cachegrind's
-    cache model (the same difference of two runs): the loop steps two FMUs, each with its
-    own copy of the layer and the integrator, and a hot path that no longer fits the cache
-    costs time that instruction counts do not show. None without valgrind."""
-    if not shutil.which("valgrind"):
-        return None
-    counts = []
-    for stop in (100.0, 200.0):
-        cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=yes", "--cachegrind-out-file=/dev/null",
-               str(runner), "--plant", str(fmus / "tora_plant.fmu"), "--ctrl", str(fmus / "tora_ctrl.fmu"),
-               "--stop", str(stop), "--step", "0.01"]
-        p = subprocess.run(cmd, capture_output=True, text=True, check=True)
-        m = re.search(r"I1\s+misses:\s+([0-9,]+)", p.stderr)
-        if not m:
-            raise RuntimeError(f"no I1 miss count from cachegrind: {p.stderr[-500:]}")
-        counts.append(int(m.group(1).replace(",", "")))
-    return (counts[1] - counts[0]) / 10000
+    cache model: the loop steps two FMUs, each with its own copy of the layer and the
+    integrator, and a hot path that no longer fits the cache costs time that instruction
+    counts do not show."""
+    return valgrind_per_step(runner, fmus, ["--tool=cachegrind", "--cache-sim=yes", "--cachegrind-out-file=/dev/null"],
+                             r"I1\s+misses:\s+([0-9,]+)")
 
 
 def main(argv=None):

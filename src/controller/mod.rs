@@ -305,19 +305,7 @@ impl Controller {
 
     /// The controller's state derivative with the plant state x and reference r held.
     pub fn derivatives(&self, z: &[f64], x: &[f64; 4], r: f64, dz: &mut [f64]) -> Signals {
-        self.derivatives_with(z, x, r, &self.measured(x, r), dz)
-    }
-
-    /// [`Controller::derivatives`] in any scalar type (for exact derivatives by dual
-    /// numbers); in f64 it is [`Controller::derivatives`], with the cached (x, r) terms.
-    pub fn derivatives_of<T: Scalar + 'static>(
-        &self,
-        z: &[T],
-        x: &[T; 4],
-        r: T,
-        dz: &mut [T],
-    ) -> Signals<T> {
-        self.derivatives_with(z, x, r, &self.measured_cached(x, r), dz)
+        self.derivatives_fed(z, x, r, &self.measured(x, r), None, dz)
     }
 
     /// The (x, r)-only terms: through the cache of [`Controller::measured`] in f64 (the
@@ -339,11 +327,12 @@ impl Controller {
         self.measured_of(x, r)
     }
 
-    /// [`Controller::derivatives_of`], or between two samples of a sampled controller
-    /// (`held` given) the derivatives with the sampled measurement x and reference r and
-    /// with what the sample fed its dynamics held. One call for both, so that the
-    /// evaluation holds one copy of the equations.
-    pub fn derivatives_held_of<T: Scalar + 'static>(
+    /// [`Controller::derivatives`] in any scalar type (for exact derivatives by dual
+    /// numbers; in f64 with the cached (x, r) terms), or between two samples of a sampled
+    /// controller (`held` given) the derivatives with the sampled measurement x and
+    /// reference r and with what the sample fed its dynamics held. One call for both, so
+    /// that an evaluation holds one copy of the equations.
+    pub fn derivatives_of<T: Scalar + 'static>(
         &self,
         z: &[T],
         x: &[T; 4],
@@ -358,17 +347,6 @@ impl Controller {
             back_calculation: T::from(h.back_calculation),
         });
         self.derivatives_fed(z, x, r, &self.measured_cached(x, r), held, dz)
-    }
-
-    fn derivatives_with<T: Scalar>(
-        &self,
-        z: &[T],
-        x: &[T; 4],
-        r: T,
-        m: &Measured<T>,
-        dz: &mut [T],
-    ) -> Signals<T> {
-        self.derivatives_fed(z, x, r, m, None, dz)
     }
 
     /// The derivatives, the dynamics fed `fed` (None: what the control law computes now).

@@ -406,7 +406,7 @@ impl Model for RtacCtrlFmu {
         let s = if p.wants_derivatives() {
             let (z, dz) = p.x_dx();
             let h = held.as_ref().map(|(_, _, h)| h);
-            let s = self.ctrl.derivatives_held_of(z, &x, r, h, dz);
+            let s = self.ctrl.derivatives_of(z, &x, r, h, dz);
             let wn = self.p.omega_n();
             for d in dz.iter_mut() {
                 *d *= wn;

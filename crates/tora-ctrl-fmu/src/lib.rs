@@ -380,7 +380,7 @@ impl Model for CtrlFmu {
         };
         let s = if p.wants_derivatives() {
             let (z, dz) = p.x_dx();
-            self.ctrl.derivatives_held_of(z, &x, r, held.as_ref(), dz)
+            self.ctrl.derivatives_of(z, &x, r, held.as_ref(), dz)
         } else {
             self.ctrl.signals_of(p.x(), &x, r)
         };
