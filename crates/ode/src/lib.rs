@@ -272,13 +272,26 @@ impl Dopri5 {
         // The error norm is over all n components (the frozen ones add exactly 0), so that
         // skipping them gives bitwise the same steps as integrating them.
         let n_norm = n as f64;
+        // Slices of one length n, taken once: the stage loops then check an index once for
+        // all arrays and need not reload each array's address from `self` at every
+        // component (a store to a stage could, for the compiler, alias a Vec's header).
+        let y = &mut y[..n];
         let [k1, k2, k3, k4, k5, k6, k7] = &mut self.k;
-        let (y1, yt) = (&mut self.y1, &mut self.ytmp);
+        let (mut k1, k2, k3, k4, k5, k6, mut k7) = (
+            &mut k1[..n],
+            &mut k2[..n],
+            &mut k3[..n],
+            &mut k4[..n],
+            &mut k5[..n],
+            &mut k6[..n],
+            &mut k7[..n],
+        );
+        let (y1, yt) = (&mut self.y1[..n], &mut self.ytmp[..n]);
         // The stage loops write only the active components; the frozen ones must still
         // carry y's values into every stage, or the right-hand side reads stale numbers.
         if idx.len() < n {
-            yt[..n].copy_from_slice(&y[..n]);
-            y1[..n].copy_from_slice(&y[..n]);
+            yt.copy_from_slice(y);
+            y1.copy_from_slice(y);
         }
         // Inputs may have changed since the last call: the first stage is always fresh.
         if !eval(&mut f, t, y, k1, &mut self.stats) || idx.iter().any(|&i| !k1[i].is_finite()) {
@@ -370,7 +383,7 @@ impl Dopri5 {
                 for &i in idx {
                     y[i] = y1[i];
                 }
-                core::mem::swap(k1, k7);
+                core::mem::swap(&mut k1, &mut k7);
                 t = t_new;
                 // A last step shortened to land on t1 says nothing about the step size the
                 // solution allows: keep the proposal.
