@@ -416,6 +416,7 @@ impl Instance<'_> {
             .max(self.enter_init())
             .max(self.exit_init())
     }
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn set_real(&self, vr: &[u32], v: &[f64]) -> u32 {
         self.note("fmi2SetReal");
         assert_eq!(vr.len(), v.len());
@@ -443,6 +444,7 @@ impl Instance<'_> {
                 .fmi2SetBoolean(self.c, vr.as_ptr(), vr.len(), b.as_ptr())
         }
     }
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn get_real(&self, vr: &[u32], out: &mut [f64]) -> u32 {
         self.note("fmi2GetReal");
         assert_eq!(vr.len(), out.len());
@@ -462,6 +464,7 @@ impl Instance<'_> {
         }
         v[0]
     }
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn do_step(&self, t: f64, h: f64) -> u32 {
         self.note("fmi2DoStep");
         // SAFETY: valid handle.

@@ -258,6 +258,7 @@ impl<M: Model> DynModel for M {
     fn sample(&self, s: &mut Sample<'_>) {
         Model::sample(self, s)
     }
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     fn integrate(
         &self,
         solver: &mut ode::Dopri5,

@@ -253,6 +253,7 @@ impl Dopri5 {
     /// as they are. The stages after the first are the integrator's own arrays: the frozen
     /// components of `y` are left as `f` wrote them at `t0`, for the caller to set.
     #[inline(never)]
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn integrate_staged<F>(
         &mut self,
         mut f: F,
@@ -411,6 +412,7 @@ impl Dopri5 {
 /// of the seven stages (a model's equations seven times over would overflow the
 /// instruction cache of a loop that steps two FMUs).
 #[inline(never)]
+#[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
 fn eval<F>(f: &mut F, t: f64, y: &mut [f64], dy: &mut [f64], stats: &mut Stats) -> bool
 where
     F: FnMut(f64, &mut [f64], &mut [f64]) -> bool,

@@ -596,6 +596,7 @@ impl<'a> Loop<'a> {
 
     /// Step both FMUs from the current communication point over `h` (sequential: the
     /// plant with its inputs, its outputs to the controller, the controller, its outputs).
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn step(&mut self, h: f64) -> Result<(), LoopError> {
         if self.opts.order == Order::Sequential {
             if let Err((c, call, status)) = self.step_sequential(h) {
@@ -658,6 +659,7 @@ impl<'a> Loop<'a> {
     /// k = 0..=n (k h, not a running sum), exchange the signals and call `on_point`; step
     /// to the next point unless this is the last or `on_point` breaks. The error of a
     /// failed call, if any.
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn run(
         &mut self,
         h: f64,

@@ -373,6 +373,7 @@ impl Model for CtrlFmu {
     /// Theorem 5: the observers' and the internal model's derivatives with the plant state
     /// x and the reference r as inputs; u (eq. RTACmodelcontroller) and the signals.
     /// Sampled: the sample's x and r, and the control held.
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
         let (x, r, held) = match rig::held(p.discrete()) {
             Some((x, r, held)) => (x.map(S::from), S::from(r), Some(held)),

@@ -231,6 +231,7 @@ impl Model for PlantFmu {
     }
 
     /// Eqs. RTACmodel1-4 and the exosystem; y = x3 and F_d = C_d^T w + F_ext.
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
         let (torque, f_ext) = (p.input(self.r.u), p.input(self.r.f_ext));
         if p.wants_derivatives() {

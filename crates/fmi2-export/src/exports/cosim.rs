@@ -6,6 +6,7 @@ use super::*;
 // ---- Co-Simulation ------------------------------------------------------------------
 
 #[unsafe(no_mangle)]
+#[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
 pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,

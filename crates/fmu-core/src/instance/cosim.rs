@@ -7,12 +7,14 @@ impl Instance {
 
     /// fmi2DoStep: integrate from the current communication point over `h` with the
     /// inputs held (or along their input derivatives), landing exactly on `t + h`.
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn do_step(&mut self, ccp: f64, h: f64) -> Status {
         self.do_step_with(ccp, h, None)
     }
 
     /// A step whose Real inputs `provider` gives at every evaluation time (FMI 3.0
     /// Intermediate Update), when there is one.
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn do_step_with(
         &mut self,
         ccp: f64,
@@ -108,6 +110,7 @@ impl Instance {
     }
 
     /// The status of a step that ended with `result`.
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     fn step_result(
         &mut self,
         result: Result<(), ode::Failure>,

@@ -49,6 +49,7 @@ impl Instance {
     /// and initialization states the states follow the parameters. Before initialization
     /// ends a refused design is fmi2Discard and changes no state, so that the importer can
     /// still correct the parameter (fmi2ExitInitializationMode then refuses it for good).
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub(super) fn ensure_model(&mut self) -> Result<(), Status> {
         if self.built.current() {
             return Ok(());

@@ -28,6 +28,7 @@ fn same_instant(a: f64, b: f64) -> bool {
 
 impl Instance {
     /// The sample period of the built model, if it is sampled.
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub(super) fn sample_period(&self) -> Option<f64> {
         self.built.model.as_deref().and_then(|m| m.sample_period())
     }
@@ -91,6 +92,7 @@ impl Instance {
     /// Before an evaluation: in Initialization Mode recompute sample 0; in Co-Simulation
     /// take the sample due now (the last one, if the time passed several: that only
     /// happens when a master sets the time past them, and is logged).
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub(super) fn sync_sample(&mut self) {
         let Some(period) = self.sample_period() else {
             return;

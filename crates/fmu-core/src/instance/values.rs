@@ -9,6 +9,7 @@ use crate::variables::{Causality, Initial, Variability, Variable};
 impl Instance {
     // ---- getters --------------------------------------------------------------------
 
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub(super) fn refresh_outputs(&mut self) -> Result<(), Status> {
         self.ensure_model()?;
         self.sync_sample();
@@ -40,6 +41,7 @@ impl Instance {
 
     /// Evaluate the built model at the current point in f64: dx/dt into the cache and the
     /// outputs into the values, as `need` asks.
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub(super) fn eval_here(&mut self, need: Need) {
         let live = &self.live;
         // Held inputs are read where they are stored; ramps are evaluated now.
@@ -106,6 +108,7 @@ impl Instance {
             .map_or("?", |v| v.name.as_str())
     }
 
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
         if let Err(s) = self.refresh_outputs() {
             return s;
@@ -244,6 +247,7 @@ impl Instance {
         })
     }
 
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
         let status = self.set_values::<f64, f64>(vrs, vals);
         if status.is_ok() {
@@ -337,6 +341,7 @@ impl ValueType for f64 {
     fn variables(i: &Instance) -> &[usize] {
         &i.layout.real_var
     }
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     fn check(v: &Variable, value: f64) -> Result<(), String> {
         if !value.is_finite() {
             return Err("the value must be finite".into());

@@ -103,6 +103,7 @@ impl<M: Model> Factory for Bind<M> {
         M::build(self.refs.get_or_init(M::refs), v, warnings)
             .map(|m| Box::new(m) as Box<dyn DynModel>)
     }
+    #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     fn check_real(&self, vr: u32, value: f64, current: &Values) -> Check {
         M::check_real(self.refs.get_or_init(M::refs), vr, value, current)
     }
