@@ -339,14 +339,16 @@ impl Controller {
         r: T,
         held: Option<&Applied<f64>>,
         dz: &mut [T],
-    ) -> Signals<T> {
+    ) {
         let held = held.map(|h| Applied {
             u: T::from(h.u),
             u_observed: T::from(h.u_observed),
             v_s_observed: T::from(h.v_s_observed),
             back_calculation: T::from(h.back_calculation),
         });
-        self.derivatives_fed(z, x, r, &self.measured_cached(x, r), held, dz)
+        // The signals are not returned: an integrator stage needs only dz, and a returned
+        // 136-byte struct was copied out at every stage (outputs: `signals_of`).
+        let _ = self.derivatives_fed(z, x, r, &self.measured_cached(x, r), held, dz);
     }
 
     /// The derivatives, the dynamics fed `fed` (None: what the control law computes now).

@@ -403,19 +403,17 @@ impl Model for RtacCtrlFmu {
                 (x, p.input(self.r.r))
             }
         };
-        let s = if p.wants_derivatives() {
+        if p.wants_derivatives() {
             let (z, dz) = p.x_dx();
             let h = held.as_ref().map(|(_, _, h)| h);
-            let s = self.ctrl.derivatives_of(z, &x, r, h, dz);
+            self.ctrl.derivatives_of(z, &x, r, h, dz);
             let wn = self.p.omega_n();
             for d in dz.iter_mut() {
                 *d *= wn;
             }
-            s
-        } else {
-            self.ctrl.signals_of(p.x(), &x, r)
-        };
+        }
         if p.wants_outputs() {
+            let s = self.ctrl.signals_of(p.x(), &x, r);
             let u = held.map_or(s.applied.u, |(_, _, h)| S::from(h.u));
             let mut torque = torque_of_u(&self.p, &x, u);
             if let Some(v_max) = self.ctrl.rig.v_max {

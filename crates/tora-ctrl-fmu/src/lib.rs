@@ -379,13 +379,12 @@ impl Model for CtrlFmu {
             Some((x, r, held)) => (x.map(S::from), S::from(r), Some(held)),
             None => (self.r.x.map(|vr| p.input(vr)), p.input(self.r.r), None),
         };
-        let s = if p.wants_derivatives() {
+        if p.wants_derivatives() {
             let (z, dz) = p.x_dx();
-            self.ctrl.derivatives_of(z, &x, r, held.as_ref(), dz)
-        } else {
-            self.ctrl.signals_of(p.x(), &x, r)
-        };
+            self.ctrl.derivatives_of(z, &x, r, held.as_ref(), dz);
+        }
         if p.wants_outputs() {
+            let s = self.ctrl.signals_of(p.x(), &x, r);
             let u = held.map_or(s.applied.u, |h| S::from(h.u));
             p.output(self.r.u, u);
             p.output(self.r.v, v_of_u(self.ctrl.d.p.eps, &x, u));
