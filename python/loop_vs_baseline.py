@@ -5,7 +5,10 @@ FMU cdylibs, packaged with that tree's committed modelDescription.xml), run alte
 one core; the best of each side's runs, and the instructions per step under callgrind
 (deterministic where the clock of a shared machine is not).
 
-    python python/loop_vs_baseline.py [--base 941af5b] [--runs 3] [--stop 10000]
+    python python/loop_vs_baseline.py [--base 941af5b] [--runs 10] [--stop 10000] [--calls 2]
+
+Then the per-call paths (fmi2SetReal + fmi2GetReal per step, fmi2GetDirectionalDerivative,
+the FMU state) by one harness, crates/tora-cosim/benches/loop.rs, on each side's FMUs.
 
 The baseline tree comes from `git archive` (the repository is not touched) and is built
 once into target/baseline-<commit>/.
@@ -106,11 +109,26 @@ def cache_misses_per_step(runner: Path, fmus: Path) -> float | None:
                              r"I1\s+misses:\s+([0-9,]+)")
 
 
+CALLS = "set_get_per_step|directional_derivative|fmu_state"
+
+
+def calls_ns(fmus: Path) -> dict:
+    """The per-call benches of crates/tora-cosim/benches/loop.rs (one harness, this tree's)
+    on the FMUs in `fmus`: ns per call by bench name."""
+    env = {**_env(), "TORA_DIST": str(fmus)}
+    p = subprocess.run(["cargo", "bench", "--quiet", "-p", "tora-cosim", "--bench", "loop", "--",
+                        "--warm-up-time", "1", "--measurement-time", "3", CALLS],
+                       cwd=ROOT, env=env, capture_output=True, text=True, check=True)
+    return {m.group(1): float(m.group(2)) for m in re.finditer(r"^RATIO (.+?) = ([0-9.]+) ns", p.stdout, re.M)}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--base", default="941af5b")
-    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--runs", type=int, default=10)
     ap.add_argument("--stop", type=float, default=10000.0)
+    ap.add_argument("--calls", type=int, default=2,
+                    help="rounds of the per-call benches (set/get, directional derivative, FMU state) on both sides' FMUs; 0: none")
     a = ap.parse_args(argv)
     print(f"building the baseline {a.base} and this tree (cargo build --release) ...", flush=True)
     base_runner, base_fmus = baseline(a.base)
@@ -132,6 +150,19 @@ def main(argv=None):
     mb, mh = cache_misses_per_step(base_runner, base_fmus), cache_misses_per_step(here_runner, here / "fmus")
     if mb is not None and mh is not None:
         print(f"I1 cache misses per closed-loop step (cachegrind): {a.base} {mb:.0f}, this tree {mh:.0f}")
+    # The per-call paths, one harness (this tree's bench) driving each side's FMUs, alternately;
+    # the best of the rounds per bench.
+    best = {"base": {}, "here": {}}
+    for _ in range(a.calls):
+        for side, fmus in (("base", base_fmus), ("here", here / "fmus")):
+            for k, v in calls_ns(fmus).items():
+                best[side][k] = min(v, best[side].get(k, v))
+    for k in sorted(best["here"]):
+        if k in best["base"]:
+            print(f"RATIO {k}, this tree / {a.base}: {best['here'][k] / best['base'][k]:.3f}"
+                  f" ({best['here'][k]:.1f} ns vs {best['base'][k]:.1f} ns)")
+        else:
+            print(f"{k}: this tree {best['here'][k]:.1f} ns ({a.base} has no such bench result)")
     return 0
 
 

@@ -18,28 +18,42 @@ fn tangent<T: Scalar>(x: T) -> T {
 #[inline]
 pub fn sin_cos<T: Scalar>(x: T) -> (T, T) {
     let (s, c) = libm::sincos(x.re());
+    if T::NDERIV == 0 {
+        return (T::from(s), T::from(c));
+    }
     let dx = tangent(x);
     (dx * c + s, dx * -s + c)
 }
 
-/// sin x.
+/// sin x. Through sincos, also in f64: one trigonometric routine on the per-step paths
+/// (sin, cos and sincos each would be code of their own in the instruction cache).
 #[inline]
 pub fn sin<T: Scalar>(x: T) -> T {
-    let re = x.re();
-    tangent(x) * libm::cos(re) + libm::sin(re)
+    let (s, c) = libm::sincos(x.re());
+    if T::NDERIV == 0 {
+        // No derivative part (known at compile time): the chain rule's term is 0.
+        return T::from(s);
+    }
+    tangent(x) * c + s
 }
 
-/// cos x.
+/// cos x (through sincos, as [`sin`]).
 #[inline]
 pub fn cos<T: Scalar>(x: T) -> T {
-    let re = x.re();
-    tangent(x) * -libm::sin(re) + libm::cos(re)
+    let (s, c) = libm::sincos(x.re());
+    if T::NDERIV == 0 {
+        return T::from(c);
+    }
+    tangent(x) * -s + c
 }
 
 /// atan x.
 #[inline]
 pub fn atan<T: Scalar>(x: T) -> T {
     let re = x.re();
+    if T::NDERIV == 0 {
+        return T::from(libm::atan(re));
+    }
     tangent(x) * (1.0 / (1.0 + re * re)) + libm::atan(re)
 }
 

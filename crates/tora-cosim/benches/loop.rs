@@ -19,7 +19,8 @@ const H: f64 = 0.01;
 const HORIZON: f64 = 10.0;
 
 fn main() {
-    // TORA_DIST: another build's FMUs (scripts/bench.sh compares a baseline this way).
+    // TORA_DIST: another build's FMUs (python/loop_vs_baseline.py, run by scripts/bench.sh,
+    // compares a baseline this way).
     let dist = std::env::var_os("TORA_DIST")
         .map(std::path::PathBuf::from)
         .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../dist"));
@@ -102,7 +103,11 @@ fn main() {
         lp.run(H, 1000, |_, _| ControlFlow::Continue(())).unwrap();
         for (name, i) in [("plant", &lp.plant), ("ctrl", &lp.ctrl)] {
             let mut st: fmi_sys::fmi2::fmi2FMUstate = std::ptr::null_mut();
-            assert_eq!(i.get_state(&mut st), OK);
+            if i.get_state(&mut st) != OK {
+                // Another build's FMUs (TORA_DIST) may not snapshot mid-run.
+                println!("RATIO fmu_state: {name} refused fmi2GetFMUstate mid-run");
+                continue;
+            }
             g.bench_function(format!("{name}_get"), |b| {
                 b.iter(|| assert_eq!(i.get_state(&mut st), OK))
             });
@@ -128,24 +133,27 @@ fn main() {
             let outs: Vec<u32> = fmu.desc.reals(Causality::Output);
             let seed = vec![1.0; ins.len()];
             let mut out = vec![0.0; outs.len()];
-            g.bench_function(name, |b| {
-                b.iter(|| {
-                    // SAFETY: valid handle and arrays of the given lengths.
-                    let s = unsafe {
-                        fmu.lib.fmi2GetDirectionalDerivative(
-                            i.c,
-                            outs.as_ptr(),
-                            outs.len(),
-                            ins.as_ptr(),
-                            ins.len(),
-                            seed.as_ptr(),
-                            out.as_mut_ptr(),
-                        )
-                    };
-                    assert_eq!(s, OK);
-                    out[0]
-                })
-            });
+            let mut call = || {
+                // SAFETY: valid handle and arrays of the given lengths.
+                unsafe {
+                    fmu.lib.fmi2GetDirectionalDerivative(
+                        i.c,
+                        outs.as_ptr(),
+                        outs.len(),
+                        ins.as_ptr(),
+                        ins.len(),
+                        seed.as_ptr(),
+                        out.as_mut_ptr(),
+                    )
+                }
+            };
+            let first = call();
+            if first != OK {
+                // Another build's FMUs (TORA_DIST) may not differentiate in Co-Simulation.
+                println!("RATIO directional_derivative: {name} refused it (status {first})");
+                continue;
+            }
+            g.bench_function(name, |b| b.iter(|| assert_eq!(call(), OK)));
         }
         g.finish();
     }
