@@ -25,36 +25,27 @@ pub fn sin_cos<T: Scalar>(x: T) -> (T, T) {
     (dx * c + s, dx * -s + c)
 }
 
-/// sin x. Through sincos, also in f64: one trigonometric routine on the per-step paths
-/// (sin, cos and sincos each would be code of their own in the instruction cache).
+/// sin x: [`sin_cos`]'s sine (one trigonometric routine on the per-step paths; sin, cos
+/// and sincos each would be code of their own in the instruction cache).
 #[inline]
 pub fn sin<T: Scalar>(x: T) -> T {
-    let (s, c) = libm::sincos(x.re());
-    if T::NDERIV == 0 {
-        // No derivative part (known at compile time): the chain rule's term is 0.
-        return T::from(s);
-    }
-    tangent(x) * c + s
+    sin_cos(x).0
 }
 
-/// cos x (through sincos, as [`sin`]).
+/// cos x: [`sin_cos`]'s cosine.
 #[inline]
 pub fn cos<T: Scalar>(x: T) -> T {
-    let (s, c) = libm::sincos(x.re());
-    if T::NDERIV == 0 {
-        return T::from(c);
-    }
-    tangent(x) * -s + c
+    sin_cos(x).1
 }
 
 /// atan x.
 #[inline]
 pub fn atan<T: Scalar>(x: T) -> T {
-    let re = x.re();
+    let (re, a) = (x.re(), libm::atan(x.re()));
     if T::NDERIV == 0 {
-        return T::from(libm::atan(re));
+        return T::from(a);
     }
-    tangent(x) * (1.0 / (1.0 + re * re)) + libm::atan(re)
+    tangent(x) * (1.0 / (1.0 + re * re)) + a
 }
 
 #[cfg(test)]
