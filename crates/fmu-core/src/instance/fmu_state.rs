@@ -23,7 +23,6 @@
 use super::persist::{Persist, Reader, Writer, restorable, size_of};
 use super::{FmuType, Instance, Restorable, Status};
 use crate::model::Values;
-use crate::variables::VarKind;
 use sha2::{Digest, Sha256};
 
 /// The version of the byte form written; blobs of another version are refused. Version 2:
@@ -186,23 +185,6 @@ impl Instance {
         None
     }
 
-    fn same_parameters(&self, v: &Values) -> bool {
-        self.layout.params.iter().all(|&i| {
-            let Some(var) = self.info.variables.get(i) else {
-                return true;
-            };
-            let at = var.vr as usize;
-            match var.kind {
-                VarKind::Real { .. } => {
-                    self.live.values.real.get(at).map(|a| a.to_bits())
-                        == v.real.get(at).map(|b| b.to_bits())
-                }
-                VarKind::Integer { .. } => self.live.values.integer.get(at) == v.integer.get(at),
-                VarKind::Boolean { .. } => self.live.values.boolean.get(at) == v.boolean.get(at),
-            }
-        })
-    }
-
     /// fmi2SetFMUstate: continue exactly from the snapshot. No allocation unless the
     /// parameters differ and the model must be rebuilt.
     pub fn set_fmu_state(&mut self, s: &FmuState) -> Status {
@@ -211,7 +193,11 @@ impl Instance {
         }
         let saved = &s.saved;
         let rebuild = saved.model_built
-            && !(self.built.current() && self.same_parameters(&saved.live.values));
+            && !(self.built.current()
+                && self
+                    .layout
+                    .params
+                    .same(&self.live.values, &saved.live.values));
         self.live.clone_from(&saved.live);
         self.cache.invalidate();
         if rebuild {

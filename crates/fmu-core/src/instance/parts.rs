@@ -28,8 +28,8 @@ pub(super) struct Layout {
     pub real_var: Vec<usize>,
     pub int_var: Vec<usize>,
     pub bool_var: Vec<usize>,
-    /// Indices into info.variables of the parameters (what a model build depends on).
-    pub params: Vec<usize>,
+    /// The value references of the parameters (what a model build depends on), per type.
+    pub params: Params,
     /// Value references of the Real inputs and outputs, in table order.
     pub real_inputs: Vec<u32>,
     pub real_outputs: Vec<u32>,
@@ -95,10 +95,7 @@ impl Layout {
         Layout {
             start: Values::start(info),
             slots,
-            params: (info.variables.iter().enumerate())
-                .filter(|(_, v)| v.causality == Causality::Parameter)
-                .map(|(i, _)| i)
-                .collect(),
+            params: Params::of(info),
             io: IoMap::new(&real_inputs, &real_outputs, n_real),
             state_outputs,
             stored_outputs,
@@ -116,6 +113,43 @@ impl Layout {
 
     pub fn n_states(&self) -> usize {
         self.table_nominals.len()
+    }
+}
+
+/// The value references of the parameters, one list per type (fmi2SetFMUstate compares
+/// them with a snapshot's to decide whether the model must be rebuilt).
+#[derive(Default)]
+pub(super) struct Params {
+    pub real: Vec<u32>,
+    pub integer: Vec<u32>,
+    pub boolean: Vec<u32>,
+}
+
+impl Params {
+    fn of(info: &ModelInfo) -> Params {
+        let mut p = Params::default();
+        for v in info.variables.iter() {
+            if v.causality != Causality::Parameter {
+                continue;
+            }
+            match v.kind {
+                VarKind::Real { .. } => p.real.push(v.vr),
+                VarKind::Integer { .. } => p.integer.push(v.vr),
+                VarKind::Boolean { .. } => p.boolean.push(v.vr),
+            }
+        }
+        p
+    }
+
+    /// The parameters have the same values (bitwise for Reals) in `a` and `b`.
+    pub fn same(&self, a: &Values, b: &Values) -> bool {
+        fn all<T, K: PartialEq>(vrs: &[u32], a: &[T], b: &[T], key: impl Fn(&T) -> K) -> bool {
+            let at = |v: &[T], vr: u32| v.get(vr as usize).map(&key);
+            vrs.iter().all(|&vr| at(a, vr) == at(b, vr))
+        }
+        all(&self.real, &a.real, &b.real, |x| x.to_bits())
+            && all(&self.integer, &a.integer, &b.integer, |x| *x)
+            && all(&self.boolean, &a.boolean, &b.boolean, |x| *x)
     }
 }
 
@@ -146,7 +180,7 @@ restorable! {
         /// The index of the next sample to take (t_k = start_time + k T).
         pub next_sample: u64,
         /// The time and continuous states of the last sample: Co-Simulation integrates
-        /// each sample interval from there (see sampling.rs).
+        /// each sample interval from there (see sampling.rs). Empty for a continuous model.
         pub segment_t: f64,
         pub segment_x: Vec<f64>,
     }
@@ -170,7 +204,7 @@ impl Restorable {
             discrete: Vec::new(),
             next_sample: 0,
             segment_t: start,
-            segment_x: vec![0.0; layout.n_states()],
+            segment_x: Vec::new(),
         }
     }
 }

@@ -12,6 +12,9 @@ use crate::state::State;
 pub(crate) trait Persist: Sized {
     fn put(&self, w: &mut Writer<'_>);
     fn get(r: &mut Reader<'_>) -> Option<Self>;
+    /// Become a copy of `o`, reusing allocations: what a snapshot and a rollback do on the
+    /// simulation path (Vec's `clone_from` clears and re-extends, twice the work).
+    fn copy_from(&mut self, o: &Self);
     /// A different value of the same shape (tests: every field must be covered).
     #[cfg(test)]
     fn perturb(&mut self);
@@ -79,6 +82,9 @@ macro_rules! number {
             fn get(r: &mut Reader<'_>) -> Option<Self> {
                 r.array().map(<$t>::from_le_bytes)
             }
+            fn copy_from(&mut self, o: &Self) {
+                *self = *o;
+            }
             #[cfg(test)]
             fn perturb(&mut self) {
                 *self = $bump(*self);
@@ -102,6 +108,9 @@ impl Persist for bool {
             _ => None,
         }
     }
+    fn copy_from(&mut self, o: &Self) {
+        *self = *o;
+    }
     #[cfg(test)]
     fn perturb(&mut self) {
         *self = !*self;
@@ -118,6 +127,9 @@ impl Persist for Option<f64> {
         let v = f64::get(r)?;
         Some(some.then_some(v))
     }
+    fn copy_from(&mut self, o: &Self) {
+        *self = *o;
+    }
     #[cfg(test)]
     fn perturb(&mut self) {
         *self = match self {
@@ -128,7 +140,7 @@ impl Persist for Option<f64> {
 }
 
 /// A u32 count and the elements.
-impl<T: Persist + Default> Persist for Vec<T> {
+impl<T: Persist + Default + Copy> Persist for Vec<T> {
     fn put(&self, w: &mut Writer<'_>) {
         (self.len() as u32).put(w);
         self.iter().for_each(|v| v.put(w));
@@ -140,6 +152,22 @@ impl<T: Persist + Default> Persist for Vec<T> {
             return None;
         }
         (0..n).map(|_| T::get(r)).collect()
+    }
+    fn copy_from(&mut self, o: &Self) {
+        // Most of a snapshot's vectors are short or empty (states, inputs, a sampled model's
+        // discrete state): those are copied in line, a memcpy call would cost more.
+        if self.len() == o.len() {
+            if o.len() <= 8 {
+                for (d, s) in self.iter_mut().zip(o) {
+                    *d = *s;
+                }
+            } else {
+                self.copy_from_slice(o);
+            }
+        } else {
+            self.clear();
+            self.extend_from_slice(o);
+        }
     }
     #[cfg(test)]
     fn perturb(&mut self) {
@@ -158,6 +186,9 @@ impl Persist for State {
     fn get(r: &mut Reader<'_>) -> Option<Self> {
         State::ALL.get(*r.take(1)?.first()? as usize).copied()
     }
+    fn copy_from(&mut self, o: &Self) {
+        *self = *o;
+    }
     #[cfg(test)]
     fn perturb(&mut self) {
         let at = State::ALL.iter().position(|x| x == self).unwrap_or(0);
@@ -174,6 +205,9 @@ impl Persist for FmuType {
             false => FmuType::ModelExchange,
             true => FmuType::CoSimulation,
         })
+    }
+    fn copy_from(&mut self, o: &Self) {
+        *self = *o;
     }
     #[cfg(test)]
     fn perturb(&mut self) {
@@ -199,7 +233,7 @@ macro_rules! restorable {
                 $name { $($f: self.$f.clone(),)* }
             }
             fn clone_from(&mut self, o: &Self) {
-                $(self.$f.clone_from(&o.$f);)*
+                $crate::instance::persist::Persist::copy_from(self, o);
             }
         }
 
@@ -209,6 +243,9 @@ macro_rules! restorable {
             }
             fn get(r: &mut $crate::instance::persist::Reader<'_>) -> Option<Self> {
                 Some($name { $($f: $crate::instance::persist::Persist::get(r)?,)* })
+            }
+            fn copy_from(&mut self, o: &Self) {
+                $(self.$f.copy_from(&o.$f);)*
             }
             #[cfg(test)]
             fn perturb(&mut self) {
@@ -252,6 +289,11 @@ impl Persist for Values {
             boolean: Persist::get(r)?,
         })
     }
+    fn copy_from(&mut self, o: &Self) {
+        self.real.copy_from(&o.real);
+        self.integer.copy_from(&o.integer);
+        self.boolean.copy_from(&o.boolean);
+    }
     #[cfg(test)]
     fn perturb(&mut self) {
         let Values {
@@ -294,6 +336,9 @@ impl Persist for ode::Memory {
                 rhs_evals: u64::get(r)?,
             },
         })
+    }
+    fn copy_from(&mut self, o: &Self) {
+        *self = *o;
     }
     #[cfg(test)]
     fn perturb(&mut self) {

@@ -45,8 +45,10 @@ impl Instance {
         self.live.discrete.resize(n, 0.0);
         self.live.next_sample = 0;
         self.live.segment_t = self.live.t;
-        self.live.segment_x.clone_from(&self.live.x);
+        self.live.segment_x.clear();
         if self.sample_period().is_some() {
+            // Only a sampled model has sample intervals (a continuous one snapshots none).
+            self.live.segment_x.clone_from(&self.live.x);
             // Sample 0 as the inputs are now, until it is taken.
             self.compute_sample(0, None, false);
         }
@@ -194,6 +196,12 @@ impl Instance {
     /// The states at `to` from those of the current sample interval's start, with a
     /// restarted integrator and the inputs held (the model reads its discrete state).
     fn integrate_segment(&mut self, to: f64) -> Result<(), ode::Failure> {
+        if self.live.segment_x.len() != self.live.x.len() {
+            // No interval started (a model sampled without start_samples: never with the
+            // fixed sample periods of today's models): it starts here.
+            self.live.segment_t = self.live.t;
+            self.live.segment_x.clone_from(&self.live.x);
+        }
         self.live.x.clone_from(&self.live.segment_x);
         let t0 = self.live.segment_t;
         if to <= t0 {

@@ -24,9 +24,7 @@ impl Clone for Values {
     /// Field by field, reusing the allocations (a derived Clone would allocate anew): FMU
     /// state snapshots and restores copy values this way on the simulation path.
     fn clone_from(&mut self, source: &Self) {
-        self.real.clone_from(&source.real);
-        self.integer.clone_from(&source.integer);
-        self.boolean.clone_from(&source.boolean);
+        crate::instance::persist::Persist::copy_from(self, source);
     }
 }
 
