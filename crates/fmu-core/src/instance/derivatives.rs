@@ -56,8 +56,8 @@ impl Instance {
         }
     }
 
-    /// One dual evaluation of the model (dx/dt and every output) at the loaded point.
-    fn eval_dual(&mut self, t: Dual64) {
+    /// One dual evaluation of the model at the loaded point: dx/dt, the outputs, or both.
+    fn eval_dual(&mut self, t: Dual64, need: Need) {
         let Some(m) = self.built.model.as_deref() else {
             return;
         };
@@ -70,7 +70,7 @@ impl Instance {
             &mut w.y,
             &self.live.values,
             &self.layout.io,
-            Need::All,
+            need,
         )
         .with_discrete(&self.live.discrete);
         m.eval_dual(&mut p);
@@ -79,6 +79,24 @@ impl Instance {
             if let (Some(y), Some(x)) = (w.y.get_mut(*j), w.x.get(*k)) {
                 *y = *x;
             }
+        }
+    }
+
+    /// What an evaluation must compute for `unknowns`: a model may compute its outputs and
+    /// its derivatives apart (the controllers do), so asking for one only halves the cost.
+    fn needed_for(&self, unknowns: &[u32]) -> Need {
+        let (mut outputs, mut derivatives) = (false, false);
+        for vr in unknowns {
+            outputs |= self.output_index(*vr).is_some();
+            derivatives |= matches!(
+                self.layout.slots.get(*vr as usize),
+                Some(Slot::Derivative(_))
+            );
+        }
+        match (outputs, derivatives) {
+            (true, true) => Need::All,
+            (false, true) => Need::Derivatives,
+            _ => Need::Outputs,
         }
     }
 
@@ -134,7 +152,8 @@ impl Instance {
                 }
             }
         }
-        self.eval_dual(Dual64::new(self.live.t, 0.0));
+        let need = self.needed_for(unknowns);
+        self.eval_dual(Dual64::new(self.live.t, 0.0), need);
         for (vr, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
             let j = self.output_index(*vr);
             *out = match (j, self.layout.slots.get(*vr as usize)) {
@@ -269,7 +288,7 @@ impl Instance {
         for (d, s) in self.cache.dual.u.iter_mut().zip(&self.live.input_slopes) {
             d.eps = *s;
         }
-        self.eval_dual(Dual64::new(self.live.t, 1.0));
+        self.eval_dual(Dual64::new(self.live.t, 1.0), Need::Outputs);
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let Some(j) = self.output_index(*vr) else {
                 let msg = format!("value reference {vr} is not a Real output");
