@@ -11,7 +11,7 @@ pub mod rig;
 pub mod secondary_controller;
 pub mod secondary_observer;
 
-use crate::{MAX_FREQ, ParamError, Scalar, c, gamma};
+use crate::{MAX_FREQ, ParamError, Scalar, c, gamma_of_cos};
 use core::cell::Cell;
 pub use design::{Design, b_bound, b_warning};
 pub use rig::{Rig, RigNames, RigRefs};
@@ -260,11 +260,14 @@ impl Controller {
     /// The (x, r)-only terms in any scalar type, computed (no cache).
     pub fn measured_of<T: Scalar>(&self, x: &[T; 4], r: T) -> Measured<T> {
         let p = &self.d.p;
+        // Two sincos calls for the four functions (sin and cos of x3, sin r twice).
+        let (sin_y, cos_y) = crate::trig::sin_cos(x[2]);
+        let sin_r = crate::trig::sin(r);
         Measured {
-            gamma: gamma(p.eps, x[2]),
-            phi_diff: secondary_observer::phi2(p.eps, p.a, x[2], x[3])
-                - secondary_observer::phi2(p.eps, p.a, r, c(0.0)),
-            sin_r: crate::trig::sin(r),
+            gamma: gamma_of_cos(p.eps, cos_y),
+            phi_diff: secondary_observer::phi2(p.eps, p.a, (x[2], sin_y), x[3])
+                - secondary_observer::phi2(p.eps, p.a, (r, sin_r), c(0.0)),
+            sin_r,
             b: self.b_of(r),
             kx: p.k.iter().zip(x).map(|(k, x)| *x * *k).sum(),
         }

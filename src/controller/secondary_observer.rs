@@ -10,9 +10,10 @@ pub fn primary_estimate<T: Scalar>(x: &[T; 4], x_s: &[T; 4]) -> [T; 4] {
 }
 
 /// phi(y, ydot) = [0, eps sin y - eps (y + a ydot), 0, 0]^T, second component only.
+/// `sin_y` = sin y is passed in: the caller has it from one sincos with cos y.
 #[inline]
-pub fn phi2<T: Scalar>(eps: f64, a: f64, y: T, ydot: T) -> T {
-    crate::trig::sin(y) * eps - (y + ydot * a) * eps
+pub fn phi2<T: Scalar>(eps: f64, a: f64, (y, sin_y): (T, T), ydot: T) -> T {
+    sin_y * eps - (y + ydot * a) * eps
 }
 
 /// Row 2 of eq. (systemobserver): the only row where phi enters; it is s2 dot of NOTES.md
