@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tora_ctrl" guid="{ce8ec01f-d35b-5183-a4f4-8ad9b264e500}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tora_ctrl" guid="{541a2732-38ab-79f8-1045-c6494aa9b797}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="tora_ctrl" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="tora_ctrl" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -338,7 +338,7 @@
     <ScalarVariable name="v" valueReference="104" description="the dimensionless torque u stands for: (1 - eps^2 cos^2 x3) u - eps cos x3 (x1 - eps sin x3 (1 + x4^2)) (RTAC-NOTES.md)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="sample_period" valueReference="105" description="0: continuous (the paper's); &gt; 0: the controller samples x1..x4 and r at t_start + k sample_period and holds u in between" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sample_period" valueReference="105" description="0: continuous; &gt; 0: the controller samples x1, x2, x3, x4 and r at t_start + k sample_period and holds u in between" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u_max" valueReference="106" description="limit on the dimensionless torque |v| that u stands for; 0: no limit" causality="parameter" variability="fixed" initial="exact">
@@ -359,16 +359,16 @@
     <ScalarVariable name="noise_sigma[4]" valueReference="110" description="standard deviation of Gaussian noise on the measured x4 at each sample" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="quantization[1]" valueReference="111" description="quantization step of the measured x1 (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="quantization[1]" valueReference="111" description="quantization step (resolution) of the measured x1; 0: none" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="quantization[2]" valueReference="112" description="quantization step of the measured x2 (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="quantization[2]" valueReference="112" description="quantization step (resolution) of the measured x2; 0: none" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="quantization[3]" valueReference="113" description="quantization step of the measured x3 (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="quantization[3]" valueReference="113" description="quantization step (resolution) of the measured x3; 0: none" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="quantization[4]" valueReference="114" description="quantization step of the measured x4 (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="quantization[4]" valueReference="114" description="quantization step (resolution) of the measured x4; 0: none" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="noise_seed" valueReference="1" description="seed of the sensor noise (ChaCha8; sample k draws from stream k)" causality="parameter" variability="fixed" initial="exact">

@@ -2,15 +2,13 @@
 //! layer. Inputs are the measured plant state and the reference; the output u has direct
 //! feedthrough from them and is computed from the current inputs when read.
 
+use ctrl_binding::{ControllerRefs, RigDecl};
 use fmu_core::{
-    About, Check, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable,
-    units,
+    About, Check, DefaultExperiment, Model, Point, Scalar, Table, Values, Variable, units,
 };
-use tora_fmu::controller::{
-    self, Controller, ControllerParams, Rig, RigNames, RigRefs, b_warning, rig,
-};
+use tora_fmu::DEFAULT_EXPERIMENT;
+use tora_fmu::controller::{Controller, ControllerParams, RigNames, RigRefs, rig};
 use tora_fmu::rtac::v_of_u;
-use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
 
@@ -29,20 +27,8 @@ pub struct Refs {
     pub v_p: u32,
     pub v_s: u32,
     pub eps: u32,
-    pub a: u32,
-    pub k: [u32; 4],
-    pub l1: u32,
-    pub l2: u32,
-    pub b: u32,
-    pub omega: [u32; MAX_FREQ],
-    /// The disturbance observer's states w hat and x4 hat, the internal model's xi.
-    pub w_hat: [u32; 2 * MAX_FREQ],
-    pub x4_hat: u32,
-    pub xi: [u32; 1 + 2 * MAX_FREQ],
-    /// The state blocks, checked against the controller's offsets (controller::W_HAT, ...).
-    pub blocks: Blocks,
-    /// Integer.
-    pub n_freq: u32,
+    /// The gains, the internal model and the controller's states.
+    pub ctrl: ControllerRefs,
     /// The rig: sampling, torque limit, sensors.
     pub rig: RigRefs,
     /// The dimensionless torque v that u stands for (output).
@@ -56,25 +42,26 @@ const RIG_NAMES: RigNames = RigNames {
     sensors: ["x1", "x2", "x3", "x4"],
 };
 
-/// Where the controller's states sit in the state vector.
-#[derive(Debug, Clone, Copy)]
-pub struct Blocks {
-    pub w_hat: StateBlock<{ 2 * MAX_FREQ }>,
-    pub x4_hat: StateBlock<1>,
-    pub xi: StateBlock<{ 1 + 2 * MAX_FREQ }>,
-    pub x_s: StateBlock<4>,
-}
+/// The units of the measured x (x1, x2 are dimensionless in the paper's normalization).
+const X_UNITS: [Option<fmu_core::Unit>; 4] = [None, None, Some(units::RAD), Some(units::RAD_PER_S)];
 
-impl Blocks {
-    /// Err unless each block sits where the controller's equations read it.
-    fn check(&self) -> Result<(), String> {
-        use controller::{N_STATES, W_HAT, X4_HAT, XI, XS_HAT};
-        self.w_hat.check("w_hat", W_HAT..X4_HAT)?;
-        self.x4_hat.check("x4_hat", X4_HAT..XI)?;
-        self.xi.check("xi", XI..XS_HAT)?;
-        self.x_s.check("x_s", XS_HAT..N_STATES)
-    }
-}
+/// How the rig's parameters are declared in this FMU (time is the paper's, dimensionless).
+const RIG: RigDecl = RigDecl {
+    sensors: [
+        ("x1", X_UNITS[0]),
+        ("x2", X_UNITS[1]),
+        ("x3", X_UNITS[2]),
+        ("x4", X_UNITS[3]),
+    ],
+    time: None,
+    held: "u",
+    limit: (
+        "u_max",
+        "limit on the dimensionless torque |v| that u stands for; 0: no limit",
+        None,
+    ),
+    applied: "control",
+};
 
 pub struct CtrlFmu {
     ctrl: Controller,
@@ -106,7 +93,7 @@ impl Model for CtrlFmu {
             "measured rotor angle x3",
             "measured rotor rate x4",
         ];
-        let xu = [None, None, Some(units::RAD), Some(units::RAD_PER_S)];
+        let xu = X_UNITS;
         let x: [u32; 4] =
             t.array(|i| Variable::input(format!("x{}", i + 1), 0.0, xd[i]).unit_if(xu[i]));
         let r = t.add(
@@ -156,65 +143,7 @@ impl Model for CtrlFmu {
             )
             .open_range(0.0, 1.0),
         );
-        let a = t.add(Variable::parameter("a", d.a, "filter constant a > 0 of e_p").min(0.0));
-        let k: [u32; 4] = t.array(|i| {
-            Variable::parameter(
-                format!("K[{}]", i + 1),
-                d.k[i],
-                &format!("state feedback gain K{}", i + 1),
-            )
-        });
-        let l1 =
-            t.add(Variable::parameter("l1", d.l1, "disturbance observer gain l1 > 0").min(0.0));
-        let l2 =
-            t.add(Variable::parameter("l2", d.l2, "disturbance observer gain l2 > 0").min(0.0));
-        let b = t.add(
-            Variable::parameter(
-                "b",
-                0.0,
-                "backstepping gain; 0 selects the paper's rule b = 0.75 * 2(1 - 2|r|/pi), recomputed when r changes",
-            )
-            .min(0.0),
-        );
-        let omega: [u32; MAX_FREQ] = t.array(|i| {
-            Variable::parameter(
-                format!("omega[{}]", i + 1),
-                d.omega[i],
-                &format!("internal-model frequency {} (> 0, not 1)", i + 1),
-            )
-            .min(0.0)
-            .unit(units::RAD_PER_S)
-        });
-        let w_hat: [u32; 2 * MAX_FREQ] = t.array(|i| {
-            Variable::state(
-                format!("w_hat[{}]", i + 1),
-                &format!("disturbance observer state {}", i + 1),
-            )
-        });
-        let x4_hat = t.add(Variable::state(
-            "x4_hat",
-            "disturbance observer estimate of x4",
-        ));
-        let xi: [u32; 1 + 2 * MAX_FREQ] = t.array(|i| {
-            Variable::state(
-                format!("xi[{}]", i + 1),
-                &format!("internal model state {}", i + 1),
-            )
-        });
-        // The derivatives in the controller's state order, checked when it is built.
-        let blocks = Blocks {
-            w_hat: t.states(w_hat),
-            x4_hat: t.states([x4_hat]),
-            xi: t.states(xi),
-            x_s: t.states(x_s),
-        };
-        let n_freq = t.add(Variable::int_parameter(
-            "n_freq",
-            d.n_freq as i32,
-            0,
-            MAX_FREQ as i32,
-            "number of internal-model frequencies",
-        ));
+        let ctrl = ControllerRefs::declare(t, 1.0, " (> 0, not 1)", |_| x_s);
         let v = t.add(
             Variable::output(
                 "v",
@@ -222,55 +151,7 @@ impl Model for CtrlFmu {
             )
             .depends_on(&inputs),
         );
-        let sample_period = t.add(
-            Variable::parameter(
-                "sample_period",
-                0.0,
-                "0: continuous (the paper's); > 0: the controller samples x1..x4 and r at t_start + k sample_period and holds u in between",
-            )
-            .min(0.0),
-        );
-        let limit = t.add(
-            Variable::parameter(
-                "u_max",
-                0.0,
-                "limit on the dimensionless torque |v| that u stands for; 0: no limit",
-            )
-            .min(0.0),
-        );
-        let anti_windup = t.add(Variable::bool_parameter(
-            "anti_windup",
-            true,
-            "with u_max: the observers see the applied control and the internal model's integrator tracks the limit (back-calculation); false: plain clipping",
-        ));
-        let noise_sigma: [u32; 4] = t.array(|i| {
-            Variable::parameter(
-                format!("noise_sigma[{}]", i + 1),
-                0.0,
-                &format!(
-                    "standard deviation of Gaussian noise on the measured x{} at each sample",
-                    i + 1
-                ),
-            )
-            .min(0.0)
-            .unit_if(xu[i])
-        });
-        let quantization: [u32; 4] = t.array(|i| {
-            Variable::parameter(
-                format!("quantization[{}]", i + 1),
-                0.0,
-                &format!("quantization step of the measured x{} (0: none)", i + 1),
-            )
-            .min(0.0)
-            .unit_if(xu[i])
-        });
-        let noise_seed = t.add(Variable::int_parameter(
-            "noise_seed",
-            1,
-            0,
-            i32::MAX,
-            "seed of the sensor noise (ChaCha8; sample k draws from stream k)",
-        ));
+        let rig = ctrl_binding::declare_rig(t, &RIG);
         Refs {
             x,
             r,
@@ -282,84 +163,23 @@ impl Model for CtrlFmu {
             v_p,
             v_s,
             eps,
-            a,
-            k,
-            l1,
-            l2,
-            b,
-            omega,
-            w_hat,
-            x4_hat,
-            xi,
-            blocks,
-            n_freq,
-            rig: RigRefs {
-                sample_period,
-                limit,
-                anti_windup,
-                noise_sigma,
-                quantization,
-                noise_seed,
-            },
+            ctrl,
+            rig,
             v,
         }
     }
 
     fn build(r: &Refs, v: &Values, warnings: &mut Vec<String>) -> Result<Self, String> {
-        let n = v.i(r.n_freq);
-        let n_freq = usize::try_from(n)
-            .map_err(|_| format!("n_freq = {n} is not allowed: an integer in 0..{MAX_FREQ}"))?;
-        let mut omega = [0.0; MAX_FREQ];
-        for (i, w) in omega.iter_mut().enumerate() {
-            *w = v.r(r.omega[i]);
-        }
-        let b = v.r(r.b);
-        let p = ControllerParams {
-            eps: v.r(r.eps),
-            a: v.r(r.a),
-            k: r.k.map(|vr| v.r(vr)),
-            l1: v.r(r.l1),
-            l2: v.r(r.l2),
-            b: (b != 0.0).then_some(b),
-            n_freq,
-            omega,
-        };
-        r.blocks.check()?;
-        let (ctrl, w) = Controller::new(p, v.r(r.r)).map_err(|e| e.to_string())?;
-        let ctrl = (ctrl.with_rig(
-            Rig::from_values(&r.rig, |vr| v.r(vr), |vr| v.b(vr), |vr| v.i(vr), 1.0),
-            &RIG_NAMES,
-        ))
-        .map_err(|e| e.to_string())?;
-        warnings.extend(w);
+        let p = r.ctrl.params(v, v.r(r.eps), |_, _, w| Ok(w))?;
+        let ctrl = ctrl_binding::build_controller(p, v.r(r.r), &r.rig, &RIG_NAMES, v, warnings)?;
         Ok(CtrlFmu { ctrl, r: *r })
     }
 
     fn check_real(r: &Refs, vr: u32, value: f64, current: &Values) -> Check {
-        // Ranges (|r| < pi/2, ...) are the table's; only the rule that joins two variables
-        // is here: a new reference may leave an explicitly set b above Theorem 3's bound.
-        Check::warn_if(
-            (vr == r.r)
-                .then(|| b_warning(current.r(r.b), current.r(r.r), value))
-                .flatten(),
-        )
+        ctrl_binding::check_reference(r.ctrl.b, r.r, vr, value, current)
     }
 
-    fn initial_state(&self, _t: f64, _v: &Values, z: &mut [f64]) {
-        self.ctrl.initial_state(z);
-    }
-
-    fn active_states(&self, active: &mut [bool]) {
-        self.ctrl.active_states(active);
-    }
-
-    fn sample_period(&self) -> Option<f64> {
-        self.ctrl.sample_period()
-    }
-
-    fn discrete_len(&self) -> usize {
-        self.ctrl.discrete_len()
-    }
+    ctrl_binding::forward_to_controller!();
 
     /// The sensors read at sample k (noise, quantization), the control law evaluated
     /// there, its applied u and what it feeds the dynamics held until the next sample.

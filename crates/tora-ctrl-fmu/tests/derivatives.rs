@@ -46,8 +46,8 @@ fn directional_derivatives_match_central_differences_at_random_points() {
     let v = Vrs::of(&CtrlFmu::info());
     let mut rng = fmi2_testkit::random::Rng(11);
     let prepare = |i: &Instance<'_>| {
-        assert_eq!(i.set_integer(&[V.n_freq], &[2]), OK);
-        assert_eq!(i.set_real(&[V.omega[1]], &[1.5]), OK);
+        assert_eq!(i.set_integer(&[V.ctrl.n_freq], &[2]), OK);
+        assert_eq!(i.set_real(&[V.ctrl.omega[1]], &[1.5]), OK);
     };
     // r within |r| < pi/2; the measured state anywhere reasonable.
     let inputs = |j: usize| if j == 4 { (-1.2, 1.2) } else { (-1.0, 1.0) };
@@ -179,7 +179,7 @@ fn initialization_mode_differentiates_u_with_respect_to_design_parameters() {
         u[0]
     };
     let i = start(&[]);
-    for (vr, p) in [(V.eps, 0.2), (V.a, 1.0), (V.k[2], -1.0), (V.k[3], -2.0)] {
+    for (vr, p) in [(V.eps, 0.2), (V.ctrl.a, 1.0), (V.ctrl.k[2], -1.0), (V.ctrl.k[3], -2.0)] {
         let got = fmi2_testkit::derivatives::directional(&i, &[V.u], &[vr], &[1.0])[0];
         let d = 1e-5 * p;
         let want = (u_at(&[(vr, p + d)]) - u_at(&[(vr, p - d)])) / (2.0 * d);

@@ -88,17 +88,17 @@ fn design_checks_fail_initialization_with_their_reason() {
     let fmu = load("design");
     let cases: [(&[(u32, f64)], &str); 6] = [
         (
-            &[(V.omega[0], 1.0)],
+            &[(V.ctrl.omega[0], 1.0)],
             "omega[1] = 1 is not allowed: any frequency but 1",
         ),
-        (&[(V.omega[0], 0.0)], "omega[1] = 0 is not allowed: > 0"),
-        (&[(V.a, 0.0)], "a = 0 is not allowed: a finite number > 0"),
-        (&[(V.k[2], 1.0)], "max Re eig(A) ="),
-        (&[(V.k[3], 0.5), (V.k[2], 0.3)], "max Re eig(A) ="),
+        (&[(V.ctrl.omega[0], 0.0)], "omega[1] = 0 is not allowed: > 0"),
+        (&[(V.ctrl.a, 0.0)], "a = 0 is not allowed: a finite number > 0"),
+        (&[(V.ctrl.k[2], 1.0)], "max Re eig(A) ="),
+        (&[(V.ctrl.k[3], 0.5), (V.ctrl.k[2], 0.3)], "max Re eig(A) ="),
         // With A Hurwitz, Proposition 1's gains leave A_a Hurwitz for every frequency but
         // 1 (Remark 5): what the A_a check can refuse is a margin at rounding level.
         (
-            &[(V.omega[0], 1.0 + 1.5e-6)],
+            &[(V.ctrl.omega[0], 1.0 + 1.5e-6)],
             "an internal model making A_a Hurwitz by more than rounding",
         ),
     ];
@@ -112,7 +112,7 @@ fn design_checks_fail_initialization_with_their_reason() {
 #[test]
 fn an_explicit_b_above_the_bound_warns_with_the_bound() {
     let fmu = load("b");
-    let (s, m) = init_with(&fmu, &[(V.b, 1.5)]);
+    let (s, m) = init_with(&fmu, &[(V.ctrl.b, 1.5)]);
     assert_eq!(s, WARNING, "{m}");
     assert!(m.contains("bound 2(1 - 2|r|/pi) = 1"), "{m}");
 }
@@ -121,7 +121,7 @@ fn an_explicit_b_above_the_bound_warns_with_the_bound() {
 fn a_new_reference_that_breaks_the_bound_of_an_explicit_b_warns() {
     let fmu = load("b-r");
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
-    assert_eq!(i.set_real(&[V.b], &[0.9]), OK);
+    assert_eq!(i.set_real(&[V.ctrl.b], &[0.9]), OK);
     assert_eq!(i.init(None, None), OK);
     // The bound at r = 0.5 is 1; at r = 0.8 it is 2(1 - 1.6/pi) = 0.98..., at r = 1.0 0.727.
     assert_eq!(i.set_real(&[V.r], &[0.8]), OK);
@@ -170,10 +170,10 @@ fn every_parameter_and_input_refuses_non_finite_and_out_of_range_values_by_name(
 #[test]
 fn a_marginal_design_is_refused_and_a_slow_one_warned() {
     let fmu = load("margin");
-    let (s, m) = init_with(&fmu, &[(V.omega[0], 1.000002)]);
+    let (s, m) = init_with(&fmu, &[(V.ctrl.omega[0], 1.000002)]);
     assert_eq!(s, ERROR, "{m}");
     assert!(m.contains("max Re eig(A_a) = -2.8"), "{m}");
-    let (s, m) = init_with(&fmu, &[(V.omega[0], 1.01)]);
+    let (s, m) = init_with(&fmu, &[(V.ctrl.omega[0], 1.01)]);
     assert_eq!(s, WARNING, "{m}");
     assert!(m.contains("settling takes about"), "{m}");
 }
@@ -186,12 +186,12 @@ fn reading_u_during_initialization_with_a_bad_design_is_not_fatal() {
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.setup(None, 0.0, None), OK);
     assert_eq!(i.enter_init(), OK);
-    assert_eq!(i.set_real(&[V.omega[0]], &[1.0]), OK);
+    assert_eq!(i.set_real(&[V.ctrl.omega[0]], &[1.0]), OK);
     let mut u = [0.0];
     assert_eq!(i.get_real(&[V.u], &mut u), DISCARD);
     let m = messages(&i);
     assert!(m.contains("omega[1] = 1 is not allowed"), "{m}");
-    assert_eq!(i.set_real(&[V.omega[0]], &[2.0]), OK);
+    assert_eq!(i.set_real(&[V.ctrl.omega[0]], &[2.0]), OK);
     assert_eq!(i.get_real(&[V.u], &mut u), OK);
     assert_eq!(i.exit_init(), OK);
     assert_eq!(i.do_step(0.0, 0.01), OK);
@@ -210,7 +210,7 @@ fn the_rule_for_b_is_recomputed_when_r_changes() {
     let z: Vec<f64> = (0..n).map(|k| 0.01 * ((k % 5) as f64 - 2.0)).collect();
     let run = |b: f64| {
         let i = fmu.instantiate("c", Kind::ModelExchange, false).unwrap();
-        assert_eq!(i.set_real(&[V.b], &[b]), OK);
+        assert_eq!(i.set_real(&[V.ctrl.b], &[b]), OK);
         assert_eq!(i.set_real(&V.x, &[0.1, -0.05, 0.2, 0.03]), OK);
         assert_eq!(i.init(None, None), OK);
         // SAFETY: valid handle, n states.
