@@ -4,9 +4,8 @@
 
 use crate::state_machine::{self, Call};
 use crate::sys;
-use core::ops::{Deref, DerefMut};
 use fmu_core::Exported;
-use fmu_core::{Dialect, FmuType, Logger, State, Status};
+use fmu_core::{Dialect, FmuType, Logger, Refusal, State, Status};
 
 /// FMI 2.0's names for what the core's messages refer to.
 pub static DIALECT: Dialect = Dialect {
@@ -59,21 +58,7 @@ pub struct Instance {
     core: fmu_core::Instance,
 }
 
-impl Deref for Instance {
-    type Target = fmu_core::Instance;
-    fn deref(&self) -> &fmu_core::Instance {
-        &self.core
-    }
-}
-
-impl DerefMut for Instance {
-    fn deref_mut(&mut self) -> &mut fmu_core::Instance {
-        &mut self.core
-    }
-}
-
-/// The error of [`Instance::new`]: the logger (to report with) and the reason.
-pub type Refusal = Box<(Logger, String)>;
+fmu_core::shell_instance!(Instance);
 
 impl Instance {
     /// fmi2Instantiate: check the GUID (the standard's consistency check between

@@ -5,9 +5,8 @@
 
 use crate::state_machine::{self, Call};
 use crate::vars::{Ty, View};
-use core::ops::{Deref, DerefMut};
 use fmu_core::Exported;
-use fmu_core::{Causality, Dialect, FmuType, Logger, State, Status};
+use fmu_core::{Causality, Dialect, FmuType, Logger, Refusal, State, Status};
 
 mod cosim;
 
@@ -43,21 +42,7 @@ pub struct Instance {
     orders: Vec<i32>,
 }
 
-impl Deref for Instance {
-    type Target = fmu_core::Instance;
-    fn deref(&self) -> &fmu_core::Instance {
-        &self.core
-    }
-}
-
-impl DerefMut for Instance {
-    fn deref_mut(&mut self) -> &mut fmu_core::Instance {
-        &mut self.core
-    }
-}
-
-/// The error of [`Instance::new`]: the logger (to report with) and the reason.
-pub type Refusal = Box<(Logger, String)>;
+fmu_core::shell_instance!(Instance);
 
 /// What a value reference list names for a call: every element of every variable.
 enum Role {

@@ -30,3 +30,26 @@ pub use table::{StateBlock, Table, units};
 pub use variables::{
     About, Causality, DefaultExperiment, Initial, ModelInfo, Unit, VarKind, Variability, Variable,
 };
+
+/// The error of a shell's instantiation: the logger (to report with) and the reason.
+pub type Refusal = Box<(Logger, String)>;
+
+/// A shell's instance is the core's [`Instance`] (its field `core`) behind the shell's
+/// handle: `Deref` and `DerefMut` to it, so every call the shell does not handle itself is
+/// the core's.
+#[macro_export]
+macro_rules! shell_instance {
+    ($t:ty) => {
+        impl ::core::ops::Deref for $t {
+            type Target = $crate::Instance;
+            fn deref(&self) -> &$crate::Instance {
+                &self.core
+            }
+        }
+        impl ::core::ops::DerefMut for $t {
+            fn deref_mut(&mut self) -> &mut $crate::Instance {
+                &mut self.core
+            }
+        }
+    };
+}
