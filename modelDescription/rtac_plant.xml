@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="rtac_plant" guid="{e84c2fb4-5c6c-32a3-b8e9-b5329bbb1314}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="rtac_plant" guid="{d37cf11f-1486-6aa1-d0a4-11130a14a15c}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="rtac_plant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="rtac_plant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -177,7 +177,7 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="w[1]" valueReference="45" description="exosystem bias state" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[2]" valueReference="46" description="exosystem state 1 of frequency 1" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" nominal="0.07265681899609946"/>
@@ -186,46 +186,46 @@
       <Real unit="N" nominal="0.07265681899609946"/>
     </ScalarVariable>
     <ScalarVariable name="w[4]" valueReference="48" description="exosystem state 1 of frequency 2" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[5]" valueReference="49" description="exosystem state 2 of frequency 2" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[6]" valueReference="50" description="exosystem state 1 of frequency 3" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[7]" valueReference="51" description="exosystem state 2 of frequency 3" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[8]" valueReference="52" description="exosystem state 1 of frequency 4" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[9]" valueReference="53" description="exosystem state 2 of frequency 4" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[10]" valueReference="54" description="exosystem state 1 of frequency 5" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[11]" valueReference="55" description="exosystem state 2 of frequency 5" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[12]" valueReference="56" description="exosystem state 1 of frequency 6" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[13]" valueReference="57" description="exosystem state 2 of frequency 6" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[14]" valueReference="58" description="exosystem state 1 of frequency 7" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[15]" valueReference="59" description="exosystem state 2 of frequency 7" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[16]" valueReference="60" description="exosystem state 1 of frequency 8" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w[17]" valueReference="61" description="exosystem state 2 of frequency 8" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="1.0"/>
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[1])" valueReference="62" description="derivative of w[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="46"/>

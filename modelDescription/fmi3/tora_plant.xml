@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{073497c4-4a3f-c91b-22a0-f2902243284d}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{dd57f790-5ca2-0ce7-2ed3-5eb40f4c2276}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -37,7 +37,7 @@
     <Float64 name="x0" valueReference="14" description="initial x1; initial x2; initial x3 [rad]; initial x4 [rad/s]" causality="parameter" variability="fixed" initial="exact" start="0.0 0.0 0.0 0.0">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="bias" valueReference="15" description="constant part of the disturbance" causality="parameter" variability="fixed" initial="exact" start="0.0"/>
+    <Float64 name="bias" valueReference="15" description="constant part of the disturbance force" causality="parameter" variability="fixed" initial="exact" start="0.0"/>
     <Float64 name="omega" valueReference="16" description="frequency 1 of F_d; frequency 2 of F_d; frequency 3 of F_d; frequency 4 of F_d; frequency 5 of F_d; frequency 6 of F_d; frequency 7 of F_d; frequency 8 of F_d" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" start="2.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="8"/>
     </Float64>

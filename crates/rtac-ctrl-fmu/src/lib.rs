@@ -4,10 +4,10 @@
 //! `tora_fmu::rtac` (documentation/index.html shows them); the controller is the one of
 //! the normalized FMU, unchanged.
 
-use ctrl_binding::{ControllerRefs, RigDecl};
 use fmu_core::{
     About, Check, DefaultExperiment, Model, Point, Scalar, Table, Values, Variable, units,
 };
+use tora_binding::ctrl::{self, ControllerRefs, RigDecl};
 use tora_fmu::ParamError;
 use tora_fmu::controller::{Controller, RigNames, RigRefs, rig};
 use tora_fmu::rtac::{RtacParams, to_paper_state, torque_of_u};
@@ -151,7 +151,7 @@ impl Model for RtacCtrlFmu {
                     )
                 })
             });
-        let rig = ctrl_binding::declare_rig(t, &RIG);
+        let rig = ctrl::declare_rig(t, &RIG);
         Refs {
             meas,
             r,
@@ -188,15 +188,15 @@ impl Model for RtacCtrlFmu {
             limit_per_v: 1.0 / p.torque_scale(),
             sensors: RIG.sensors.map(|(n, _)| n),
         };
-        let ctrl = ctrl_binding::build_controller(cp, v.r(r.r), &r.rig, &names, v, warnings)?;
+        let ctrl = ctrl::build_controller(cp, v.r(r.r), &r.rig, &names, v, warnings)?;
         Ok(RtacCtrlFmu { ctrl, p, r: *r })
     }
 
     fn check_real(r: &Refs, vr: u32, value: f64, current: &Values) -> Check {
-        ctrl_binding::check_reference(r.ctrl.b, r.r, vr, value, current)
+        ctrl::check_reference(r.ctrl.b, r.r, vr, value, current)
     }
 
-    ctrl_binding::forward_to_controller!();
+    tora_binding::forward_to_controller!();
 
     /// The sensors read at sample k (noise and quantization in SI), mapped to the
     /// paper's x; the control law there, held until the next sample.

@@ -6,9 +6,10 @@
 use fmu_core::{
     About, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable, units,
 };
+use tora_binding::exo::{ExoRefs, ExoUnits};
+use tora_fmu::ParamError;
 use tora_fmu::plant::Exosystem;
 use tora_fmu::rtac::{RtacParams, physical_derivatives};
-use tora_fmu::{MAX_FREQ, ParamError};
 
 /// The value references the table hands out (declaration order).
 #[derive(Debug, Clone, Copy)]
@@ -16,7 +17,6 @@ pub struct Refs {
     /// The states q, q_dot, theta, theta_dot, also outputs.
     pub x: [u32; 4],
     pub x_block: StateBlock<4>,
-    pub w_block: StateBlock<{ Exosystem::N_STATES }>,
     pub f_d: u32,
     /// The torque on the rotor [N.m].
     pub torque: u32,
@@ -25,12 +25,8 @@ pub struct Refs {
     pub params: [u32; 5],
     /// q0, q_dot0, theta0, theta_dot0.
     pub x0: [u32; 4],
-    pub bias: u32,
-    pub omega: [u32; MAX_FREQ],
-    pub amp: [u32; MAX_FREQ],
-    pub phase: [u32; MAX_FREQ],
-    pub w: [u32; Exosystem::N_STATES],
-    pub n_freq: u32,
+    /// The disturbance exosystem.
+    pub exo: ExoRefs,
 }
 
 pub struct RtacPlantFmu {
@@ -114,93 +110,33 @@ impl Model for RtacPlantFmu {
             let (n, u, d) = STATES[i];
             Variable::parameter(format!("{n}0"), 0.0, &format!("initial {d}")).unit(u)
         });
-        let bias = t.add(
-            Variable::parameter("bias", 0.0, "constant part of the disturbance force")
-                .unit(units::N),
-        );
         // The paper's default disturbance (case 1, in normalized units) mapped to SI with
         // the benchmark's parameters: omega in rad/s, amplitudes in N.
-        let (d, rp) = (Exosystem::default(), RtacParams::default());
-        let omega: [u32; MAX_FREQ] = t.array(|i| {
-            Variable::parameter(
-                format!("omega[{}]", i + 1),
-                d.omega[i] * rp.omega_n(),
-                &format!("frequency {} of F_d", i + 1),
-            )
-            .min(0.0)
-            .unit(units::RAD_PER_S)
-        });
-        let amp: [u32; MAX_FREQ] = t.array(|i| {
-            Variable::parameter(
-                format!("amp[{}]", i + 1),
-                d.amp[i] / rp.force_scale(),
-                &format!("amplitude {} of F_d", i + 1),
-            )
-            .min(0.0)
-            .unit(units::N)
-        });
-        let phase: [u32; MAX_FREQ] = t.array(|i| {
-            Variable::parameter(
-                format!("phase[{}]", i + 1),
-                d.phase[i],
-                &format!("phase {} of F_d", i + 1),
-            )
-            .unit(units::RAD)
-        });
-        let mut exo = d;
-        for i in 0..MAX_FREQ {
-            exo.omega[i] *= rp.omega_n();
-            exo.amp[i] /= rp.force_scale();
-        }
-        let mut nominal = [1.0; Exosystem::N_STATES];
-        exo.nominals(&mut nominal);
-        let w: [u32; Exosystem::N_STATES] = t.array(|k| {
-            let what = if k == 0 {
-                "bias state".to_string()
-            } else {
-                format!("state {} of frequency {}", 2 - k % 2, k.div_ceil(2))
-            };
-            Variable::state(format!("w[{}]", k + 1), &format!("exosystem {what}"))
-                .nominal(nominal[k])
-                .unit(units::N)
-        });
-        let w_block = t.states(w);
-        let n_freq = t.add(Variable::int_parameter(
-            "n_freq",
-            1,
-            0,
-            MAX_FREQ as i32,
-            "number of active disturbance frequencies",
-        ));
+        let rp = RtacParams::default();
+        let exo = ExoRefs::declare(
+            t,
+            &ExoUnits {
+                omega_scale: rp.omega_n(),
+                force_scale: rp.force_scale(),
+                force_unit: Some(units::N),
+            },
+        );
         Refs {
             x,
             x_block,
-            w_block,
             f_d,
             torque,
             f_ext,
             params,
             x0,
-            bias,
-            omega,
-            amp,
-            phase,
-            w,
-            n_freq,
+            exo,
         }
     }
 
     fn build(r: &Refs, v: &Values, _warnings: &mut Vec<String>) -> Result<Self, String> {
         let p = RtacParams::from_array(r.params.map(|vr| v.r(vr)));
         p.validate("").map_err(|e| e.to_string())?;
-        let exo = Exosystem::from_parts(
-            v.r(r.bias),
-            v.i(r.n_freq),
-            r.omega.map(|vr| v.r(vr)),
-            r.amp.map(|vr| v.r(vr)),
-            r.phase.map(|vr| v.r(vr)),
-        )
-        .map_err(|e| e.to_string())?;
+        let exo = r.exo.exosystem(v)?;
         let x0 = r.x0.map(|vr| v.r(vr));
         if let Some(i) = x0.iter().position(|v| !v.is_finite()) {
             return Err(
@@ -208,7 +144,7 @@ impl Model for RtacPlantFmu {
             );
         }
         r.x_block.check("q..theta_dot", 0..4)?;
-        r.w_block.check("w", 4..4 + Exosystem::N_STATES)?;
+        r.exo.w_block.check("w", 4..4 + Exosystem::N_STATES)?;
         Ok(RtacPlantFmu { p, exo, x0, r: *r })
     }
 
@@ -217,28 +153,7 @@ impl Model for RtacPlantFmu {
         self.exo.state_at(t, &mut x[4..4 + Exosystem::N_STATES]);
     }
 
-    /// The exosystem's flow is known: exact in Co-Simulation.
-    fn exact_states(&self, exact: &mut [bool]) {
-        for e in exact.iter_mut().skip(4) {
-            *e = true;
-        }
-    }
-
-    fn exact_flow(&self, t: f64, x: &mut [f64]) {
-        self.exo.state_at(t, &mut x[4..4 + Exosystem::N_STATES]);
-    }
-
-    /// A stage's derivatives read the exosystem only through F_d: its terms rotated back
-    /// from the step's end.
-    fn exact_stage(&self, t: f64, (t1, x1): (f64, &[f64]), x: &mut [f64]) {
-        let w = 4..4 + Exosystem::N_STATES;
-        self.exo
-            .output_states_from(t, (t1, &x1[w.clone()]), &mut x[w]);
-    }
-
-    fn nominals(&self, nominal: &mut [f64]) {
-        self.exo.nominals(&mut nominal[4..4 + Exosystem::N_STATES]);
-    }
+    tora_binding::forward_to_exosystem!(|s| (s.exo, 4..4 + Exosystem::N_STATES));
 
     /// The benchmark's equations solved for the accelerations; F_d = exosystem + F_ext.
     fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {

@@ -2,10 +2,10 @@
 //! layer. Inputs are the measured plant state and the reference; the output u has direct
 //! feedthrough from them and is computed from the current inputs when read.
 
-use ctrl_binding::{ControllerRefs, RigDecl};
 use fmu_core::{
     About, Check, DefaultExperiment, Model, Point, Scalar, Table, Values, Variable, units,
 };
+use tora_binding::ctrl::{self, ControllerRefs, RigDecl};
 use tora_fmu::DEFAULT_EXPERIMENT;
 use tora_fmu::controller::{Controller, ControllerParams, RigNames, RigRefs, rig};
 use tora_fmu::rtac::v_of_u;
@@ -151,7 +151,7 @@ impl Model for CtrlFmu {
             )
             .depends_on(&inputs),
         );
-        let rig = ctrl_binding::declare_rig(t, &RIG);
+        let rig = ctrl::declare_rig(t, &RIG);
         Refs {
             x,
             r,
@@ -171,15 +171,15 @@ impl Model for CtrlFmu {
 
     fn build(r: &Refs, v: &Values, warnings: &mut Vec<String>) -> Result<Self, String> {
         let p = r.ctrl.params(v, v.r(r.eps), |_, _, w| Ok(w))?;
-        let ctrl = ctrl_binding::build_controller(p, v.r(r.r), &r.rig, &RIG_NAMES, v, warnings)?;
+        let ctrl = ctrl::build_controller(p, v.r(r.r), &r.rig, &RIG_NAMES, v, warnings)?;
         Ok(CtrlFmu { ctrl, r: *r })
     }
 
     fn check_real(r: &Refs, vr: u32, value: f64, current: &Values) -> Check {
-        ctrl_binding::check_reference(r.ctrl.b, r.r, vr, value, current)
+        ctrl::check_reference(r.ctrl.b, r.r, vr, value, current)
     }
 
-    ctrl_binding::forward_to_controller!();
+    tora_binding::forward_to_controller!();
 
     /// The sensors read at sample k (noise, quantization), the control law evaluated
     /// there, its applied u and what it feeds the dynamics held until the next sample.

@@ -179,7 +179,12 @@ fn initialization_mode_differentiates_u_with_respect_to_design_parameters() {
         u[0]
     };
     let i = start(&[]);
-    for (vr, p) in [(V.eps, 0.2), (V.ctrl.a, 1.0), (V.ctrl.k[2], -1.0), (V.ctrl.k[3], -2.0)] {
+    for (vr, p) in [
+        (V.eps, 0.2),
+        (V.ctrl.a, 1.0),
+        (V.ctrl.k[2], -1.0),
+        (V.ctrl.k[3], -2.0),
+    ] {
         let got = fmi2_testkit::derivatives::directional(&i, &[V.u], &[vr], &[1.0])[0];
         let d = 1e-5 * p;
         let want = (u_at(&[(vr, p + d)]) - u_at(&[(vr, p - d)])) / (2.0 * d);

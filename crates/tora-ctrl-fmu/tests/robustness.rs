@@ -91,8 +91,14 @@ fn design_checks_fail_initialization_with_their_reason() {
             &[(V.ctrl.omega[0], 1.0)],
             "omega[1] = 1 is not allowed: any frequency but 1",
         ),
-        (&[(V.ctrl.omega[0], 0.0)], "omega[1] = 0 is not allowed: > 0"),
-        (&[(V.ctrl.a, 0.0)], "a = 0 is not allowed: a finite number > 0"),
+        (
+            &[(V.ctrl.omega[0], 0.0)],
+            "omega[1] = 0 is not allowed: > 0",
+        ),
+        (
+            &[(V.ctrl.a, 0.0)],
+            "a = 0 is not allowed: a finite number > 0",
+        ),
         (&[(V.ctrl.k[2], 1.0)], "max Re eig(A) ="),
         (&[(V.ctrl.k[3], 0.5), (V.ctrl.k[2], 0.3)], "max Re eig(A) ="),
         // With A Hurwitz, Proposition 1's gains leave A_a Hurwitz for every frequency but

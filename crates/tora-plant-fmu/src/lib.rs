@@ -4,8 +4,9 @@
 use fmu_core::{
     About, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable, units,
 };
-use tora_fmu::plant::{Exosystem, Plant, PlantParams};
-use tora_fmu::{DEFAULT_EXPERIMENT, MAX_FREQ};
+use tora_binding::exo::{ExoRefs, ExoUnits};
+use tora_fmu::DEFAULT_EXPERIMENT;
+use tora_fmu::plant::{Plant, PlantParams};
 
 /// The value references the table hands out (declaration order).
 #[derive(Debug, Clone, Copy)]
@@ -14,21 +15,14 @@ pub struct Refs {
     pub x: [u32; 4],
     /// x1..x4 and w in the state vector, checked against the plant's offsets.
     pub x_block: StateBlock<4>,
-    pub w_block: StateBlock<{ Exosystem::N_STATES }>,
     pub y: u32,
     pub f_d: u32,
     pub u: u32,
     pub f_ext: u32,
     pub eps: u32,
     pub x0: [u32; 4],
-    pub bias: u32,
-    pub omega: [u32; MAX_FREQ],
-    pub amp: [u32; MAX_FREQ],
-    pub phase: [u32; MAX_FREQ],
-    /// The exosystem states w (Assumption 2's canonical form).
-    pub w: [u32; Exosystem::N_STATES],
-    /// Integer.
-    pub n_freq: u32,
+    /// The disturbance exosystem.
+    pub exo: ExoRefs,
 }
 
 pub struct PlantFmu {
@@ -93,90 +87,29 @@ impl Model for PlantFmu {
             )
             .unit_if(X_UNITS[i])
         });
-        let bias = t.add(Variable::parameter(
-            "bias",
-            0.0,
-            "constant part of the disturbance",
-        ));
-        let d = Exosystem::default();
-        let omega: [u32; MAX_FREQ] = t.array(|i| {
-            Variable::parameter(
-                format!("omega[{}]", i + 1),
-                d.omega[i],
-                &format!("frequency {} of F_d", i + 1),
-            )
-            .min(0.0)
-            .unit(units::RAD_PER_S)
-        });
-        let amp: [u32; MAX_FREQ] = t.array(|i| {
-            Variable::parameter(
-                format!("amp[{}]", i + 1),
-                d.amp[i],
-                &format!("amplitude {} of F_d", i + 1),
-            )
-            .min(0.0)
-        });
-        let phase: [u32; MAX_FREQ] = t.array(|i| {
-            Variable::parameter(
-                format!("phase[{}]", i + 1),
-                d.phase[i],
-                &format!("phase {} of F_d", i + 1),
-            )
-            .unit(units::RAD)
-        });
-        // Nominals at the default parameters (fmi2GetNominalsOfContinuousStates gives the
-        // built model's: |bias| and amp_i, NOTES.md item 11's scales).
-        let mut nominal = [1.0; Exosystem::N_STATES];
-        d.nominals(&mut nominal);
-        let w: [u32; Exosystem::N_STATES] = t.array(|k| {
-            let what = if k == 0 {
-                "bias state".to_string()
-            } else {
-                format!("state {} of frequency {}", 2 - k % 2, k.div_ceil(2))
-            };
-            let s = Variable::state(format!("w[{}]", k + 1), &format!("exosystem {what}"));
-            if nominal[k] != 1.0 {
-                s.nominal(nominal[k])
-            } else {
-                s
-            }
-        });
-        let w_block = t.states(w);
-        let n_freq = t.add(Variable::int_parameter(
-            "n_freq",
-            1,
-            0,
-            MAX_FREQ as i32,
-            "number of active disturbance frequencies",
-        ));
+        let exo = ExoRefs::declare(
+            t,
+            &ExoUnits {
+                omega_scale: 1.0,
+                force_scale: 1.0,
+                force_unit: None,
+            },
+        );
         Refs {
             x,
             x_block,
-            w_block,
             y,
             f_d,
             u,
             f_ext,
             eps,
             x0,
-            bias,
-            omega,
-            amp,
-            phase,
-            w,
-            n_freq,
+            exo,
         }
     }
 
     fn build(r: &Refs, v: &Values, _warnings: &mut Vec<String>) -> Result<Self, String> {
-        let exo = Exosystem::from_parts(
-            v.r(r.bias),
-            v.i(r.n_freq),
-            r.omega.map(|vr| v.r(vr)),
-            r.amp.map(|vr| v.r(vr)),
-            r.phase.map(|vr| v.r(vr)),
-        )
-        .map_err(|e| e.to_string())?;
+        let exo = r.exo.exosystem(v)?;
         let plant = Plant::new(PlantParams {
             eps: v.r(r.eps),
             x0: r.x0.map(|vr| v.r(vr)),
@@ -184,7 +117,7 @@ impl Model for PlantFmu {
         })
         .map_err(|e| e.to_string())?;
         r.x_block.check("x1..x4", 0..4)?;
-        r.w_block.check("w", plant.exosystem_states())?;
+        r.exo.w_block.check("w", plant.exosystem_states())?;
         Ok(PlantFmu { plant, r: *r })
     }
 
@@ -192,39 +125,7 @@ impl Model for PlantFmu {
         self.plant.initial_state_at(t, x);
     }
 
-    /// The exosystem is linear with a known flow: exact in Co-Simulation (no drift of
-    /// F_d's amplitude or phase at any step or tolerance).
-    fn exact_states(&self, exact: &mut [bool]) {
-        for i in self.plant.exosystem_states() {
-            if let Some(e) = exact.get_mut(i) {
-                *e = true;
-            }
-        }
-    }
-
-    fn exact_flow(&self, t: f64, x: &mut [f64]) {
-        self.plant
-            .p
-            .exo
-            .state_at(t, &mut x[self.plant.exosystem_states()]);
-    }
-
-    /// A stage's derivatives read the exosystem only through F_d: its terms rotated back
-    /// from the step's end.
-    fn exact_stage(&self, t: f64, (t1, x1): (f64, &[f64]), x: &mut [f64]) {
-        let w = self.plant.exosystem_states();
-        self.plant
-            .p
-            .exo
-            .output_states_from(t, (t1, &x1[w.clone()]), &mut x[w]);
-    }
-
-    fn nominals(&self, nominal: &mut [f64]) {
-        self.plant
-            .p
-            .exo
-            .nominals(&mut nominal[self.plant.exosystem_states()]);
-    }
+    tora_binding::forward_to_exosystem!(|s| (s.plant.p.exo, s.plant.exosystem_states()));
 
     fn active_states(&self, active: &mut [bool]) {
         self.plant.active_states(active);

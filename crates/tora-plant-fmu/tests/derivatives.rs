@@ -36,7 +36,7 @@ fn directional_derivatives_match_central_differences_at_random_points() {
     let v = Vrs::of(&PlantFmu::info());
     let mut rng = fmi2_testkit::random::Rng(7);
     let prepare = |i: &Instance<'_>| {
-        assert_eq!(i.set_integer(&[R.n_freq], &[3]), OK);
+        assert_eq!(i.set_integer(&[R.exo.n_freq], &[3]), OK);
     };
     let mut worst: f64 = 0.0;
     for _ in 0..20 {
@@ -98,7 +98,7 @@ fn the_jacobian_at_the_origin_is_the_analytic_linearisation() {
         .instantiate("plant", Kind::ModelExchange, false)
         .unwrap();
     let eps = 0.3;
-    assert_eq!(i.set_real(&[R.eps, R.amp[0]], &[eps, 0.0]), OK);
+    assert_eq!(i.set_real(&[R.eps, R.exo.amp[0]], &[eps, 0.0]), OK);
     assert_eq!(i.init(None, None), OK);
     let v = Vrs::of(&PlantFmu::info());
     // SAFETY: valid handle.
@@ -249,7 +249,7 @@ fn co_simulation_gives_directional_derivatives_of_state_derivatives() {
     let fmu = load("cs_der");
     let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
     let eps = 0.3;
-    assert_eq!(i.set_real(&[R.eps, R.amp[0]], &[eps, 0.0]), OK);
+    assert_eq!(i.set_real(&[R.eps, R.exo.amp[0]], &[eps, 0.0]), OK);
     assert_eq!(i.init(None, None), OK);
     let v = Vrs::of(&PlantFmu::info());
     let b = jacobian(&i, &v.derivatives[..4], &v.inputs);
@@ -281,7 +281,7 @@ fn initialization_mode_differentiates_with_respect_to_exact_parameters() {
         let i = fmu.instantiate("plant", kind, false).unwrap();
         assert_eq!(i.set_real(&R.x0, &x0), OK);
         assert_eq!(
-            i.set_real(&[R.eps, R.bias, R.amp[0]], &[eps, bias, 0.0]),
+            i.set_real(&[R.eps, R.exo.bias, R.exo.amp[0]], &[eps, bias, 0.0]),
             OK
         );
         assert_eq!(i.setup(None, 0.0, None).max(i.enter_init()), OK);
@@ -299,7 +299,7 @@ fn initialization_mode_differentiates_with_respect_to_exact_parameters() {
             }
         }
         let der = [v.derivatives[1], v.derivatives[3]];
-        let j = jacobian(&i, &der, &[R.eps, R.bias, R.u]);
+        let j = jacobian(&i, &der, &[R.eps, R.exo.bias, R.u]);
         let want = [[x0[2].sin(), 1.0, 0.0], [-bias * dg, -g, 1.0]];
         for (r, row) in want.iter().enumerate() {
             for (k, w) in row.iter().enumerate() {
@@ -311,7 +311,7 @@ fn initialization_mode_differentiates_with_respect_to_exact_parameters() {
             }
         }
         // One call mixing an input (exact) and two parameters (differences): linear.
-        let mixed = directional(&i, &der, &[R.u, R.eps, R.bias], &[2.0, 1.0, -0.5]);
+        let mixed = directional(&i, &der, &[R.u, R.eps, R.exo.bias], &[2.0, 1.0, -0.5]);
         let want_mixed = [want[0][0] - 0.5, 2.0 - bias * dg + 0.5 * g];
         for (got, w) in mixed.iter().zip(want_mixed) {
             assert!((got - w).abs() < 1e-9, "{kind:?} mixed {got} want {w}");
@@ -332,7 +332,7 @@ fn a_parameter_at_the_edge_of_its_range_is_differentiated_one_sided() {
     let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
     let (eps, bias) = (1.0 - 1e-9, 0.05);
     assert_eq!(
-        i.set_real(&[R.eps, R.bias, R.amp[0]], &[eps, bias, 0.0]),
+        i.set_real(&[R.eps, R.exo.bias, R.exo.amp[0]], &[eps, bias, 0.0]),
         OK
     );
     assert_eq!(i.set_real(&[R.x0[2]], &[1.0]), OK);

@@ -34,13 +34,17 @@ impl Dist {
     }
     fn set(&self, i: &Instance) {
         let n = self.freqs.len();
-        assert_eq!(i.set_real(&[R.bias], &[self.bias]), OK);
-        assert_eq!(i.set_integer(&[R.n_freq], &[n as i32]), OK);
+        assert_eq!(i.set_real(&[R.exo.bias], &[self.bias]), OK);
+        assert_eq!(i.set_integer(&[R.exo.n_freq], &[n as i32]), OK);
         for (k, (w, a, p)) in self.freqs.iter().enumerate() {
             let k = k as u32;
             assert_eq!(
                 i.set_real(
-                    &[R.omega[k as usize], R.amp[k as usize], R.phase[k as usize]],
+                    &[
+                        R.exo.omega[k as usize],
+                        R.exo.amp[k as usize],
+                        R.exo.phase[k as usize]
+                    ],
                     &[*w, *a, *p]
                 ),
                 OK
@@ -101,7 +105,7 @@ fn a_bias_acts_at_its_full_value_against_an_independent_solution() {
 fn a_large_bias_takes_few_internal_steps() {
     let info = PlantFmu::info();
     let mut values = fmi2_export::Values::start(&info);
-    values.set_r(R.bias, 1.0);
+    values.set_r(R.exo.bias, 1.0);
     let model = PlantFmu::build(&PlantFmu::refs(), &values, &mut Vec::new()).unwrap();
     let n = info.states().len();
     let mut x = vec![0.0; n];
@@ -117,7 +121,7 @@ fn a_large_bias_takes_few_internal_steps() {
     // And through the C ABI: one doStep over 10 s succeeds.
     let fmu = load("bias1");
     let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
-    assert_eq!(i.set_real(&[R.bias], &[1.0]), OK);
+    assert_eq!(i.set_real(&[R.exo.bias], &[1.0]), OK);
     assert_eq!(i.init(None, None), OK);
     assert_eq!(i.do_step(0.0, 10.0), OK);
 }
@@ -239,7 +243,7 @@ fn f_ext_acts_over_the_step_from_x0() {
     let fmu = load("f_ext");
     let i = fmu.instantiate("plant", Kind::CoSimulation, false).unwrap();
     let x0 = [0.3, -0.1, 0.2, 0.1];
-    assert_eq!(i.set_real(&[R.eps, R.amp[0]], &[1e-12, 0.0]), OK);
+    assert_eq!(i.set_real(&[R.eps, R.exo.amp[0]], &[1e-12, 0.0]), OK);
     assert_eq!(i.set_real(&R.x0, &x0), OK);
     assert_eq!(i.init(Some(1e-12), None), OK);
     let mut x = [0.0; 4];

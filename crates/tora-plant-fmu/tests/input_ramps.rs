@@ -14,7 +14,7 @@ static R: std::sync::LazyLock<tora_plant::Refs> = std::sync::LazyLock::new(Plant
 
 fn quiet_plant(i: &Instance) {
     assert_eq!(i.set_real(&[R.eps], &[1e-12]), OK);
-    for a in R.amp {
+    for a in R.exo.amp {
         assert_eq!(i.set_real(&[a], &[0.0]), OK);
     }
     assert_eq!(i.init(None, None), OK);

@@ -78,12 +78,12 @@ fn bad_parameters_and_inputs_are_named_and_the_instance_reusable() {
         (R.eps, 0.0, "eps = 0 refused: outside its range (0, 1)"),
         (R.eps, 1.5, "eps = 1.5 refused: outside its range (0, 1)"),
         (
-            R.omega[0],
+            R.exo.omega[0],
             -2.0,
             "omega[1] = -2 refused: outside its range [0, inf]",
         ),
         (
-            R.amp[1],
+            R.exo.amp[1],
             f64::INFINITY,
             "amp[2] = inf refused: the value must be finite",
         ),
@@ -94,7 +94,7 @@ fn bad_parameters_and_inputs_are_named_and_the_instance_reusable() {
         let m = message(&i);
         assert!(m.contains(want), "{m}");
     }
-    assert_eq!(i.set_integer(&[R.n_freq], &[9]), DISCARD);
+    assert_eq!(i.set_integer(&[R.exo.n_freq], &[9]), DISCARD);
     assert!(message(&i).contains("n_freq = 9 refused: outside its range [0, 8]"));
     // A NaN start never got in: the instance initializes with the defaults.
     assert_eq!(i.init(None, None), OK);
@@ -123,7 +123,7 @@ fn a_diverging_plant_reports_discard_and_the_last_successful_time() {
     let fmu = load("diverge");
     let i = fmu.instantiate("p", Kind::CoSimulation, false).unwrap();
     // A huge disturbance and no controller.
-    assert_eq!(i.set_real(&[R.amp[0]], &[1e300]), OK);
+    assert_eq!(i.set_real(&[R.exo.amp[0]], &[1e300]), OK);
     assert_eq!(i.init(None, None), OK);
     let mut t = 0.0;
     let mut status = OK;

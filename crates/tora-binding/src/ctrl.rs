@@ -1,10 +1,8 @@
-//! What the two FMUs of Theorem 5's controller declare and build alike. tora_ctrl (the
-//! paper's normalized interface) and rtac_ctrl (the physical RTAC's) differ in their
-//! inputs, outputs and units, not in the gains, the internal model, the observers' states,
-//! the rig or the functions they hand to the controller unchanged. Each FMU crate declares
-//! its interface around these pieces, in its own order.
+//! The controller's pieces: tora_ctrl (the paper's normalized interface) and rtac_ctrl
+//! (the physical RTAC's) differ in their inputs, outputs and units, not in the gains, the
+//! internal model, the observers' states, the rig or the functions they hand to the
+//! controller unchanged.
 
-pub use fmu_core;
 use fmu_core::{Check, StateBlock, Table, Unit, Values, Variable, units};
 use tora_fmu::MAX_FREQ;
 use tora_fmu::controller::{self, Controller, ControllerParams, Rig, RigNames, RigRefs, b_warning};
