@@ -1,13 +1,7 @@
 //! documentation/index.html: the variable table and the model's equations.
 
+use fmu_core::doc::{Page, esc};
 use fmu_core::{ModelInfo, VarKind};
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
 
 /// The FMU's documentation page, generated from the same table as the XML.
 pub fn index_html(info: &ModelInfo) -> String {
@@ -57,27 +51,22 @@ pub fn index_html(info: &ModelInfo) -> String {
             esc(&v.description)
         ));
     }
-    let mut platforms = String::new();
-    for p in fmu_core::platforms::PLATFORMS {
-        platforms.push_str(&format!(
-            "<li><code>binaries/{}</code>: {}</li>\n",
-            p.fmi_name,
-            esc(p.runs_on)
-        ));
-    }
-    format!(
-        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{name}</title>\
-         <style>body{{font-family:sans-serif;max-width:70em;margin:auto}}td,th{{border:1px solid #ccc;padding:2px 6px}}table{{border-collapse:collapse}}</style>\
-         </head><body>\n<h1>{name}</h1>\n<p>{desc}</p>\n<h2>Equations</h2>\n{eq}\n<h2>Variables</h2>\n\
-         <table><tr><th>name</th><th>vr</th><th>type</th><th>causality</th><th>variability</th><th>start</th><th>range</th><th>unit</th><th>description</th></tr>\n{rows}</table>\n\
-         <p>Default experiment: {t0} to {t1}, step {h}, tolerance {tol}.</p>\n\
-         <h2>Platforms</h2>\n<ul>\n{platforms}</ul>\n</body></html>\n",
-        name = esc(info.model_name),
-        desc = esc(info.description),
-        eq = info.equations_html,
-        t0 = info.experiment.start,
-        t1 = info.experiment.stop,
-        h = info.experiment.step,
-        tol = info.experiment.tolerance,
-    )
+    let page = Page {
+        title_suffix: "",
+        intro: "",
+        columns: &[
+            "name",
+            "vr",
+            "type",
+            "causality",
+            "variability",
+            "start",
+            "range",
+            "unit",
+            "description",
+        ],
+        rows: &rows,
+        binary_folder: |p| p.fmi_name,
+    };
+    fmu_core::doc::index_html(info, &page)
 }

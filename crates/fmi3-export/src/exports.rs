@@ -401,6 +401,27 @@ get_set!(
     set_boolean
 );
 
+/// The body of the Get and Set of a type with no variables: an empty list is fine, any
+/// value reference is refused with what it is.
+///
+/// # Safety
+/// `vrs` is NULL or points to `n` value references.
+unsafe fn refuse_all(
+    c: fmi3Instance,
+    call: Call,
+    vrs: *const fmi3ValueReference,
+    n: usize,
+    ty: &str,
+) -> fmi3Status {
+    guarded(c, call, |inst| {
+        // SAFETY: per the contract.
+        match unsafe { arr(vrs, n) } {
+            Some(vrs) => inst.no_variables_of(ty, vrs),
+            None => null_arg(inst, call, "valueReferences", n),
+        }
+    })
+}
+
 /// The types this layer declares no variables of: an empty list is fine, any value
 /// reference is refused with what it is.
 macro_rules! none_of {
@@ -415,13 +436,8 @@ macro_rules! none_of {
         ) -> fmi3Status {
             const CALL: Call = Call::new(stringify!($get), Kind::Get);
             let _ = (values, nValues);
-            guarded(c, CALL, |inst| {
-                // SAFETY: an importer-provided array of the given length.
-                match unsafe { arr(valueReferences, nValueReferences) } {
-                    Some(vrs) => inst.no_variables_of($ty, vrs),
-                    None => null_arg(inst, CALL, "valueReferences", nValueReferences),
-                }
-            })
+            // SAFETY: an importer-provided array of the given length.
+            unsafe { refuse_all(c, CALL, valueReferences, nValueReferences, $ty) }
         }
 
         #[unsafe(no_mangle)]
@@ -434,13 +450,8 @@ macro_rules! none_of {
         ) -> fmi3Status {
             const CALL: Call = Call::new(stringify!($set), Kind::Set);
             let _ = (values, nValues);
-            guarded(c, CALL, |inst| {
-                // SAFETY: an importer-provided array of the given length.
-                match unsafe { arr(valueReferences, nValueReferences) } {
-                    Some(vrs) => inst.no_variables_of($ty, vrs),
-                    None => null_arg(inst, CALL, "valueReferences", nValueReferences),
-                }
-            })
+            // SAFETY: an importer-provided array of the given length.
+            unsafe { refuse_all(c, CALL, valueReferences, nValueReferences, $ty) }
         }
     };
 }

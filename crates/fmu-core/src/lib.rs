@@ -7,6 +7,7 @@
 #![deny(clippy::indexing_slicing)]
 
 pub mod boundary;
+pub mod doc;
 pub mod instance;
 pub mod logging;
 pub mod model;
