@@ -23,13 +23,11 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import math
 import shutil
 import sys
 import tempfile
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -89,13 +87,15 @@ class CosimError(RuntimeError):
 
 
 @dataclass
-class Slave:
-    """One FMU instance with its variables and the messages it logged."""
+class SlaveBase:
+    """One FMU instance of either FMI version: its variables by name, the FMI calls it was
+    given and the messages it logged. A version's subclass instantiates it (`open`) and
+    names its setters (`SETTERS`)."""
 
     label: str
     path: str
     md: object = None
-    fmu: FMU2Slave = None
+    fmu: object = None
     vr: dict = field(default_factory=dict)
     types: dict = field(default_factory=dict)
     # The FMU's outputs in the order of its modelDescription.xml (what a run records).
@@ -104,15 +104,71 @@ class Slave:
     calls: list = field(default_factory=list)
     tmpdir: str = ""
 
-    def open(self, logging_on: bool = False):
+    # Variable type -> (the FMI function's name, fmpy's method, the value's conversion).
+    SETTERS = {}
+
+    def _unpack(self, prefix: str, version: str) -> str:
+        """Read the model description (of FMI `version`, or refused) and extract the FMU;
+        returns the unzipped folder."""
         paths.built(self.path)  # this checkout's dist/ FMUs: packaged on first use
         self.md = read_model_description(self.path)
-        self.tmpdir = tempfile.mkdtemp(prefix=f"tora-{self.label}-")
+        if self.md.fmiVersion != version:
+            raise CosimError(f"{self.label}: {self.path} is FMI {self.md.fmiVersion}, not {version}")
+        self.tmpdir = tempfile.mkdtemp(prefix=f"{prefix}-{self.label}-")
         unzipdir = extract(self.path, self.tmpdir)
         for v in self.md.modelVariables:
             self.vr[v.name] = v.valueReference
             self.types[v.name] = v.type
         self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output"]
+        return unzipdir
+
+    def call(self, what, fn, *args, **kw):
+        # The FMI call's name, in order, for the call-sequence checks of the tests.
+        self.calls.append(what.split("(")[0].split(" ")[0])
+        try:
+            return fn(*args, **kw)
+        except Exception as e:  # fmpy raises on a status worse than Warning
+            msgs = "\n  ".join(f"[{s}] {m}" for s, _, m in self.log[-5:]) or "(no message logged)"
+            raise CosimError(f"{self.label}: {what} failed: {e}\n  {msgs}") from None
+
+    def set(self, name: str, value):
+        if name not in self.vr:
+            raise CosimError(f"{self.label}: no variable named {name!r}")
+        t = self.types[name]
+        if t not in self.SETTERS:
+            raise CosimError(f"{self.label}: {name} has unsupported type {t}")
+        fname, method, conv = self.SETTERS[t]
+        self.call(f"{fname}({name} = {value})", getattr(self.fmu, method), [self.vr[name]], [conv(value)])
+
+    def refs(self, names):
+        return [self.vr[n] for n in names]
+
+    def close(self):
+        if self.fmu is not None:
+            for f in (self.fmu.terminate, self.fmu.freeInstance):
+                try:
+                    f()
+                except Exception:
+                    pass
+        shutil.rmtree(self.tmpdir, ignore_errors=True)
+
+
+def as_bool(value) -> bool:
+    return value in (True, 1, "1", "true")
+
+
+@dataclass
+class Slave(SlaveBase):
+    """One FMI 2.0 Co-Simulation instance."""
+
+    SETTERS = {
+        "Real": ("fmi2SetReal", "setReal", float),
+        "Integer": ("fmi2SetInteger", "setInteger", int),
+        "Boolean": ("fmi2SetBoolean", "setBoolean", as_bool),
+    }
+
+    def open(self, logging_on: bool = False):
+        unzipdir = self._unpack("tora", "2.0")
         self.fmu = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=unzipdir,
@@ -125,44 +181,6 @@ class Slave:
         _LOGS[self.label] = self.log
         self.call("fmi2Instantiate", self.fmu.instantiate, callbacks=_callbacks(), loggingOn=logging_on)
         return self
-
-    def call(self, what, fn, *args, **kw):
-        # The FMI call's name, in order, for the call-sequence checks of the tests.
-        self.calls.append(what.split("(")[0].split(" ")[0])
-        try:
-            return fn(*args, **kw)
-        except Exception as e:  # fmpy raises on a status worse than fmi2Warning
-            msgs = "\n  ".join(f"[{s}] {m}" for s, _, m in self.log[-5:]) or "(no message logged)"
-            raise CosimError(f"{self.label}: {what} failed: {e}\n  {msgs}") from None
-
-    def set(self, name: str, value):
-        if name not in self.vr:
-            raise CosimError(f"{self.label}: no variable named {name!r}")
-        vr = [self.vr[name]]
-        t = self.types[name]
-        if t == "Real":
-            self.call(f"fmi2SetReal({name} = {value})", self.fmu.setReal, vr, [float(value)])
-        elif t == "Integer":
-            self.call(f"fmi2SetInteger({name} = {value})", self.fmu.setInteger, vr, [int(value)])
-        elif t == "Boolean":
-            self.call(f"fmi2SetBoolean({name} = {value})", self.fmu.setBoolean, vr, [value in (True, 1, "1", "true")])
-        else:
-            raise CosimError(f"{self.label}: {name} has unsupported type {t}")
-
-    def refs(self, names):
-        return [self.vr[n] for n in names]
-
-    def close(self):
-        if self.fmu is not None:
-            try:
-                self.fmu.terminate()
-            except Exception:
-                pass
-            try:
-                self.fmu.freeInstance()
-            except Exception:
-                pass
-        shutil.rmtree(self.tmpdir, ignore_errors=True)
 
 
 def run_loop(

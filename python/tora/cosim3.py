@@ -16,18 +16,15 @@ step), as a conformant FMI 2.0 Co-Simulation master must.
 
 from __future__ import annotations
 
-import shutil
-import tempfile
 import time
 from ctypes import byref
 from dataclasses import dataclass, field
 
 import numpy as np
-from fmpy import extract, read_model_description
 from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64
 
 from tora import paths
-from tora.cosim import C2P, P2C, CosimError
+from tora.cosim import C2P, P2C, CosimError, SlaveBase, as_bool
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal"]
 
@@ -36,35 +33,22 @@ CTRL = paths.DIST / "fmi3" / "tora_ctrl.fmu"
 
 
 @dataclass
-class Slave3:
-    """One FMI 3.0 Co-Simulation instance, its variables by name, and what it logged."""
+class Slave3(SlaveBase):
+    """One FMI 3.0 Co-Simulation instance; arrays are set element by element by name."""
 
-    label: str
-    path: str
-    md: object = None
-    fmu: FMU3Slave = None
-    vr: dict = field(default_factory=dict)
-    types: dict = field(default_factory=dict)
-    outputs: list = field(default_factory=list)
-    log: list = field(default_factory=list)
-    calls: list = field(default_factory=list)
     arrays: dict = field(default_factory=dict)
     on_intermediate: object = None
-    tmpdir: str = ""
+
+    SETTERS = {
+        "Float64": ("fmi3SetFloat64", "setFloat64", float),
+        "Int32": ("fmi3SetInt32", "setInt32", int),
+        "Boolean": ("fmi3SetBoolean", "setBoolean", as_bool),
+    }
 
     def open(self, event_mode: bool, intermediate_inputs: list | None = None):
         """intermediate_inputs: the inputs the master sets in Intermediate Update Mode, by
         name (then the FMU calls `self.on_intermediate(t)` at each of its evaluation times)."""
-        paths.built(self.path)  # this checkout's dist/ FMUs: packaged on first use
-        self.md = read_model_description(self.path)
-        if self.md.fmiVersion != "3.0":
-            raise CosimError(f"{self.label}: {self.path} is FMI {self.md.fmiVersion}, not 3.0")
-        self.tmpdir = tempfile.mkdtemp(prefix=f"tora3-{self.label}-")
-        unzipdir = extract(self.path, self.tmpdir)
-        for v in self.md.modelVariables:
-            self.vr[v.name] = v.valueReference
-            self.types[v.name] = v.type
-        self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output"]
+        unzipdir = self._unpack("tora3", "3.0")
         self.fmu = FMU3Slave(
             guid=self.md.instantiationToken,
             unzipDirectory=unzipdir,
@@ -87,31 +71,11 @@ class Slave3:
                   loggingOn=True, logMessage=log, **kw)
         return self
 
-    def call(self, what, fn, *args, **kw):
-        # The name of every FMI call in order, for the call-sequence checks of the tests.
-        self.calls.append(what.split("(")[0])
-        try:
-            return fn(*args, **kw)
-        except Exception as e:  # fmpy raises on a status worse than fmi3Warning
-            msgs = "\n  ".join(f"[{s}] {m}" for s, _, m in self.log[-5:]) or "(no message logged)"
-            raise CosimError(f"{self.label}: {what} failed: {e}\n  {msgs}") from None
-
     def set(self, name: str, value):
         base, _, index = name.partition("[")
         if index and base in self.vr and name not in self.vr:
             return self._set_element(base, int(index.rstrip("]")), value)
-        if name not in self.vr:
-            raise CosimError(f"{self.label}: no variable named {name!r}")
-        vr, t = [self.vr[name]], self.types[name]
-        if t == "Float64":
-            self.call(f"fmi3SetFloat64({name} = {value})", self.fmu.setFloat64, vr, [float(value)])
-        elif t == "Int32":
-            self.call(f"fmi3SetInt32({name} = {value})", self.fmu.setInt32, vr, [int(value)])
-        elif t == "Boolean":
-            self.call(f"fmi3SetBoolean({name} = {value})", self.fmu.setBoolean, vr,
-                      [value in (True, 1, "1", "true")])
-        else:
-            raise CosimError(f"{self.label}: {name} has unsupported type {t}")
+        return super().set(name, value)
 
     def _set_element(self, base: str, k: int, value):
         """Element k (from 1) of array `base`: FMI 3.0 sets an array whole, so the others
@@ -125,9 +89,6 @@ class Slave3:
         vals[k - 1] = float(value)
         self.call(f"fmi3SetFloat64({base}[{k}] = {value})", self.fmu.setFloat64, [self.vr[base]], list(vals))
 
-    def refs(self, names):
-        return [self.vr[n] for n in names]
-
     def update_discrete_states(self):
         flags = [fmi3Boolean() for _ in range(5)]
         t_next = fmi3Float64()
@@ -135,15 +96,6 @@ class Slave3:
                   *[byref(f) for f in flags], byref(t_next))
         if flags[0].value or flags[1].value:
             raise CosimError(f"{self.label}: fmi3UpdateDiscreteStates asks for another iteration or to terminate")
-
-    def close(self):
-        if self.fmu is not None:
-            for f in (self.fmu.terminate, self.fmu.freeInstance):
-                try:
-                    f()
-                except Exception:
-                    pass
-        shutil.rmtree(self.tmpdir, ignore_errors=True)
 
 
 def _element_names(md, name):
