@@ -355,28 +355,20 @@ macro_rules! get_set {
             nValues: usize,
         ) -> fmi3Status {
             const CALL: Call = Call::new(stringify!($set), Kind::Set);
+            // SAFETY: importer-provided arrays of the given lengths.
+            let arrays = unsafe { (arr(valueReferences, nValueReferences), arr(values, nValues)) };
             // SAFETY: from_ptr only dereferences handles that carry our magic number.
             if let Some(h) = unsafe { Handle::from_ptr(c) }
                 && h.is_busy()
             {
                 // From the importer's callback during a step: Intermediate Update Mode.
-                // SAFETY: importer-provided arrays of the given lengths.
-                let (Some(vrs), Some(vals)) =
-                    (unsafe { arr(valueReferences, nValueReferences) }, unsafe {
-                        arr(values, nValues)
-                    })
-                else {
+                let (Some(vrs), Some(vals)) = arrays else {
                     return ERROR;
                 };
                 return raw(<$t as Intermediately>::set(h, CALL.name, vrs, vals));
             }
             guarded(c, CALL, |inst| {
-                // SAFETY: importer-provided arrays of the given lengths.
-                let (Some(vrs), Some(vals)) =
-                    (unsafe { arr(valueReferences, nValueReferences) }, unsafe {
-                        arr(values, nValues)
-                    })
-                else {
+                let (Some(vrs), Some(vals)) = arrays else {
                     return null_arg(inst, CALL, "valueReferences or values", nValueReferences);
                 };
                 inst.$setm(vrs, vals)
