@@ -269,6 +269,7 @@ pub fn build_controller(
 
 /// The rule that joins two variables (the ranges are the table's): a new reference `r`
 /// may leave an explicitly set `b` above Theorem 3's bound.
+#[inline]
 pub fn check_reference(b: u32, r: u32, vr: u32, value: f64, current: &Values) -> Check {
     Check::warn_if(
         (vr == r)
