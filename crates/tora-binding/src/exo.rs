@@ -142,7 +142,8 @@ macro_rules! forward_to_exosystem {
         /// back from the step's end.
         fn exact_stage(&self, t: f64, (t1, x1): (f64, &[f64]), x: &mut [f64]) {
             let $s = self;
-            if let (Some(w1), Some(w)) = (x1.get($w), x.get_mut($w)) {
+            let w = $w;
+            if let (Some(w1), Some(w)) = (x1.get(w.clone()), x.get_mut(w)) {
                 $exo.output_states_from(t, (t1, w1), w);
             }
         }
