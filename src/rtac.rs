@@ -153,14 +153,24 @@ pub fn from_paper_state<T: Scalar>(p: &RtacParams, x: &[T], q: &mut [T]) {
 /// The dimensionless torque v that the paper's input u stands for at the paper's state x
 /// (RTAC-NOTES.md): v = (1 - eps^2 cos^2 x3) u - eps cos x3 (x1 - eps sin x3 (1 + x4^2)).
 pub fn v_of_u<T: Scalar>(eps: f64, x: &[T], u: T) -> T {
-    let (s, co) = crate::trig::sin_cos(x[2]);
+    v_of_u_with(eps, crate::trig::sin_cos(x[2]), x, u)
+}
+
+/// [`v_of_u`] with (sin x3, cos x3) given (the controller has them from its own terms).
+#[inline]
+pub fn v_of_u_with<T: Scalar>(eps: f64, (s, co): (T, T), x: &[T], u: T) -> T {
     u * (-(co * co * (eps * eps)) + 1.0) - co * eps * (x[0] - s * eps * (x[3] * x[3] + 1.0))
 }
 
 /// The paper's u for a dimensionless torque v at the paper's state x (the inverse of
 /// [`v_of_u`]; 1 - eps^2 cos^2 x3 >= 1 - eps^2 > 0).
 pub fn u_of_v<T: Scalar>(eps: f64, x: &[T], v: T) -> T {
-    let (s, co) = crate::trig::sin_cos(x[2]);
+    u_of_v_with(eps, crate::trig::sin_cos(x[2]), x, v)
+}
+
+/// [`u_of_v`] with (sin x3, cos x3) given.
+#[inline]
+pub fn u_of_v_with<T: Scalar>(eps: f64, (s, co): (T, T), x: &[T], v: T) -> T {
     (co * eps * (x[0] - s * eps * (x[3] * x[3] + 1.0)) + v) / (-(co * co * (eps * eps)) + 1.0)
 }
 
@@ -168,6 +178,12 @@ pub fn u_of_v<T: Scalar>(eps: f64, x: &[T], v: T) -> T {
 /// N = v / torque_scale with v of [`v_of_u`].
 pub fn torque_of_u<T: Scalar>(p: &RtacParams, x: &[T], u: T) -> T {
     v_of_u(p.eps(), x, u) * (1.0 / p.torque_scale())
+}
+
+/// [`torque_of_u`] with (sin x3, cos x3) given.
+#[inline]
+pub fn torque_of_u_with<T: Scalar>(p: &RtacParams, sc: (T, T), x: &[T], u: T) -> T {
+    v_of_u_with(p.eps(), sc, x, u) * (1.0 / p.torque_scale())
 }
 
 /// The paper's u for a torque N at the paper's state x (the inverse of [`torque_of_u`]).

@@ -84,6 +84,9 @@ pub struct Signals<T = f64> {
     pub x_s: [T; 4],
     /// What the rig's torque limit makes of u (u itself without a limit).
     pub applied: Applied<T>,
+    /// (sin x3, cos x3) of the measured x: what the torque map needs
+    /// ([`crate::rtac::v_of_u_with`]), computed once with the (x, r) terms.
+    pub sin_cos_y: (T, T),
 }
 
 /// The control under the rig's torque limit and what the controller's own dynamics are
@@ -122,6 +125,9 @@ pub struct Measured<T = f64> {
     /// phi(y, ydot) - phi(r, 0), second component (the only nonzero one), y = x3, ydot = x4.
     pub phi_diff: T,
     pub sin_r: T,
+    /// sin x3 and cos x3.
+    pub sin_y: T,
+    pub cos_y: T,
     /// The backstepping gain for r.
     pub b: T,
     /// K^T x.
@@ -154,6 +160,8 @@ impl Controller {
                 gamma: 0.0,
                 phi_diff: 0.0,
                 sin_r: 0.0,
+                sin_y: 0.0,
+                cos_y: 0.0,
                 b: 0.0,
                 kx: 0.0,
             },
@@ -177,6 +185,11 @@ impl Controller {
 
     /// The rig's torque limit applied to the control law's u at measurement x.
     pub fn applied_of<T: Scalar>(&self, x: &[T; 4], u: T, v_s: T) -> Applied<T> {
+        self.applied_with(x, crate::trig::sin_cos(x[2]), u, v_s)
+    }
+
+    /// [`Controller::applied_of`] with (sin x3, cos x3) given.
+    fn applied_with<T: Scalar>(&self, x: &[T; 4], sc: (T, T), u: T, v_s: T) -> Applied<T> {
         let free = Applied {
             u,
             u_observed: u,
@@ -186,11 +199,11 @@ impl Controller {
         let Some(v_max) = self.rig.v_max else {
             return free;
         };
-        let v = crate::rtac::v_of_u(self.d.p.eps, x, u);
+        let v = crate::rtac::v_of_u_with(self.d.p.eps, sc, x, u);
         if v.re().abs() <= v_max {
             return free;
         }
-        let u_sat = crate::rtac::u_of_v(self.d.p.eps, x, c::<T>(v_max.copysign(v.re())));
+        let u_sat = crate::rtac::u_of_v_with(self.d.p.eps, sc, x, c::<T>(v_max.copysign(v.re())));
         if !self.rig.anti_windup {
             return Applied { u: u_sat, ..free };
         }
@@ -268,6 +281,8 @@ impl Controller {
             phi_diff: secondary_observer::phi2(p.eps, p.a, (x[2], sin_y), x[3])
                 - secondary_observer::phi2(p.eps, p.a, (r, sin_r), c(0.0)),
             sin_r,
+            sin_y,
+            cos_y,
             b: self.b_of(r),
             kx: p.k.iter().zip(x).map(|(k, x)| *x * *k).sum(),
         }
@@ -302,7 +317,8 @@ impl Controller {
             v_s,
             x_p,
             x_s,
-            applied: self.applied_of(x, u, v_s),
+            applied: self.applied_with(x, (m.sin_y, m.cos_y), u, v_s),
+            sin_cos_y: (m.sin_y, m.cos_y),
         }
     }
 
@@ -323,6 +339,8 @@ impl Controller {
                 gamma: T::from(m.gamma),
                 phi_diff: T::from(m.phi_diff),
                 sin_r: T::from(m.sin_r),
+                sin_y: T::from(m.sin_y),
+                cos_y: T::from(m.cos_y),
                 b: T::from(m.b),
                 kx: T::from(m.kx),
             };

@@ -10,7 +10,7 @@ use fmu_core::{
 use tora_binding::ctrl::{self, ControllerRefs, RigDecl};
 use tora_fmu::ParamError;
 use tora_fmu::controller::{Controller, RigNames, RigRefs, rig};
-use tora_fmu::rtac::{RtacParams, to_paper_state, torque_of_u};
+use tora_fmu::rtac::{RtacParams, to_paper_state, torque_of_u_with};
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
 
@@ -234,7 +234,7 @@ impl Model for RtacCtrlFmu {
         if p.wants_outputs() {
             let s = self.ctrl.signals_of(p.x(), &x, r);
             let u = held.map_or(s.applied.u, |(_, _, h)| S::from(h.u));
-            let mut torque = torque_of_u(&self.p, &x, u);
+            let mut torque = torque_of_u_with(&self.p, s.sin_cos_y, &x, u);
             if let Some(v_max) = self.ctrl.rig.v_max {
                 // The limit is exact: the map through v and back may round past it.
                 let n_max = v_max / self.p.torque_scale();

@@ -8,7 +8,7 @@ use fmu_core::{
 use tora_binding::ctrl::{self, ControllerRefs, RigDecl};
 use tora_fmu::DEFAULT_EXPERIMENT;
 use tora_fmu::controller::{Controller, ControllerParams, RigNames, RigRefs, rig};
-use tora_fmu::rtac::v_of_u;
+use tora_fmu::rtac::v_of_u_with;
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
 
@@ -207,7 +207,7 @@ impl Model for CtrlFmu {
             let s = self.ctrl.signals_of(p.x(), &x, r);
             let u = held.map_or(s.applied.u, |h| S::from(h.u));
             p.output(self.r.u, u);
-            p.output(self.r.v, v_of_u(self.ctrl.d.p.eps, &x, u));
+            p.output(self.r.v, v_of_u_with(self.ctrl.d.p.eps, s.sin_cos_y, &x, u));
             p.output(self.r.f_d_hat, s.f_d_hat);
             p.output(self.r.e_p, s.e_p);
             p.output(self.r.y_p, s.x_p[2]);
