@@ -177,7 +177,7 @@ pub fn u_of_v_with<T: Scalar>(eps: f64, (s, co): (T, T), x: &[T], v: T) -> T {
 /// The torque N [N m] that the paper's input u stands for at the paper's state x:
 /// N = v / torque_scale with v of [`v_of_u`].
 pub fn torque_of_u<T: Scalar>(p: &RtacParams, x: &[T], u: T) -> T {
-    v_of_u(p.eps(), x, u) * (1.0 / p.torque_scale())
+    torque_of_u_with(p, crate::trig::sin_cos(x[2]), x, u)
 }
 
 /// [`torque_of_u`] with (sin x3, cos x3) given.

@@ -125,9 +125,8 @@ pub struct Measured<T = f64> {
     /// phi(y, ydot) - phi(r, 0), second component (the only nonzero one), y = x3, ydot = x4.
     pub phi_diff: T,
     pub sin_r: T,
-    /// sin x3 and cos x3.
-    pub sin_y: T,
-    pub cos_y: T,
+    /// (sin x3, cos x3).
+    pub sin_cos_y: (T, T),
     /// The backstepping gain for r.
     pub b: T,
     /// K^T x.
@@ -160,8 +159,7 @@ impl Controller {
                 gamma: 0.0,
                 phi_diff: 0.0,
                 sin_r: 0.0,
-                sin_y: 0.0,
-                cos_y: 0.0,
+                sin_cos_y: (0.0, 0.0),
                 b: 0.0,
                 kx: 0.0,
             },
@@ -183,13 +181,9 @@ impl Controller {
         Ok(self)
     }
 
-    /// The rig's torque limit applied to the control law's u at measurement x.
-    pub fn applied_of<T: Scalar>(&self, x: &[T; 4], u: T, v_s: T) -> Applied<T> {
-        self.applied_with(x, crate::trig::sin_cos(x[2]), u, v_s)
-    }
-
-    /// [`Controller::applied_of`] with (sin x3, cos x3) given.
-    fn applied_with<T: Scalar>(&self, x: &[T; 4], sc: (T, T), u: T, v_s: T) -> Applied<T> {
+    /// The rig's torque limit applied to the control law's u at measurement x, with
+    /// `sc` = (sin x3, cos x3).
+    fn applied_of<T: Scalar>(&self, x: &[T; 4], sc: (T, T), u: T, v_s: T) -> Applied<T> {
         let free = Applied {
             u,
             u_observed: u,
@@ -274,15 +268,15 @@ impl Controller {
     pub fn measured_of<T: Scalar>(&self, x: &[T; 4], r: T) -> Measured<T> {
         let p = &self.d.p;
         // Two sincos calls for the four functions (sin and cos of x3, sin r twice).
-        let (sin_y, cos_y) = crate::trig::sin_cos(x[2]);
+        let sin_cos_y = crate::trig::sin_cos(x[2]);
+        let (sin_y, cos_y) = sin_cos_y;
         let sin_r = crate::trig::sin(r);
         Measured {
             gamma: gamma_of_cos(p.eps, cos_y),
             phi_diff: secondary_observer::phi2(p.eps, p.a, (x[2], sin_y), x[3])
                 - secondary_observer::phi2(p.eps, p.a, (r, sin_r), c(0.0)),
             sin_r,
-            sin_y,
-            cos_y,
+            sin_cos_y,
             b: self.b_of(r),
             kx: p.k.iter().zip(x).map(|(k, x)| *x * *k).sum(),
         }
@@ -317,8 +311,8 @@ impl Controller {
             v_s,
             x_p,
             x_s,
-            applied: self.applied_with(x, (m.sin_y, m.cos_y), u, v_s),
-            sin_cos_y: (m.sin_y, m.cos_y),
+            applied: self.applied_of(x, m.sin_cos_y, u, v_s),
+            sin_cos_y: m.sin_cos_y,
         }
     }
 
@@ -339,8 +333,7 @@ impl Controller {
                 gamma: T::from(m.gamma),
                 phi_diff: T::from(m.phi_diff),
                 sin_r: T::from(m.sin_r),
-                sin_y: T::from(m.sin_y),
-                cos_y: T::from(m.cos_y),
+                sin_cos_y: (T::from(m.sin_cos_y.0), T::from(m.sin_cos_y.1)),
                 b: T::from(m.b),
                 kx: T::from(m.kx),
             };

@@ -319,7 +319,7 @@ mod tests {
             ..Rig::default()
         });
         let x = [0.1, 0.0, 0.2, 0.0];
-        let a = c.applied_of(&x, 1.0, 0.3);
+        let a = c.applied_of(&x, crate::trig::sin_cos(x[2]), 1.0, 0.3);
         assert!((v_of_u(0.2, &x, a.u) - 0.01f64).abs() < 1e-15);
         assert_eq!(a.u_observed, a.u);
         assert_eq!(a.v_s_observed, 0.3 + (a.u - 1.0));
@@ -329,7 +329,7 @@ mod tests {
             anti_windup: false,
             ..Rig::default()
         })
-        .applied_of(&x, 1.0, 0.3);
+        .applied_of(&x, crate::trig::sin_cos(x[2]), 1.0, 0.3);
         assert_eq!(
             (plain.u, plain.u_observed, plain.v_s_observed),
             (a.u, 1.0, 0.3)

@@ -9,7 +9,7 @@ use fmu_core::{
 };
 use tora_binding::ctrl::{self, ControllerRefs, RigDecl};
 use tora_fmu::ParamError;
-use tora_fmu::controller::{Controller, RigNames, RigRefs, rig};
+use tora_fmu::controller::{Controller, RigRefs, rig};
 use tora_fmu::rtac::{RtacParams, to_paper_state, torque_of_u_with};
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
@@ -183,12 +183,13 @@ impl Model for RtacCtrlFmu {
             }
             Ok(si / wn)
         })?;
-        let names = RigNames {
-            limit: "N_max",
-            limit_per_v: 1.0 / p.torque_scale(),
-            sensors: RIG.sensors.map(|(n, _)| n),
-        };
-        let ctrl = ctrl::build_controller(cp, v.r(r.r), &r.rig, &names, v, warnings)?;
+        let ctrl = ctrl::build_controller(
+            cp,
+            v.r(r.r),
+            (&r.rig, &RIG, 1.0 / p.torque_scale()),
+            v,
+            warnings,
+        )?;
         Ok(RtacCtrlFmu { ctrl, p, r: *r })
     }
 

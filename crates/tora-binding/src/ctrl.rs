@@ -177,6 +177,17 @@ pub struct RigDecl {
     pub applied: &'static str,
 }
 
+impl RigDecl {
+    /// The rig's names in messages, with the limit in the FMU's unit per unit of v.
+    pub fn names(&self, limit_per_v: f64) -> RigNames {
+        RigNames {
+            limit: self.limit.0,
+            limit_per_v,
+            sensors: self.sensors.map(|(n, _)| n),
+        }
+    }
+}
+
 /// Declare the rig's parameters: sample_period, the limit, anti_windup, noise_sigma,
 /// quantization, noise_seed.
 pub fn declare_rig(t: &mut Table, r: &RigDecl) -> RigRefs {
@@ -244,16 +255,16 @@ pub fn declare_rig(t: &mut Table, r: &RigDecl) -> RigRefs {
     }
 }
 
-/// The controller of `p` for reference `r`, with the rig of the values; its warnings are
-/// added to `warnings`.
+/// The controller of `p` for reference `r`, with the rig of the values (`limit_per_v`: the
+/// FMU's limit unit per unit of v); its warnings are added to `warnings`.
 pub fn build_controller(
     p: ControllerParams,
     r: f64,
-    rig: &RigRefs,
-    names: &RigNames,
+    (rig, decl, limit_per_v): (&RigRefs, &RigDecl, f64),
     v: &Values,
     warnings: &mut Vec<String>,
 ) -> Result<Controller, String> {
+    let names = decl.names(limit_per_v);
     let (ctrl, w) = Controller::new(p, r).map_err(|e| e.to_string())?;
     let rig = Rig::from_values(
         rig,
@@ -262,7 +273,7 @@ pub fn build_controller(
         |vr| v.i(vr),
         names.limit_per_v,
     );
-    let ctrl = ctrl.with_rig(rig, names).map_err(|e| e.to_string())?;
+    let ctrl = ctrl.with_rig(rig, &names).map_err(|e| e.to_string())?;
     warnings.extend(w);
     Ok(ctrl)
 }

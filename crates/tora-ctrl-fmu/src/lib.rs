@@ -7,7 +7,7 @@ use fmu_core::{
 };
 use tora_binding::ctrl::{self, ControllerRefs, RigDecl};
 use tora_fmu::DEFAULT_EXPERIMENT;
-use tora_fmu::controller::{Controller, ControllerParams, RigNames, RigRefs, rig};
+use tora_fmu::controller::{Controller, ControllerParams, RigRefs, rig};
 use tora_fmu::rtac::v_of_u_with;
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
@@ -34,13 +34,6 @@ pub struct Refs {
     /// The dimensionless torque v that u stands for (output).
     pub v: u32,
 }
-
-/// The rig's names in this FMU.
-const RIG_NAMES: RigNames = RigNames {
-    limit: "u_max",
-    limit_per_v: 1.0,
-    sensors: ["x1", "x2", "x3", "x4"],
-};
 
 /// The units of the measured x (x1, x2 are dimensionless in the paper's normalization).
 const X_UNITS: [Option<fmu_core::Unit>; 4] = [None, None, Some(units::RAD), Some(units::RAD_PER_S)];
@@ -93,9 +86,8 @@ impl Model for CtrlFmu {
             "measured rotor angle x3",
             "measured rotor rate x4",
         ];
-        let xu = X_UNITS;
         let x: [u32; 4] =
-            t.array(|i| Variable::input(format!("x{}", i + 1), 0.0, xd[i]).unit_if(xu[i]));
+            t.array(|i| Variable::input(format!("x{}", i + 1), 0.0, xd[i]).unit_if(X_UNITS[i]));
         let r = t.add(
             Variable::input("r", 0.5, "reference for y = x3, |r| < pi/2")
                 .open_range(-HALF_PI, HALF_PI)
@@ -171,7 +163,7 @@ impl Model for CtrlFmu {
 
     fn build(r: &Refs, v: &Values, warnings: &mut Vec<String>) -> Result<Self, String> {
         let p = r.ctrl.params(v, v.r(r.eps), |_, _, w| Ok(w))?;
-        let ctrl = ctrl::build_controller(p, v.r(r.r), &r.rig, &RIG_NAMES, v, warnings)?;
+        let ctrl = ctrl::build_controller(p, v.r(r.r), (&r.rig, &RIG, 1.0), v, warnings)?;
         Ok(CtrlFmu { ctrl, r: *r })
     }
 
