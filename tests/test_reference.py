@@ -2,6 +2,7 @@
 (docs/reference/case1_ref.csv, python/tora/reference.py: the paper's equations in numpy,
 integrated by scipy's DOP853 at rtol 1e-12; it shares no code with the FMUs)."""
 
+import io
 import subprocess
 import sys
 from pathlib import Path
@@ -47,3 +48,28 @@ def test_the_fmu_loop_follows_the_reference_within_the_cosimulation_error(fmus, 
     # Passing derivatives must actually help (by more than 10x on y).
     if derivatives:
         assert worst["x3"] < 5e-5
+
+
+def test_the_monolithic_loop_follows_the_reference_away_from_the_defaults():
+    """a = 0.5 (where L2 and L3 = -(1/a) L1 differ from their a = 1 values, NOTES.md items
+    1-2), two disturbance frequencies (case 2), eps = 0.3, r = -0.4: the Rust loop
+    (tora-closed-loop at tolerance 1e-12) against the reference computed here."""
+    from tora import reference as ref
+    from tora.paths import tool
+
+    settings = dict(eps=0.3, r=-0.4, a=0.5)
+    # tora-closed-loop keeps the paper's K = [0, -0.2, -1, -2] when eps changes.
+    lp = ref.Loop(k=(0.0, -0.2, -1.0, -2.0), **settings, **ref.CASES[2])
+    want = np.array(lp.solve(60.0, 1.0))
+    out = subprocess.run(
+        [str(tool("tora-closed-loop", fresh=True)), "--case", "2", "--stop", "60", "--dt", "1",
+         "--tol", "1e-12", "--eps", "0.3", "--r", "-0.4", "--a", "0.5"],
+        capture_output=True, text=True, check=True).stdout
+    got = np.genfromtxt(io.StringIO(out), delimiter=",", names=True)
+    assert np.array_equal(got["time"], want[:, 0])
+    worst = {n: float(np.max(np.abs(got[n] - want[:, k + 1]))) for k, n in enumerate(SIGNALS)}
+    print(f"max |monolithic - reference| at a = 0.5, case 2: {worst}")
+    # The loop moves: x3 goes from 0 towards r = -0.4.
+    assert abs(want[-1, 3] - settings["r"]) < 0.1 * abs(settings["r"])
+    for n, w in worst.items():
+        assert w < 3e-10, f"{n}: {w:.3e}"  # measured 5.2e-11 (x2)

@@ -2,7 +2,7 @@
 //! paper's cases, printed as CSV: the reference the co-simulations are compared with.
 //!
 //! usage: tora-closed-loop [--case 1|2] [--stop T] [--dt D] [--tol TOL] [--r R] [--eps E]
-//!        [--omega W]   (W: the first disturbance frequency, in plant and internal model)
+//!        [--omega W] [--a A]   (W: the first disturbance frequency, in plant and internal model)
 
 use tora_fmu::closed_loop::ClosedLoop;
 use tora_fmu::controller::{Controller, ControllerParams};
@@ -34,6 +34,7 @@ fn run(args: &[String]) -> Result<(), String> {
     let r = arg(args, "--r", 0.5)?;
     let eps = arg(args, "--eps", 0.2)?;
     let omega = arg(args, "--omega", 2.0)?;
+    let a = arg(args, "--a", 1.0)?;
     let (mut exo, mut cp) = match case {
         1 => (Exosystem::default(), ControllerParams::default()),
         2 => (Exosystem::paper_case2(), ControllerParams::paper_case2()),
@@ -42,6 +43,7 @@ fn run(args: &[String]) -> Result<(), String> {
     exo.omega[0] = omega;
     cp.omega[0] = omega;
     cp.eps = eps;
+    cp.a = a;
     let plant = Plant::new(PlantParams {
         exo,
         eps,

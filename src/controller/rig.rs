@@ -18,6 +18,9 @@ pub struct Rig {
     pub sample_period: f64,
     /// |v| <= v_max on the dimensionless torque v the output stands for; None: no limit.
     pub v_max: Option<f64>,
+    /// The same limit as the user set it, in the FMU's unit (u_max on v, or N_max [N.m]):
+    /// what the reported torque is clipped to ([`Rig::clip_reported`]).
+    pub limit: Option<f64>,
     /// With a limit: the observers see the applied control and the internal model
     /// tracks the limit by back-calculation (see [`super::Applied`]); without: plain clipping.
     pub anti_windup: bool,
@@ -65,6 +68,7 @@ impl Rig {
         Rig {
             sample_period: real(r.sample_period),
             v_max: (limit != 0.0).then(|| limit / limit_per_v),
+            limit: (limit != 0.0).then_some(limit),
             anti_windup: boolean(r.anti_windup),
             noise_sigma: r.noise_sigma.map(&real),
             quantization: r.quantization.map(&real),
@@ -110,6 +114,18 @@ impl Rig {
             }
         }
         Ok(())
+    }
+
+    /// A reported torque (v, or N, in the limit's unit) within the limit the user set,
+    /// exactly: the torque is computed from the limited u, and the maps u -> v -> N round,
+    /// so it may land an ulp or two beyond the limit (v = 0.020000000000000004 for
+    /// u_max = 0.02). Within the limit it is returned unchanged.
+    #[inline]
+    pub fn clip_reported<T: crate::Scalar>(&self, torque: T) -> T {
+        match self.limit {
+            Some(l) if torque.re().abs() > l => T::from(l.copysign(torque.re())),
+            _ => torque,
+        }
     }
 
     /// Whether the sensors add anything.
@@ -309,6 +325,57 @@ mod tests {
             assert_ne!(tight.state, free.state);
         }
         eprintln!("case 1: unsaturated peak |v| = {peak:.6} over t in [0, 20]");
+    }
+
+    /// The settling time of case 1 (continuous) with this rig: the first t on the 0.01 grid
+    /// after which |y - r| < 1e-2 holds up to t_end, if it holds for the last 10 % of the
+    /// run (the sweep's rule); the peak |v| beside it.
+    fn settling(rig: Rig, t_end: f64) -> (Option<f64>, f64) {
+        let mut lp = ClosedLoop::new(
+            Plant::new(PlantParams::default()).unwrap(),
+            ctrl(rig),
+            0.5,
+            1e-10,
+        );
+        let (mut last_bad, mut peak) = (0.0, 0.0f64);
+        let mut ds = vec![0.0; crate::closed_loop::N_STATES];
+        let n = (t_end / 0.01).round() as usize;
+        for k in 1..=n {
+            let t = k as f64 * 0.01;
+            lp.advance(t).unwrap();
+            let s = ClosedLoop::rhs(&lp.plant, &lp.ctrl, 0.5, &lp.state.clone(), &mut ds);
+            let v = v_of_u(0.2, &lp.x(), s.applied.u).abs();
+            peak = if v.is_nan() { f64::NAN } else { peak.max(v) };
+            let err = (lp.x()[2] - 0.5).abs();
+            if !(err < 1e-2) {
+                last_bad = t;
+            }
+        }
+        ((last_bad < 0.9 * t_end).then_some(last_bad + 0.01), peak)
+    }
+
+    /// The rig map's claim (README): at u_max = 0.05, a fifth of the unsaturated peak,
+    /// anti-windup settles (16.3 to 21.4 on the map) and plain clipping does not within 300.
+    #[test]
+    fn under_a_tight_limit_anti_windup_settles_and_plain_clipping_does_not() {
+        let limited = |aw| Rig {
+            v_max: Some(0.05),
+            anti_windup: aw,
+            ..Rig::default()
+        };
+        let (aw, peak_aw) = settling(limited(true), 300.0);
+        let (plain, peak_plain) = settling(limited(false), 300.0);
+        eprintln!("u_max = 0.05: anti-windup settles at {aw:?}, plain clipping {plain:?}");
+        let t = aw.unwrap();
+        // Measured 16.49; without the back-calculation term the internal model winds up
+        // and settling moves to 27.7.
+        assert!((16.0..17.0).contains(&t), "anti-windup settles at {t}");
+        assert_eq!(plain, None, "plain clipping settled at {plain:?}");
+        // The FMU clips what it reports exactly (Rig::clip_reported); here v is recomputed
+        // from the limited u, an ulp or so off.
+        for p in [peak_aw, peak_plain] {
+            assert!(p <= 0.05 * (1.0 + 1e-12), "{p}");
+        }
     }
 
     #[test]

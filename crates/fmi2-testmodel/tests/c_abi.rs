@@ -343,9 +343,24 @@ fn the_tolerance_of_fmi2setupexperiment_is_honoured() {
     };
     let (loose, tight, default) = (err(Some(1e-3)), err(Some(1e-11)), err(None));
     assert!(tight < loose / 1e4, "loose {loose:e} tight {tight:e}");
-    // Without a tolerance, DefaultExperiment's (1e-8) applies: between the two.
-    assert!(
-        tight < default && default < loose,
-        "{loose:e} {default:e} {tight:e}"
-    );
+    // Without a tolerance, DefaultExperiment's applies, as the committed XML (what an
+    // importer reads) declares it: bitwise the run at that tolerance, and not the run at
+    // a tenth or ten times of it.
+    let xml = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/fmi2_testmodel.xml"
+    ))
+    .unwrap();
+    let declared: f64 = xml
+        .split("<DefaultExperiment")
+        .nth(1)
+        .and_then(|e| e.split("tolerance=\"").nth(1))
+        .and_then(|v| v.split('"').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(default.to_bits(), err(Some(declared)).to_bits());
+    for other in [declared / 10.0, declared * 10.0] {
+        assert_ne!(default.to_bits(), err(Some(other)).to_bits(), "{other:e}");
+    }
 }

@@ -51,6 +51,27 @@ fn a_rollback_repeats_the_run_bitwise() {
     assert!(s.is_null());
 }
 
+/// A get into an object that holds an older state overwrites all of it: the object is
+/// taken at t = 1, the run goes on to t = 3, the same object is taken again, and setting
+/// it returns to t = 3, not to t = 1 (nor to a mix of both).
+#[test]
+fn a_get_into_an_existing_object_replaces_the_older_state() {
+    let fmu = common::load("reuse");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    run(&i, 0.0, 20);
+    let mut s = null();
+    assert_eq!(i.get_state(&mut s), OK);
+    run(&i, 1.0, 40);
+    let taken = s;
+    assert_eq!(i.get_state(&mut s), OK);
+    assert_eq!(s, taken, "a get into an existing object must reuse it");
+    let first = run(&i, 3.0, 20);
+    assert_eq!(i.set_state(s), OK);
+    assert_eq!(run(&i, 3.0, 20), first);
+    assert_eq!(i.free_state(&mut s), OK);
+}
+
 #[test]
 fn states_are_independent_objects_freed_in_any_order_and_shared_between_instances() {
     let fmu = common::load("objects");

@@ -66,7 +66,7 @@ fn directional_derivatives_match_central_differences_at_random_points() {
         let unknowns = [v.derivatives.clone(), v.outputs.clone()].concat();
         let ad = jacobian(&i, &unknowns, &knowns);
         let fd = central_differences(&i, &v, &mut x, &unknowns, &knowns);
-        worst = worst.max(max_rel_diff(&ad, &fd));
+        worst = fmi2_testkit::compare::max_nan(worst, max_rel_diff(&ad, &fd));
         let (c, _) = at_random_point(
             &fmu,
             Kind::CoSimulation,
@@ -78,7 +78,7 @@ fn directional_derivatives_match_central_differences_at_random_points() {
         );
         let ad = jacobian(&c, &v.outputs, &v.inputs);
         let fd = central_differences(&c, &v, &mut [], &v.outputs, &v.inputs);
-        worst = worst.max(max_rel_diff(&ad, &fd));
+        worst = fmi2_testkit::compare::max_nan(worst, max_rel_diff(&ad, &fd));
     }
     eprintln!("controller: max relative difference AD vs central differences: {worst:.2e}");
     assert!(worst < 1e-6, "{worst:e}");

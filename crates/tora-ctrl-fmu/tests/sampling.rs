@@ -136,6 +136,52 @@ fn noise_is_reproducible_through_rollback_and_the_serialized_state() {
     }
 }
 
+/// The noise is the draw README documents, recomputed here from the generator itself:
+/// sample k adds sigma_i times the i-th standard normal of ChaCha8 seeded with noise_seed,
+/// stream k. A clean instance fed those noisy measurements gives bitwise the same u as
+/// the noisy instance fed the clean ones.
+#[test]
+fn the_noise_of_sample_k_is_chacha8_seeded_with_noise_seed_on_stream_k() {
+    use rand_chacha::ChaCha8Rng;
+    use rand_chacha::rand_core::SeedableRng;
+    use rand_distr::{Distribution, StandardNormal};
+    let fmu = load("sampled-draw");
+    let sigma = [2e-3, 1e-3, 3e-3, 4e-3];
+    let seed = 1234;
+    let noisy = fmu.instantiate("noisy", Kind::CoSimulation, false).unwrap();
+    assert_eq!(noisy.setup(Some(1e-10), 0.0, None), OK);
+    assert_eq!(noisy.enter_init(), OK);
+    assert_eq!(noisy.set_real(&[V.rig.sample_period], &[T_S]), OK);
+    assert_eq!(noisy.set_real(&V.rig.noise_sigma, &sigma), OK);
+    assert_eq!(noisy.set_integer(&[V.rig.noise_seed], &[seed]), OK);
+    assert_eq!(noisy.exit_init(), OK);
+    let clean = sampled(&fmu, "clean", 0.0);
+    let (mut a, mut b) = ([0.0], [0.0]);
+    for k in 0..60u64 {
+        let t_k = k as f64 * T_S;
+        let x = measurement(t_k);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed as u64);
+        rng.set_stream(k);
+        let seen: [f64; 4] = core::array::from_fn(|i| {
+            let n: f64 = StandardNormal.sample(&mut rng);
+            x[i] + sigma[i] * n
+        });
+        assert_eq!(noisy.set_real(&V.x, &x), OK);
+        assert_eq!(clean.set_real(&V.x, &seen), OK);
+        assert_eq!(noisy.get_real(&[V.u], &mut a), OK);
+        assert_eq!(clean.get_real(&[V.u], &mut b), OK);
+        assert_eq!(
+            a[0].to_bits(),
+            b[0].to_bits(),
+            "sample {k}: {} vs {}",
+            a[0],
+            b[0]
+        );
+        assert_eq!(noisy.do_step(t_k, T_S), OK);
+        assert_eq!(clean.do_step(t_k, T_S), OK);
+    }
+}
+
 fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
 }

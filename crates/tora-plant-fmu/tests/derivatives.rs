@@ -54,7 +54,7 @@ fn directional_derivatives_match_central_differences_at_random_points() {
         let unknowns = [v.derivatives.clone(), v.outputs.clone()].concat();
         let ad = jacobian(&i, &unknowns, &knowns);
         let fd = central_differences(&i, &v, &mut x, &unknowns, &knowns);
-        worst = worst.max(max_rel_diff(&ad, &fd));
+        worst = fmi2_testkit::compare::max_nan(worst, max_rel_diff(&ad, &fd));
         // Linear in the seed: J (a s1 + b s2) = a J s1 + b J s2.
         let s1: Vec<f64> = knowns.iter().map(|_| rng.uniform(-1.0, 1.0)).collect();
         let s2: Vec<f64> = knowns.iter().map(|_| rng.uniform(-1.0, 1.0)).collect();
@@ -84,7 +84,7 @@ fn directional_derivatives_match_central_differences_at_random_points() {
         );
         let ad = jacobian(&c, &v.outputs, &v.inputs);
         let fd = central_differences(&c, &v, &mut [], &v.outputs, &v.inputs);
-        worst = worst.max(max_rel_diff(&ad, &fd));
+        worst = fmi2_testkit::compare::max_nan(worst, max_rel_diff(&ad, &fd));
         assert_eq!(ad[5], vec![0.0, 1.0], "dF_d/d(u, F_ext)");
     }
     eprintln!("plant: max relative difference AD vs central differences: {worst:.2e}");
