@@ -235,15 +235,8 @@ impl Model for RtacCtrlFmu {
         if p.wants_outputs() {
             let s = self.ctrl.signals_of(p.x(), &x, r);
             let u = held.map_or(s.applied.u, |(_, _, h)| S::from(h.u));
-            let mut torque = torque_of_u_with(&self.p, s.sin_cos_y, &x, u);
-            if let Some(v_max) = self.ctrl.rig.v_max {
-                // The limit is exact: the map through v and back may round past it.
-                let n_max = v_max / self.p.torque_scale();
-                if torque.re().abs() > n_max {
-                    torque = S::from(n_max.copysign(torque.re()));
-                }
-            }
-            p.output(self.r.torque, torque);
+            let torque = torque_of_u_with(&self.p, s.sin_cos_y, &x, u);
+            p.output(self.r.torque, self.ctrl.rig.clip_reported(torque));
             p.output(self.r.u, u);
             p.output(self.r.f_d_hat, s.f_d_hat * (1.0 / self.p.force_scale()));
         }

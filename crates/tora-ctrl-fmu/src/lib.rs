@@ -199,7 +199,8 @@ impl Model for CtrlFmu {
             let s = self.ctrl.signals_of(p.x(), &x, r);
             let u = held.map_or(s.applied.u, |h| S::from(h.u));
             p.output(self.r.u, u);
-            p.output(self.r.v, v_of_u_with(self.ctrl.d.p.eps, s.sin_cos_y, &x, u));
+            let v = v_of_u_with(self.ctrl.d.p.eps, s.sin_cos_y, &x, u);
+            p.output(self.r.v, self.ctrl.rig.clip_reported(v));
             p.output(self.r.f_d_hat, s.f_d_hat);
             p.output(self.r.e_p, s.e_p);
             p.output(self.r.y_p, s.x_p[2]);
