@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from fmpy.fmi1 import FMICallException
 
 from loop_state import open_loop, steps
 
@@ -77,9 +78,12 @@ def test_bad_blobs_are_refused_and_the_instance_is_unchanged(loop):
         "newer version": (blob[:8] + struct.pack("<I", 99) + blob[12:], "format version 99 is newer"),
         "another model": (other, "not \"tora_plant\""),
     }
+    # The documented byte form (README, ARCHITECTURE.md): magic, format version, size.
+    assert blob[:8] == b"FMUSTATE" and struct.unpack("<I", blob[8:12]) == (3,)
+    assert (len(blob), len(other)) == (1048, 1548)
     for what, (b, want) in bad.items():
         p.log.clear()
-        with pytest.raises(Exception):
+        with pytest.raises(FMICallException, match="fmi2DeSerializeFMUstate failed with status 3"):
             p.fmu.deSerializeFMUstate(b)
         assert any(s == "Error" and want in m for s, _, m in p.log), (what, p.log)
     # Unchanged: the run goes on exactly as from the state taken before the refusals.

@@ -11,7 +11,7 @@
 //!
 //! Byte form, all integers and floats little-endian (ARCHITECTURE.md):
 //! ```text
-//! "FMI2STAT"  8 bytes    magic
+//! "FMUSTATE"  8 bytes    magic
 //! version     u32        STATE_FORMAT_VERSION
 //! id          u16 + utf8 model identifier
 //! guid        u16 + utf8 GUID of modelDescription.xml
@@ -25,13 +25,13 @@ use super::{FmuType, Instance, Restorable, Status};
 use crate::model::Values;
 use sha2::{Digest, Sha256};
 
-/// The version of the byte form written; blobs of another version are refused. Version 2:
-/// the payload is [`Saved`] in its field order (version 1, before the state was declared
-/// once, ordered the same values differently).
+/// The version of the byte form written; blobs of another version are refused. The
+/// payload is [`Saved`] in its field order (the version changes whenever that order or a
+/// field's form does).
 pub const STATE_FORMAT_VERSION: u32 = 3;
 const MAGIC: &[u8; 8] = b"FMUSTATE";
 const CHECKSUM_LEN: usize = 32;
-/// "fmi2stat": the first word of every state object of this layer.
+/// "fmustate": the first word of every state object of this layer.
 const HANDLE_MAGIC: u64 = u64::from_be_bytes(*b"fmustate");
 
 restorable! {
