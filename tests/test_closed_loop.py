@@ -117,7 +117,7 @@ def test_derivatives_both_ways_cut_the_cosim_error_to_second_order(fmus, mono, t
         print(f"h = {h}: max |y - y_mono| held {errs[(h, False)]:.3e}, interpolated {errs[(h, True)]:.3e}")
     gain = errs[(0.01, False)] / errs[(0.01, True)]
     order = np.log2(errs[(0.05, True)] / errs[(0.025, True)])
-    assert gain >= 20, f"gain {gain:.1f}"
+    assert gain >= 40, f"gain {gain:.1f}"  # measured 75.5
     assert order >= 1.7, f"observed order {order:.2f}"
     # The native runner's option runs the same scheme: the same numbers.
     exe = ROOT / "target" / "release" / "tora-cosim"

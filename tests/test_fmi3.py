@@ -263,7 +263,7 @@ def test_directional_and_adjoint_derivatives_in_model_exchange(fmus3, tmp_path):
 def test_intermediate_update_gives_the_accuracy_of_fmi2_input_derivatives(fmus3, all_fmus, mono):
     """FMI 3.0 Intermediate Update: each FMU calls the master back at every evaluation
     time and the master sets the inputs' first-order Taylor polynomial there. Case 1 over
-    30 time units at h = 0.01 against the monolithic loop: at least 20x the accuracy of held
+    30 time units at h = 0.01 against the monolithic loop: at least 80x the accuracy of held
     inputs, and the FMI 2.0 loop with input derivatives both ways to rounding."""
     pp, cp = cosim.paper_case(1)
     h, stop = 0.01, 30.0
@@ -275,8 +275,10 @@ def test_intermediate_update_gives_the_accuracy_of_fmi2_input_derivatives(fmus3,
     e_held, e_iu = (float(np.max(np.abs(r["y"] - m["x3"]))) for r in (held, iu))
     print(f"h = {h}: max |y - y_mono| held {e_held:.3e}, intermediate update {e_iu:.3e}, gain {e_held / e_iu:.0f}")
     assert np.all(np.isfinite(iu["y"])) and e_iu > 0
-    assert e_held / e_iu >= 20
-    assert np.max(np.abs(iu["y"] - d2["y"])) <= 1e-12
+    assert e_held / e_iu >= 80  # measured 158
+    d_iu = float(np.max(np.abs(iu["y"] - d2["y"])))
+    print(f"max |FMI 3.0 intermediate update - FMI 2.0 derivatives both ways| = {d_iu:.2e}")
+    assert d_iu <= 1e-15  # measured 1.1e-16: the same scheme, rounded in another order
     for label, calls in iu["calls"].items():
         assert _call_sequence_is_conformant(calls) is None, label
     assert iu["warnings"] == []

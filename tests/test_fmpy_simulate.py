@@ -31,8 +31,10 @@ def test_model_exchange_agrees_with_co_simulation(fmus):
     cs = simulate_fmu(fmus["plant"], fmi_type="CoSimulation", **kw)
     me = simulate_fmu(fmus["plant"], fmi_type="ModelExchange", **kw)
     assert len(cs) == len(me)
-    for n in kw["output"]:
-        assert np.max(np.abs(cs[n] - me[n])) < 1e-6, n
+    worst = {n: float(np.max(np.abs(cs[n] - me[n]))) for n in kw["output"]}
+    print(f"max |CS - ME| at rtol 1e-10: {worst}")
+    for n, w in worst.items():
+        assert w < 5e-8, (n, w)  # measured 1.0e-8 (x2): CVode at rtol 1e-10 against the FMU's integrator
 
 
 def test_controller_alone_with_held_inputs(fmus):

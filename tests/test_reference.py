@@ -31,12 +31,12 @@ def test_the_committed_reference_is_what_the_script_computes(tmp_path):
         np.testing.assert_allclose(fresh[n], committed[n], rtol=0, atol=1e-10, err_msg=n)
 
 
-@pytest.mark.parametrize("derivatives, bound", [(False, 1e-2), (True, 3e-4)])
+@pytest.mark.parametrize("derivatives, bound", [(False, 5e-3), (True, 2e-4)])
 def test_the_fmu_loop_follows_the_reference_within_the_cosimulation_error(fmus, derivatives, bound):
     # h = 0.01, the sequential order: held inputs leave a first-order co-simulation error
-    # (measured 7.3e-4 on x3), derivatives passed both ways a second-order one (6.2e-6);
-    # both far below what
-    # a wrong equation or parameter gives (the loop moves x3 by 0.5).
+    # (measured: worst 1.6e-3 on u, 7.3e-4 on x3), derivatives passed both ways a
+    # second-order one (worst 4.7e-5 on u, 6.2e-6 on x3); both far below what a wrong
+    # equation or parameter gives (the loop moves x3 by 0.5).
     ref = reference()
     res = tc.run_loop(fmus["plant"], fmus["ctrl"], 300.0, 0.01, *tc.paper_case(1), derivatives=derivatives)
     idx = [int(np.argmin(np.abs(res["time"] - t))) for t in ref["time"]]

@@ -81,7 +81,8 @@ fn directional_derivatives_match_central_differences_at_random_points() {
         worst = fmi2_testkit::compare::max_nan(worst, max_rel_diff(&ad, &fd));
     }
     eprintln!("controller: max relative difference AD vs central differences: {worst:.2e}");
-    assert!(worst < 1e-6, "{worst:e}");
+    // Measured 8.9e-10 (fixed seed): central differences' truncation and rounding.
+    assert!(worst < 5e-9, "{worst:e}");
 }
 
 /// u at time t0 + dt after stepping from t0 with the inputs x(t) = x0 + x1 (t - t0).

@@ -88,7 +88,8 @@ fn directional_derivatives_match_central_differences_at_random_points() {
         assert_eq!(ad[5], vec![0.0, 1.0], "dF_d/d(u, F_ext)");
     }
     eprintln!("plant: max relative difference AD vs central differences: {worst:.2e}");
-    assert!(worst < 1e-6, "{worst:e}");
+    // Measured 4.9e-10 (fixed seed): central differences' truncation and rounding.
+    assert!(worst < 3e-9, "{worst:e}");
 }
 
 #[test]
