@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="rtac_ctrl" guid="{759bc3fd-3c35-21ae-85af-8186f374566e}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="rtac_ctrl" guid="{59f267b0-751f-bda3-7a4b-5a40c6e72e3c}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="rtac_ctrl" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="rtac_ctrl" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -57,7 +57,7 @@
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="r" valueReference="4" description="reference for the rotor angle theta, |r| &lt; pi/2" causality="input" variability="continuous">
-      <Real unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.5"/>
+      <Real unit="rad" min="-1.5707963267948963" max="1.5707963267948963" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="N" valueReference="5" description="torque on the rotor: the paper's u through the inverse input transformation" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
@@ -84,7 +84,7 @@
       <Real unit="N/m" min="0.0" start="186.3"/>
     </ScalarVariable>
     <ScalarVariable name="a" valueReference="13" description="filter constant a &gt; 0 of e_p" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="5e-324" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="K[1]" valueReference="14" description="state feedback gain K1" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
@@ -99,10 +99,10 @@
       <Real start="-2.0"/>
     </ScalarVariable>
     <ScalarVariable name="l1" valueReference="18" description="disturbance observer gain l1 &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="10.0"/>
+      <Real min="5e-324" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="l2" valueReference="19" description="disturbance observer gain l2 &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="10.0"/>
+      <Real min="5e-324" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="20" description="backstepping gain; 0 selects the paper's rule b = 0.75 * 2(1 - 2|r|/pi), recomputed when r changes" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="rtac_plant" guid="{d37cf11f-1486-6aa1-d0a4-11130a14a15c}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="rtac_plant" guid="{d57c926a-9e5d-d9d0-abfa-364e9ae200ff}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="rtac_plant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="rtac_plant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -75,19 +75,19 @@
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="M" valueReference="11" description="cart mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" start="1.3608"/>
+      <Real unit="kg" min="5e-324" start="1.3608"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="12" description="rotor mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" start="0.096"/>
+      <Real unit="kg" min="5e-324" start="0.096"/>
     </ScalarVariable>
     <ScalarVariable name="e" valueReference="13" description="eccentricity of the rotor's mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.0592"/>
+      <Real unit="m" min="5e-324" start="0.0592"/>
     </ScalarVariable>
     <ScalarVariable name="I" valueReference="14" description="rotor inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.0002175"/>
+      <Real unit="kg.m2" min="5e-324" start="0.0002175"/>
     </ScalarVariable>
     <ScalarVariable name="k" valueReference="15" description="spring constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0.0" start="186.3"/>
+      <Real unit="N/m" min="5e-324" start="186.3"/>
     </ScalarVariable>
     <ScalarVariable name="q0" valueReference="16" description="initial cart position" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tora_ctrl" guid="{541a2732-38ab-79f8-1045-c6494aa9b797}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tora_ctrl" guid="{90540bf2-a216-135d-2e87-f25532e5b177}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="tora_ctrl" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="tora_ctrl" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -33,7 +33,7 @@
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="r" valueReference="4" description="reference for y = x3, |r| &lt; pi/2" causality="input" variability="continuous">
-      <Real unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.5"/>
+      <Real unit="rad" min="-1.5707963267948963" max="1.5707963267948963" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="u" valueReference="5" description="control torque, eq. (RTACmodelcontroller)" causality="output" variability="continuous" initial="calculated">
       <Real/>
@@ -66,10 +66,10 @@
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="eps" valueReference="15" description="coupling 0 &lt; eps &lt; 1 assumed by the controller" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="1.0" start="0.2"/>
+      <Real min="5e-324" max="0.9999999999999999" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="a" valueReference="16" description="filter constant a &gt; 0 of e_p" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="5e-324" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="K[1]" valueReference="17" description="state feedback gain K1" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
@@ -84,10 +84,10 @@
       <Real start="-2.0"/>
     </ScalarVariable>
     <ScalarVariable name="l1" valueReference="21" description="disturbance observer gain l1 &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="10.0"/>
+      <Real min="5e-324" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="l2" valueReference="22" description="disturbance observer gain l2 &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="10.0"/>
+      <Real min="5e-324" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="23" description="backstepping gain; 0 selects the paper's rule b = 0.75 * 2(1 - 2|r|/pi), recomputed when r changes" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tora_plant" guid="{1a4f77a7-2ef8-68a3-9724-19507730b434}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tora_plant" guid="{89dbd915-cea1-b4f1-5f0c-8dce40ea2271}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="tora_plant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="tora_plant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -57,7 +57,7 @@
       <Real start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="eps" valueReference="12" description="coupling 0 &lt; eps &lt; 1 between cart and rotor" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="1.0" start="0.2"/>
+      <Real min="5e-324" max="0.9999999999999999" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="x0[1]" valueReference="13" description="initial x1" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>

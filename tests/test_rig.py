@@ -35,11 +35,11 @@ def built():
             pytest.fail(f"{f} is missing: run `cargo xtask dist` first (scripts/test.sh does)")
 
 
-def sampled_reference(stop, period):
+def sampled_reference(stop, period, states=False):
     """Case 1 with the controller sampled: at t_k the controller reads x(t_k), computes
     u_k and v_s (tora.reference.law) and holds them; over [t_k, t_k+1] the plant runs with
     u_k and the controller's states with x(t_k), u_k and v_s held (tora.reference.dynamics).
-    Returns (t_k, u_k, x3(t_k))."""
+    Returns rows (t_k, u_k, x3(t_k)), or with `states` (t_k, u_k, x1..x4(t_k))."""
     s = np.zeros(16)
     s[5] = ref.AMP  # w(0) = [0, 0.02]
     n = int(round(stop / period))
@@ -47,7 +47,7 @@ def sampled_reference(stop, period):
     for k in range(n):
         x, z = s[0:4].copy(), s[6:16].copy()
         u, v_s = ref.law(x, z)
-        out.append((k * period, u, x[2]))
+        out.append((k * period, u, *x) if states else (k * period, u, x[2]))
 
         def rhs(_t, y, x=x, u=u, v_s=v_s):
             dx, dw = ref.plant(y[0:4], y[4:6], u)

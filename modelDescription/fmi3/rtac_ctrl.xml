@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="rtac_ctrl" instantiationToken="{9420fc95-c954-af10-6908-b5d97496b62e}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="rtac_ctrl" instantiationToken="{399e5999-1f29-08e7-ebb7-7f2218824198}" description="Additive-state-decomposition tracking controller (Quan &amp; Cai, Theorem 5) for the physical RTAC: SI measurements in, torque out" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="rtac_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="rtac_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -49,7 +49,7 @@
     <Float64 name="q_dot" valueReference="2" description="measured cart velocity" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0.0"/>
     <Float64 name="theta" valueReference="3" description="measured rotor angle" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" start="0.0"/>
     <Float64 name="theta_dot" valueReference="4" description="measured rotor angular velocity" causality="input" variability="continuous" intermediateUpdate="true" unit="rad/s" start="0.0"/>
-    <Float64 name="r" valueReference="5" description="reference for the rotor angle theta, |r| &lt; pi/2" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.5"/>
+    <Float64 name="r" valueReference="5" description="reference for the rotor angle theta, |r| &lt; pi/2" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" min="-1.5707963267948963" max="1.5707963267948963" start="0.5"/>
     <Float64 name="N" valueReference="6" description="torque on the rotor: the paper&apos;s u through the inverse input transformation" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="u" valueReference="7" description="the paper&apos;s control u (normalized, transformed), eq. (RTACmodelcontroller)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="F_d_hat" valueReference="8" description="disturbance force estimate, in N (Theorem 1)" causality="output" variability="continuous" initial="calculated" unit="N"/>
@@ -58,12 +58,12 @@
     <Float64 name="e" valueReference="11" description="eccentricity of the nominal plant&apos;s rotor" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="0.0592"/>
     <Float64 name="I" valueReference="12" description="rotor inertia of the nominal plant" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0.0" start="0.0002175"/>
     <Float64 name="k" valueReference="13" description="spring constant of the nominal plant" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" start="186.3"/>
-    <Float64 name="a" valueReference="14" description="filter constant a &gt; 0 of e_p" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1.0"/>
+    <Float64 name="a" valueReference="14" description="filter constant a &gt; 0 of e_p" causality="parameter" variability="fixed" initial="exact" min="5e-324" start="1.0"/>
     <Float64 name="K" valueReference="15" description="state feedback gain K1; state feedback gain K2; state feedback gain K3; state feedback gain K4" causality="parameter" variability="fixed" initial="exact" start="0.0 -0.2 -1.0 -2.0">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="l1" valueReference="16" description="disturbance observer gain l1 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="0.0" start="10.0"/>
-    <Float64 name="l2" valueReference="17" description="disturbance observer gain l2 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="0.0" start="10.0"/>
+    <Float64 name="l1" valueReference="16" description="disturbance observer gain l1 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="5e-324" start="10.0"/>
+    <Float64 name="l2" valueReference="17" description="disturbance observer gain l2 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="5e-324" start="10.0"/>
     <Float64 name="b" valueReference="18" description="backstepping gain; 0 selects the paper&apos;s rule b = 0.75 * 2(1 - 2|r|/pi), recomputed when r changes" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.0"/>
     <Float64 name="omega" valueReference="19" description="internal-model frequency 1 in rad/s (&gt; 0, not sqrt(k/(M+m))); internal-model frequency 2 in rad/s (&gt; 0, not sqrt(k/(M+m))); internal-model frequency 3 in rad/s (&gt; 0, not sqrt(k/(M+m))); internal-model frequency 4 in rad/s (&gt; 0, not sqrt(k/(M+m))); internal-model frequency 5 in rad/s (&gt; 0, not sqrt(k/(M+m))); internal-model frequency 6 in rad/s (&gt; 0, not sqrt(k/(M+m))); internal-model frequency 7 in rad/s (&gt; 0, not sqrt(k/(M+m))); internal-model frequency 8 in rad/s (&gt; 0, not sqrt(k/(M+m)))" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" start="22.617075964985634 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="8"/>

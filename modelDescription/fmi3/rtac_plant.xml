@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="rtac_plant" instantiationToken="{29e840e7-7705-ee24-6c92-91394cbc728f}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="rtac_plant" instantiationToken="{1867908c-2950-88d3-e2a8-3fdfd4f9dd80}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="rtac_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="rtac_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -53,11 +53,11 @@
     <Float64 name="F_d" valueReference="9" description="disturbance force actually applied: exosystem + F_ext" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="N" valueReference="10" description="torque on the rotor" causality="input" variability="continuous" intermediateUpdate="true" unit="N.m" start="0.0"/>
     <Float64 name="F_ext" valueReference="11" description="external force on the cart, added to the exosystem&apos;s" causality="input" variability="continuous" intermediateUpdate="true" unit="N" start="0.0"/>
-    <Float64 name="M" valueReference="12" description="cart mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="1.3608"/>
-    <Float64 name="m" valueReference="13" description="rotor mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="0.096"/>
-    <Float64 name="e" valueReference="14" description="eccentricity of the rotor&apos;s mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="0.0592"/>
-    <Float64 name="I" valueReference="15" description="rotor inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0.0" start="0.0002175"/>
-    <Float64 name="k" valueReference="16" description="spring constant" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" start="186.3"/>
+    <Float64 name="M" valueReference="12" description="cart mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="5e-324" start="1.3608"/>
+    <Float64 name="m" valueReference="13" description="rotor mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="5e-324" start="0.096"/>
+    <Float64 name="e" valueReference="14" description="eccentricity of the rotor&apos;s mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="5e-324" start="0.0592"/>
+    <Float64 name="I" valueReference="15" description="rotor inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="5e-324" start="0.0002175"/>
+    <Float64 name="k" valueReference="16" description="spring constant" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="5e-324" start="186.3"/>
     <Float64 name="q0" valueReference="17" description="initial cart position" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
     <Float64 name="q_dot0" valueReference="18" description="initial cart velocity" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0.0"/>
     <Float64 name="theta0" valueReference="19" description="initial rotor angle" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0.0"/>

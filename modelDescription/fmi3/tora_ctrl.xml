@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="tora_ctrl" instantiationToken="{be670904-3c13-dd33-0a30-691df307cb36}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="tora_ctrl" instantiationToken="{c5235f28-61b2-cae7-d2fb-065038c9e4cf}" description="Additive-state-decomposition tracking controller for the TORA (Quan &amp; Cai, Theorem 5)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="tora_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="tora_ctrl" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -25,7 +25,7 @@
     <Float64 name="x2" valueReference="2" description="measured cart velocity x2" causality="input" variability="continuous" intermediateUpdate="true" start="0.0"/>
     <Float64 name="x3" valueReference="3" description="measured rotor angle x3" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" start="0.0"/>
     <Float64 name="x4" valueReference="4" description="measured rotor rate x4" causality="input" variability="continuous" intermediateUpdate="true" unit="rad/s" start="0.0"/>
-    <Float64 name="r" valueReference="5" description="reference for y = x3, |r| &lt; pi/2" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.5"/>
+    <Float64 name="r" valueReference="5" description="reference for y = x3, |r| &lt; pi/2" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" min="-1.5707963267948963" max="1.5707963267948963" start="0.5"/>
     <Float64 name="u" valueReference="6" description="control torque, eq. (RTACmodelcontroller)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="F_d_hat" valueReference="7" description="disturbance estimate l1 C_d^T w_hat (Theorem 1)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="e_p" valueReference="8" description="filtered tracking error (C + aB)^T x_p hat - r, eq. (definition)" causality="output" variability="continuous" initial="calculated"/>
@@ -35,13 +35,13 @@
     </Float64>
     <Float64 name="v_p" valueReference="11" description="primary control v_p, eq. (controllerforpri)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="v_s" valueReference="12" description="secondary control v_s, eq. (RTAC_controlforsecon)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="eps" valueReference="13" description="coupling 0 &lt; eps &lt; 1 assumed by the controller" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.2"/>
-    <Float64 name="a" valueReference="14" description="filter constant a &gt; 0 of e_p" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1.0"/>
+    <Float64 name="eps" valueReference="13" description="coupling 0 &lt; eps &lt; 1 assumed by the controller" causality="parameter" variability="fixed" initial="exact" min="5e-324" max="0.9999999999999999" start="0.2"/>
+    <Float64 name="a" valueReference="14" description="filter constant a &gt; 0 of e_p" causality="parameter" variability="fixed" initial="exact" min="5e-324" start="1.0"/>
     <Float64 name="K" valueReference="15" description="state feedback gain K1; state feedback gain K2; state feedback gain K3; state feedback gain K4" causality="parameter" variability="fixed" initial="exact" start="0.0 -0.2 -1.0 -2.0">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="l1" valueReference="16" description="disturbance observer gain l1 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="0.0" start="10.0"/>
-    <Float64 name="l2" valueReference="17" description="disturbance observer gain l2 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="0.0" start="10.0"/>
+    <Float64 name="l1" valueReference="16" description="disturbance observer gain l1 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="5e-324" start="10.0"/>
+    <Float64 name="l2" valueReference="17" description="disturbance observer gain l2 &gt; 0" causality="parameter" variability="fixed" initial="exact" min="5e-324" start="10.0"/>
     <Float64 name="b" valueReference="18" description="backstepping gain; 0 selects the paper&apos;s rule b = 0.75 * 2(1 - 2|r|/pi), recomputed when r changes" causality="parameter" variability="fixed" initial="exact" min="0.0" start="0.0"/>
     <Float64 name="omega" valueReference="19" description="internal-model frequency 1 (&gt; 0, not 1); internal-model frequency 2 (&gt; 0, not 1); internal-model frequency 3 (&gt; 0, not 1); internal-model frequency 4 (&gt; 0, not 1); internal-model frequency 5 (&gt; 0, not 1); internal-model frequency 6 (&gt; 0, not 1); internal-model frequency 7 (&gt; 0, not 1); internal-model frequency 8 (&gt; 0, not 1)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.0" start="2.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="8"/>

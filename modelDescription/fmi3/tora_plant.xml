@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{dd57f790-5ca2-0ce7-2ed3-5eb40f4c2276}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{281e1502-4c1b-0202-c24a-a4065fb57064}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -33,7 +33,7 @@
     <Float64 name="F_d" valueReference="10" description="disturbance force actually applied: exosystem + F_ext" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="u" valueReference="11" description="control torque on the rotor" causality="input" variability="continuous" intermediateUpdate="true" start="0.0"/>
     <Float64 name="F_ext" valueReference="12" description="external force added to the exosystem&apos;s F_d" causality="input" variability="continuous" intermediateUpdate="true" start="0.0"/>
-    <Float64 name="eps" valueReference="13" description="coupling 0 &lt; eps &lt; 1 between cart and rotor" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.2"/>
+    <Float64 name="eps" valueReference="13" description="coupling 0 &lt; eps &lt; 1 between cart and rotor" causality="parameter" variability="fixed" initial="exact" min="5e-324" max="0.9999999999999999" start="0.2"/>
     <Float64 name="x0" valueReference="14" description="initial x1; initial x2; initial x3 [rad]; initial x4 [rad/s]" causality="parameter" variability="fixed" initial="exact" start="0.0 0.0 0.0 0.0">
       <Dimension start="4"/>
     </Float64>

@@ -9,6 +9,16 @@ use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 
+/// The shortest sample period: instants closer than 1e-9 of the time are the same one, so
+/// a shorter period merges samples over a long run, and each sample costs work.
+pub const MIN_SAMPLE_PERIOD: f64 = 1e-6;
+/// The finest sensor noise or quantization step: a step below it divides a reading into
+/// more levels than a double holds (1e-320 made the quantized reading infinite).
+pub const MIN_SENSOR_SETTING: f64 = 1e-12;
+/// The largest sample period, noise sigma or quantization step (in the setting's unit):
+/// beyond it no rig of this plant exists (sigma = 1e300 gave a torque of 1.7e299 N.m).
+pub const MAX_SENSOR_SETTING: f64 = 1e3;
+
 /// The rig's settings, in the controller's own units (the FMU's time, the dimensionless
 /// torque v of RTAC-NOTES.md, the sensors' units).
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -78,11 +88,16 @@ impl Rig {
 
     /// Every setting finite and in range; noise and quantization act at samples only.
     pub fn validate(&self, names: &RigNames) -> Result<(), ParamError> {
-        if !(self.sample_period >= 0.0 && self.sample_period.is_finite()) {
+        let period = self.sample_period;
+        if !(period == 0.0 || (MIN_SAMPLE_PERIOD..=MAX_SENSOR_SETTING).contains(&period)) {
             return Err(ParamError::new(
                 "sample_period",
-                self.sample_period,
-                "0 (continuous) or a finite period > 0",
+                period,
+                format!(
+                    "0 (continuous) or a period in [{MIN_SAMPLE_PERIOD:e}, {MAX_SENSOR_SETTING:e}]: \
+                     shorter ones cannot be told apart over a simulation (instants within 1e-9 \
+                     of t are the same) and would take unbounded work"
+                ),
             ));
         }
         if let Some(v) = self.v_max
@@ -96,11 +111,16 @@ impl Rig {
         }
         for (i, (s, q)) in self.noise_sigma.iter().zip(&self.quantization).enumerate() {
             for (what, v) in [("noise_sigma", s), ("quantization", q)] {
-                if !(*v >= 0.0 && v.is_finite()) {
+                if !(*v == 0.0 || (MIN_SENSOR_SETTING..=MAX_SENSOR_SETTING).contains(v)) {
                     return Err(ParamError::new(
                         format!("{what}[{}]", i + 1),
                         v,
-                        format!("a finite value >= 0 for sensor {}", names.sensors[i]),
+                        format!(
+                            "0 or a value in [{MIN_SENSOR_SETTING:e}, {MAX_SENSOR_SETTING:e}] for \
+                             sensor {}: outside, no sensor of this plant reads it, and the \
+                             measurement would not be a finite number",
+                            names.sensors[i]
+                        ),
                     ));
                 }
                 if *v > 0.0 && self.sample_period == 0.0 {

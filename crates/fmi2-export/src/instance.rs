@@ -13,6 +13,7 @@ pub static DIALECT: Dialect = Dialect {
     last_successful_time: "fmi2LastSuccessfulTime",
     exit_initialization: "fmi2ExitInitializationMode",
     directional_flag: "providesDirectionalDerivative",
+    discard_restores: false,
 };
 
 /// "fmi2inst": the first word of every instance of this layer, checked on every call.

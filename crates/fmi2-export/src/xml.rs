@@ -132,20 +132,19 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
                 enumeration: None,
             };
             match &v.kind {
-                // An open range is written as min and max; the FMU refuses the bounds.
+                // An open range is declared by the accepted values next to its bounds.
                 VarKind::Real {
                     start,
-                    min,
-                    max,
                     unit,
                     nominal,
                     derivative_of,
-                    open: _,
+                    ..
                 } => {
+                    let (min, max) = v.kind.declared_range();
                     sv.real = Some(schema::Real {
                         unit: unit.map(|u| u.name.to_string()),
-                        min: *min,
-                        max: *max,
+                        min,
+                        max,
                         nominal: *nominal,
                         start: *start,
                         derivative: derivative_of.and_then(index_of),

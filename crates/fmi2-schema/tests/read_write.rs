@@ -36,7 +36,8 @@ fn typed_fields_read_as_the_standard_defines_them() {
     let real = eps.real.as_ref().unwrap();
     assert_eq!(
         (real.min, real.max, real.start),
-        (Some(0.0), Some(1.0), Some(0.2))
+        // 0 < eps < 1: declared by the accepted doubles next to the bounds.
+        (Some(5e-324), Some(0.9999999999999999), Some(0.2))
     );
     let cs = doc.co_simulation.unwrap();
     assert!(cs.can_get_and_set_fmu_state && cs.provides_directional_derivative);

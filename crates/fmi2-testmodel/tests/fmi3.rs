@@ -216,9 +216,9 @@ const EXPECTED: &[(&str, &str, &str)] = &[
     // 2.3.1: any state of FMU State Settable.
     ("fmi3Reset", "INECT", "INEST"),
     ("fmi3GetFMUState", "INECT", "INEST"),
-    // Get in Initialization, Event, Continuous-Time, Step Mode and Terminated; Set of an
-    // input in Instantiated, Initialization, Event, Continuous-Time and Step Mode.
-    ("fmi3GetFloat64", "NECT", "NEST"),
+    // Get in every state (2.3.2: the start values in Instantiated); Set of an input in
+    // Instantiated, Initialization, Event, Continuous-Time and Step Mode.
+    ("fmi3GetFloat64", "INECT", "INEST"),
     ("fmi3SetFloat64", "INEC", "INES"),
     ("fmi3GetDirectionalDerivative", "NECT", "NEST"),
     ("fmi3GetAdjointDerivative", "NECT", "NEST"),
@@ -281,6 +281,143 @@ fn every_function_is_legal_exactly_where_the_standard_says() {
         }
     }
     assert_eq!(checked, 2 * 5 * EXPECTED.len());
+}
+
+#[test]
+fn in_instantiated_the_getters_give_start_values_and_refuse_what_has_none() {
+    for me in [true, false] {
+        let i = Inst::new(me, true);
+        let get = |vrs: &[u32]| {
+            let mut out = vec![0.0; vrs.len()];
+            let s = unsafe {
+                fmi3GetFloat64(i.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), vrs.len())
+            };
+            (s, out)
+        };
+        // time, u, omega, k, x0: the XML's start values (0, 0, 1, 0.5, 1).
+        assert_eq!(
+            get(&[0, 5, 7, 8, 9]),
+            (fmi3Status_fmi3OK, vec![0.0, 0.0, 1.0, 0.5, 1.0]),
+            "{:?}",
+            i.log
+        );
+        // A value set in Instantiated is what is read back.
+        unsafe { fmi3SetFloat64(i.c, [8].as_ptr(), 1, [0.25].as_ptr(), 1) };
+        assert_eq!(get(&[8]), (fmi3Status_fmi3OK, vec![0.25]));
+        // y is calculated: no value before Initialization Mode, and the refusal names it.
+        assert_eq!(get(&[6]).0, fmi3Status_fmi3Error);
+        assert!(
+            i.log.last().unwrap().1.contains("y has no start value"),
+            "{:?}",
+            i.log
+        );
+    }
+}
+
+#[test]
+fn with_logging_off_the_callback_is_never_called() {
+    // FMI 3.0 section 2.3.1: loggingOn = false disables any logging, errors included.
+    let mut log: Box<Log> = Box::default();
+    let env = (&mut *log) as *mut Log as *mut c_void;
+    let tok = token();
+    let c = unsafe {
+        fmi3InstantiateCoSimulation(
+            c"quiet".as_ptr(),
+            tok.as_ptr(),
+            core::ptr::null(),
+            false,
+            false,
+            false,
+            false,
+            core::ptr::null(),
+            0,
+            env,
+            Some(log_message),
+            None,
+        )
+    };
+    assert!(!c.is_null());
+    let bad = |c| {
+        let mut out = [0.0];
+        unsafe { fmi3GetFloat64(c, [99].as_ptr(), 1, out.as_mut_ptr(), 1) }
+    };
+    unsafe {
+        assert_eq!(
+            fmi3SetFloat64(c, [5].as_ptr(), 1, [f64::NAN].as_ptr(), 1),
+            fmi3Status_fmi3Discard
+        );
+        assert_eq!(bad(c), fmi3Status_fmi3Error);
+        assert!(log.is_empty(), "{log:?}");
+        // Switched on, the next refusal is logged; switched off again, none is.
+        assert_eq!(fmi3Reset(c), fmi3Status_fmi3OK);
+        assert_eq!(
+            fmi3SetDebugLogging(c, true, 0, core::ptr::null()),
+            fmi3Status_fmi3OK
+        );
+        assert_eq!(bad(c), fmi3Status_fmi3Error);
+        let errors = |log: &Log| {
+            log.iter()
+                .filter(|(s, _)| *s == fmi3Status_fmi3Error as i32)
+                .count()
+        };
+        assert_eq!(errors(&log), 1, "{log:?}");
+        assert_eq!(fmi3Reset(c), fmi3Status_fmi3OK);
+        assert_eq!(
+            fmi3SetDebugLogging(c, false, 0, core::ptr::null()),
+            fmi3Status_fmi3OK
+        );
+        let n = log.len();
+        assert_eq!(bad(c), fmi3Status_fmi3Error);
+        assert_eq!(log.len(), n, "{log:?}");
+        fmi3FreeInstance(c);
+    }
+}
+
+#[test]
+fn after_an_error_the_refusals_say_that_an_error_terminated_the_instance() {
+    let i = Inst::to(false, "S");
+    unsafe {
+        // An unknown value reference: fmi3Error, so Terminated (2.3.1).
+        let mut out = [0.0];
+        assert_eq!(
+            fmi3GetFloat64(i.c, [99].as_ptr(), 1, out.as_mut_ptr(), 1),
+            fmi3Status_fmi3Error
+        );
+    }
+    assert_eq!(call("fmi3DoStep", i.c, false), fmi3Status_fmi3Error);
+    let last = &i.log.last().unwrap().1;
+    assert!(
+        last.contains("fmi3DoStep: not allowed after an earlier error (the instance is Terminated, FMI 3.0 section 2.3.1"),
+        "{:?}",
+        i.log
+    );
+    // After fmi3Terminate, the refusal names the state, not an error.
+    let j = Inst::to(false, "T");
+    assert_eq!(call("fmi3DoStep", j.c, false), fmi3Status_fmi3Error);
+    assert!(
+        j.log
+            .last()
+            .unwrap()
+            .1
+            .contains("not allowed in state Terminated"),
+        "{:?}",
+        j.log
+    );
+    // fmi3Reset clears it: the instance starts over.
+    assert_eq!(unsafe { fmi3Reset(i.c) }, fmi3Status_fmi3OK);
+    assert_eq!(
+        call("fmi3ExitInitializationMode", i.c, false),
+        fmi3Status_fmi3Error
+    );
+    assert!(
+        i.log
+            .last()
+            .unwrap()
+            .1
+            .contains("not allowed in state Instantiated"),
+        "{:?}",
+        i.log
+    );
 }
 
 #[test]

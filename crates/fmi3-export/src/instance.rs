@@ -16,6 +16,7 @@ pub static DIALECT: Dialect = Dialect {
     last_successful_time: "lastSuccessfulTime",
     exit_initialization: "fmi3ExitInitializationMode",
     directional_flag: "providesDirectionalDerivatives",
+    discard_restores: true,
 };
 
 /// The importer's intermediateUpdate callback and its environment (FMI 3.0 section 4.2.2).
@@ -34,6 +35,9 @@ pub struct Instance {
     view: View,
     /// The importer handles events (fmi3InstantiateCoSimulation's eventModeUsed).
     event_mode_used: bool,
+    /// Terminated by an fmi3Error (not by fmi3Terminate), until fmi3Reset: the refusals
+    /// that follow say so.
+    errored: bool,
     /// Work arrays of the array view (no allocation once grown).
     flat: Vec<u32>,
     flat2: Vec<u32>,
@@ -81,11 +85,14 @@ impl Instance {
             Ok(v) => v,
             Err(e) => return Err(Box::new((log, e))),
         };
+        let mut core = fmu_core::Instance::new(factory, fmu_type, own, &DIALECT, log);
+        core.use_event_mode(event_mode_used && fmu_type == FmuType::CoSimulation);
         Ok(Instance {
-            core: fmu_core::Instance::new(factory, fmu_type, own, &DIALECT, log),
+            core,
             callback,
             view,
             event_mode_used,
+            errored: false,
             flat: Vec::new(),
             flat2: Vec::new(),
             time_at: Vec::new(),
@@ -117,7 +124,11 @@ impl Instance {
         };
         let part_of =
             state_machine::rule_of(call.kind).is_some_and(|r| (if me { r.me } else { r.cs }) != 0);
-        let why = if part_of {
+        let why = if part_of && self.errored && state == State::Terminated {
+            "not allowed after an earlier error (the instance is Terminated, FMI 3.0 section \
+             2.3.1: fmi3Error leads to Terminated; fmi3Reset or fmi3FreeInstance are what is left)"
+                .to_string()
+        } else if part_of {
             format!("not allowed in state {state:?} (FMI 3.0 sections 2.3 and {section})")
         } else {
             format!("not part of the {iface} interface this instance was created for")
@@ -135,6 +146,11 @@ impl Instance {
                 self.event_mode_used,
             );
             self.core.set_state(next);
+            if status == Status::Error {
+                self.errored = true;
+            } else if next == State::Instantiated {
+                self.errored = false;
+            }
         }
         status
     }
@@ -143,6 +159,7 @@ impl Instance {
     pub fn fail(&mut self) {
         if self.state() != State::Fatal {
             self.core.set_state(State::Terminated);
+            self.errored = true;
         }
     }
 

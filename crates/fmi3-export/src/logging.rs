@@ -57,7 +57,7 @@ pub fn logger(
         category_names: CATEGORIES.map(|(n, _)| CString::new(n).unwrap_or_default()),
     };
     // Without a callback nothing is logged, whatever loggingOn says.
-    Logger::new(Box::new(sink), logging_on && log.is_some())
+    Logger::silent_when_off(Box::new(sink), logging_on && log.is_some())
 }
 
 /// A C string from `s`, with interior NULs replaced so that nothing is lost silently.

@@ -113,8 +113,8 @@ pub const RULES: &[Rule] = &[
     // Set: Instantiated, Initialization, Event, Continuous-Time (continuous inputs),
     // Step Mode (inputs, tunable parameters); the core applies the per-variable rule.
     rule(Set, I | N | E | C, I | N | E | S, Stay),
-    // Get: every state from Initialization Mode on, also Terminated (2.3.3-2.3.8).
-    rule(Get, N | E | C | T, N | E | S | T, Stay),
+    // Get: every state (2.3.2-2.3.8): in Instantiated the start values.
+    rule(Get, ANY, ANY, Stay),
     rule(PartialDerivative, N | E | C | T, N | E | S | T, Stay),
     rule(VariableDependencies, ANY, ANY, Stay),
     rule(ExitInitializationMode, N, N, ExitInitialization),

@@ -170,12 +170,8 @@ impl Doc<'_> {
             v.map(|v| v.join(" "))
         };
         match &first.kind {
-            VarKind::Real {
-                min,
-                max,
-                derivative_of,
-                ..
-            } => {
+            VarKind::Real { derivative_of, .. } => {
+                let (min, max) = first.kind.declared_range();
                 let nominal = common(self.elements(var).map(|v| match v.kind {
                     VarKind::Real { nominal, .. } => nominal.map(f64::to_bits),
                     _ => None,

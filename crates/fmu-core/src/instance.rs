@@ -51,6 +51,12 @@ pub struct Instance {
     /// The model built from the parameters.
     built: Built,
     cache: Cache,
+    /// Co-Simulation whose importer handles events (FMI 3.0 eventModeUsed): samples are
+    /// taken in Event Mode, as in Model Exchange (see sampling.rs).
+    event_mode_used: bool,
+    /// What a step changes, as it was at the step's start: a discarded FMI 3.0 step puts
+    /// it back (grown once, then reused).
+    step_start: cosim::StepStart,
 }
 
 impl Instance {
@@ -76,6 +82,8 @@ impl Instance {
             solver: Dopri5::new(layout.n_states(), live.tolerance, live.tolerance),
             built: Built::none(&layout),
             cache: Cache::new(&layout),
+            event_mode_used: false,
+            step_start: cosim::StepStart::default(),
             info,
             layout,
             live,
@@ -100,6 +108,18 @@ impl Instance {
 
     pub fn is_model_exchange(&self) -> bool {
         self.fmu_type == FmuType::ModelExchange
+    }
+
+    /// The importer handles events in Co-Simulation (FMI 3.0 eventModeUsed): a sampled
+    /// model then takes its samples in Event Mode (fmi3UpdateDiscreteStates), as in Model
+    /// Exchange, and a step that reaches a sample instant asks for Event Mode.
+    pub fn use_event_mode(&mut self, on: bool) {
+        self.event_mode_used = on;
+    }
+
+    /// Samples are taken in Event Mode (Model Exchange, or Co-Simulation with Event Mode).
+    fn samples_in_event_mode(&self) -> bool {
+        self.is_model_exchange() || self.event_mode_used
     }
 
     /// The current time of the instance (the independent variable).

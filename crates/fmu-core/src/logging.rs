@@ -55,6 +55,9 @@ pub trait Sink: Send {
 pub struct Logger {
     sink: Box<dyn Sink>,
     enabled: [bool; CATEGORIES.len()],
+    /// Logging off still reports warnings and failures (FMI 2.0, as the Reference FMUs
+    /// do); without, logging off calls the callback never (FMI 3.0 section 2.3.1).
+    status_when_off: bool,
 }
 
 impl Logger {
@@ -65,6 +68,20 @@ impl Logger {
         let mut l = Logger {
             sink,
             enabled: [false; CATEGORIES.len()],
+            status_when_off: true,
+        };
+        l.set_all(logging_on);
+        l
+    }
+
+    /// A logger that, with logging off, never calls the callback (FMI 3.0 section 2.3.1:
+    /// "if loggingOn == fmi3False, then any logging is disabled and the logMessage
+    /// callback function is not called by the FMU").
+    pub fn silent_when_off(sink: Box<dyn Sink>, logging_on: bool) -> Self {
+        let mut l = Logger {
+            sink,
+            enabled: [false; CATEGORIES.len()],
+            status_when_off: false,
         };
         l.set_all(logging_on);
         l
@@ -73,7 +90,7 @@ impl Logger {
     /// Debug logging with no categories listed: switch all of them.
     pub fn set_all(&mut self, on: bool) {
         self.enabled = [on; CATEGORIES.len()];
-        if !on {
+        if !on && self.status_when_off {
             for c in [
                 Category::Warning,
                 Category::Discard,

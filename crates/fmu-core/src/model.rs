@@ -80,7 +80,8 @@ pub trait Model: Sized + Send + 'static {
         0
     }
     /// Take sample `s.k` at time `s.t`: the inputs and continuous states now in, the
-    /// discrete state out.
+    /// discrete state out, written from them alone (not from the discrete state before):
+    /// an event iteration computes the same sample again from inputs set anew.
     fn sample(&self, _s: &mut Sample<'_>) {}
 }
 

@@ -88,4 +88,7 @@ pub struct Dialect {
     pub exit_initialization: &'static str,
     /// The capability attribute that promises directional derivatives.
     pub directional_flag: &'static str,
+    /// A discarded step leaves the FMU as it was before the call (FMI 3.0 section 2.2.4),
+    /// rather than at the last successful time (FMI 2.0 section 4.2.3 allows that).
+    pub discard_restores: bool,
 }

@@ -221,6 +221,16 @@ impl Variable {
         }
         self
     }
+    /// A Real that must be > 0 (a mass, a gain): the XML declares the smallest positive
+    /// double as min, the check refuses 0 and below.
+    pub fn positive(mut self) -> Self {
+        if let VarKind::Real { min, max, open, .. } = &mut self.kind {
+            *min = Some(0.0);
+            *max = None;
+            *open = true;
+        }
+        self
+    }
     /// The range rule of a Real: `Err` with the interval when `value` is outside it.
     pub fn check_range(&self, value: f64) -> Result<(), String> {
         let VarKind::Real { min, max, open, .. } = self.kind else {
@@ -372,6 +382,21 @@ pub fn content_id(text: &str) -> String {
         p(16, 20),
         p(20, 32)
     )
+}
+
+impl VarKind {
+    /// The min and max the XML declares: the smallest and largest accepted values, so that
+    /// an open bound (0 < eps < 1) is declared as the double next to it (FMI has no open
+    /// interval; an importer that sets the declared min must not be refused).
+    pub fn declared_range(&self) -> (Option<f64>, Option<f64>) {
+        match *self {
+            VarKind::Real { min, max, open, .. } if open => {
+                (min.map(f64::next_up), max.map(f64::next_down))
+            }
+            VarKind::Real { min, max, .. } => (min, max),
+            _ => (None, None),
+        }
+    }
 }
 
 /// "[lo, hi]" or "(lo, hi)", with -inf / inf for a missing bound.

@@ -28,13 +28,30 @@ impl Failure {
     }
 }
 
+/// A time as a reader wants it: plain in [1e-4, 1e15), else in exponent form (2.868e283,
+/// not 283 digits); both round-trip exactly.
+struct Time(f64);
+
+impl core::fmt::Display for Time {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let a = self.0.abs();
+        if self.0 == 0.0 || !self.0.is_finite() || (1e-4..1e15).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
 impl core::fmt::Display for Failure {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match *self {
             Failure::RhsFailed { t } => {
+                let t = Time(t);
                 write!(f, "the model's right-hand side is not finite near t = {t}")
             }
             Failure::StepTooSmall { t, h } => {
+                let t = Time(t);
                 write!(
                     f,
                     "step size {h:e} at t = {t} is below the time resolution (stiff or diverging model)"
@@ -42,7 +59,8 @@ impl core::fmt::Display for Failure {
             }
             Failure::TooManySteps { t } => write!(
                 f,
-                "more than the allowed internal steps, stopped at t = {t}"
+                "more than the {MAX_STEPS_PER_CALL} internal steps one call may take, stopped at t = {}",
+                Time(t)
             ),
         }
     }
@@ -57,9 +75,9 @@ pub struct Stats {
 }
 
 /// The most internal steps one call of [`Dopri5::integrate`] takes, however long the span
-/// (about a second of work on the FMUs here): beyond it the call fails with
-/// [`Failure::TooManySteps`] at the time reached.
-pub const MAX_STEPS_PER_CALL: u64 = 10_000_000;
+/// (well under a second of work on the FMUs here, about 1 us a step): beyond it the call
+/// fails with [`Failure::TooManySteps`] at the time reached.
+pub const MAX_STEPS_PER_CALL: u64 = 500_000;
 
 /// See [`Dopri5::memory`].
 #[derive(Debug, Default, Clone, Copy, PartialEq)]

@@ -104,7 +104,7 @@ impl Model for RtacPlantFmu {
         let pp = physical_params();
         let params: [u32; 5] = t.array(|i| {
             let (n, v, u, d) = pp[i];
-            Variable::parameter(n, v, d).min(0.0).unit(u)
+            Variable::parameter(n, v, d).positive().unit(u)
         });
         let x0: [u32; 4] = t.array(|i| {
             let (n, u, d) = STATES[i];

@@ -58,7 +58,7 @@ impl ControllerRefs {
         x_s: impl FnOnce(&mut Table) -> [u32; 4],
     ) -> ControllerRefs {
         let d = controller::ControllerParams::default();
-        let a = t.add(Variable::parameter("a", d.a, "filter constant a > 0 of e_p").min(0.0));
+        let a = t.add(Variable::parameter("a", d.a, "filter constant a > 0 of e_p").positive());
         let k: [u32; 4] = t.array(|i| {
             Variable::parameter(
                 format!("K[{}]", i + 1),
@@ -67,9 +67,9 @@ impl ControllerRefs {
             )
         });
         let l1 =
-            t.add(Variable::parameter("l1", d.l1, "disturbance observer gain l1 > 0").min(0.0));
+            t.add(Variable::parameter("l1", d.l1, "disturbance observer gain l1 > 0").positive());
         let l2 =
-            t.add(Variable::parameter("l2", d.l2, "disturbance observer gain l2 > 0").min(0.0));
+            t.add(Variable::parameter("l2", d.l2, "disturbance observer gain l2 > 0").positive());
         let b = t.add(
             Variable::parameter(
                 "b",

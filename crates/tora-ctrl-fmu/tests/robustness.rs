@@ -86,7 +86,21 @@ fn init_with(fmu: &Fmu, set: &[(u32, f64)]) -> (u32, String) {
 #[test]
 fn design_checks_fail_initialization_with_their_reason() {
     let fmu = load("design");
-    let cases: [(&[(u32, f64)], &str); 6] = [
+    // A value the XML's range excludes is refused at the set, naming the range the XML
+    // declares (a > 0: min is the smallest positive double).
+    for (vr, name) in [(V.ctrl.a, "a")] {
+        let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
+        assert_eq!(i.set_real(&[vr], &[0.0]), DISCARD);
+        let m = messages(&i);
+        assert!(
+            m.contains(&format!("{name} = 0 refused: outside its range (0, inf)")),
+            "{m}"
+        );
+        assert_eq!(i.set_real(&[vr], &[5e-324]), OK, "{}", messages(&i));
+    }
+    // An internal-model frequency may be 0 where it is unused (omega[2] of case 1): an
+    // active one is checked when the design is built.
+    let cases: [(&[(u32, f64)], &str); 5] = [
         (
             &[(V.ctrl.omega[0], 1.0)],
             "omega[1] = 1 is not allowed: any frequency but 1",
@@ -94,10 +108,6 @@ fn design_checks_fail_initialization_with_their_reason() {
         (
             &[(V.ctrl.omega[0], 0.0)],
             "omega[1] = 0 is not allowed: > 0",
-        ),
-        (
-            &[(V.ctrl.a, 0.0)],
-            "a = 0 is not allowed: a finite number > 0",
         ),
         (&[(V.ctrl.k[2], 1.0)], "max Re eig(A) ="),
         (&[(V.ctrl.k[3], 0.5), (V.ctrl.k[2], 0.3)], "max Re eig(A) ="),

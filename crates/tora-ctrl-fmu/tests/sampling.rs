@@ -4,7 +4,7 @@
 //! form of FMU state, and the rig's parameters checked with the culprit named.
 #![allow(clippy::unwrap_used)]
 
-use fmi2_host::{ERROR, Fmu, Instance, Kind, OK};
+use fmi2_host::{ERROR, Fmu, Instance, Kind, OK, WARNING};
 use tora_ctrl::CtrlFmu;
 
 static V: std::sync::LazyLock<tora_ctrl::Refs> =
@@ -83,14 +83,24 @@ fn fed_the_same_samples_the_outputs_are_bitwise_the_same_for_every_step_dividing
 #[test]
 fn a_sample_inside_a_step_takes_the_input_held_there() {
     // One step over two sample periods with the input held: the same as two steps over
-    // one period each with the same input, bitwise.
+    // one period each with the same input, bitwise; the step says that the sample inside
+    // it used the input held from its start (fmi2Warning, the sample named).
     let fmu = load("sampled-inside");
     let (a, b) = (sampled(&fmu, "a", 0.0), sampled(&fmu, "b", 0.0));
     let x = measurement(0.3);
     for i in [&a, &b] {
         assert_eq!(i.set_real(&V.x, &x), OK);
     }
-    assert_eq!(a.do_step(0.0, 2.0 * T_S), OK);
+    a.log.take();
+    assert_eq!(a.do_step(0.0, 2.0 * T_S), WARNING);
+    let m = a.log.take();
+    assert!(
+        m.iter().any(
+            |m| m.text.contains("sample 1 at t = 0.05 lies inside the step")
+                && m.text.contains("inputs held from the step's start")
+        ),
+        "{m:?}"
+    );
     assert_eq!(b.do_step(0.0, T_S), OK);
     let mut held = [0.0; 2];
     assert_eq!(b.get_real(&[V.u], &mut held[..1]), OK);

@@ -203,29 +203,45 @@ fn every_parameter_and_input_refuses_non_finite_and_out_of_range_values_by_name(
     assert!(n > 30, "{n}");
 }
 
-/// Issue 22 B6: any positive step works: one fmi2DoStep of 1e6 time units succeeds (the
-/// internal-step budget is per unit of simulated time; it returned fmi2Discard at
-/// t = 219118 after 10^6 internal steps), and lands where ten steps of 1e5 land.
+/// One call does bounded work: a doStep of 1e6 time units needs more internal steps than
+/// one call may take (ode::MAX_STEPS_PER_CALL), so it is discarded at the time it reached,
+/// with the bound named, where ten steps of 1e5 each succeed; a master that saved the
+/// FMU state before retries from there in shorter steps and lands where the ten land.
 #[test]
-fn one_very_long_step_succeeds_like_ten_shorter_ones() {
+fn a_step_longer_than_one_call_may_work_is_discarded_where_it_got() {
     let fmu = fmi2_testkit::load::<PlantFmu>("long_step").unwrap();
     let one = fmu.instantiate("one", Kind::CoSimulation, false).unwrap();
     let ten = fmu.instantiate("ten", Kind::CoSimulation, false).unwrap();
     for i in [&one, &ten] {
         assert_eq!(i.init(Some(1e-6), None), OK);
     }
-    assert_eq!(one.do_step(0.0, 1e6), OK, "{:?}", one.log.take());
+    let mut saved = std::ptr::null_mut();
+    assert_eq!(one.get_state(&mut saved), OK);
+    assert_eq!(one.do_step(0.0, 1e6), DISCARD);
+    let text = message(&one);
+    assert!(
+        text.contains(&format!(
+            "more than the {} internal steps one call may take",
+            ode::MAX_STEPS_PER_CALL
+        )),
+        "{text}"
+    );
+    let (s, reached) = one.last_successful_time();
+    assert_eq!(s, OK);
+    assert!(reached > 1e5 && reached < 1e6, "{reached}");
+    assert_eq!(one.set_state(saved), OK);
     for k in 0..10 {
         assert_eq!(ten.do_step(k as f64 * 1e5, 1e5), OK);
+        assert_eq!(one.do_step(k as f64 * 1e5, 1e5), OK);
     }
     let (mut a, mut b) = ([0.0; 4], [0.0; 4]);
     assert_eq!(one.get_real(&R.x, &mut a), OK);
     assert_eq!(ten.get_real(&R.x, &mut b), OK);
-    assert!(a.iter().chain(&b).all(|v| v.is_finite()), "{a:?} {b:?}");
-    assert_eq!(one.last_successful_time(), (OK, 1e6));
+    assert!(a.iter().all(|v| v.is_finite()), "{a:?}");
+    assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
 }
 
-/// Issue 22 B10: a refused 1e-300 step is reported with the number in exponent form, not
+/// A refused 1e-300 step is reported with the number in exponent form, not
 /// as three hundred digits.
 #[test]
 fn numbers_in_messages_are_in_their_short_form() {

@@ -27,10 +27,15 @@ pub unsafe extern "C" fn fmi3DoStep(
             communicationStepSize,
             intermediate,
         );
-        // No events, no early return: the step ends at t + h, or where it failed.
+        // No early return: the step ends at t + h, or where it failed; a sample instant
+        // reached there is an event (with eventModeUsed).
         for p in outs {
             put(p, false);
         }
+        put(
+            eventHandlingNeeded,
+            s <= Status::Warning && inst.event_handling_needed(),
+        );
         put(lastSuccessfulTime, inst.last_successful_time());
         s
     })

@@ -62,6 +62,12 @@ impl Instance {
         status
     }
 
+    /// fmi3DoStep's eventHandlingNeeded: with eventModeUsed, a step that reached a sample
+    /// instant asks for Event Mode, where the sample is taken.
+    pub fn event_handling_needed(&self) -> bool {
+        self.event_mode_used && self.core.sample_due()
+    }
+
     // ---- Event Mode ---------------------------------------------------------------------
 
     /// fmi3EnterEventMode. In Co-Simulation only if the importer said it handles events.

@@ -2,6 +2,44 @@
 use super::{Instance, Restorable, Status};
 use crate::state::Num;
 
+/// What a Co-Simulation step changes (the time, the states, the samples, the integrator's
+/// memory), saved at its start where a discarded step must leave the FMU as it was.
+#[derive(Default)]
+pub(super) struct StepStart {
+    t: f64,
+    last_successful_time: f64,
+    x: Vec<f64>,
+    discrete: Vec<f64>,
+    next_sample: u64,
+    segment_t: f64,
+    segment_x: Vec<f64>,
+    memory: ode::Memory,
+}
+
+impl StepStart {
+    fn save(&mut self, live: &Restorable, solver: &ode::Dopri5) {
+        self.t = live.t;
+        self.last_successful_time = live.last_successful_time;
+        self.x.clone_from(&live.x);
+        self.discrete.clone_from(&live.discrete);
+        self.next_sample = live.next_sample;
+        self.segment_t = live.segment_t;
+        self.segment_x.clone_from(&live.segment_x);
+        self.memory = solver.memory();
+    }
+
+    fn restore(&self, live: &mut Restorable, solver: &mut ode::Dopri5) {
+        live.t = self.t;
+        live.last_successful_time = self.last_successful_time;
+        live.x.clone_from(&self.x);
+        live.discrete.clone_from(&self.discrete);
+        live.next_sample = self.next_sample;
+        live.segment_t = self.segment_t;
+        live.segment_x.clone_from(&self.segment_x);
+        solver.set_memory(self.memory);
+    }
+}
+
 impl Instance {
     // ---- Co-Simulation --------------------------------------------------------------
 
@@ -75,10 +113,17 @@ impl Instance {
             self.solver.rtol = self.live.tolerance;
             self.solver.atol = self.live.tolerance;
         }
+        if self.dialect.discard_restores {
+            self.step_start.save(&self.live, &self.solver);
+        }
         if let Some(period) = self.sample_period() {
-            self.sync_sample();
+            // A sample due at the step's start and not taken yet (without Event Mode, or an
+            // importer that skipped it) is taken now.
+            self.take_due_sample(period);
             let result = self.step_sampled(period, t_end, provider);
-            return self.step_result(result, ccp, h, t_end);
+            let warned = matches!(result, Ok(true));
+            let s = self.step_result(result.map(|_| ()), ccp, h, t_end);
+            return if warned { s.max(Status::Warning) } else { s };
         }
         // Inputs with derivatives follow their ramp from the time they were set.
         let Restorable {
@@ -128,10 +173,29 @@ impl Instance {
             Err(f) => {
                 // A sampled model integrates from its interval's start: never report a
                 // time before the step's.
-                self.live.t = f.last_good_time().max(ccp);
-                self.live.last_successful_time = self.live.t;
+                let reached = f.last_good_time().max(ccp);
+                let name = self.dialect.last_successful_time;
+                if self.dialect.discard_restores {
+                    // FMI 3.0: the FMU is as before the call, so that the importer can
+                    // retry with a smaller step; lastSuccessfulTime says how far it got.
+                    self.step_start.restore(&mut self.live, &mut self.solver);
+                    self.live.last_successful_time = reached;
+                    let t = self.live.t;
+                    return self.refuse(Status::Discard, || {
+                        format!(
+                            "the step from {} over {} failed: {f}; {name} = {}; the FMU is as \
+                             before the call, at t = {} (FMI 3.0 section 2.2.4): retry with \
+                             a smaller step",
+                            Num(ccp),
+                            Num(h),
+                            Num(reached),
+                            Num(t)
+                        )
+                    });
+                }
+                self.live.t = reached;
+                self.live.last_successful_time = reached;
                 self.solver.restart();
-                let (name, reached) = (self.dialect.last_successful_time, self.live.t);
                 self.refuse(Status::Discard, || {
                     format!(
                         "the step from {} over {} failed: {f}; {name} = {}",

@@ -1,20 +1,33 @@
 //! Sampled models (a digital controller): samples at t_k = start_time + k T, the discrete
-//! state they write, Co-Simulation steps split at the sample instants, Model Exchange
-//! time events.
+//! state they write, Co-Simulation steps split at the sample instants, time events.
 //!
-//! When a sample is taken: in Co-Simulation at its first use at or after t_k (a read of
-//! an output or a derivative, or the doStep that starts there), so that inputs set at t_k
-//! before that use are the samples: the master that sets the sampled measurements and
-//! reads the output at once sees the output computed from them. A sample instant inside
-//! a step takes the inputs there (held, along their derivatives, or from the importer's
-//! Intermediate Update). In Model Exchange at the time event (fmi2NewDiscreteStates,
-//! fmi3UpdateDiscreteStates), so that the importer's solver sees the held sample up to
-//! t_k. In Initialization Mode every read recomputes sample 0 from the current inputs
-//! without taking it.
+//! When a sample is taken:
+//! - where the importer handles events (Model Exchange, both versions; FMI 3.0
+//!   Co-Simulation with eventModeUsed): at the time event, in the Event Mode entered at or
+//!   after t_k, from the inputs set there, by fmi2NewDiscreteStates /
+//!   fmi3UpdateDiscreteStates (FMI 3.0 section 2.3.5). Until then every output is the held
+//!   sample k-1, and a further update at the same instant (event iteration, with inputs set
+//!   again) computes sample k anew from them. A Co-Simulation step that ends at t_k asks
+//!   for Event Mode (eventHandlingNeeded); an importer that steps on without it gets the
+//!   sample taken at the start of its next step, and one whose step passes a sample instant
+//!   gets that sample taken inside the step, with a warning.
+//! - without Event Mode (FMI 2.0 Co-Simulation, FMI 3.0 without eventModeUsed): at its
+//!   first use at or after t_k (a read of an output or a derivative, or the doStep that
+//!   starts there), so that inputs set at t_k before that use are the samples: the master
+//!   that sets the sampled measurements and reads the output at once sees the output
+//!   computed from them.
+//!
+//! A sample instant inside a step takes the inputs there (held, along their derivatives,
+//! or from the importer's Intermediate Update). In Initialization Mode every read
+//! recomputes sample 0 from the current inputs without taking it. [`Model::sample`] writes
+//! the discrete state from the sample's time, states and inputs alone, which is what lets
+//! an event iteration recompute it.
 //!
 //! Co-Simulation integrates every sample interval from its start (the states saved at
 //! the sample, with a restarted integrator): the states at t_(k+1), and so every output,
 //! do not depend on how the master splits the interval into communication steps.
+//!
+//! [`Model::sample`]: crate::model::Model::sample
 use super::{Instance, Status};
 use crate::model::{Inputs, Sample};
 use crate::state::Num;
@@ -92,8 +105,8 @@ impl Instance {
     }
 
     /// Before an evaluation: in Initialization Mode recompute sample 0; in Co-Simulation
-    /// take the sample due now (the last one, if the time passed several: that only
-    /// happens when a master sets the time past them, and is logged).
+    /// without Event Mode take the sample due now (the last one, if the time passed
+    /// several: that only happens when a master sets the time past them, and is logged).
     #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub(super) fn sync_sample(&mut self) {
         let Some(period) = self.sample_period() else {
@@ -103,9 +116,14 @@ impl Instance {
             self.compute_sample(0, None, false);
             return;
         }
-        if self.is_model_exchange() {
+        if self.samples_in_event_mode() {
             return;
         }
+        self.take_due_sample(period);
+    }
+
+    /// Take the sample due now, if one is.
+    pub(super) fn take_due_sample(&mut self, period: f64) {
         let k = self.live.next_sample;
         let t_k = self.sample_time(period, k);
         if self.live.t < t_k && !same_instant(self.live.t, t_k) {
@@ -134,7 +152,9 @@ impl Instance {
     }
 
     /// The event update (fmi2NewDiscreteStates, fmi3UpdateDiscreteStates): take the
-    /// sample due now; the next sample time, if the model is sampled.
+    /// sample due now, or, at the instant of the sample last taken (an event iteration),
+    /// compute it again from the inputs as they are now; the next sample time, if the
+    /// model is sampled.
     pub fn update_samples(&mut self) -> Option<f64> {
         let period = self.sample_period()?;
         let k = self.live.next_sample;
@@ -145,21 +165,41 @@ impl Instance {
                 self.skipped(k, due);
             }
             self.compute_sample(due, None, true);
+        } else if let Some(last) = k.checked_sub(1)
+            && same_instant(self.live.t, self.sample_time(period, last))
+        {
+            self.compute_sample(last, None, true);
         }
         Some(self.sample_time(period, self.live.next_sample))
     }
 
+    /// A sample is due now and not taken: Co-Simulation with Event Mode asks the importer
+    /// for Event Mode (fmi3DoStep's eventHandlingNeeded).
+    pub fn sample_due(&self) -> bool {
+        self.sample_period().is_some_and(|p| {
+            let t_k = self.sample_time(p, self.live.next_sample);
+            self.live.t >= t_k || same_instant(self.live.t, t_k)
+        })
+    }
+
     /// A Co-Simulation step of a sampled model from the current time to `t_end`: each
     /// piece of a sample interval integrated from the interval's start, the samples
-    /// inside the step taken with the inputs there. Out of line: a continuous model's
-    /// doStep never takes this path.
+    /// inside the step taken with the inputs there. Whether a sample inside the step was
+    /// taken with inputs merely held from the step's start (reported as a warning). The
+    /// work of one call is bounded as the integrator's is ([`ode::MAX_STEPS_PER_CALL`],
+    /// internal steps and samples together). Out of line: a continuous model's doStep
+    /// never takes this path.
     #[inline(never)]
     pub(super) fn step_sampled(
         &mut self,
         period: f64,
         t_end: f64,
         mut provider: Option<crate::model::Provider<'_, '_>>,
-    ) -> Result<(), ode::Failure> {
+    ) -> Result<bool, ode::Failure> {
+        let held = provider.is_none() && self.live.input_slopes.iter().all(|s| *s == 0.0);
+        let mut warned = false;
+        let work = |s: &ode::Dopri5| s.stats.accepted + s.stats.rejected;
+        let (work0, mut samples) = (work(&self.solver), 0u64);
         loop {
             let t_k = self.sample_time(period, self.live.next_sample);
             let at_sample = same_instant(t_k, t_end);
@@ -170,7 +210,11 @@ impl Instance {
             self.integrate_segment(if at_sample { t_k } else { to })?;
             self.live.t = to;
             if !inside {
-                return Ok(());
+                return Ok(warned);
+            }
+            samples += 1;
+            if samples + (work(&self.solver) - work0) > ode::MAX_STEPS_PER_CALL {
+                return Err(ode::Failure::TooManySteps { t: to });
             }
             // A sample inside the step: the inputs at t_k.
             let k = self.live.next_sample;
@@ -190,7 +234,37 @@ impl Instance {
             }
             self.compute_sample(k, Some(&u), true);
             self.cache.u = u;
+            if self.event_mode_used {
+                self.inside_step(k, to);
+                warned = true;
+            } else if held && !warned {
+                self.held_inside_step(k, to);
+                warned = true;
+            }
         }
+    }
+
+    #[cold]
+    fn held_inside_step(&self, k: u64, t_k: f64) {
+        let msg = format!(
+            "sample {k} at t = {} lies inside the step and was taken with the inputs held \
+             from the step's start, not their values at t_k: step to the sample instants \
+             (a step that divides sample_period), or give input derivatives",
+            Num(t_k)
+        );
+        self.report(Status::Warning, &msg);
+    }
+
+    #[cold]
+    fn inside_step(&self, k: u64, t_k: f64) {
+        let msg = format!(
+            "sample {k} at t = {} lies inside the step and was taken there with the inputs \
+             held from the step's start: with eventModeUsed, end the step at nextEventTime \
+             (fmi3UpdateDiscreteStates) so that the sample is taken in Event Mode from the \
+             inputs set there (FMI 3.0 section 2.3.5)",
+            Num(t_k)
+        );
+        self.report(Status::Warning, &msg);
     }
 
     /// The states at `to` from those of the current sample interval's start, with a

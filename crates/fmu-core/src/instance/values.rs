@@ -4,7 +4,7 @@ use super::parts::set;
 use super::{Instance, Slot, Status};
 use crate::model::{Check, Need, Point, Values};
 use crate::state::{Dialect, State};
-use crate::variables::{Causality, Initial, Variability, Variable};
+use crate::variables::{Causality, Initial, VarKind, Variability, Variable};
 
 impl Instance {
     // ---- getters --------------------------------------------------------------------
@@ -110,6 +110,9 @@ impl Instance {
 
     #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        if self.live.state == State::Instantiated {
+            return self.get_real_before_initialization(vrs, out);
+        }
         if let Err(s) = self.refresh_outputs() {
             return s;
         }
@@ -131,6 +134,29 @@ impl Instance {
                 Some(Slot::Input(j)) => self.input_now(*j),
                 _ => self.live.values.r(*vr),
             };
+        }
+        Status::Ok
+    }
+
+    /// Before initialization (FMI 3.0 section 2.3.2 allows the getters in Instantiated):
+    /// the value of each variable that has a start value, as it is now (its start, or
+    /// what was set); nothing is evaluated. A variable computed only from Initialization
+    /// Mode on has no value yet, and is refused by name.
+    #[cold]
+    fn get_real_before_initialization(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let Some(var) = self.real_variable(*vr) else {
+                return self.unknown_vr("Real", *vr);
+            };
+            if !matches!(var.kind, VarKind::Real { start: Some(_), .. }) {
+                let msg = format!(
+                    "{} has no start value: it is computed from Initialization Mode on, so it \
+                     has no value in Instantiated",
+                    var.name
+                );
+                return self.report(Status::Error, &msg);
+            }
+            *o = self.live.values.r(*vr);
         }
         Status::Ok
     }
