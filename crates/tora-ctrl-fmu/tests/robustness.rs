@@ -88,7 +88,8 @@ fn design_checks_fail_initialization_with_their_reason() {
     let fmu = load("design");
     // A value the XML's range excludes is refused at the set, naming the range the XML
     // declares (a > 0: min is the smallest positive double).
-    for (vr, name) in [(V.ctrl.a, "a")] {
+    {
+        let (vr, name) = (V.ctrl.a, "a");
         let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
         assert_eq!(i.set_real(&[vr], &[0.0]), DISCARD);
         let m = messages(&i);
