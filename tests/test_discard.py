@@ -7,12 +7,9 @@ import ctypes
 import re
 
 from fmpy import extract, read_model_description
-from ctypes import byref
-
 from fmpy import calloc, free
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Discard)
-from fmpy.logging import addLoggerProxy
 from fmpy.fmi3 import FMU3Slave
 
 from conftest import DIST
@@ -37,7 +34,8 @@ def _open(path, tmp_path, tag):
         cb.logger = fmi2CallbackLoggerTYPE(lambda _c, _i, _s, _cat, m: log.append(m.decode()))
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(cb))  # fmpy's: formats the variadic message
+        # No fmpy logger proxy (it keeps one global callback, which would outlive this
+        # test): the FMUs pass each message as the format string itself.
         f._test_callbacks = cb
         f.instantiate(loggingOn=True, callbacks=cb)
         f.setupExperiment(startTime=0.0)

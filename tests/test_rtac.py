@@ -6,7 +6,6 @@ equations as a linear system in (q'', theta'') and solved with numpy, integrated
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
-from fmpy.fmi1 import FMICallException
 from scipy.integrate import solve_ivp
 
 from conftest import DIST
@@ -84,11 +83,17 @@ def test_fmi3_build_is_bitwise_the_fmi2_one():
 
 
 def test_a_non_physical_parameter_is_refused_by_name(md):
-    log = []
-    with pytest.raises(FMICallException, match=r"fmi2SetReal failed with status 2 \(discard\)"):
-        simulate_fmu(str(FMU), start_values={"k": -1.0}, stop_time=0.1, debug_logging=True,
-                     logger=lambda _c, _i, status, _cat, msg: log.append((status, msg.decode())))
-    assert any(s == 2 and m.startswith("fmi2SetReal: k = -1 refused") for s, m in log), log
+    from tora.cosim import CosimError, Slave
+
+    # tora.cosim's logger, not simulate_fmu(logger=...): fmpy's printf proxy keeps one
+    # callback per process, and a temporary one would outlive its test.
+    p = Slave("plant", str(FMU)).open(logging_on=True)
+    try:
+        with pytest.raises(CosimError, match=r"fmi2SetReal\(k = -1.0\) failed: fmi2SetReal failed with status 2"):
+            p.set("k", -1.0)
+        assert any(s == "Discard" and m.startswith("fmi2SetReal: k = -1 refused") for s, _, m in p.log), p.log
+    finally:
+        p.close()
 
 
 CTRL = DIST / "rtac_ctrl.fmu"
