@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="rtac_plant" guid="{d57c926a-9e5d-d9d0-abfa-364e9ae200ff}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="rtac_plant" guid="{27cc376f-0617-cf85-c086-bea459cb9ff8}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="rtac_plant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="rtac_plant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -15,6 +15,12 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
@@ -29,6 +35,9 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -54,16 +63,16 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(q)" valueReference="4" description="derivative of q" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="1"/>
+      <Real unit="m/s" derivative="1"/>
     </ScalarVariable>
     <ScalarVariable name="der(q_dot)" valueReference="5" description="derivative of q_dot" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="2"/>
+      <Real unit="m/s2" derivative="2"/>
     </ScalarVariable>
     <ScalarVariable name="der(theta)" valueReference="6" description="derivative of theta" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="3"/>
+      <Real unit="rad/s" derivative="3"/>
     </ScalarVariable>
     <ScalarVariable name="der(theta_dot)" valueReference="7" description="derivative of theta_dot" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="4"/>
+      <Real unit="rad/s2" derivative="4"/>
     </ScalarVariable>
     <ScalarVariable name="F_d" valueReference="8" description="disturbance force actually applied: exosystem + F_ext" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
@@ -228,55 +237,55 @@
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[1])" valueReference="62" description="derivative of w[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="46"/>
+      <Real unit="N/s" derivative="46"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[2])" valueReference="63" description="derivative of w[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="47"/>
+      <Real unit="N/s" derivative="47"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[3])" valueReference="64" description="derivative of w[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="48"/>
+      <Real unit="N/s" derivative="48"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[4])" valueReference="65" description="derivative of w[4]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="49"/>
+      <Real unit="N/s" derivative="49"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[5])" valueReference="66" description="derivative of w[5]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="50"/>
+      <Real unit="N/s" derivative="50"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[6])" valueReference="67" description="derivative of w[6]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="51"/>
+      <Real unit="N/s" derivative="51"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[7])" valueReference="68" description="derivative of w[7]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="52"/>
+      <Real unit="N/s" derivative="52"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[8])" valueReference="69" description="derivative of w[8]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="53"/>
+      <Real unit="N/s" derivative="53"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[9])" valueReference="70" description="derivative of w[9]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="54"/>
+      <Real unit="N/s" derivative="54"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[10])" valueReference="71" description="derivative of w[10]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="55"/>
+      <Real unit="N/s" derivative="55"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[11])" valueReference="72" description="derivative of w[11]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="56"/>
+      <Real unit="N/s" derivative="56"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[12])" valueReference="73" description="derivative of w[12]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="57"/>
+      <Real unit="N/s" derivative="57"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[13])" valueReference="74" description="derivative of w[13]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="58"/>
+      <Real unit="N/s" derivative="58"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[14])" valueReference="75" description="derivative of w[14]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="59"/>
+      <Real unit="N/s" derivative="59"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[15])" valueReference="76" description="derivative of w[15]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="60"/>
+      <Real unit="N/s" derivative="60"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[16])" valueReference="77" description="derivative of w[16]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="61"/>
+      <Real unit="N/s" derivative="61"/>
     </ScalarVariable>
     <ScalarVariable name="der(w[17])" valueReference="78" description="derivative of w[17]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="62"/>
+      <Real unit="N/s" derivative="62"/>
     </ScalarVariable>
     <ScalarVariable name="n_freq" valueReference="0" description="number of active disturbance frequencies" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="8" start="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tora_plant" guid="{89dbd915-cea1-b4f1-5f0c-8dce40ea2271}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tora_plant" guid="{e8ba1628-0cfc-bea6-9c0d-39439992a072}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="tora_plant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="tora_plant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -8,6 +8,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -39,10 +42,10 @@
       <Real derivative="2"/>
     </ScalarVariable>
     <ScalarVariable name="der(x3)" valueReference="6" description="derivative of x3" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="3"/>
+      <Real unit="rad/s" derivative="3"/>
     </ScalarVariable>
     <ScalarVariable name="der(x4)" valueReference="7" description="derivative of x4" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="4"/>
+      <Real unit="rad/s2" derivative="4"/>
     </ScalarVariable>
     <ScalarVariable name="y" valueReference="8" description="measured output y = x3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>

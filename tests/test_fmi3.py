@@ -282,3 +282,36 @@ def test_intermediate_update_gives_the_accuracy_of_fmi2_input_derivatives(fmus3,
     for label, calls in iu["calls"].items():
         assert _call_sequence_is_conformant(calls) is None, label
     assert iu["warnings"] == []
+
+
+@pytest.mark.parametrize("kind", ["cs", "me"])
+def test_initialization_mode_differentiates_with_respect_to_exact_parameters(fmus3, all_fmus, tmp_path, kind):
+    """In Initialization Mode the knowns are the inputs and the exact parameters (as FMI 2.0's
+    InitialUnknowns): d x1(t0) / d x0[1] = 1 and d der(x2) / d eps = sin(x3(t0)) (der(x2) =
+    -x1 + eps sin(x3) + F_d), the FMI 2.0 build's answers bitwise, and the instance goes on."""
+    f = _Fmu3(fmus3["tora_plant"], tmp_path, kind=kind)
+    x0 = [0.1, 0.0, 0.2, 0.0]
+    f.fmu.setFloat64([f.vr["x0"]], x0)
+    f.fmu.enterInitializationMode()
+    dx1 = f.fmu.getDirectionalDerivative([f.vr["x1"]], [f.vr["x0"]], [1.0, 0.0, 0.0, 0.0])
+    ddx2 = f.fmu.getDirectionalDerivative([f.vr["der(x2)"]], [f.vr["eps"]], [1.0])
+    print(f"{kind}: d x1/d x0[1] = {dx1[0]!r}, d der(x2)/d eps - sin(0.2) = {ddx2[0] - np.sin(0.2):.2e}")
+    assert abs(dx1[0] - 1.0) < 1e-9 and abs(ddx2[0] - np.sin(0.2)) < 1e-9, (dx1, ddx2, f.log)
+    f.fmu.exitInitializationMode()
+    f.fmu.terminate()
+    f.fmu.freeInstance()
+    # The FMI 2.0 build, the same calls.
+    from fmpy.fmi2 import FMU2Model, FMU2Slave
+
+    md2 = read_model_description(all_fmus["tora_plant"])
+    d2 = extract(all_fmus["tora_plant"], str(tmp_path / f"fmi2{kind}"))
+    cls = FMU2Slave if kind == "cs" else FMU2Model
+    g = cls(guid=md2.guid, unzipDirectory=d2, modelIdentifier=md2.coSimulation.modelIdentifier, instanceName="two")
+    g.instantiate()
+    vr2 = {v.name: v.valueReference for v in md2.modelVariables}
+    g.setReal([vr2[f"x0[{i + 1}]"] for i in range(4)], x0)
+    g.setupExperiment(startTime=0.0)
+    g.enterInitializationMode()
+    assert g.getDirectionalDerivative([vr2["x1"]], [vr2["x0[1]"]], [1.0]) == dx1
+    assert g.getDirectionalDerivative([vr2["der(x2)"]], [vr2["eps"]], [1.0]) == ddx2
+    g.freeInstance()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="rtac_plant" instantiationToken="{1867908c-2950-88d3-e2a8-3fdfd4f9dd80}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="rtac_plant" instantiationToken="{ab2baa8e-fcc4-7c99-76b5-0a5ac740641e}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="rtac_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="rtac_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -15,6 +15,12 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
@@ -29,6 +35,9 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -46,10 +55,10 @@
     <Float64 name="q_dot" valueReference="2" description="cart velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="theta" valueReference="3" description="rotor angle" causality="output" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="theta_dot" valueReference="4" description="rotor angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(q)" valueReference="5" description="derivative of q" causality="local" variability="continuous" initial="calculated" derivative="1"/>
-    <Float64 name="der(q_dot)" valueReference="6" description="derivative of q_dot" causality="local" variability="continuous" initial="calculated" derivative="2"/>
-    <Float64 name="der(theta)" valueReference="7" description="derivative of theta" causality="local" variability="continuous" initial="calculated" derivative="3"/>
-    <Float64 name="der(theta_dot)" valueReference="8" description="derivative of theta_dot" causality="local" variability="continuous" initial="calculated" derivative="4"/>
+    <Float64 name="der(q)" valueReference="5" description="derivative of q" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="1"/>
+    <Float64 name="der(q_dot)" valueReference="6" description="derivative of q_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="2"/>
+    <Float64 name="der(theta)" valueReference="7" description="derivative of theta" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="3"/>
+    <Float64 name="der(theta_dot)" valueReference="8" description="derivative of theta_dot" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="4"/>
     <Float64 name="F_d" valueReference="9" description="disturbance force actually applied: exosystem + F_ext" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="N" valueReference="10" description="torque on the rotor" causality="input" variability="continuous" intermediateUpdate="true" unit="N.m" start="0.0"/>
     <Float64 name="F_ext" valueReference="11" description="external force on the cart, added to the exosystem&apos;s" causality="input" variability="continuous" intermediateUpdate="true" unit="N" start="0.0"/>
@@ -75,7 +84,7 @@
     <Float64 name="w" valueReference="25" description="exosystem bias state; exosystem state 1 of frequency 1; exosystem state 2 of frequency 1; exosystem state 1 of frequency 2; exosystem state 2 of frequency 2; exosystem state 1 of frequency 3; exosystem state 2 of frequency 3; exosystem state 1 of frequency 4; exosystem state 2 of frequency 4; exosystem state 1 of frequency 5; exosystem state 2 of frequency 5; exosystem state 1 of frequency 6; exosystem state 2 of frequency 6; exosystem state 1 of frequency 7; exosystem state 2 of frequency 7; exosystem state 1 of frequency 8; exosystem state 2 of frequency 8" causality="local" variability="continuous" initial="calculated" unit="N">
       <Dimension start="17"/>
     </Float64>
-    <Float64 name="der(w)" valueReference="26" description="derivative of w[1]; derivative of w[2]; derivative of w[3]; derivative of w[4]; derivative of w[5]; derivative of w[6]; derivative of w[7]; derivative of w[8]; derivative of w[9]; derivative of w[10]; derivative of w[11]; derivative of w[12]; derivative of w[13]; derivative of w[14]; derivative of w[15]; derivative of w[16]; derivative of w[17]" causality="local" variability="continuous" initial="calculated" derivative="25">
+    <Float64 name="der(w)" valueReference="26" description="derivative of w[1]; derivative of w[2]; derivative of w[3]; derivative of w[4]; derivative of w[5]; derivative of w[6]; derivative of w[7]; derivative of w[8]; derivative of w[9]; derivative of w[10]; derivative of w[11]; derivative of w[12]; derivative of w[13]; derivative of w[14]; derivative of w[15]; derivative of w[16]; derivative of w[17]" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="25">
       <Dimension start="17"/>
     </Float64>
     <Int32 name="n_freq" valueReference="27" description="number of active disturbance frequencies" causality="parameter" variability="fixed" initial="exact" min="0" max="8" start="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{281e1502-4c1b-0202-c24a-a4065fb57064}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{e097789f-b12e-e401-cc03-5fc323045b77}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -8,6 +8,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -27,8 +30,8 @@
     <Float64 name="x4" valueReference="4" description="rotor angular velocity" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
     <Float64 name="der(x1)" valueReference="5" description="derivative of x1" causality="local" variability="continuous" initial="calculated" derivative="1"/>
     <Float64 name="der(x2)" valueReference="6" description="derivative of x2" causality="local" variability="continuous" initial="calculated" derivative="2"/>
-    <Float64 name="der(x3)" valueReference="7" description="derivative of x3" causality="local" variability="continuous" initial="calculated" derivative="3"/>
-    <Float64 name="der(x4)" valueReference="8" description="derivative of x4" causality="local" variability="continuous" initial="calculated" derivative="4"/>
+    <Float64 name="der(x3)" valueReference="7" description="derivative of x3" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="3"/>
+    <Float64 name="der(x4)" valueReference="8" description="derivative of x4" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="4"/>
     <Float64 name="y" valueReference="9" description="measured output y = x3" causality="output" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="F_d" valueReference="10" description="disturbance force actually applied: exosystem + F_ext" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="u" valueReference="11" description="control torque on the rotor" causality="input" variability="continuous" intermediateUpdate="true" start="0.0"/>

@@ -190,8 +190,11 @@ pub unsafe fn invoke(l: &Fmi2Binding, c: sys::fmi2Component, call: Call, spec: &
 /// Legal calls whose answer is not fmi2OK by design.
 pub fn expected_legal(call: Call) -> &'static [u32] {
     match call {
-        // After a failed (diverging) step the derivative of an output may not be finite.
-        Call::GetRealOutputDerivatives => &[OK, WARNING, DISCARD],
+        // After a failed (diverging) step an output, or its derivative, may not be finite:
+        // its read is then discarded, never answered with OK.
+        Call::GetRealOutputDerivatives | Call::GetReal | Call::GetDirectionalDerivative => {
+            &[OK, WARNING, DISCARD]
+        }
         // Steps never pend, so there is no such status to report.
         Call::GetStatus | Call::GetIntegerStatus | Call::GetStringStatus => &[DISCARD],
         _ => &[OK, WARNING],
@@ -248,15 +251,17 @@ pub fn every_call_in_every_state(fmu: &Fmu, kind: Kind, spec: &Spec) -> usize {
                             || m.text.contains("not part of"))),
                     "illegal call without its message: {ctx}"
                 );
-                // After fmi2Error: getters and reset still work.
+                // After fmi2Error: getters and reset still work (a getter may discard a
+                // non-finite output, as the input that failed a step leaves it: not refused).
                 let mut v = [0.0];
                 // SAFETY: valid handle.
                 unsafe {
-                    assert_eq!(
+                    let got =
                         fmu.lib
-                            .fmi2GetReal(inst.c, [spec.output].as_ptr(), 1, v.as_mut_ptr()),
-                        OK,
-                        "{ctx}"
+                            .fmi2GetReal(inst.c, [spec.output].as_ptr(), 1, v.as_mut_ptr());
+                    assert!(
+                        got == OK || (got == DISCARD && !v[0].is_finite()),
+                        "{ctx}: fmi2GetReal {got}"
                     );
                     assert_eq!(fmu.lib.fmi2Reset(inst.c), OK, "{ctx}");
                 }

@@ -178,6 +178,9 @@ impl Instance {
     /// element of `vrs`, checking each against `role`; the number of values.
     fn flatten(&mut self, vrs: &[u32], role: Role, second: bool) -> Result<usize, Status> {
         let me = self.is_model_exchange();
+        // In Initialization Mode the knowns are the inputs and the exact parameters (the
+        // core checks which, and says so), as in FMI 2.0.
+        let init = self.state() == State::InitializationMode;
         let info = self.core.model_info();
         let mut out = core::mem::take(if second {
             &mut self.flat2
@@ -198,6 +201,7 @@ impl Instance {
                 (Role::Value(ty), _) => *ty == var.ty,
                 (Role::Known, Some(v)) => {
                     v.causality == Causality::Input
+                        || (init && v.causality == Causality::Parameter)
                         || (me
                             && v.derivative_of().is_none()
                             && info.states().iter().any(|(s, _)| var.elements.contains(s)))
@@ -218,7 +222,13 @@ impl Instance {
                     Role::Known => format!(
                         "known {vr} ({}) is not an input{}",
                         var.name,
-                        if me { " or a continuous state" } else { "" }
+                        if init {
+                            " or a parameter (Initialization Mode)"
+                        } else if me {
+                            " or a continuous state"
+                        } else {
+                            ""
+                        }
                     ),
                     Role::Unknown => format!(
                         "unknown {vr} ({}) is not an output or a state derivative",

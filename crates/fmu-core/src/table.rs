@@ -29,6 +29,26 @@ pub mod units {
     pub const N_M: Unit = Unit::new("N.m").kg(1).m(2).s(-2);
     /// Stiffness.
     pub const N_PER_M: Unit = Unit::new("N/m").kg(1).s(-2);
+    /// Acceleration.
+    pub const M_PER_S2: Unit = Unit::new("m/s2").m(1).s(-2);
+    /// Angular acceleration.
+    pub const RAD_PER_S2: Unit = Unit::new("rad/s2").rad(1).s(-2);
+    /// Rate of change of a force.
+    pub const N_PER_S: Unit = Unit::new("N/s").kg(1).m(1).s(-3);
+
+    /// The unit of the time derivative of a quantity in `u`, for the units above.
+    pub fn per_second(u: Unit) -> Option<Unit> {
+        [
+            (RAD, RAD_PER_S),
+            (RAD_PER_S, RAD_PER_S2),
+            (M, M_PER_S),
+            (M_PER_S, M_PER_S2),
+            (N, N_PER_S),
+        ]
+        .into_iter()
+        .find(|(of, _)| of.name == u.name)
+        .map(|(_, d)| d)
+    }
 }
 
 /// A block of `N` continuous states: their value references and where they sit in the
@@ -109,15 +129,27 @@ impl Table {
     }
     /// Declare the derivative of the Real state `state`, named "der(<state>)" per the
     /// structured naming convention, described as its derivative; its value reference.
+    /// Its unit is the state's per second, where [`units::per_second`] knows it.
     pub fn derivative(&mut self, state: u32) -> u32 {
-        let name = self
-            .real_mut(state)
-            .map_or_else(|| format!("state {state}"), |v| v.name.clone());
-        self.add(Variable::derivative(
+        let (name, unit) = self.real_mut(state).map_or_else(
+            || (format!("state {state}"), None),
+            |v| {
+                let unit = match v.kind {
+                    VarKind::Real { unit, .. } => unit.and_then(units::per_second),
+                    _ => None,
+                };
+                (v.name.clone(), unit)
+            },
+        );
+        let d = Variable::derivative(
             format!("der({name})"),
             state,
             &format!("derivative of {name}"),
-        ))
+        );
+        self.add(match unit {
+            Some(u) => d.unit(u),
+            None => d,
+        })
     }
     /// Declare the Reals `states` as continuous states, in this order, with their
     /// derivatives: the block of the state vector they occupy, which the model checks

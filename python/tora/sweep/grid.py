@@ -23,8 +23,9 @@ CASE_KEYS = {"case", "horizon", "r", "eps", "omega", "sample_period", "u_max", "
 
 def _range(xml: str, name: str) -> tuple[float, float]:
     """(min, max) of a variable in a committed modelDescription.xml (written from the
-    FMU's variable table, drift-tested): the one source of the range. For eps and r the
-    table's range is open: the FMU refuses the bounds themselves, and so does the grid."""
+    FMU's variable table, drift-tested): the one source of the range. The XML declares
+    the accepted values themselves: for the open ranges of eps and r, the doubles next to
+    the bounds (0 < eps < 1 is min 5e-324, max 0.9999999999999999)."""
     md = read_model_description(str(paths.MODEL_DESCRIPTIONS / xml), validate=False)
     v = next(v for v in md.modelVariables if v.name == name)
     return float(v.min), float(v.max)
@@ -128,9 +129,9 @@ def parse_grid(text: str) -> list[Point]:
         if abs(round(horizon / step) * step - horizon) > 1e-9 * max(1.0, horizon):
             raise GridError(f"{w}.horizon = {horizon} is not a multiple of step = {step}")
         rs = _axis(f"{w}.r", c["r"], f"|r| < pi/2 (Section 2): r in the open interval ({R[0]:.6g}, {R[1]:.6g})",
-                   lambda v: R[0] < v < R[1])
-        es = _axis(f"{w}.eps", c["eps"], f"eps in the open interval ({EPS[0]:g}, {EPS[1]:g})",
-                   lambda v: EPS[0] < v < EPS[1])
+                   lambda v: R[0] <= v <= R[1])
+        es = _axis(f"{w}.eps", c["eps"], f"eps in the open interval ({EPS[0]:.0f}, {EPS[1]:.0f})",
+                   lambda v: EPS[0] <= v <= EPS[1])
         ws = _axis(f"{w}.omega", c.get("omega", [2.0]), "a frequency > 0", lambda v: v > 0)
         periods = _axis(f"{w}.sample_period", c.get("sample_period", [0.0]),
                         "0 (continuous) or a sample period > 0", lambda v: v >= 0)

@@ -113,6 +113,22 @@ impl Instance {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Status {
+        let s = self.directional_derivative(unknowns, knowns, dv_known, dv_unknown);
+        if s <= Status::Warning
+            && let Some(bad) = self.non_finite("the derivative of", unknowns, dv_unknown)
+        {
+            return bad;
+        }
+        s
+    }
+
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Status {
         if let Err(s) = self.require_exact().and_then(|_| self.ensure_model()) {
             return s;
         }

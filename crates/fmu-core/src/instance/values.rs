@@ -3,7 +3,7 @@
 use super::parts::set;
 use super::{Instance, Slot, Status};
 use crate::model::{Check, Need, Point, Values};
-use crate::state::{Dialect, State};
+use crate::state::{Dialect, Num, State};
 use crate::variables::{Causality, Initial, VarKind, Variability, Variable};
 
 impl Instance {
@@ -127,6 +127,7 @@ impl Instance {
         if need_der && let Err(s) = self.refresh_derivatives() {
             return s;
         }
+        let mut finite = true;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             *o = match self.layout.slots.get(*vr as usize) {
                 Some(Slot::State(k)) => self.live.x.get(*k).copied().unwrap_or(f64::NAN),
@@ -134,8 +135,50 @@ impl Instance {
                 Some(Slot::Input(j)) => self.input_now(*j),
                 _ => self.live.values.r(*vr),
             };
+            finite &= o.is_finite();
+        }
+        if !finite && let Some(bad) = self.non_finite("", vrs, out) {
+            return bad;
         }
         Status::Ok
+    }
+
+    /// A value read that is not finite is never returned with OK: fmi2Discard /
+    /// fmi3Discard naming it and the input that is largest in magnitude (where the
+    /// equations overflow). None if every value is finite.
+    #[cold]
+    pub(super) fn non_finite(&self, what: &str, vrs: &[u32], vals: &[f64]) -> Option<Status> {
+        let (vr, v) = vrs.iter().zip(vals).find(|(_, v)| !v.is_finite())?;
+        let name = self.real_variable(*vr).map_or("?", |v| v.name.as_str());
+        let largest = (0..self.layout.real_inputs.len())
+            .map(|j| (j, self.input_now(j)))
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
+        let culprit = match largest {
+            Some((j, u)) => {
+                let input = self
+                    .layout
+                    .real_inputs
+                    .get(j)
+                    .and_then(|vr| self.real_variable(*vr));
+                format!(
+                    "; the largest input is {} = {}: inputs this large make the equations overflow",
+                    input.map_or("?", |v| v.name.as_str()),
+                    Num(u)
+                )
+            }
+            None => String::new(),
+        };
+        let of = if what.is_empty() {
+            String::new()
+        } else {
+            format!("{what} ")
+        };
+        let msg = format!(
+            "{of}{name} is {} at t = {}, not a finite number{culprit}; the call is discarded",
+            Num(*v),
+            Num(self.live.t)
+        );
+        Some(self.report(Status::Discard, &msg))
     }
 
     /// Before initialization (FMI 3.0 section 2.3.2 allows the getters in Instantiated):
