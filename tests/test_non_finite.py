@@ -14,7 +14,8 @@ from conftest import DIST
 from tora.cosim import _callbacks
 
 DISCARD = 2
-CASES = [("rtac_ctrl", "q", 1e308, "N"), ("tora_ctrl", "x4", 1e200, "v")]
+# (FMU, input, its value as set and as the message writes it, the output that overflows)
+CASES = [("rtac_ctrl", "q", 1e308, "1e308", "N"), ("tora_ctrl", "x4", 1e200, "1e200", "v")]
 
 
 def _open(path, tmp_path, kind):
@@ -50,8 +51,8 @@ def _open(path, tmp_path, kind):
 
 @pytest.mark.parametrize("version", ["2.0", "3.0"])
 @pytest.mark.parametrize("kind", ["cs", "me"])
-@pytest.mark.parametrize("ident,inp,big,out", CASES)
-def test_an_overflowing_output_is_discarded_naming_the_input(tmp_path, version, kind, ident, inp, big, out):
+@pytest.mark.parametrize("ident,inp,big,written,out", CASES)
+def test_an_overflowing_output_is_discarded_naming_the_input(tmp_path, version, kind, ident, inp, big, written, out):
     path = DIST / (f"{ident}.fmu" if version == "2.0" else f"fmi3/{ident}.fmu")
     f, vr, log, get, _ = _open(path, tmp_path, kind)
     if kind == "me":
@@ -64,7 +65,7 @@ def test_an_overflowing_output_is_discarded_naming_the_input(tmp_path, version, 
     s = get(*args)
     assert s == DISCARD, (s, vals[0], log[-2:])
     texts = [m if isinstance(m, str) else m[2] for m in log]  # tora.cosim files (status, category, text)
-    assert any(f"{out} is " in m and "not a finite number" in m and f"the largest input is {inp} = {big:g}" in m
+    assert any(f"{out} is " in m and "not a finite number" in m and f"the largest input is {inp} = {written}:" in m
                for m in texts), texts[-2:]
     # The directional derivative of the output with respect to that input: the same.
     fn = f.dll.fmi2GetDirectionalDerivative if version == "2.0" else f.dll.fmi3GetDirectionalDerivative
