@@ -48,3 +48,43 @@ def test_fmpy_reproduces_each_reference(model, fmi_type):
     problem = validate_result(result=res, reference=ref, t_start=opt["StartTime"], t_stop=opt["StopTime"])
     assert problem is None, problem
     assert len(ref) == int(round((opt["StopTime"] - opt["StartTime"]) / opt["StepSize"])) + 1
+
+
+def _ref_csv(model):
+    d = next(p for p in folders() if p.name == model and p.parts[-4] == "linux64" and p.parts[-5] == "cs")
+    return np.genfromtxt(d / f"{model}_ref.csv", delimiter=",", names=True)
+
+
+def test_the_plant_and_controller_references_are_the_papers_equations_solved_here():
+    """The references are written by the FMUs themselves (xtask runs each through its C ABI),
+    so fmpy reproducing them checks the importer path only; here the numbers: tora_plant's
+    with u = F_ext = 0 and tora_ctrl's with x = 0, r = 0.5 held (their _in.csv) against
+    tora.reference's equations integrated by scipy (DOP853, rtol 1e-12)."""
+    from scipy.integrate import solve_ivp
+    from tora import reference as ref
+
+    p = _ref_csv("tora_plant")
+    s0 = np.zeros(6)
+    s0[5] = ref.AMP  # w(0) = [0, 0.02]: F_d = 0.02 sin(2 t)
+
+    def plant(_t, s):
+        dx, dw = ref.plant(s[0:4], s[4:6], 0.0)
+        return np.concatenate((dx, dw))
+
+    sol = solve_ivp(plant, (0.0, p["time"][-1]), s0, method="DOP853", rtol=1e-12, atol=1e-14, t_eval=p["time"])
+    dp = max(np.max(np.abs(p[f"x{i + 1}"] - sol.y[i])) for i in range(4))
+    c = _ref_csv("tora_ctrl")
+    x = np.zeros(4)
+
+    def ctrl(_t, z):
+        u, v_s = ref.law(x, z)
+        dw_hat, dx4_hat, dxi, dxs = ref.dynamics(x, z, u, v_s)
+        return np.concatenate((dw_hat, [dx4_hat], dxi, dxs))
+
+    sol = solve_ivp(ctrl, (0.0, c["time"][-1]), np.zeros(10), method="DOP853", rtol=1e-12, atol=1e-14,
+                    t_eval=c["time"])
+    u_ref = np.array([ref.law(x, sol.y[:, k])[0] for k in range(sol.y.shape[1])])
+    du = np.max(np.abs(c["u"] - u_ref))
+    print(f"compat references vs scipy: tora_plant max |dx| {dp:.2e}, tora_ctrl max |du| {du:.2e}")
+    # Measured 5.9e-14 and 1.3e-11 (the FMUs' tolerance is 1e-8; the plant's exosystem is exact).
+    assert dp < 5e-13 and du < 1e-10
