@@ -75,3 +75,24 @@ def test_the_demo_pins_are_the_full_pins():
         return {ln.split("==")[0].lower(): ln.split("==")[1] for ln in lines if ln and not ln.startswith("#")}
     full, demo = pins("requirements.txt"), pins("requirements-demo.txt")
     assert demo and all(full.get(k) == v for k, v in demo.items()), {k: (v, full.get(k)) for k, v in demo.items()}
+
+
+def test_the_coupling_table_row_for_h_0_05_is_what_the_loops_measure(fmus):
+    """README's coupling table (python -m tora.coupling), its h = 0.05 row: each of the six
+    couplings measured again (case 1, t = 0..30, max |y - y_monolithic|) to the table's
+    three digits; the orders it states hold (sequential beats Event Mode; Intermediate
+    Update is the derivatives loop; ME is the most accurate)."""
+    from tora import coupling
+
+    text = (ROOT / "README.md").read_text()
+    table = text[text.index("**Which coupling, how accurate**"):]
+    row = next(line for line in table.splitlines() if line.startswith("| 0.05 | "))
+    claimed = [float(c) for c in row.strip("| ").split(" | ")[1:]]
+    got = coupling.errors(0.05)
+    measured = [got[k] for k, _ in coupling.WAYS]
+    print("h = 0.05 measured:", " ".join(f"{v:.2e}" for v in measured))
+    assert len(claimed) == len(measured) == 6
+    for (k, _), c, m in zip(coupling.WAYS, claimed, measured):
+        assert abs(m - c) <= 0.006 * c, (k, c, m)
+    seq, der, jac, ev, iu, me = measured
+    assert seq < ev < jac and abs(iu - der) < 0.01 * der and me < der
