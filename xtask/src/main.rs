@@ -590,3 +590,86 @@ fn write_zip(dir: &Path, out: &Path) -> Result<()> {
     z.finish().map_err(|e| e.to_string())?;
     std::fs::rename(&tmp, out).map_err(|e| e.to_string())
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, clippy::expect_used)]
+    use super::*;
+    use std::io::Read;
+
+    /// A scratch folder of its own below the target directory, removed first.
+    fn scratch(name: &str) -> PathBuf {
+        let d = target_dir().join("xtask-tests").join(name);
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    #[test]
+    fn an_fmu_archive_is_deterministic_sorted_and_holds_every_file() {
+        let d = scratch("zip");
+        let src = d.join("fmu");
+        for (rel, body) in [
+            ("modelDescription.xml", "<x/>"),
+            ("binaries/linux64/m.so", "elf"),
+            ("binaries/win64/m.dll", "pe"),
+            ("documentation/index.html", "<p/>"),
+        ] {
+            let p = src.join(rel);
+            std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+            std::fs::write(p, body).unwrap();
+        }
+        let (a, b) = (d.join("a.fmu"), d.join("b.fmu"));
+        write_zip(&src, &a).unwrap();
+        // The same tree written again, its files touched in another order: the same bytes.
+        std::fs::write(src.join("binaries/win64/m.dll"), "pe").unwrap();
+        write_zip(&src, &b).unwrap();
+        assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+        let mut z = zip::ZipArchive::new(std::fs::File::open(&a).unwrap()).unwrap();
+        let names: Vec<String> = (0..z.len())
+            .map(|i| z.by_index(i).unwrap().name().unwrap().to_string())
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "binaries/linux64/m.so",
+                "binaries/win64/m.dll",
+                "documentation/index.html",
+                "modelDescription.xml"
+            ]
+        );
+        let mut body = String::new();
+        z.by_name("binaries/linux64/m.so")
+            .unwrap()
+            .read_to_string(&mut body)
+            .unwrap();
+        assert_eq!(body, "elf");
+        let e = z.by_index(0).unwrap();
+        assert_eq!(e.unix_mode().map(|m| m & 0o777), Some(0o644));
+        assert_eq!(e.last_modified(), Some(zip::DateTime::default()));
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_symlink_in_an_fmu_tree_is_refused_by_name() {
+        let d = scratch("symlink");
+        std::fs::write(d.join("real"), "x").unwrap();
+        std::os::unix::fs::symlink(d.join("real"), d.join("link")).unwrap();
+        let e = files(&d).unwrap_err();
+        assert!(
+            e.contains("link") && e.contains("symlinks are not allowed"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn each_fmi_version_has_its_folder_its_feature_and_its_function_count() {
+        let v: Vec<_> = VERSIONS
+            .iter()
+            .map(|v| (v.feature, v.fmi_version, v.dist_dir, v.n_functions))
+            .collect();
+        // FMI 2.0: 44 functions (fmi2Functions.h), the archives in dist/; FMI 3.0: 75
+        // (fmi3Functions.h), in dist/fmi3/.
+        assert_eq!(v, [("fmi2", "2.0", "", 44), ("fmi3", "3.0", "fmi3", 75)]);
+    }
+}
