@@ -33,7 +33,7 @@ def discover_fmus() -> dict:
 
 
 FMUS = discover_fmus()
-PLANT, CTRL, TESTMODEL = FMUS["tora_plant"], FMUS["tora_ctrl"], FMUS["fmi2_testmodel"]
+PLANT, CTRL, TESTMODEL = FMUS["tora_plant"], FMUS["tora_ctrl"], FMUS["testmodel"]
 
 
 def pytest_generate_tests(metafunc):

@@ -38,16 +38,16 @@ def test_a_copied_model_crate_is_packaged_and_checked_with_no_other_edit(tmp_pat
     (repo / "target").symlink_to(ROOT / "target")
     (repo / ".venv").symlink_to(ROOT / ".venv")
 
-    src, dst = repo / "crates" / "fmi2-testmodel", repo / "crates" / NEW
+    src, dst = repo / "crates" / "testmodel", repo / "crates" / NEW
     shutil.copytree(src, dst)
     shutil.rmtree(dst / "tests")
     toml = (dst / "Cargo.toml").read_text()
-    toml = toml.replace('name = "fmi2-testmodel"', f'name = "{NEW}"')
-    toml = toml.replace("describe-fmi2-testmodel", f"describe-{NEW}")
+    toml = toml.replace('name = "testmodel"', f'name = "{NEW}"')
+    toml = toml.replace("describe-testmodel", f"describe-{NEW}")
     toml = re.sub(r'dist-dir = "[^"]*"', 'dist-dir = "scratch"', toml)
     (dst / "Cargo.toml").write_text(toml)
     for f in dst.rglob("*.rs"):
-        f.write_text(f.read_text().replace("fmi2_testmodel::", f"{NEW_ID}::"))
+        f.write_text(f.read_text().replace("testmodel::", f"{NEW_ID}::"))
 
     env = dict(os.environ, PATH=f"{ROOT / '.venv' / 'bin'}{os.pathsep}{os.environ['PATH']}")
     out = run(["cargo", "xtask", "dist"], repo, env=env)

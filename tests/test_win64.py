@@ -97,9 +97,9 @@ def test_layer_conformance_and_a_contained_panic_under_wine(fmus, wine, fmi_head
     guid = read_model_description(str(tm)).guid
     lin = _build(fmi_headers, C / "conformance.c", tmp_path / "conformance", windows=False)
     win = _build(fmi_headers, C / "conformance.c", tmp_path / "conformance.exe", windows=True)
-    r_lin = subprocess.run([str(lin), tm / "binaries/linux64/fmi2_testmodel.so", guid, (tm / "resources").as_uri()],
+    r_lin = subprocess.run([str(lin), tm / "binaries/linux64/testmodel.so", guid, (tm / "resources").as_uri()],
                            capture_output=True, text=True, timeout=120)
-    r_win = wine([win, r"tm\binaries\win64\fmi2_testmodel.dll", guid, "file:///Z:" + str(tm / "resources")],
+    r_win = wine([win, r"tm\binaries\win64\testmodel.dll", guid, "file:///Z:" + str(tm / "resources")],
                  cwd=tmp_path)
     for r, where in ((r_lin, "linux64"), (r_win, "win64 under wine")):
         assert r.returncode == 0, f"{where}: {r.stdout}{r.stderr}"

@@ -13,7 +13,7 @@ fn committed(name: &str) -> String {
 
 #[test]
 fn every_committed_model_description_reads_and_writes_back_identically() {
-    for name in ["tora_plant", "tora_ctrl", "fmi2_testmodel"] {
+    for name in ["tora_plant", "tora_ctrl", "testmodel"] {
         let xml = committed(name);
         let doc = from_xml(&xml).unwrap();
         assert!(!doc.model_variables.scalar_variable.is_empty(), "{name}");

@@ -8,8 +8,8 @@ use fmi2_host::{ERROR, Instance, Kind, OK};
 use fmu_core::STATE_FORMAT_VERSION;
 
 /// The value references, as the table hands them out.
-static R: std::sync::LazyLock<fmi2_testmodel::Refs> =
-    std::sync::LazyLock::new(<fmi2_testmodel::Oscillator as fmi2_export::Model>::refs);
+static R: std::sync::LazyLock<testmodel::Refs> =
+    std::sync::LazyLock::new(<testmodel::Oscillator as fmi2_export::Model>::refs);
 
 type State = fmi_sys::fmi2::fmi2FMUstate;
 
@@ -194,7 +194,7 @@ fn bad_blobs_are_refused_with_the_failed_check_and_change_nothing() {
     let blob = i.serialize_state(s).unwrap();
     assert_eq!(i.free_state(&mut s), OK);
     let id_at = 8 + 4 + 2; // magic, version, id length
-    let guid_at = id_at + "fmi2_testmodel".len() + 2;
+    let guid_at = id_at + "testmodel".len() + 2;
     let payload_at = guid_at + 38 + 8;
     let mut flipped = blob.clone();
     flipped[payload_at + 20] ^= 0x40;
@@ -226,7 +226,7 @@ fn bad_blobs_are_refused_with_the_failed_check_and_change_nothing() {
         (
             "model",
             patched(&blob, id_at, b"fmi2_othermode"),
-            "not \"fmi2_testmodel\"",
+            "not \"testmodel\"",
         ),
         (
             "guid",

@@ -2,13 +2,11 @@
 
 #[test]
 fn generated_model_description_matches_the_committed_copy() {
-    fmi2_export::build_support::check_committed_description::<fmi2_testmodel::Oscillator>()
-        .unwrap();
+    fmi2_export::build_support::check_committed_description::<testmodel::Oscillator>().unwrap();
 }
 
 #[test]
 fn generated_fmi3_model_description_matches_the_committed_copy() {
-    let (path, xml) =
-        fmi3_export::build_support::description::<fmi2_testmodel::Oscillator>().unwrap();
+    let (path, xml) = fmi3_export::build_support::description::<testmodel::Oscillator>().unwrap();
     fmi2_export::build_support::check_committed(&path, &xml).unwrap();
 }

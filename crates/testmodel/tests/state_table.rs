@@ -7,8 +7,8 @@ use fmi2_host::{Instance, Kind, OK};
 use fmi2_testkit::Spec;
 
 /// The value references, as the table hands them out.
-static R: std::sync::LazyLock<fmi2_testmodel::Refs> =
-    std::sync::LazyLock::new(<fmi2_testmodel::Oscillator as fmi2_export::Model>::refs);
+static R: std::sync::LazyLock<testmodel::Refs> =
+    std::sync::LazyLock::new(<testmodel::Oscillator as fmi2_export::Model>::refs);
 
 fn fail_step(i: &Instance) -> u32 {
     assert_eq!(i.set_real(&[R.u], &[1e308]), OK);
@@ -21,7 +21,7 @@ fn spec() -> Spec {
         input: R.u,
         input_value: 0.0,
         output: R.x,
-        n_states: <fmi2_testmodel::Oscillator as fmi2_export::Model>::info()
+        n_states: <testmodel::Oscillator as fmi2_export::Model>::info()
             .states()
             .len(),
         boolean: Some(R.panic),

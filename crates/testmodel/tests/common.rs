@@ -6,9 +6,9 @@ use fmi2_export::Model;
 use fmi2_host::Fmu;
 
 pub fn xml() -> String {
-    fmi2_export::xml::model_description(&fmi2_testmodel::Oscillator::info()).unwrap()
+    fmi2_export::xml::model_description(&testmodel::Oscillator::info()).unwrap()
 }
 
 pub fn load(name: &str) -> Fmu {
-    fmi2_testkit::load::<fmi2_testmodel::Oscillator>(name).unwrap()
+    fmi2_testkit::load::<testmodel::Oscillator>(name).unwrap()
 }

@@ -7,8 +7,8 @@ mod common;
 use fmi2_host::{DISCARD, ERROR, Kind, OK};
 
 /// The value references, as the table hands them out.
-static R: std::sync::LazyLock<fmi2_testmodel::Refs> =
-    std::sync::LazyLock::new(<fmi2_testmodel::Oscillator as fmi2_export::Model>::refs);
+static R: std::sync::LazyLock<testmodel::Refs> =
+    std::sync::LazyLock::new(<testmodel::Oscillator as fmi2_export::Model>::refs);
 
 /// Item 7: the GUID is the consistency check; tools edit the XML and must still load it.
 #[test]
@@ -222,7 +222,7 @@ fn a_caught_panic_reaches_the_logger_and_not_the_host_stderr() {
 #[test]
 fn the_guid_is_computed_once_and_kept() {
     use fmi2_export::Exported;
-    static F: fmi2_export::Export<fmi2_testmodel::Oscillator> =
+    static F: fmi2_export::Export<testmodel::Oscillator> =
         fmi2_export::Export::new(fmi2_export::model::checked_guid);
     let a = F.id().unwrap();
     let b = F.id().unwrap();

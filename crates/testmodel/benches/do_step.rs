@@ -2,5 +2,5 @@
 //! against stepping the same model directly in Rust; prints the ratio of this run.
 
 fn main() -> Result<(), String> {
-    fmi2_testkit::bench::do_step_vs_direct::<fmi2_testmodel::Oscillator>("testmodel", 0.01)
+    fmi2_testkit::bench::do_step_vs_direct::<testmodel::Oscillator>("testmodel", 0.01)
 }

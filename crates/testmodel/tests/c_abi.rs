@@ -6,8 +6,8 @@ mod common;
 use fmi2_host::{DISCARD, ERROR, Kind, OK, WARNING};
 
 /// The value references, as the table hands them out.
-static R: std::sync::LazyLock<fmi2_testmodel::Refs> =
-    std::sync::LazyLock::new(<fmi2_testmodel::Oscillator as fmi2_export::Model>::refs);
+static R: std::sync::LazyLock<testmodel::Refs> =
+    std::sync::LazyLock::new(<testmodel::Oscillator as fmi2_export::Model>::refs);
 
 #[test]
 fn co_simulation_follows_the_closed_form_and_lands_on_every_point() {
@@ -348,7 +348,7 @@ fn the_tolerance_of_fmi2setupexperiment_is_honoured() {
     // a tenth or ten times of it.
     let xml = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../modelDescription/fmi2_testmodel.xml"
+        "/../../modelDescription/testmodel.xml"
     ))
     .unwrap();
     let declared: f64 = xml
