@@ -266,10 +266,104 @@ pub fn every_call_in_every_state(fmu: &Fmu, kind: Kind, spec: &Spec) -> usize {
                     assert_eq!(fmu.lib.fmi2Reset(inst.c), OK, "{ctx}");
                 }
             }
+            if legal && rule.call != Call::FreeInstance {
+                assert_state_after(fmu, kind, state, rule.call, status, spec, &ctx);
+            }
             checked += 1;
         }
     }
     checked
+}
+
+/// The state a legal call that returned `status` in `state` leads to, written from the
+/// transitions of FMI 2.0's state machines (sections 3.2.3 and 4.2.4), not from the
+/// guard's table. None: the run does not follow it (fmi2Fatal).
+pub fn standard_next(call: Call, state: State, status: u32, me: bool) -> Option<State> {
+    Some(match status {
+        ERROR => State::Error,
+        DISCARD if call == Call::DoStep => State::StepFailed,
+        OK | WARNING => match call {
+            Call::EnterInitializationMode => State::InitializationMode,
+            Call::ExitInitializationMode if me => State::EventMode,
+            Call::ExitInitializationMode => State::StepComplete,
+            Call::EnterEventMode => State::EventMode,
+            Call::EnterContinuousTimeMode => State::ContinuousTimeMode,
+            Call::Terminate => State::Terminated,
+            Call::Reset => State::Instantiated,
+            // The run's FMU state was taken in this same state: restoring it stays.
+            _ => state,
+        },
+        DISCARD => state,
+        _ => return None,
+    })
+}
+
+/// Calls that change no state when legal and are refused by the table when not: which of
+/// them are legal tells the states of each interface apart (Terminated and Error of Model
+/// Exchange admit the same calls, and are then told apart by the status).
+fn probes(me: bool) -> &'static [Call] {
+    if me {
+        &[
+            Call::SetupExperiment,
+            Call::ExitInitializationMode,
+            Call::NewDiscreteStates,
+            Call::CompletedIntegratorStep,
+            Call::Terminate,
+        ]
+    } else {
+        &[
+            Call::SetupExperiment,
+            Call::ExitInitializationMode,
+            Call::DoStep,
+            Call::GetStatus,
+            Call::Terminate,
+        ]
+    }
+}
+
+/// After `call` in `state` (which returned `status`), the instance is in the state the
+/// standard says: each probe, on a fresh instance driven the same way, is legal exactly
+/// where the standard's table says it is in that state.
+fn assert_state_after(
+    fmu: &Fmu,
+    kind: Kind,
+    state: State,
+    call: Call,
+    status: u32,
+    spec: &Spec,
+    ctx: &str,
+) {
+    let me = kind == Kind::ModelExchange;
+    let Some(expected) = standard_next(call, state, status, me) else {
+        return;
+    };
+    for &probe in probes(me) {
+        let Some(inst) = reach(fmu, kind, state, spec) else {
+            return;
+        };
+        // SAFETY: valid handle and arguments.
+        let again = unsafe { invoke(&fmu.lib, inst.c, call, spec) };
+        if again != status {
+            // A call whose status depends on what came before (none today): not followed.
+            continue;
+        }
+        inst.log.take();
+        // SAFETY: valid handle and arguments.
+        let s = unsafe { invoke(&fmu.lib, inst.c, probe, spec) };
+        let msgs = inst.log.take();
+        let refused = s == ERROR
+            && msgs
+                .iter()
+                .any(|m| m.text.contains("not allowed in state") || m.text.contains("not part of"));
+        let should = legal(probe, expected, me, spec.n_states);
+        assert_eq!(
+            !refused,
+            should,
+            "after {ctx}: expected state {expected:?}, but {} is {} there: {msgs:?}",
+            probe.name(),
+            if refused { "refused" } else { "accepted" }
+        );
+    }
 }
 
 /// [`every_call_in_every_state`] for Co-Simulation and Model Exchange; the pairs checked.
