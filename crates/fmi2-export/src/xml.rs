@@ -44,7 +44,8 @@ fn unknowns(u: Vec<Unknown>) -> Option<Unknowns> {
 /// ModelStructure per section 2.2.8: Outputs are all outputs in index order with their
 /// direct dependencies (inputs and, if they depend on them, the continuous states);
 /// Derivatives all derivatives (dependencies omitted: "depends on all knowns");
-/// InitialUnknowns the outputs, states and derivatives with initial calculated or approx.
+/// InitialUnknowns the outputs, states and derivatives with initial calculated or approx,
+/// with their dependencies on the knowns of initialization ([`ModelInfo::initial_dependencies`]).
 fn structure(info: &ModelInfo) -> schema::ModelStructure {
     let states = info.states();
     let index_of_vr = |vr: u32| info.real_index(vr).map(|i| i + 1);
@@ -98,10 +99,16 @@ fn structure(info: &ModelInfo) -> schema::ModelStructure {
             || (state_idx.contains(&i) && calc)
             || der_idx.contains(&i);
         if is_unknown {
+            let deps = info.initial_dependencies(i);
             init.push(Unknown {
                 index: i + 1,
-                dependencies: None,
-                dependencies_kind: None,
+                dependencies: Some(
+                    deps.iter()
+                        .map(|d| (d + 1).to_string())
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ),
+                dependencies_kind: Some(vec!["dependent"; deps.len()].join(" ")),
             });
         }
     }

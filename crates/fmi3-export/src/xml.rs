@@ -226,7 +226,8 @@ impl Doc<'_> {
     /// ModelStructure (FMI 3.0 section 2.4.8): the outputs with their direct dependencies
     /// (inputs and, if they depend on them, the continuous states), the state
     /// derivatives (dependencies omitted: on all knowns), and the initial unknowns
-    /// (outputs and states with initial calculated or approx, all derivatives).
+    /// (outputs and states with initial calculated or approx, all derivatives) with
+    /// their dependencies on the knowns of initialization.
     fn structure(&self, w: &mut W) -> Result<(), String> {
         let info = self.info;
         let states: Vec<u32> = {
@@ -282,7 +283,26 @@ impl Doc<'_> {
                 || (states.contains(&var.vr) && calc)
                 || is_der(var);
             if unknown {
-                el(w, "InitialUnknown", &[("valueReference", s(var.vr))], true)?;
+                // The knowns of every element, as FMI 3.0 variables (an array once).
+                let mut deps: Vec<u32> = (var.elements.iter())
+                    .flat_map(|i| info.initial_dependencies(*i))
+                    .filter_map(|k| info.variables.get(k))
+                    .filter_map(|k| self.view.of_core(Ty::of(k), k.vr).map(|x| x.vr))
+                    .collect();
+                deps.sort_unstable();
+                deps.dedup();
+                let list = deps.iter().map(u32::to_string).collect::<Vec<_>>();
+                let kinds = deps.iter().map(|_| "dependent").collect::<Vec<_>>();
+                el(
+                    w,
+                    "InitialUnknown",
+                    &[
+                        ("valueReference", s(var.vr)),
+                        ("dependencies", s(list.join(" "))),
+                        ("dependenciesKind", s(kinds.join(" "))),
+                    ],
+                    true,
+                )?;
             }
         }
         end(w, "ModelStructure")

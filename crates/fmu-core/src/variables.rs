@@ -463,6 +463,40 @@ impl ModelInfo {
             .collect()
     }
 
+    /// The knowns an initial unknown (variable index `i`) depends on, as variable indices
+    /// in table order (FMI 2.0 section 2.2.8, FMI 3.0 section 2.4.8: the knowns of
+    /// initialization are the inputs and the variables with initial = "exact"). The
+    /// inputs as the equations use them: an output's direct dependencies, every input for
+    /// a state derivative, none for a state (it starts from parameters; the tests check
+    /// that no undeclared input moves it). The parameters: every exact one, a superset
+    /// (the table does not say which parameter enters which initial value).
+    pub fn initial_dependencies(&self, i: usize) -> Vec<usize> {
+        let Some(u) = self.variables.get(i) else {
+            return Vec::new();
+        };
+        let exact_param = |v: &Variable| {
+            v.causality == Causality::Parameter && matches!(v.initial, None | Some(Initial::Exact))
+        };
+        let inputs: Vec<usize> = if u.derivative_of().is_some() {
+            (self.variables.iter().enumerate())
+                .filter(|(_, v)| v.causality == Causality::Input)
+                .map(|(k, _)| k)
+                .collect()
+        } else {
+            (u.depends_on_inputs.iter())
+                .filter_map(|vr| self.real_index(*vr))
+                .collect()
+        };
+        let mut deps: Vec<usize> = (self.variables.iter().enumerate())
+            .filter(|(_, v)| exact_param(v))
+            .map(|(k, _)| k)
+            .chain(inputs)
+            .collect();
+        deps.sort_unstable();
+        deps.dedup();
+        deps
+    }
+
     /// The index of the Real with value reference `vr`.
     pub fn real_index(&self, vr: u32) -> Option<usize> {
         self.variables
