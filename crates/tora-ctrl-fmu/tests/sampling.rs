@@ -218,3 +218,81 @@ fn rig_parameters_out_of_range_are_refused_with_the_culprit_named() {
         );
     }
 }
+
+/// `run` from start time `t0`: the samples at t0 + k T_s, fed measurement(k T_s).
+fn run_from(i: &Instance, t0: f64, n: usize) -> Vec<f64> {
+    let mut us = Vec::new();
+    let mut y = [0.0];
+    for k in 0..n {
+        assert_eq!(i.set_real(&V.x, &measurement(k as f64 * T_S)), OK);
+        assert_eq!(i.get_real(&[V.u], &mut y), OK);
+        us.push(y[0]);
+        assert_eq!(i.do_step(t0 + k as f64 * T_S, T_S), OK);
+    }
+    us
+}
+
+#[test]
+fn a_later_start_time_shifts_the_samples_and_nothing_else() {
+    // t_k = start_time + k T_s: the controller is time-invariant, so from t0 = 3 the run
+    // fed the same measurements gives the same u at each sample, to rounding (the
+    // integrator's times near 3 round otherwise than near 0).
+    let fmu = load("sampled-start");
+    let at = |t0: f64| {
+        let i = fmu.instantiate("t0", Kind::CoSimulation, false).unwrap();
+        assert_eq!(i.setup(Some(1e-10), t0, None), OK);
+        assert_eq!(i.enter_init(), OK);
+        assert_eq!(i.set_real(&[V.rig.sample_period], &[T_S]), OK);
+        assert_eq!(i.exit_init(), OK);
+        let us = run_from(&i, t0, 60);
+        assert!(
+            i.log.take().iter().all(|m| m.status == OK),
+            "a warning from t0 = {t0}"
+        );
+        us
+    };
+    let (zero, three) = (at(0.0), at(3.0));
+    assert!(zero.iter().any(|u| *u != zero[0]));
+    let scale = zero.iter().fold(0.0f64, |m, u| m.max(u.abs()));
+    // NaN-propagating: a NaN difference fails the bound.
+    let d = (zero.iter().zip(&three))
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0f64, |m, x| if x.is_nan() || x > m { x } else { m });
+    eprintln!(
+        "start 3 against start 0: max |du| / max |u| = {:.1e}",
+        d / scale
+    );
+    // Measured 3.4e-15.
+    assert!(d <= 2e-14 * scale, "{d:e}");
+}
+
+#[test]
+fn model_exchange_past_several_samples_takes_the_last_and_names_the_skipped() {
+    // An importer that integrates past sample instants without stopping at nextEventTime:
+    // the event update takes the last sample due and says which were not taken.
+    let fmu = load("sampled-me");
+    let i = fmu.instantiate("me", Kind::ModelExchange, false).unwrap();
+    assert_eq!(i.setup(Some(1e-10), 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.set_real(&[V.rig.sample_period], &[T_S]), OK);
+    assert_eq!(i.exit_init(), OK);
+    let mut ev = fmi_sys::fmi2::fmi2EventInfo::default();
+    // SAFETY: a valid instance in Event Mode, then Continuous-Time Mode.
+    unsafe {
+        assert_eq!(fmu.lib.fmi2NewDiscreteStates(i.c, &mut ev), OK);
+        assert_eq!((ev.nextEventTimeDefined, ev.nextEventTime), (1, T_S));
+        assert_eq!(fmu.lib.fmi2EnterContinuousTimeMode(i.c), OK);
+        assert_eq!(fmu.lib.fmi2SetTime(i.c, 3.5 * T_S), OK);
+        assert_eq!(fmu.lib.fmi2EnterEventMode(i.c), OK);
+        i.log.take();
+        assert_eq!(fmu.lib.fmi2NewDiscreteStates(i.c, &mut ev), OK);
+    }
+    let m = i.log.take();
+    assert!(
+        m.iter().any(|m| m.status == WARNING
+            && m.text.contains("samples 1..2 were not taken")
+            && m.text.contains("sample 3 is taken now")),
+        "{m:?}"
+    );
+    assert_eq!(ev.nextEventTime, 4.0 * T_S);
+}

@@ -302,3 +302,18 @@ impl Instance {
         )
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::same_instant;
+
+    #[test]
+    fn two_times_are_one_instant_within_1e_9_relative_and_1e_9_absolute_below_1() {
+        // Near 0 the bound is absolute (1e-9), above 1 relative: at t = 1e6 a master's
+        // accumulated 1e-4 is still the sample instant, 2e-3 is not.
+        assert!(same_instant(0.0, 1e-9) && !same_instant(0.0, 2e-9));
+        assert!(same_instant(0.05, 0.05 + 9e-10) && !same_instant(0.05, 0.05 + 2e-9));
+        assert!(same_instant(1e6, 1e6 + 1e-4) && !same_instant(1e6, 1e6 + 2e-3));
+        assert!(same_instant(-1e6, -1e6 - 1e-4));
+    }
+}
