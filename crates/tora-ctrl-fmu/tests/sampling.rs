@@ -296,3 +296,72 @@ fn model_exchange_past_several_samples_takes_the_last_and_names_the_skipped() {
     );
     assert_eq!(ev.nextEventTime, 4.0 * T_S);
 }
+
+#[test]
+fn between_samples_the_controller_states_evolve() {
+    // With the same measurement at every sample, u still moves from sample to sample: the
+    // observers and the internal model integrate over each interval.
+    let fmu = load("sampled-evolve");
+    let i = sampled(&fmu, "evolve", 0.0);
+    let mut us = Vec::new();
+    let mut y = [0.0];
+    for k in 0..20 {
+        assert_eq!(i.set_real(&V.x, &measurement(0.7)), OK);
+        assert_eq!(i.get_real(&[V.u], &mut y), OK);
+        us.push(y[0]);
+        assert_eq!(i.do_step(k as f64 * T_S, T_S), OK);
+    }
+    assert!(us.windows(2).all(|w| w[0] != w[1]), "{us:?}");
+}
+
+#[test]
+fn a_sample_inside_a_step_with_input_derivatives_takes_the_ramp_there_without_a_warning() {
+    // The inputs are known at t_k along their derivatives: no warning, and the sample is
+    // that of a run that sets the ramp's value at t_k.
+    let fmu = load("sampled-ramp");
+    let (a, b) = (sampled(&fmu, "a", 0.0), sampled(&fmu, "b", 0.0));
+    let (x, dx) = (measurement(0.3), [0.1, -0.2, 0.3, 0.05]);
+    assert_eq!(a.set_real(&V.x, &x), OK);
+    assert_eq!(a.set_input_derivatives(&V.x, &dx), OK);
+    a.log.take();
+    assert_eq!(a.do_step(0.0, 2.0 * T_S), OK, "{:?}", a.log.take());
+    assert_eq!(b.set_real(&V.x, &x), OK);
+    assert_eq!(b.do_step(0.0, T_S), OK);
+    let at_t1: Vec<f64> = x.iter().zip(&dx).map(|(x, d)| x + d * T_S).collect();
+    assert_eq!(b.set_real(&V.x, &at_t1), OK);
+    let mut u = [0.0];
+    assert_eq!(b.get_real(&[V.u], &mut u), OK);
+    assert_eq!(b.do_step(T_S, T_S), OK);
+    // Sample 2, read at t_2: a's inputs along the ramp there, b's set to that value.
+    let at_t2: Vec<f64> = x.iter().zip(&dx).map(|(x, d)| x + d * 2.0 * T_S).collect();
+    assert_eq!(b.set_real(&V.x, &at_t2), OK);
+    let (mut ua, mut ub) = ([0.0], [0.0]);
+    assert_eq!(a.get_real(&[V.u], &mut ua), OK);
+    assert_eq!(b.get_real(&[V.u], &mut ub), OK);
+    assert_eq!(ua[0].to_bits(), ub[0].to_bits(), "{ua:?} {ub:?}");
+}
+
+#[test]
+fn the_samples_inside_one_step_count_towards_its_work_bound() {
+    // sample_period 1e-6 (the shortest allowed) over a step of 1: 10^6 samples, more work
+    // than one call may do: discarded with the bound named, at the time reached.
+    let fmu = load("sampled-bound");
+    let i = fmu.instantiate("bound", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.setup(Some(1e-6), 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.set_real(&[V.rig.sample_period], &[1e-6]), OK);
+    assert_eq!(i.exit_init(), OK);
+    assert_eq!(i.set_real(&V.x, &measurement(0.3)), OK);
+    i.log.take();
+    assert_eq!(i.do_step(0.0, 1.0), fmi2_host::DISCARD);
+    let m = i.log.take();
+    assert!(
+        m.iter().any(|m| m.text.contains(&format!(
+            "more than the {} internal steps one call may take",
+            ode::MAX_STEPS_PER_CALL
+        ))),
+        "{m:?}"
+    );
+    let (_, reached) = i.last_successful_time();
+    assert!(reached > 0.0 && reached < 1.0, "{reached}");
+}
