@@ -137,4 +137,5 @@ def test_fmpy_event_mode_simulation_is_the_sampled_data_loop(fmi_type, path):
         got.append(u[at[-1]])  # the last row at t_k: after the event
     d = np.max(np.abs(np.array(got) - u_k))
     print(f"{fmi_type} {path.parent.name}: max |u - u_ref| at {len(t_k)} samples {d:.2e}")
-    assert d < 1e-6
+    # Measured 2.4e-11 (CS: the FMU's own integrator at 1e-10) and 4.9e-8 (ME: fmpy's CVode).
+    assert d < (1e-10 if fmi_type == "CoSimulation" else 2e-7)
