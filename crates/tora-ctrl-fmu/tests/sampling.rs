@@ -352,8 +352,10 @@ fn the_samples_inside_one_step_count_towards_its_work_bound() {
     assert_eq!(i.set_real(&[V.rig.sample_period], &[1e-6]), OK);
     assert_eq!(i.exit_init(), OK);
     assert_eq!(i.set_real(&V.x, &measurement(0.3)), OK);
+    // An ordinary step first: the bound is per call, not per instance.
+    assert_eq!(i.do_step(0.0, 0.01), WARNING); // samples inside, inputs held
     i.log.take();
-    assert_eq!(i.do_step(0.0, 1.0), fmi2_host::DISCARD);
+    assert_eq!(i.do_step(0.01, 1.0), fmi2_host::DISCARD);
     let m = i.log.take();
     assert!(
         m.iter().any(|m| m.text.contains(&format!(
@@ -362,6 +364,9 @@ fn the_samples_inside_one_step_count_towards_its_work_bound() {
         ))),
         "{m:?}"
     );
+    // Each sample interval takes one integrator step here, so the bound is reached after
+    // about MAX_STEPS_PER_CALL / 2 samples of the call: at t = 0.01 + 0.25.
     let (_, reached) = i.last_successful_time();
-    assert!(reached > 0.0 && reached < 1.0, "{reached}");
+    eprintln!("work bound reached at t = {reached}");
+    assert!((reached - 0.26).abs() < 1e-3, "{reached}");
 }
