@@ -93,6 +93,12 @@ def test_cs_event_mode_takes_the_sample_in_event_mode_from_the_inputs_set_there(
         prev = u
         us.append(u)
     assert n_diff >= 35, n_diff
+    # A step that ends between samples asks for nothing; the one that reaches t_k does.
+    t = 40 * T_S
+    need, *_ = f.doStep(t - T_S, T_S / 2)
+    assert not need
+    need, *_ = f.doStep(t - T_S / 2, T_S / 2)
+    assert need
     # Without the iteration the sample at iterate_at is another one: the iteration mattered.
     g = Fmi2Samples(tmp_path / "plain")
     plain = [g.sample(k, measurement(k * T_S)) for k in range(iterate_at + 1)]
