@@ -42,7 +42,7 @@ def plot(res, case, path):
 
 def derivative_study(plant, ctrl, out):
     """Co-simulation error in y against the monolithic loop, case 1 over 30 time units, for
-    held inputs and for first-order derivatives passed both ways (issue 13)."""
+    held inputs and for first-order derivatives passed both ways."""
     import io
     import subprocess
 

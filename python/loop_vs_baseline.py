@@ -1,4 +1,4 @@
-"""The native closed loop against a pinned baseline commit (issue 23 B), in the same run:
+"""The native closed loop against a pinned baseline commit, in the same run:
 10^6 communication steps of paper case 1 (h = 0.01) through tora-cosim and the two FMUs,
 each side built from its own tree the same way (cargo build --release: the runner and the
 FMU cdylibs, packaged with that tree's committed modelDescription.xml), run alternately on

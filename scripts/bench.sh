@@ -22,7 +22,7 @@ cargo build --release --quiet -p tora-cosim --bin tora-cosim
 taskset -c 0 ./target/release/tora-cosim --stop 10000 --step 0.01 2>/dev/null || ./target/release/tora-cosim --stop 10000 --step 0.01
 
 echo
-echo "== native runner against 941af5b (issue 23 B): both trees built the same way, run alternately"
+echo "== native runner against 941af5b (the layer before the per-step work): both trees built the same way, run alternately"
 "$VPY" python/loop_vs_baseline.py --base 941af5b
 
 echo

@@ -75,7 +75,7 @@ pub fn gamma_of_cos<T: Scalar>(eps: f64, c: T) -> T {
 }
 
 /// The number type the equations are written in: f64 for simulation, or a dual number
-/// (num-dual) for exact forward-mode derivatives of the same code (issue 13).
+/// (num-dual) for exact forward-mode derivatives of the same code.
 pub trait Scalar: num_dual::DualNum<Primitive = f64> + Copy {}
 impl<T: num_dual::DualNum<Primitive = f64> + Copy> Scalar for T {}
 

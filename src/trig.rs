@@ -1,6 +1,6 @@
 //! The trigonometry of the equations, by the `libm` crate (pure Rust): the same bits on
 //! every platform, sin and cos of one argument with one range reduction, and fewer
-//! instructions than the platform's libm on the per-step paths (issue 23 B).
+//! instructions than the platform's libm on the per-step paths.
 //!
 //! Generic over the scalar with the first-order chain rule: exact for f64 and for the
 //! first-order dual numbers (`Dual64`) the FMUs differentiate with, not for higher-order

@@ -104,7 +104,7 @@ def test_master_writes_a_csv_of_every_signal(fmus, tmp_path):
 
 
 def test_derivatives_both_ways_cut_the_cosim_error_to_second_order(fmus, mono, tmp_path):
-    # Issue 13: with first-order derivatives passed both ways (each FMU interpolates its
+    # With first-order derivatives passed both ways (each FMU interpolates its
     # inputs over a step), the co-simulation error in y against the monolithic loop drops
     # from first to second order in h.
     errs = {}

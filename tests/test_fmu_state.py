@@ -1,4 +1,4 @@
-"""FMU state through fmpy (issue 12): a rollback of the paper's closed loop (case 1 with a
+"""FMU state through fmpy: a rollback of the paper's closed loop (case 1 with a
 bias, states taken at t1 = 50, run to t2 = 100) repeats bitwise; a second process with
 fresh default instances continues bitwise from the serialized states; bad blobs are
 refused with the check that failed and change nothing."""

@@ -1,4 +1,4 @@
-"""What real importers do to the FMUs (issue 10): fmpy's CVode with the states' nominals,
+"""What real importers do to the FMUs: fmpy's CVode with the states' nominals,
 tools that edit modelDescription.xml, and importers that pass odd resource locations."""
 
 import re

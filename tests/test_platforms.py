@@ -1,5 +1,5 @@
 """Every .fmu carries a linux64 binary for glibc >= 2.17 and a win64 DLL, both lean, both
-exporting only the fmi2* functions (issue 11); every FMI 3.0 .fmu (dist/fmi3/) the same
+exporting only the fmi2* functions; every FMI 3.0 .fmu (dist/fmi3/) the same
 as x86_64-linux and x86_64-windows, exporting only the 75 fmi3* functions. Read with
 objdump, never loaded."""
 

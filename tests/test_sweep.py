@@ -1,4 +1,4 @@
-"""Robustness maps (issue 14): python -m tora.sweep on small grids, against the monolithic
+"""Robustness maps: python -m tora.sweep on small grids, against the monolithic
 Rust loop; an existing scheduler gives the LocalCluster table; a rerun computes only what
 is missing; bad grids are refused before any work."""
 
@@ -150,15 +150,15 @@ def test_a_rerun_computes_only_what_is_missing(local, tmp_path):
     (lambda g: g.replace("eps = [0.3]", "eps = [1.0]"), "open interval (0, 1)"),
     (lambda g: g.replace("step = 0.01", "step = 0"), "step = 0"),
     (lambda g: g.replace("horizon = 20\nr = [0.4]", "horizon = 20\nfoo = 1\nr = [0.4]"), "unknown key(s) ['foo']"),
-    # Issue 22 B7: absurd grids are refused with the work they ask for.
+    # Absurd grids are refused with the work they ask for.
     (lambda g: g.replace("horizon = 20\nr = [0.4]", "horizon = 1e11\nr = [0.4]"), "communication steps per point"),
     (lambda g: g.replace("horizon = 20\nr = [0.4]", "horizon = 1e300\nr = [0.4]"), "communication steps per point"),
     (lambda g: g.replace("step = 0.01", "step = 1e-300"), "communication steps per point"),
     (lambda g: g.replace("horizon = 20\nr = [0.4]\neps = [0.3]", "horizon = 1e6\nr = [-0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]\n"
                          "eps = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]"), "communication steps in all"),
-    # Issue 22 B3: 1.0 == 1 in Python, but the runner reads an integer: refused up front.
+    # 1.0 == 1 in Python, but the runner reads an integer: refused up front.
     (lambda g: g.replace("case = 2", "case = 2.0"), "cases[1].case = 2.0: the paper's case 1 or 2, an integer"),
-    # Issue 21: the rig's axes are checked too.
+    # The rig's axes are checked too.
     (lambda g: g.replace("r = [0.4]", "r = [0.4]\nnoise_sigma = [0.001]"), "noise needs every sample_period > 0"),
     (lambda g: g.replace("r = [0.4]", "r = [0.4]\nsample_period = [-0.1]"), "cases[1].sample_period[0] = -0.1"),
     (lambda g: g.replace("r = [0.4]", "r = [0.4]\nanti_windup = 1"), "cases[1].anti_windup = 1: true, false"),
@@ -175,7 +175,7 @@ def test_bad_grids_are_refused_before_any_work(tmp_path, edit, message):
 
 
 def test_a_rerun_retries_failed_points(local, tmp_path):
-    """Issue 22 B3: a row the runner could not compute (status failed) is computed again."""
+    """A row the runner could not compute (status failed) is computed again."""
     out = tmp_path / "retry"
     out.mkdir()
     lines = (local / "sweep.csv").read_text().splitlines(keepends=True)
@@ -190,7 +190,7 @@ def test_a_rerun_retries_failed_points(local, tmp_path):
 
 
 def test_the_maps_are_drawn_for_any_mix_of_statuses(tmp_path, monkeypatch):
-    """Issue 22 B3: every status, a group with no value at all, and a row whose coordinates
+    """Every status, a group with no value at all, and a row whose coordinates
     do not read (a case "1.0" of an older table): maps, not a ValueError. README: the cells
     are marked R (design refused), X (diverged), F (failed) and - (not settled), an ok cell
     is not (the marks drawn are recorded from matplotlib's Axes.text)."""

@@ -1,4 +1,4 @@
-"""The win64 DLLs for real, under wine (issue 11): a C importer built with MinGW against
+"""The win64 DLLs for real, under wine: a C importer built with MinGW against
 the standard's headers runs the paper's case 1 closed loop on the two DLLs and must get
 the linux64 result; a C conformance check of the layer (states, illegal calls, a panic)
 runs on the test model's DLL. The wine prefix is the test's own: it gets a ProcessPrng

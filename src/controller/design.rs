@@ -238,7 +238,11 @@ fn max_real_eig(m: &DMatrix<f64>) -> f64 {
     m.complex_eigenvalues()
         .iter()
         .map(|c| c.re)
-        .fold(f64::NEG_INFINITY, f64::max)
+        // NaN-propagating (f64::max would drop a NaN eigenvalue and pass the check).
+        .fold(
+            f64::NEG_INFINITY,
+            |m, x| if x.is_nan() || x > m { x } else { m },
+        )
 }
 
 #[cfg(test)]

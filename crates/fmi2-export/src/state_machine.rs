@@ -227,7 +227,7 @@ pub const RULES: &[Rule] = &[
     rule!(FreeFMUstate, FMU_STATE, FMU_STATE),
     rule!(SerializedFMUstateSize, FMU_STATE, FMU_STATE),
     rule!(SerializeFMUstate, FMU_STATE, FMU_STATE),
-    // A refused blob changes nothing (issue 12): the instance stays usable.
+    // A refused blob changes nothing: the instance stays usable (a master may retry).
     rule!(
         DeSerializeFMUstate,
         FMU_STATE,

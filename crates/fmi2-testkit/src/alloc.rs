@@ -180,7 +180,7 @@ pub fn per_step_allocations(
             assert_eq!(free_state(c, &mut st), 0);
             assert!(st.is_null());
         }
-        // Interpolated inputs and output derivatives (issue 13): still nothing allocated.
+        // Interpolated inputs and output derivatives: still nothing allocated.
         if let Some(get_der) = f.get_output_derivatives {
             interp.set(true);
             let mut dy = vec![0.0; outputs.len()];

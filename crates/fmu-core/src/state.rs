@@ -60,21 +60,8 @@ impl State {
     }
 }
 
-/// A number as a message shows it: as written when it is of a readable size, else in
-/// exponent form (1e-300, not three hundred digits).
-#[derive(Debug, Clone, Copy)]
-pub struct Num(pub f64);
-
-impl core::fmt::Display for Num {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        let a = self.0.abs();
-        if self.0 == 0.0 || !self.0.is_finite() || (1e-4..1e15).contains(&a) {
-            write!(f, "{}", self.0)
-        } else {
-            write!(f, "{:e}", self.0)
-        }
-    }
-}
+/// Numbers in messages: shown plain or in exponent form, never hundreds of digits.
+pub use ode::Num;
 
 /// The names an FMI version gives to what the core's messages refer to, so that a message
 /// names the call the importer knows.

@@ -28,11 +28,13 @@ impl Failure {
     }
 }
 
-/// A time as a reader wants it: plain in [1e-4, 1e15), else in exponent form (2.868e283,
-/// not 283 digits); both round-trip exactly.
-struct Time(f64);
+/// A number as a message should show it: plain in [1e-4, 1e15), else in exponent form
+/// (2.8679225698245374e283, not 283 digits); both round-trip exactly. The FMU layer's
+/// messages use it too (`fmu_core::Num`).
+#[derive(Debug, Clone, Copy)]
+pub struct Num(pub f64);
 
-impl core::fmt::Display for Time {
+impl core::fmt::Display for Num {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         let a = self.0.abs();
         if self.0 == 0.0 || !self.0.is_finite() || (1e-4..1e15).contains(&a) {
@@ -47,11 +49,11 @@ impl core::fmt::Display for Failure {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match *self {
             Failure::RhsFailed { t } => {
-                let t = Time(t);
+                let t = Num(t);
                 write!(f, "the model's right-hand side is not finite near t = {t}")
             }
             Failure::StepTooSmall { t, h } => {
-                let t = Time(t);
+                let t = Num(t);
                 write!(
                     f,
                     "step size {h:e} at t = {t} is below the time resolution (stiff or diverging model)"
@@ -60,7 +62,7 @@ impl core::fmt::Display for Failure {
             Failure::TooManySteps { t } => write!(
                 f,
                 "more than the {MAX_STEPS_PER_CALL} internal steps one call may take, stopped at t = {}",
-                Time(t)
+                Num(t)
             ),
         }
     }

@@ -48,7 +48,7 @@ fn the_reported_torque_never_exceeds_n_max_at_any_of_200_limits() {
                 // N is recomputed from the limited u through v (measured gap: 1.3e-16 of the
                 // unlimited torque, the rounding of its terms).
                 let gap = (n_max - n.abs()) / free;
-                worst_gap = worst_gap.max(gap);
+                worst_gap = fmi2_testkit::compare::max_nan(worst_gap, gap);
                 assert!(
                     gap < 1e-15,
                     "N_max = {n_max:e}, anti-windup {aw}: |N| = {n:e}"

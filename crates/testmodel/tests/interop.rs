@@ -1,4 +1,4 @@
-//! What real importers do that the layer must tolerate (issue 10, items 7-12): edited
+//! What real importers do that the layer must tolerate: edited
 //! modelDescription.xml files, odd resource locations, solvers that retry, debug-logging
 //! category lists, and panics that must stay off the host's stderr.
 
@@ -230,7 +230,7 @@ fn the_guid_is_computed_once_and_kept() {
     assert_eq!(a, common::load("guid").desc.guid);
 }
 
-/// Issue 22 B9: a logger that prints the raw message string (FMI.jl's default) shows the
+/// A logger that prints the raw message string (FMI.jl's default) shows the
 /// text, not "%s": the message is the format, with every '%' doubled and no argument; a
 /// printf-style logger prints it exactly as written, '%' and all.
 #[test]

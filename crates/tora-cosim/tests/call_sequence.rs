@@ -1,4 +1,4 @@
-//! Issue 22 A: the native masters' calls, recorded call by call for each FMU, against FMI
+//! The native masters' calls, recorded call by call for each FMU, against FMI
 //! 2.0 section 4.2.4 ("it is not allowed to call fmi2GetXXX functions after fmi2SetXXX
 //! functions without an fmi2DoStep call in between", once initialized): the default
 //! sequential order and Jacobi keep the rule (with a reference change and with

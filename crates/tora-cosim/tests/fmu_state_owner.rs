@@ -1,4 +1,4 @@
-//! Issue 22 B11: every FMU-state call checks the state's owner: the controller refuses a
+//! Every FMU-state call checks the state's owner: the controller refuses a
 //! plant state in fmi2FreeFMUstate and fmi2SerializedFMUstateSize (it freed it and said OK)
 //! as it did in fmi2SetFMUstate and fmi2SerializeFMUstate, and the plant's state survives.
 

@@ -1,4 +1,4 @@
-//! The closed loop linearised from the FMUs' directional derivatives (issue 13) against an
+//! The closed loop linearised from the FMUs' directional derivatives against an
 //! independent computation: central finite differences of the math crate's monolithic
 //! closed-loop right-hand side at the same operating point, paper case 1.
 

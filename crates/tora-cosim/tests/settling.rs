@@ -1,4 +1,4 @@
-//! Issue 22 B2: a point is settled only if |y - r| stays in the band for the last
+//! A point is settled only if |y - r| stays in the band for the last
 //! `MIN_HOLD` (10 %) of the horizon: case 1, r = -1.2, eps = 0.2, band 1e-3, h = 0.01
 //! enters the band just before t = 300 (it was reported ok with t_settle 299.5) and settles
 //! for good later (373.74 in the issue, with the feedthrough order; 380.13 with the
@@ -48,7 +48,7 @@ fn a_last_moment_dip_into_the_band_is_not_settling() {
     assert_eq!(short.t_settle, None);
 }
 
-/// Issue 22 B7: a point never runs without bound: more than `MAX_STEPS` communication steps
+/// A point never runs without bound: more than `MAX_STEPS` communication steps
 /// (horizon 1e300, or step 1e-300) is a failed point with the reason, at once.
 #[test]
 fn a_point_of_unbounded_work_fails_at_once() {

@@ -1,4 +1,4 @@
-//! The controller's exact derivatives through its C ABI (issue 13): directional
+//! The controller's exact derivatives through its C ABI: directional
 //! derivatives against central differences at random points (Model Exchange: state
 //! derivatives and outputs with respect to states and inputs; Co-Simulation: outputs with
 //! respect to inputs), and du/dt against a central difference in time along the

@@ -49,7 +49,7 @@ fn the_reported_v_never_exceeds_u_max_at_any_of_200_limits() {
                 // v is recomputed from the limited u (measured gap: 6.9e-17 of the
                 // unlimited torque, the rounding of its terms).
                 let gap = (u_max - v.abs()) / free;
-                worst_gap = worst_gap.max(gap);
+                worst_gap = fmi2_testkit::compare::max_nan(worst_gap, gap);
                 assert!(
                     gap < 1e-15,
                     "u_max = {u_max:e}, anti-windup {aw}: |v| = {v:e}"

@@ -182,7 +182,7 @@ fn every_parameter_and_input_refuses_non_finite_and_out_of_range_values_by_name(
     assert!(n > 30, "{n}");
 }
 
-/// Issue 10, item 5: a design whose margin is at rounding level is refused with the
+/// A design whose margin is at rounding level is refused with the
 /// margin; a design that settles only after 10^4 time units is a warning.
 #[test]
 fn a_marginal_design_is_refused_and_a_slow_one_warned() {
@@ -195,7 +195,7 @@ fn a_marginal_design_is_refused_and_a_slow_one_warned() {
     assert!(m.contains("settling takes about"), "{m}");
 }
 
-/// Issue 10, item 10: reading u in Initialization Mode with an invalid design is
+/// Reading u in Initialization Mode with an invalid design is
 /// fmi2Discard and leaves the instance alive, so the corrected value can be applied.
 #[test]
 fn reading_u_during_initialization_with_a_bad_design_is_not_fatal() {

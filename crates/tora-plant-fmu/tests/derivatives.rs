@@ -1,4 +1,4 @@
-//! The plant's exact derivatives through its C ABI (issue 13): directional derivatives
+//! The plant's exact derivatives through its C ABI: directional derivatives
 //! against central differences at random points and against the analytic linearisation
 //! at the origin, linear in the seed; output derivatives equal to dx/dt; inputs
 //! interpolated with their derivatives against a closed-form-driven independent solution.
@@ -241,7 +241,7 @@ fn an_input_with_its_derivative_is_interpolated_over_the_step() {
     assert_eq!(s, fmi2_host::ERROR);
 }
 
-/// Issue 22 B4: in Co-Simulation the state derivatives are unknowns of
+/// In Co-Simulation the state derivatives are unknowns of
 /// fmi2GetDirectionalDerivative too (FMI 2.0 section 2.1.9; the plant declares
 /// <Derivatives>): the B matrix at the origin (eq. RTACmodel4: d(dx4)/du = 1,
 /// d(dx4)/dF_ext = -eps / (1 - eps^2)), and the instance steps on afterwards.

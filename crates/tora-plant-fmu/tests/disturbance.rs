@@ -1,7 +1,6 @@
 //! The disturbance path of the plant FMU through its C ABI, against solutions written here
 //! from the paper's equations (RTACmodel1-4) with F_d in closed form,
 //! F_d(t) = bias + sum amp_i sin(omega_i t + phase_i): no exosystem, no code of the FMU.
-//! Issue 10, items 1-4 and 6.
 
 #![allow(clippy::unwrap_used)]
 

@@ -1,6 +1,6 @@
 //! Input derivatives (fmi2SetRealInputDerivatives, order 1) through the C ABI: the ramp set
 //! at t_k is continued from t_k until the master sets the input again, never re-based at a
-//! communication point (issue 22, B1), against the closed form of the plant's equations.
+//! communication point, against the closed form of the plant's equations.
 //! With eps = 1e-12 and no disturbance, x4' = u (eq. RTACmodel4), so u = 1 + 2t set once
 //! at t = 0 gives x4(t) = t + t^2, however the master splits time.
 
