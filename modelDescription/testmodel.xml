@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{266d69fa-7556-f04e-bb43-72e6c338b479}" description="Harmonic oscillator with an input and a feedthrough output (test model of fmi2-export)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{73d026f6-1771-6eee-e385-e0722b8ee499}" description="Harmonic oscillator with an input and a feedthrough output (test model of fmi2-export)" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="testmodel" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="testmodel" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -59,11 +59,11 @@
       <Unknown index="4"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="1" dependencies="7 8 9 10" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="2" dependencies="5 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="3" dependencies="7 8 9 10" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="4" dependencies="5 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="6" dependencies="5 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="1" dependencies="9 10" dependenciesKind="dependent dependent"/>
+      <Unknown index="2" dependencies="10" dependenciesKind="dependent"/>
+      <Unknown index="3" dependencies="10" dependenciesKind="dependent"/>
+      <Unknown index="4" dependencies="5 7 9 10" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="6" dependencies="5 8 9 10" dependenciesKind="dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

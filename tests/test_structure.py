@@ -52,3 +52,68 @@ def test_the_loop_has_no_algebraic_loop_at_initialization(all_fmus):
             assert not any(d.causality == "input" for d in u.dependencies), u.variable.name
     cu = next(u for u in c.initialUnknowns if u.variable.name == "u")
     assert sorted(d.name for d in cu.dependencies if d.causality == "input") == ["r", "x1", "x2", "x3", "x4"]
+
+
+@pytest.mark.parametrize("model", ["tora_plant", "rtac_plant"])
+@pytest.mark.parametrize("config", range(3))
+def test_no_parameter_left_out_of_a_declaration_moves_the_unknown(all_fmus, model, config, tmp_path):
+    """Away from the defaults (random inputs, every frequency slot in use with its own
+    amplitude and phase, each Real parameter moved by 1e-3 relative in turn, each Integer by
+    one): an initial unknown whose declaration leaves a parameter out is bitwise unmoved
+    by it. The plants declare exactly (crates/tora-plant-fmu/tests/initial_dependencies.rs
+    checks against the equations); the controllers, whose parameters gate each other,
+    declare them all."""
+    md = read_model_description(all_fmus[model])
+    mvs = md.modelVariables
+    rng = np.random.default_rng(100 + config)
+    f = FMU2Slave(guid=md.guid, unzipDirectory=extract(all_fmus[model], str(tmp_path / model)),
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="s")
+    f.instantiate()
+    f.setupExperiment(startTime=0.0)
+    by_name = {v.name: v for v in mvs}
+    for v in mvs:
+        if v.causality == "input" and v.type == "Real":
+            f.setReal([v.valueReference], [float(rng.uniform(0.05, 0.3))])
+    if "n_freq" in by_name:
+        f.setInteger([by_name["n_freq"].valueReference], [int(rng.integers(2, 9))])
+        for i in range(1, 9):
+            f.setReal([by_name[f"amp[{i}]"].valueReference], [float(rng.uniform(0.01, 0.1))])
+            f.setReal([by_name[f"phase[{i}]"].valueReference], [float(rng.uniform(-1, 1))])
+    f.enterInitializationMode()
+    real = [u for u in md.initialUnknowns if u.variable.type == "Real"]
+    vrs = [u.variable.valueReference for u in real]
+    base = np.array(f.getReal(vrs))
+    params = [v for v in mvs if v.causality == "parameter" and v.initial in (None, "exact")
+              and v.type in ("Real", "Integer")]
+    moved = 0
+    for p in params:
+        if p.type == "Real":
+            (s,) = f.getReal([p.valueReference])
+            f.setReal([p.valueReference], [s + (1e-3 * abs(s) if s != 0 else 1e-3)])
+            y = np.array(f.getReal(vrs))
+            f.setReal([p.valueReference], [s])
+        else:
+            (s,) = f.getInteger([p.valueReference])
+            top = p.max if p.max is not None else s + 1
+            f.setInteger([p.valueReference], [s + 1 if s + 1 <= int(top) else s - 1])
+            y = np.array(f.getReal(vrs))
+            f.setInteger([p.valueReference], [s])
+        for u, a, b in zip(real, y, base):
+            if p not in u.dependencies:
+                assert a.tobytes() == b.tobytes(), (model, u.variable.name, p.name, a, b)
+            moved += a != b
+    assert np.array_equal(np.array(f.getReal(vrs)), base)
+    print(f"{model} config {config}: {len(params)} parameters x {len(real)} unknowns, {moved} moved")
+    assert moved > 0
+    f.freeInstance()
+
+
+@pytest.mark.parametrize("model", ["tora_ctrl", "rtac_ctrl"])
+def test_a_controller_declares_every_parameter(all_fmus, model):
+    """A controller's initial output moves with a gain or an input only once some switch
+    is on (a limit, noise, quantization): its probe does not settle in a few points, and
+    the FMU declares every exact parameter rather than guess."""
+    md = read_model_description(all_fmus[model])
+    params = {v.name for v in md.modelVariables if v.causality == "parameter" and v.initial in (None, "exact")}
+    for u in md.initialUnknowns:
+        assert params <= {d.name for d in u.dependencies}, (model, u.variable.name)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="rtac_plant" instantiationToken="{18a8266d-fe31-39a2-654d-dbffa497afa8}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="rtac_plant" instantiationToken="{0d3f1b6d-a773-fb64-753b-354c18963eb2}" description="The physical RTAC / TORA benchmark (Bupp, Bernstein, Coppola 1998) in SI units, with a sinusoidal disturbance force" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="rtac_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="rtac_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -100,16 +100,16 @@
     <ContinuousStateDerivative valueReference="7"/>
     <ContinuousStateDerivative valueReference="8"/>
     <ContinuousStateDerivative valueReference="26"/>
-    <InitialUnknown valueReference="1" dependencies="12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="2" dependencies="12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="3" dependencies="12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="4" dependencies="12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="5" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="6" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="7" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="8" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="9" dependencies="11 12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="25" dependencies="12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="26" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="1" dependencies="17" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="2" dependencies="18" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="3" dependencies="19" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="4" dependencies="20" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="5" dependencies="18" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="6" dependencies="10 11 12 13 14 15 16 17 19 20 21 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="7" dependencies="20" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="8" dependencies="10 11 12 13 14 15 16 17 19 20 21 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="9" dependencies="11 21 23 24 27" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="25" dependencies="21 23 24 27" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="26" dependencies="22 23 24 27" dependenciesKind="dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

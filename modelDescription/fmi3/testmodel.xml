@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Oscillator" instantiationToken="{10a60485-a724-d3fa-348b-e2b186e3b23d}" description="Harmonic oscillator with an input and a feedthrough output (test model of fmi2-export)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Oscillator" instantiationToken="{411f4e6f-c9f2-5e2b-6064-f6ddeedfdcbd}" description="Harmonic oscillator with an input and a feedthrough output (test model of fmi2-export)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="testmodel" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="testmodel" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -35,10 +35,10 @@
     <Output valueReference="6" dependencies="1 3 5" dependenciesKind="dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="2"/>
     <ContinuousStateDerivative valueReference="4"/>
-    <InitialUnknown valueReference="1" dependencies="7 8 9 10" dependenciesKind="dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="2" dependencies="5 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="3" dependencies="7 8 9 10" dependenciesKind="dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="4" dependencies="5 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="6" dependencies="5 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="1" dependencies="9 10" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="2" dependencies="10" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="3" dependencies="10" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="4" dependencies="5 7 9 10" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="6" dependencies="5 8 9 10" dependenciesKind="dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

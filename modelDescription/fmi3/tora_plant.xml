@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{0680ade6-e90d-f20d-bfd4-03016c5d87a0}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="tora_plant" instantiationToken="{98f6db13-44b4-a514-f92d-8fa14a3a37e0}" description="TORA / RTAC benchmark plant with a sinusoidal disturbance exosystem (Quan &amp; Cai)" version="0.1.0" generationTool="fmi3-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="tora_plant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -70,17 +70,17 @@
     <ContinuousStateDerivative valueReference="7"/>
     <ContinuousStateDerivative valueReference="8"/>
     <ContinuousStateDerivative valueReference="20"/>
-    <InitialUnknown valueReference="1" dependencies="13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="2" dependencies="13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="3" dependencies="13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="4" dependencies="13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="5" dependencies="11 12 13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="6" dependencies="11 12 13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="7" dependencies="11 12 13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="8" dependencies="11 12 13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="9" dependencies="13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="10" dependencies="12 13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="19" dependencies="13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="20" dependencies="11 12 13 14 15 16 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="1" dependencies="14" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="2" dependencies="14" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="3" dependencies="14" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="4" dependencies="14" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="5" dependencies="14" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="6" dependencies="12 13 14 15 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="7" dependencies="14" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="8" dependencies="11 12 13 14 15 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="9" dependencies="14" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="10" dependencies="12 15 17 18 21" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="19" dependencies="15 17 18 21" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="20" dependencies="16 17 18 21" dependenciesKind="dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -55,7 +55,7 @@ pub type DescribeFn = fn(&std::path::Path) -> Result<(), String>;
 
 /// Write the FMI 2.0 `modelDescription.xml` and `documentation/index.html` of `M` into `dir`.
 pub fn describe_into<M: fmu_core::Model>(dir: &std::path::Path) -> Result<(), String> {
-    let info = M::info();
+    let info = fmu_core::described_model::<M>();
     let id = info.model_identifier;
     let xml = crate::xml::model_description(&info)
         .map_err(|e| format!("{id}: invalid model description: {e}"))?;
@@ -99,7 +99,7 @@ pub fn check_committed(committed: &str, generated: &str) -> Result<(), String> {
 /// The model description of `M`, checked against its committed copy
 /// `modelDescription/<modelIdentifier>.xml`.
 pub fn check_committed_description<M: fmu_core::Model>() -> Result<(), String> {
-    let info = M::info();
+    let info = fmu_core::described_model::<M>();
     let xml = crate::xml::model_description(&info)?;
     check_committed(
         &format!("modelDescription/{}.xml", info.model_identifier),

@@ -7,7 +7,7 @@
 
 use fmi2_schema as schema;
 use fmu_core::logging::CATEGORIES;
-use fmu_core::{Causality, Initial, ModelInfo, VarKind};
+use fmu_core::{Causality, ModelInfo, VarKind};
 use schema::{Unknown, Unknowns};
 
 /// The generationTool attribute: this layer and its version.
@@ -89,28 +89,19 @@ fn structure(info: &ModelInfo) -> schema::ModelStructure {
         })
         .collect();
     ders.sort_by_key(|u| u.index);
-    let state_idx: Vec<usize> = states.iter().map(|(s, _)| *s).collect();
-    let der_idx: Vec<usize> = states.iter().map(|(_, d)| *d).collect();
     let mut init = Vec::new();
-    for (i, v) in info.variables.iter().enumerate() {
-        let calc = matches!(v.initial, Some(Initial::Calculated) | Some(Initial::Approx));
-        let is_unknown = (v.causality == Causality::Output && calc)
-            || v.causality == Causality::CalculatedParameter
-            || (state_idx.contains(&i) && calc)
-            || der_idx.contains(&i);
-        if is_unknown {
-            let deps = info.initial_dependencies(i);
-            init.push(Unknown {
-                index: i + 1,
-                dependencies: Some(
-                    deps.iter()
-                        .map(|d| (d + 1).to_string())
-                        .collect::<Vec<_>>()
-                        .join(" "),
-                ),
-                dependencies_kind: Some(vec!["dependent"; deps.len()].join(" ")),
-            });
-        }
+    for i in info.initial_unknowns() {
+        let deps = info.initial_dependencies(i);
+        init.push(Unknown {
+            index: i + 1,
+            dependencies: Some(
+                deps.iter()
+                    .map(|d| (d + 1).to_string())
+                    .collect::<Vec<_>>()
+                    .join(" "),
+            ),
+            dependencies_kind: Some(vec!["dependent"; deps.len()].join(" ")),
+        });
     }
     schema::ModelStructure {
         outputs: unknowns(outputs),
@@ -292,6 +283,7 @@ mod tests {
             variables: vars,
             equations_html: "",
             exact_derivatives: false,
+            initial_knowns: None,
         }
     }
 

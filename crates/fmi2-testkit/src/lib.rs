@@ -18,7 +18,7 @@ pub mod values;
 /// directory named after `tag`. The library is named after the modelIdentifier, as FMI
 /// requires.
 pub fn load<M: fmi2_export::Model>(tag: &str) -> Result<fmi2_host::Fmu, String> {
-    let info = M::info();
+    let info = fmu_core::described_model::<M>();
     let xml = fmi2_export::xml::model_description(&info)?;
     fmi2_host::load_test_build(info.model_identifier, &xml, tag)
 }

@@ -4,7 +4,7 @@
 /// Write the FMI 3.0 `modelDescription.xml` and `documentation/index.html` of model `M`
 /// into `dir`.
 pub fn describe_into<M: fmu_core::Model>(dir: &std::path::Path) -> Result<(), String> {
-    let info = M::info();
+    let info = fmu_core::described_model::<M>();
     let id = info.model_identifier;
     let xml = crate::xml::model_description(&info)
         .map_err(|e| format!("{id}: invalid model description: {e}"))?;
@@ -20,7 +20,7 @@ pub fn describe_into<M: fmu_core::Model>(dir: &std::path::Path) -> Result<(), St
 /// `modelDescription/fmi3/<modelIdentifier>.xml` (the drift helper of the FMI 2.0 shell
 /// does the comparison and its UPDATE_GENERATED rewrite).
 pub fn description<M: fmu_core::Model>() -> Result<(String, String), String> {
-    let info = M::info();
+    let info = fmu_core::described_model::<M>();
     let xml = crate::xml::model_description(&info)?;
     Ok((
         format!("modelDescription/fmi3/{}.xml", info.model_identifier),

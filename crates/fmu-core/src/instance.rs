@@ -18,12 +18,14 @@ mod lifecycle;
 mod modex;
 mod parts;
 pub(crate) mod persist;
+mod probe;
 mod sampling;
 mod state_handles;
 mod values;
 pub use fmu_state::{FmuState, STATE_FORMAT_VERSION, tagged, tagged_ref};
 pub use parts::Restorable;
 use parts::{Built, Cache, Layout, Slot};
+pub use probe::probe_initial_dependencies;
 
 /// The interface an instance was created for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -22,7 +22,7 @@ pub use instance::{
 pub use logging::{Category, Logger, Sink};
 pub use model::{
     Bind, Check, DynModel, ExactWork, Export, Exported, Factory, Inputs, IoMap, Model, Need, Point,
-    Provider, Sample, Scalar, Values,
+    Provider, Sample, Scalar, Values, described, described_model,
 };
 /// The dual number of [`Model::eval_dual`] (forward-mode automatic differentiation).
 pub use num_dual::Dual64;

@@ -349,5 +349,5 @@ fn reached(r: &Result<(), ode::Failure>, t1: f64) -> f64 {
 
 mod bind;
 mod point;
-pub use bind::{Bind, Export, Exported, Factory};
+pub use bind::{Bind, Export, Exported, Factory, described, described_model};
 pub use point::{IoMap, Need, Point, Sample, Scalar, Values};

@@ -365,6 +365,10 @@ pub struct ModelInfo {
     /// The model implements [`crate::Model::eval_dual`]: the FMU then provides exact
     /// directional derivatives and first-order output derivatives.
     pub exact_derivatives: bool,
+    /// The knowns each initial unknown depends on (variable indices), as
+    /// [`crate::instance::probe_initial_dependencies`] found them; None: not probed, and
+    /// [`ModelInfo::initial_dependencies`] declares the safe superset.
+    pub initial_knowns: Option<Vec<(usize, Vec<usize>)>>,
 }
 
 /// The id of a generated document (FMI 2.0's GUID, FMI 3.0's instantiation token): a
@@ -423,6 +427,7 @@ impl ModelInfo {
             variables,
             equations_html: about.equations_html,
             exact_derivatives: about.exact_derivatives,
+            initial_knowns: None,
         }
     }
 
@@ -463,19 +468,47 @@ impl ModelInfo {
             .collect()
     }
 
+    /// The initial unknowns (FMI 2.0 section 2.2.8, FMI 3.0 section 2.4.8), as variable
+    /// indices in table order: outputs and states with initial calculated or approx, the
+    /// calculated parameters and the state derivatives.
+    pub fn initial_unknowns(&self) -> Vec<usize> {
+        let states = self.states();
+        (self.variables.iter().enumerate())
+            .filter(|(i, v)| {
+                let calc = matches!(v.initial, Some(Initial::Calculated) | Some(Initial::Approx));
+                (v.causality == Causality::Output && calc)
+                    || v.causality == Causality::CalculatedParameter
+                    || (states.iter().any(|(s, _)| s == i) && calc)
+                    || states.iter().any(|(_, d)| d == i)
+            })
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    /// The knowns of initialization: the inputs and the variables with initial = "exact"
+    /// (a parameter's default), as variable indices in table order.
+    pub fn initial_knowns(&self) -> Vec<usize> {
+        (self.variables.iter().enumerate())
+            .filter(|(_, v)| {
+                v.causality == Causality::Input
+                    || (v.causality == Causality::Parameter
+                        && matches!(v.initial, None | Some(Initial::Exact)))
+            })
+            .map(|(i, _)| i)
+            .collect()
+    }
+
     /// The knowns an initial unknown (variable index `i`) depends on, as variable indices
-    /// in table order (FMI 2.0 section 2.2.8, FMI 3.0 section 2.4.8: the knowns of
-    /// initialization are the inputs and the variables with initial = "exact"). The
-    /// inputs as the equations use them: an output's direct dependencies, every input for
-    /// a state derivative, none for a state (it starts from parameters; the tests check
-    /// that no undeclared input moves it). The parameters: every exact one, a superset
-    /// (the table does not say which parameter enters which initial value).
+    /// in table order: those the model was probed to depend on
+    /// ([`ModelInfo::initial_knowns`]), or else the safe superset: every exact parameter,
+    /// and the inputs as the table declares them (an output's direct dependencies, every
+    /// input for a state derivative, none for a state).
     pub fn initial_dependencies(&self, i: usize) -> Vec<usize> {
+        if let Some(found) = &self.initial_knowns {
+            return (found.iter().find(|(u, _)| *u == i)).map_or_else(Vec::new, |(_, d)| d.clone());
+        }
         let Some(u) = self.variables.get(i) else {
             return Vec::new();
-        };
-        let exact_param = |v: &Variable| {
-            v.causality == Causality::Parameter && matches!(v.initial, None | Some(Initial::Exact))
         };
         let inputs: Vec<usize> = if u.derivative_of().is_some() {
             (self.variables.iter().enumerate())
@@ -487,9 +520,12 @@ impl ModelInfo {
                 .filter_map(|vr| self.real_index(*vr))
                 .collect()
         };
-        let mut deps: Vec<usize> = (self.variables.iter().enumerate())
-            .filter(|(_, v)| exact_param(v))
-            .map(|(k, _)| k)
+        let mut deps: Vec<usize> = (self.initial_knowns().into_iter())
+            .filter(|k| {
+                self.variables
+                    .get(*k)
+                    .is_some_and(|v| v.causality == Causality::Parameter)
+            })
             .chain(inputs)
             .collect();
         deps.sort_unstable();

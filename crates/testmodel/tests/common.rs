@@ -6,7 +6,8 @@ use fmi2_export::Model;
 use fmi2_host::Fmu;
 
 pub fn xml() -> String {
-    fmi2_export::xml::model_description(&testmodel::Oscillator::info()).unwrap()
+    fmi2_export::xml::model_description(&fmu_core::described_model::<testmodel::Oscillator>())
+        .unwrap()
 }
 
 pub fn load(name: &str) -> Fmu {

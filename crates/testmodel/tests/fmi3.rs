@@ -32,7 +32,7 @@ unsafe extern "C" fn log_message(
 }
 
 fn token() -> CString {
-    let info = <testmodel::Oscillator as fmu_core::Model>::info();
+    let info = fmu_core::described_model::<testmodel::Oscillator>();
     CString::new(fmi3_export::xml::token(&info).unwrap()).unwrap()
 }
 

@@ -12,7 +12,7 @@ use std::ffi::CString;
 use std::hint::black_box;
 
 fn fmi3_instance(event_mode: bool) -> fmi3Instance {
-    let info = <tora_ctrl::CtrlFmu as fmu_core::Model>::info();
+    let info = fmu_core::described_model::<tora_ctrl::CtrlFmu>();
     let token = CString::new(fmi3_export::xml::token(&info).unwrap()).unwrap();
     // SAFETY: valid strings; no logger (NULL is allowed in FMI 3.0).
     let c = unsafe {

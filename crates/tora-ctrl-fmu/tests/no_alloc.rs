@@ -13,7 +13,7 @@ static COUNTING: fmi2_testkit::alloc::Counting = fmi2_testkit::alloc::Counting;
 
 #[test]
 fn ten_thousand_steps_allocate_nothing() {
-    let guid = fmi2_export::xml::guid(&CtrlFmu::info()).unwrap();
+    let guid = fmi2_export::xml::guid(&fmu_core::described_model::<CtrlFmu>()).unwrap();
     let input = |t: f64, x: &mut [f64]| {
         x.copy_from_slice(&[
             0.01 * t.sin(),

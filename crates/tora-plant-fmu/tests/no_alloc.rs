@@ -13,7 +13,7 @@ static COUNTING: fmi2_testkit::alloc::Counting = fmi2_testkit::alloc::Counting;
 
 #[test]
 fn ten_thousand_steps_allocate_nothing() {
-    let guid = fmi2_export::xml::guid(&PlantFmu::info()).unwrap();
+    let guid = fmi2_export::xml::guid(&fmu_core::described_model::<PlantFmu>()).unwrap();
     let input = |t: f64, u: &mut [f64]| {
         u[0] = 0.1 * (0.7 * t).sin();
         u[1] = 0.0;

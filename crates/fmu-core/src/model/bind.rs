@@ -78,11 +78,11 @@ impl<M: Model> Bind<M> {
     ) -> Result<&'static str, String> {
         let stored = self
             .id
-            .get_or_init(|| make(&M::info()).ok()?.as_bytes().try_into().ok());
+            .get_or_init(|| make(&described(self)).ok()?.as_bytes().try_into().ok());
         match stored {
             Some(bytes) => core::str::from_utf8(bytes).map_err(|e| e.to_string()),
             // The rare path: say why, computed again rather than stored.
-            None => Err(make(&M::info())
+            None => Err(make(&described(self))
                 .err()
                 .unwrap_or_else(|| format!("the id is not {ID_LEN} characters long"))),
         }
@@ -107,4 +107,19 @@ impl<M: Model> Factory for Bind<M> {
     fn check_real(&self, vr: u32, value: f64, current: &Values) -> Check {
         M::check_real(self.refs.get_or_init(M::refs), vr, value, current)
     }
+}
+
+/// The description of the model of `factory` as modelDescription.xml states it: the table
+/// with the initial unknowns' dependencies probed from the model
+/// ([`crate::instance::probe_initial_dependencies`]).
+pub fn described(factory: &'static dyn Factory) -> ModelInfo {
+    let mut info = factory.info();
+    info.initial_knowns = crate::instance::probe_initial_dependencies(factory, &info);
+    info
+}
+
+/// [`described`] for model type `M`, for the packager and the drift tests (a factory made
+/// for the call and kept: a few bytes per call).
+pub fn described_model<M: Model>() -> ModelInfo {
+    described(Box::leak(Box::new(Bind::<M>::new())))
 }

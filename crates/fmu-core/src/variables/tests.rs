@@ -19,6 +19,7 @@ pub(crate) fn info(vars: Vec<Variable>) -> ModelInfo {
         variables: vars,
         equations_html: "",
         exact_derivatives: false,
+        initial_knowns: None,
     }
 }
 
