@@ -1,9 +1,9 @@
 //! For an FMU crate's build.rs: restrict the exported symbols of the cdylib to fmi2* and fmi3*.
 
 /// The linker version script: export fmi2* and fmi3* and nothing else.
-const VERSION_SCRIPT: &str = include_str!("../fmi2.map");
+const VERSION_SCRIPT: &str = include_str!("../fmi-exports.map");
 
-/// Call from build.rs: writes the linker version script `fmi2.map` into OUT_DIR and passes
+/// Call from build.rs: writes the linker version script `fmi-exports.map` into OUT_DIR and passes
 /// it (Linux). The script's text is embedded rather than its source path, so that no
 /// absolute build path ends up in a shipped binary. For Windows, `cargo xtask dist` links
 /// through xtask/link-win64.sh, which does the same with the DLL's export list.
@@ -12,10 +12,12 @@ pub fn export_only_fmi_symbols() {
         return;
     }
     let Some(out) = std::env::var_os("OUT_DIR").map(std::path::PathBuf::from) else {
-        println!("cargo:warning=OUT_DIR is not set: the fmi2* export restriction is skipped");
+        println!(
+            "cargo:warning=OUT_DIR is not set: the fmi2* and fmi3* export restriction is skipped"
+        );
         return;
     };
-    let map = out.join("fmi2.map");
+    let map = out.join("fmi-exports.map");
     if let Err(e) = std::fs::write(&map, VERSION_SCRIPT) {
         println!("cargo:warning=cannot write {}: {e}", map.display());
         return;

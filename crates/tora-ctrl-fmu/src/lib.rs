@@ -1,6 +1,7 @@
-//! The ASD tracking controller of Theorem 5 (eq. RTACmodelcontroller) bound to the FMI 2.0
-//! layer. Inputs are the measured plant state and the reference; the output u has direct
-//! feedthrough from them and is computed from the current inputs when read.
+//! The ASD tracking controller of Theorem 5 (eq. RTACmodelcontroller) bound to the FMI
+//! layer (fmu-core, exported by the FMI 2.0 and 3.0 shells). Inputs are the measured plant
+//! state and the reference; the output u has direct feedthrough from them and is computed
+//! from the current inputs when read.
 
 use fmu_core::{
     About, Check, DefaultExperiment, Model, Point, Scalar, Table, Values, Variable, units,

@@ -1,5 +1,6 @@
 //! The TORA plant (eqs. RTACmodel1-4 with the exosystem of Assumption 2) bound to the
-//! FMI 2.0 layer. Third-party masters connect by name: the names below are the interface.
+//! FMI layer (fmu-core, exported by the FMI 2.0 and 3.0 shells). Third-party masters
+//! connect by name: the names below are the interface.
 
 use fmu_core::{
     About, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable, units,
