@@ -111,10 +111,27 @@ impl Instance {
     }
 }
 
-/// The second-order one-sided difference from f(0), f(h), f(2h) (h may be negative).
+/// The second-order one-sided difference from f(0), f(h), f(2h) (h may be negative),
+/// (-3 f0 + 4 f1 - f2) / 2h written as differences from f0, so that an unknown the
+/// parameter does not move gets exactly 0 (-3a + 4a - a is an ulp off in floating point).
 fn one_sided(f0: &[f64], f1: &[f64], f2: &[f64], h: f64) -> Vec<f64> {
     f0.iter()
         .zip(f1.iter().zip(f2))
-        .map(|(a, (b, c))| (-3.0 * a + 4.0 * b - c) / (2.0 * h))
+        .map(|(a, (b, c))| (4.0 * (b - a) - (c - a)) / (2.0 * h))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_one_sided_difference_of_a_constant_is_zero_and_of_a_quadratic_exact() {
+        for a in [0.02, 0.1, 1.0 / 3.0, -7.3e5] {
+            assert_eq!(super::one_sided(&[a], &[a], &[a], 6e-6), vec![0.0]);
+        }
+        // f(x) = 1 + 2x + 3x^2 at 0: f'(0) = 2, exact for a quadratic up to rounding.
+        let f = |x: f64| 1.0 + 2.0 * x + 3.0 * x * x;
+        let h = -0.125;
+        let d = super::one_sided(&[f(0.0)], &[f(h)], &[f(2.0 * h)], h);
+        assert_eq!(d, vec![2.0]);
+    }
 }
