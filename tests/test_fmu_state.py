@@ -78,7 +78,7 @@ def test_bad_blobs_are_refused_and_the_instance_is_unchanged(loop):
         "newer version": (blob[:8] + struct.pack("<I", 99) + blob[12:], "format version 99 is newer"),
         "another model": (other, "not \"tora_plant\""),
     }
-    # The documented byte form (README, ARCHITECTURE.md): magic, format version, size.
+    # The documented byte form (README, docs/fmu-layer.md): magic, format version, size.
     assert blob[:8] == b"FMUSTATE" and struct.unpack("<I", blob[8:12]) == (3,)
     assert (len(blob), len(other)) == (1048, 1548)
     for what, (b, want) in bad.items():
