@@ -3,7 +3,7 @@
 #[test]
 fn generated_header_matches_the_committed_copy() {
     let generated = std::fs::read_to_string(env!("FMI2_EXPORTS_HEADER")).unwrap();
-    fmi2_export::build_support::check_committed("include/fmi2_exports.h", &generated).unwrap();
+    fmu_build::check_committed("include/fmi2_exports.h", &generated).unwrap();
     // Every function of both interfaces (FMI 2.0 sections 2.1, 3.2, 4.2) is declared.
     const ALL: [&str; 44] = [
         "GetTypesPlatform",

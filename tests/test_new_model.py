@@ -1,11 +1,10 @@
-"""A new model touches one crate: in a scratch clone of the repository, a copy of the test
-model under a new crate name is packaged by `cargo xtask dist` and picked up by every
-FMU-wide check, and git status shows nothing changed outside the new crate (but the
-Cargo.lock entry cargo writes itself)."""
+"""A new model touches one crate: in a scratch clone of the repository, `cargo xtask
+new-model` scaffolds a model crate, `cargo xtask dist` packages it and every FMU-wide check
+picks it up, and git status shows nothing changed outside the new crate but what the tools
+write themselves (the Cargo.lock entry, the packager's generated copies of its XML)."""
 
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -38,24 +37,15 @@ def test_a_copied_model_crate_is_packaged_and_checked_with_no_other_edit(tmp_pat
     (repo / "target").symlink_to(ROOT / "target")
     (repo / ".venv").symlink_to(ROOT / ".venv")
 
-    src, dst = repo / "crates" / "testmodel", repo / "crates" / NEW
-    shutil.copytree(src, dst)
-    shutil.rmtree(dst / "tests")
-    toml = (dst / "Cargo.toml").read_text()
-    toml = toml.replace('name = "testmodel"', f'name = "{NEW}"')
-    toml = toml.replace("describe-testmodel", f"describe-{NEW}")
-    toml = re.sub(r'dist-dir = "[^"]*"', 'dist-dir = "scratch"', toml)
-    (dst / "Cargo.toml").write_text(toml)
-    for f in dst.rglob("*.rs"):
-        f.write_text(f.read_text().replace("testmodel::", f"{NEW_ID}::"))
-
     env = dict(os.environ, PATH=f"{ROOT / '.venv' / 'bin'}{os.pathsep}{os.environ['PATH']}")
+    run(["cargo", "xtask", "new-model", NEW, "--dist-dir", "scratch"], repo, env=env)
     out = run(["cargo", "xtask", "dist"], repo, env=env)
     fmu = repo / "dist" / "scratch" / f"{NEW_ID}.fmu"
     assert f"wrote {fmu}" in out, out
 
     status = run(["git", "status", "--porcelain", "--untracked-files=normal"], repo).splitlines()
-    assert sorted(status) == [" M Cargo.lock", f"?? crates/{NEW}/"], status
+    assert sorted(status) == [" M Cargo.lock", f"?? crates/{NEW}/", f"?? modelDescription/fmi3/{NEW_ID}.xml",
+                              f"?? modelDescription/{NEW_ID}.xml"], status
 
     tests = [str(repo / "tests" / t) for t in
              ("test_validate.py", "test_platforms.py", "test_fmpy_simulate.py", "test_memory.py")]

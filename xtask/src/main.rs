@@ -5,6 +5,7 @@
 use std::io::Write;
 
 mod compat;
+mod new_model;
 mod ssp;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -164,6 +165,11 @@ fn main() {
         args.get(1).map(String::as_str),
     ) {
         (Some("dist"), None) => dist(Mode::Full),
+        (Some("new-model"), Some(name)) => match (args.get(2).map(String::as_str), args.get(3)) {
+            (None, _) => new_model::new_model(&root(), name, None),
+            (Some("--dist-dir"), Some(d)) => new_model::new_model(&root(), name, Some(d)),
+            _ => Err(USAGE.into()),
+        },
         (Some("dist"), Some("--quick")) => match args.get(2).map(String::as_str) {
             None => dist(Mode::Quick { fmi3: false }),
             Some("--fmi3") => dist(Mode::Quick { fmi3: true }),
@@ -177,13 +183,16 @@ fn main() {
     }
 }
 
-const USAGE: &str = "usage: cargo xtask dist [--quick [--fmi3]]
+const USAGE: &str = "usage: cargo xtask dist [--quick [--fmi3]] | new-model NAME [--dist-dir DIR]
   dist          every FMU for every platform (linux64 for glibc 2.17, win64) and both FMI
                 versions, the SSPs and the compatibility folder
   dist --quick  the FMI 2.0 FMUs for this machine only (linux64, release build) and their
                 SSPs: what ./scripts/demo.sh needs, in a fraction of the time
   dist --quick --fmi3
-                the same for FMI 3.0 (dist/fmi3/; the Python master builds it on first use)";
+                the same for FMI 3.0 (dist/fmi3/; the Python master builds it on first use)
+  new-model NAME [--dist-dir DIR]
+                a model crate crates/NAME (a first-order lag to start from) that dist
+                packages as dist/[DIR/]NAME.fmu and every FMU-wide test checks";
 
 /// What `dist` builds.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -359,6 +368,21 @@ fn mingw_gcc_include() -> Option<PathBuf> {
     dirs.pop()
 }
 
+/// The committed copy of a generated modelDescription.xml, `modelDescription/<id>.xml`
+/// (FMI 3.0 under `fmi3/`), rewritten when it differs: a change of a variable table shows
+/// in `git status`, and tests/test_generated.py fails until it is reviewed and committed.
+fn write_committed_copy(root: &Path, v: &Version, id: &str, xml: &str) -> Result<()> {
+    let dir = root.join("modelDescription").join(v.dist_dir);
+    let path = dir.join(format!("{id}.xml"));
+    if std::fs::read_to_string(&path).ok().as_deref() == Some(xml) {
+        return Ok(());
+    }
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!("rewrote {} (review and commit it)", path.display());
+    Ok(())
+}
+
 fn dist(mode: Mode) -> Result<()> {
     let quick = matches!(mode, Mode::Quick { .. });
     if quick && !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
@@ -447,6 +471,7 @@ fn dist(mode: Mode) -> Result<()> {
                     f.package, v.fmi_version
                 ));
             }
+            write_committed_copy(&root, v, id, &xml)?;
             let out_dir = dist.join(v.dist_dir).join(&f.dist_dir);
             std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
             let out = out_dir.join(format!("{id}.fmu"));

@@ -1,4 +1,4 @@
-//! For an FMU crate's `describe` binary and drift tests: the FMI 3.0 modelDescription.xml
+//! For the shared describe tool (crates/fmu-build/describe.rs): the FMI 3.0 modelDescription.xml
 //! and documentation.
 
 /// Write the FMI 3.0 `modelDescription.xml` and `documentation/index.html` of model `M`
@@ -14,16 +14,4 @@ pub fn describe_into<M: fmu_core::Model>(dir: &std::path::Path) -> Result<(), St
         .and_then(|_| std::fs::write(dir.join("modelDescription.xml"), xml))
         .and_then(|_| std::fs::write(dir.join("documentation").join("index.html"), doc))
         .map_err(|e| format!("{id}: cannot write into {}: {e}", dir.display()))
-}
-
-/// The FMI 3.0 model description of `M`, checked against its committed copy
-/// `modelDescription/fmi3/<modelIdentifier>.xml` (the drift helper of the FMI 2.0 shell
-/// does the comparison and its UPDATE_GENERATED rewrite).
-pub fn description<M: fmu_core::Model>() -> Result<(String, String), String> {
-    let info = fmu_core::described_model::<M>();
-    let xml = crate::xml::model_description(&info)?;
-    Ok((
-        format!("modelDescription/fmi3/{}.xml", info.model_identifier),
-        xml,
-    ))
 }

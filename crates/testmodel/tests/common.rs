@@ -2,7 +2,6 @@
 //! unpacked FMU (modelDescription.xml generated from the same table).
 #![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
-use fmi2_export::Model;
 use fmi2_host::Fmu;
 
 pub fn xml() -> String {

@@ -16,7 +16,7 @@ fn generated_physical_system_matches_the_committed_copy() {
 
 fn check(sys: System, committed: &str) {
     let json = sys.to_json().unwrap();
-    fmi2_export::build_support::check_committed(committed, &json).unwrap();
+    fmu_build::check_committed(committed, &json).unwrap();
     // It reads back as the same system, and names only what the FMUs have.
     assert_eq!(System::from_json(&json).unwrap(), sys);
     for (fmu, var) in sys

@@ -1,7 +1,6 @@
 //! The per-step path (set inputs, fmi2DoStep, get outputs) through the layer's exported
 //! functions never allocates nor frees, counted by a global allocator over 10^4 steps.
 
-use fmi2_export::Model;
 use tora_plant::PlantFmu;
 
 /// The value references, as the table hands them out.
