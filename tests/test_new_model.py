@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-NEW = "fmi2-scratchmodel"
+NEW = "scratch-model"
 NEW_ID = NEW.replace("-", "_")
 
 # The parametrized FMU-wide checks (tests that take `any_fmu`) and the ones that loop over
@@ -30,7 +30,7 @@ def run(cmd, cwd, **kw):
     return p.stdout
 
 
-def test_a_copied_model_crate_is_packaged_and_checked_with_no_other_edit(tmp_path):
+def test_a_scaffolded_model_crate_is_packaged_and_checked_with_no_other_edit(tmp_path):
     repo = tmp_path / "repo"
     run(["git", "clone", "-q", "--local", str(ROOT), str(repo)], ROOT)
     # The build cache is shared (the scratch crates build at their own paths beside it).
@@ -44,8 +44,8 @@ def test_a_copied_model_crate_is_packaged_and_checked_with_no_other_edit(tmp_pat
     assert f"wrote {fmu}" in out, out
 
     status = run(["git", "status", "--porcelain", "--untracked-files=normal"], repo).splitlines()
-    assert sorted(status) == [" M Cargo.lock", f"?? crates/{NEW}/", f"?? modelDescription/fmi3/{NEW_ID}.xml",
-                              f"?? modelDescription/{NEW_ID}.xml"], status
+    assert sorted(status) == sorted([" M Cargo.lock", f"?? crates/{NEW}/", f"?? modelDescription/{NEW_ID}.xml",
+                                     f"?? modelDescription/fmi3/{NEW_ID}.xml"]), status
 
     tests = [str(repo / "tests" / t) for t in
              ("test_validate.py", "test_platforms.py", "test_fmpy_simulate.py", "test_memory.py")]
