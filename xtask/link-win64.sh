@@ -2,7 +2,7 @@
 # The linker `cargo xtask dist` uses for x86_64-pc-windows-gnu. PE has no version scripts,
 # and rustc's export list (list.def) names every #[no_mangle] symbol, so the DLL would also
 # export the model binding and fmi-sys' logger shim. Keep only the fmi2* or fmi3* functions, as the
-# Linux version script does (crates/fmi2-export/fmi-exports.map), then call the MinGW gcc.
+# Linux version script does (crates/fmu-build/fmi-exports.map), then call the MinGW gcc.
 set -euo pipefail
 args=()
 found=0
