@@ -14,7 +14,7 @@ pub mod secondary_observer;
 use crate::{MAX_FREQ, ParamError, Scalar, c, gamma_of_cos};
 use core::cell::Cell;
 pub use design::{Design, b_bound, b_warning};
-pub use rig::{Rig, RigNames, RigRefs};
+pub use rig::{Rig, RigNames};
 
 /// Offsets of the parts of the controller state.
 pub const W_HAT: usize = 0;

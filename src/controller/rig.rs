@@ -41,19 +41,6 @@ pub struct Rig {
     pub noise_seed: u64,
 }
 
-/// Where an FMU keeps the rig's parameters: their value references (Real but for the
-/// Boolean `anti_windup` and the Integer `noise_seed`), shared by the controller FMUs.
-#[derive(Debug, Clone, Copy)]
-pub struct RigRefs {
-    pub sample_period: u32,
-    /// The torque limit in the FMU's unit (u_max on v, or N_max [N.m]).
-    pub limit: u32,
-    pub anti_windup: u32,
-    pub noise_sigma: [u32; 4],
-    pub quantization: [u32; 4],
-    pub noise_seed: u32,
-}
-
 /// The names the FMU gives the rig's parameters, for the messages.
 pub struct RigNames {
     pub limit: &'static str,
@@ -63,29 +50,6 @@ pub struct RigNames {
 }
 
 impl Rig {
-    /// The rig an FMU's values set, read by value reference (`real`, and `anti_windup`
-    /// and `noise_seed` through `boolean` and `integer`): `limit_per_v` is the limit's unit
-    /// per unit of v (1 for u_max, the torque per unit of v for N_max); a limit of 0 is
-    /// none, a negative seed 0.
-    pub fn from_values(
-        r: &RigRefs,
-        real: impl Fn(u32) -> f64,
-        boolean: impl Fn(u32) -> bool,
-        integer: impl Fn(u32) -> i32,
-        limit_per_v: f64,
-    ) -> Rig {
-        let limit = real(r.limit);
-        Rig {
-            sample_period: real(r.sample_period),
-            v_max: (limit != 0.0).then(|| limit / limit_per_v),
-            limit: (limit != 0.0).then_some(limit),
-            anti_windup: boolean(r.anti_windup),
-            noise_sigma: r.noise_sigma.map(&real),
-            quantization: r.quantization.map(&real),
-            noise_seed: u64::try_from(integer(r.noise_seed)).unwrap_or(0),
-        }
-    }
-
     /// Every setting finite and in range; noise and quantization act at samples only.
     pub fn validate(&self, names: &RigNames) -> Result<(), ParamError> {
         let period = self.sample_period;

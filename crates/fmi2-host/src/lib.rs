@@ -8,6 +8,65 @@ use std::ffi::{CStr, CString, c_char, c_void};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+/// The value references of one FMI 2.0 type, as an importer passes them: raw numbers (what
+/// the XML gives) or the typed references a model's table handed out (a test of that
+/// model), so that a Real reference cannot reach the Integer or Boolean functions.
+pub trait Vrs<T> {
+    fn numbers(&self) -> &[u32];
+}
+
+/// The types of [`Vrs`].
+pub enum Real {}
+pub enum Integer {}
+pub enum Boolean {}
+
+/// One element of a [`Vrs`] of type `T`.
+pub trait VrOf<T>: Sized {
+    fn numbers(refs: &[Self]) -> &[u32];
+}
+
+impl<T> VrOf<T> for u32 {
+    fn numbers(refs: &[u32]) -> &[u32] {
+        refs
+    }
+}
+
+impl VrOf<Real> for fmu_core::RealRef {
+    fn numbers(refs: &[Self]) -> &[u32] {
+        fmu_core::RealRef::numbers(refs)
+    }
+}
+
+impl VrOf<Integer> for fmu_core::IntegerRef {
+    fn numbers(refs: &[Self]) -> &[u32] {
+        fmu_core::IntegerRef::numbers(refs)
+    }
+}
+
+impl VrOf<Boolean> for fmu_core::BooleanRef {
+    fn numbers(refs: &[Self]) -> &[u32] {
+        fmu_core::BooleanRef::numbers(refs)
+    }
+}
+
+impl<T, E: VrOf<T>> Vrs<T> for [E] {
+    fn numbers(&self) -> &[u32] {
+        E::numbers(self)
+    }
+}
+
+impl<T, E: VrOf<T>, const N: usize> Vrs<T> for [E; N] {
+    fn numbers(&self) -> &[u32] {
+        E::numbers(self)
+    }
+}
+
+impl<T, E: VrOf<T>> Vrs<T> for Vec<E> {
+    fn numbers(&self) -> &[u32] {
+        E::numbers(self)
+    }
+}
+
 pub use sys::Fmi2Binding;
 
 pub mod system;
@@ -417,7 +476,8 @@ impl Instance<'_> {
             .max(self.exit_init())
     }
     #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
-    pub fn set_real(&self, vr: &[u32], v: &[f64]) -> u32 {
+    pub fn set_real(&self, vr: &(impl Vrs<Real> + ?Sized), v: &[f64]) -> u32 {
+        let vr = vr.numbers();
         self.note("fmi2SetReal");
         assert_eq!(vr.len(), v.len());
         // SAFETY: arrays of matching length.
@@ -426,7 +486,8 @@ impl Instance<'_> {
                 .fmi2SetReal(self.c, vr.as_ptr(), vr.len(), v.as_ptr())
         }
     }
-    pub fn set_integer(&self, vr: &[u32], v: &[i32]) -> u32 {
+    pub fn set_integer(&self, vr: &(impl Vrs<Integer> + ?Sized), v: &[i32]) -> u32 {
+        let vr = vr.numbers();
         self.note("fmi2SetInteger");
         assert_eq!(vr.len(), v.len());
         // SAFETY: arrays of matching length.
@@ -435,7 +496,8 @@ impl Instance<'_> {
                 .fmi2SetInteger(self.c, vr.as_ptr(), vr.len(), v.as_ptr())
         }
     }
-    pub fn set_boolean(&self, vr: &[u32], v: &[bool]) -> u32 {
+    pub fn set_boolean(&self, vr: &(impl Vrs<Boolean> + ?Sized), v: &[bool]) -> u32 {
+        let vr = vr.numbers();
         self.note("fmi2SetBoolean");
         let b: Vec<i32> = v.iter().map(|&x| i32::from(x)).collect();
         // SAFETY: arrays of matching length.
@@ -445,7 +507,8 @@ impl Instance<'_> {
         }
     }
     #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
-    pub fn get_real(&self, vr: &[u32], out: &mut [f64]) -> u32 {
+    pub fn get_real(&self, vr: &(impl Vrs<Real> + ?Sized), out: &mut [f64]) -> u32 {
+        let vr = vr.numbers();
         self.note("fmi2GetReal");
         assert_eq!(vr.len(), out.len());
         // SAFETY: arrays of matching length.
@@ -491,7 +554,8 @@ impl Instance<'_> {
         unsafe { self.l().fmi2Reset(self.c) }
     }
     /// fmi2GetRealOutputDerivatives of order 1 (at most 8 outputs at once).
-    pub fn get_output_derivatives(&self, vr: &[u32], out: &mut [f64]) -> u32 {
+    pub fn get_output_derivatives(&self, vr: &(impl Vrs<Real> + ?Sized), out: &mut [f64]) -> u32 {
+        let vr = vr.numbers();
         self.note("fmi2GetRealOutputDerivatives");
         assert!(vr.len() == out.len() && vr.len() <= 8);
         // SAFETY: arrays of matching length.
@@ -506,7 +570,8 @@ impl Instance<'_> {
         }
     }
     /// fmi2SetRealInputDerivatives of order 1 (at most 8 inputs at once).
-    pub fn set_input_derivatives(&self, vr: &[u32], v: &[f64]) -> u32 {
+    pub fn set_input_derivatives(&self, vr: &(impl Vrs<Real> + ?Sized), v: &[f64]) -> u32 {
+        let vr = vr.numbers();
         self.note("fmi2SetRealInputDerivatives");
         assert!(vr.len() == v.len() && vr.len() <= 8);
         // SAFETY: arrays of matching length.

@@ -63,12 +63,14 @@ pub struct Exports {
 pub fn per_step_allocations(
     f: &Exports,
     guid: &str,
-    inputs: &[u32],
+    inputs: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
     input: fn(f64, &mut [f64]),
-    outputs: &[u32],
+    outputs: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
     h: f64,
     steps: u32,
 ) -> (u64, u64) {
+    let inputs = inputs.numbers();
+    let outputs = outputs.numbers();
     let (
         Some(instantiate),
         Some(setup),

@@ -29,7 +29,13 @@ impl Vrs {
 /// The Jacobian of `unknowns` with respect to `knowns` by fmi2GetDirectionalDerivative
 /// with unit seeds; rows are unknowns.
 #[allow(clippy::unwrap_used, clippy::panic)]
-pub fn jacobian(i: &Instance<'_>, unknowns: &[u32], knowns: &[u32]) -> Vec<Vec<f64>> {
+pub fn jacobian(
+    i: &Instance<'_>,
+    unknowns: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
+    knowns: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
+) -> Vec<Vec<f64>> {
+    let unknowns = unknowns.numbers();
+    let knowns = knowns.numbers();
     let mut cols = Vec::new();
     for k in 0..knowns.len() {
         let seed: Vec<f64> = (0..knowns.len())
@@ -44,7 +50,14 @@ pub fn jacobian(i: &Instance<'_>, unknowns: &[u32], knowns: &[u32]) -> Vec<Vec<f
 
 /// One fmi2GetDirectionalDerivative call.
 #[allow(clippy::panic)]
-pub fn directional(i: &Instance<'_>, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Vec<f64> {
+pub fn directional(
+    i: &Instance<'_>,
+    unknowns: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
+    knowns: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
+    seed: &[f64],
+) -> Vec<f64> {
+    let unknowns = unknowns.numbers();
+    let knowns = knowns.numbers();
     let mut out = vec![f64::NAN; unknowns.len()];
     // SAFETY: valid handle and arrays of the given lengths.
     let s = unsafe {
@@ -91,9 +104,11 @@ pub fn central_differences(
     i: &Instance<'_>,
     v: &Vrs,
     x: &mut [f64],
-    unknowns: &[u32],
-    knowns: &[u32],
+    unknowns: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
+    knowns: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
 ) -> Vec<Vec<f64>> {
+    let unknowns = unknowns.numbers();
+    let knowns = knowns.numbers();
     let mut cols = Vec::new();
     for &k in knowns {
         let v0 = get(i, &[k])[0];

@@ -62,11 +62,12 @@ pub struct Counts {
 pub fn run(
     fmu: &Fmu,
     spec: &Spec,
-    real_vrs: &[u32],
+    real_vrs: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
     cases: usize,
     calls: usize,
     seed: u64,
 ) -> Counts {
+    let real_vrs = real_vrs.numbers();
     let mut rng = Rng(seed);
     let mut counts = Counts::default();
     let l = &fmu.lib;

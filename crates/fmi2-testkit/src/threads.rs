@@ -37,10 +37,11 @@ pub fn parallel_equals_sequential(
     fmu: &Fmu,
     n: usize,
     setup: fn(&Instance, usize),
-    outputs: &[u32],
+    outputs: &(impl fmi2_host::Vrs<fmi2_host::Real> + ?Sized),
     steps: usize,
     h: f64,
 ) -> usize {
+    let outputs = outputs.numbers();
     let parallel: Vec<Vec<u64>> = std::thread::scope(|s| {
         let hs: Vec<_> = (0..n)
             .map(|k| s.spawn(move || one_run(fmu, k, setup, outputs, steps, h)))

@@ -27,7 +27,7 @@ pub use model::{
 /// The dual number of [`Model::eval_dual`] (forward-mode automatic differentiation).
 pub use num_dual::Dual64;
 pub use state::{Dialect, Num, State, Status};
-pub use table::{StateBlock, Table, units};
+pub use table::{BooleanRef, Declared, IntegerRef, RealRef, StateBlock, Table, units};
 pub use variables::{
     About, Causality, DefaultExperiment, Initial, ModelInfo, Unit, VarKind, Variability, Variable,
 };

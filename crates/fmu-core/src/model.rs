@@ -1,6 +1,6 @@
 //! What a model provides, and its type-erased form used behind the C ABI.
 
-use crate::table::Table;
+use crate::table::{RealRef, Table};
 use crate::variables::{About, ModelInfo};
 use num_dual::Dual64;
 
@@ -29,7 +29,7 @@ pub trait Model: Sized + Send + 'static {
     fn build(r: &Self::Refs, v: &Values, warnings: &mut Vec<String>) -> Result<Self, String>;
     /// A check beyond the table's range of a Real about to be set to `value` (a condition
     /// that involves other variables, read from `current`). Runs on every set.
-    fn check_real(_r: &Self::Refs, _vr: u32, _value: f64, _current: &Values) -> Check {
+    fn check_real(_r: &Self::Refs, _vr: RealRef, _value: f64, _current: &Values) -> Check {
         Check::Ok
     }
     /// The continuous states at the start time `t`.
@@ -317,7 +317,7 @@ impl<M: Model> DynModel for M {
                 }
                 (None, Some((slopes, since))) => {
                     for (((ui, vr), s), tk) in u.iter_mut().zip(vrs).zip(slopes).zip(since) {
-                        *ui = v.r(*vr) + s * (t - tk);
+                        *ui = v.real_at(*vr) + s * (t - tk);
                     }
                     Some(u)
                 }

@@ -1,6 +1,7 @@
 //! The variable table: every variable declared once, with everything modelDescription.xml
 //! and the per-variable set rules need.
 
+use crate::table::RealRef;
 use crate::table::{Table, UNASSIGNED};
 
 mod unit;
@@ -131,7 +132,13 @@ impl Variable {
         v
     }
     /// A fixed Integer parameter with a start value and a range.
-    pub fn int_parameter(name: impl Into<String>, start: i32, min: i32, max: i32, d: &str) -> Self {
+    pub fn int_parameter(
+        name: impl Into<String>,
+        start: i32,
+        min: i32,
+        max: i32,
+        d: &str,
+    ) -> IntegerVariable {
         let kind = VarKind::Integer {
             start: Some(start),
             min: Some(min),
@@ -139,10 +146,10 @@ impl Variable {
         };
         let mut v = Self::new(name, kind, Causality::Parameter, Variability::Fixed, d);
         v.initial = Some(Initial::Exact);
-        v
+        IntegerVariable(v)
     }
     /// A fixed Boolean parameter.
-    pub fn bool_parameter(name: impl Into<String>, start: bool, d: &str) -> Self {
+    pub fn bool_parameter(name: impl Into<String>, start: bool, d: &str) -> BooleanVariable {
         let mut v = Self::new(
             name,
             VarKind::Boolean { start: Some(start) },
@@ -151,7 +158,7 @@ impl Variable {
             d,
         );
         v.initial = Some(Initial::Exact);
-        v
+        BooleanVariable(v)
     }
     /// A continuous Real input.
     pub fn input(name: impl Into<String>, start: f64, d: &str) -> Self {
@@ -189,10 +196,10 @@ impl Variable {
         v
     }
     /// The derivative of the state with value reference `state`.
-    pub fn derivative(name: impl Into<String>, state: u32, d: &str) -> Self {
+    pub fn derivative(name: impl Into<String>, state: RealRef, d: &str) -> Self {
         let mut v = Self::state(name, d);
         if let VarKind::Real { derivative_of, .. } = &mut v.kind {
-            *derivative_of = Some(state);
+            *derivative_of = Some(state.vr());
         }
         v
     }
@@ -281,8 +288,8 @@ impl Variable {
         }
     }
     /// Declare the direct feedthrough of an output: the inputs it depends on.
-    pub fn depends_on(mut self, inputs: &[u32]) -> Self {
-        self.depends_on_inputs = inputs.to_vec();
+    pub fn depends_on(mut self, inputs: &[RealRef]) -> Self {
+        self.depends_on_inputs = inputs.iter().map(|r| r.vr()).collect();
         self
     }
     /// For an output that does not depend on the states.
@@ -386,6 +393,30 @@ pub fn content_id(text: &str) -> String {
         p(16, 20),
         p(20, 32)
     )
+}
+
+/// An Integer variable being declared ([`Variable::int_parameter`]): [`crate::Table::add`]
+/// hands out an [`IntegerRef`] for it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IntegerVariable(pub Variable);
+
+/// A Boolean variable being declared ([`Variable::bool_parameter`]): [`crate::Table::add`]
+/// hands out a [`BooleanRef`] for it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BooleanVariable(pub Variable);
+
+impl IntegerVariable {
+    /// Changeable after initialization.
+    pub fn tunable(self) -> Self {
+        IntegerVariable(self.0.tunable())
+    }
+}
+
+impl BooleanVariable {
+    /// Changeable after initialization.
+    pub fn tunable(self) -> Self {
+        BooleanVariable(self.0.tunable())
+    }
 }
 
 impl VarKind {
@@ -549,6 +580,15 @@ impl ModelInfo {
             if !names.insert(v.name.as_str()) {
                 return Err(format!("variable name {:?} is used twice", v.name));
             }
+        }
+        if let Some(v) = self.variables.iter().find(|v| v.vr == UNASSIGNED) {
+            return Err(format!(
+                "{} has no value reference: it was declared as a {} with the reference of \
+                 another type (declare an Integer with Variable::int_parameter, a Boolean with \
+                 Variable::bool_parameter)",
+                v.name,
+                v.type_name()
+            ));
         }
         for ty in ["Real", "Integer", "Boolean"] {
             let mut vrs: Vec<u32> = self

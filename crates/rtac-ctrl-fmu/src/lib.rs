@@ -5,11 +5,12 @@
 //! the normalized FMU, unchanged.
 
 use fmu_core::{
-    About, Check, DefaultExperiment, Model, Point, Scalar, Table, Values, Variable, units,
+    About, Check, DefaultExperiment, Model, Point, RealRef, Scalar, Table, Values, Variable, units,
 };
+use tora_binding::ctrl::RigRefs;
 use tora_binding::ctrl::{self, ControllerRefs, RigDecl};
 use tora_fmu::ParamError;
-use tora_fmu::controller::{Controller, RigRefs, rig};
+use tora_fmu::controller::{Controller, rig};
 use tora_fmu::rtac::{RtacParams, to_paper_state, torque_of_u_with};
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
@@ -17,13 +18,14 @@ const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
 #[derive(Debug, Clone, Copy)]
 pub struct Refs {
     /// q, q_dot, theta, theta_dot (inputs).
-    pub meas: [u32; 4],
-    pub r: u32,
-    pub torque: u32,
-    pub u: u32,
-    pub f_d_hat: u32,
+    pub meas: [RealRef; 4],
+    /// The reference r for y = x3.
+    pub reference: RealRef,
+    pub torque: RealRef,
+    pub u: RealRef,
+    pub f_d_hat: RealRef,
     /// M, m, e, I, k of the nominal plant.
-    pub params: [u32; 5],
+    pub params: [RealRef; 5],
     /// The gains, the internal model and the controller's states.
     pub ctrl: ControllerRefs,
     pub rig: RigRefs,
@@ -33,7 +35,7 @@ pub struct Refs {
 pub struct RtacCtrlFmu {
     ctrl: Controller,
     p: RtacParams,
-    r: Refs,
+    refs: Refs,
 }
 
 const EQUATIONS: &str = include_str!("../equations.html");
@@ -82,7 +84,7 @@ impl Model for RtacCtrlFmu {
 
     fn declare(t: &mut Table) -> Refs {
         let rp = RtacParams::default();
-        let meas: [u32; 4] = t.array(|i| {
+        let meas: [RealRef; 4] = t.array(|i| {
             let (n, u, desc) = MEAS[i];
             Variable::input(n, 0.0, desc).unit(u)
         });
@@ -138,7 +140,7 @@ impl Model for RtacCtrlFmu {
                 "spring constant of the nominal plant",
             ),
         ];
-        let params: [u32; 5] = t.array(|i| {
+        let params: [RealRef; 5] = t.array(|i| {
             let (n, v, un, desc) = pp[i];
             Variable::parameter(n, v, desc).min(0.0).unit(un)
         });
@@ -154,7 +156,7 @@ impl Model for RtacCtrlFmu {
         let rig = ctrl::declare_rig(t, &RIG);
         Refs {
             meas,
-            r,
+            reference: r,
             torque,
             u,
             f_d_hat,
@@ -185,16 +187,16 @@ impl Model for RtacCtrlFmu {
         })?;
         let ctrl = ctrl::build_controller(
             cp,
-            v.r(r.r),
+            v.r(r.reference),
             (&r.rig, &RIG, 1.0 / p.torque_scale()),
             v,
             warnings,
         )?;
-        Ok(RtacCtrlFmu { ctrl, p, r: *r })
+        Ok(RtacCtrlFmu { ctrl, p, refs: *r })
     }
 
-    fn check_real(r: &Refs, vr: u32, value: f64, current: &Values) -> Check {
-        ctrl::check_reference(r.ctrl.b, r.r, vr, value, current)
+    fn check_real(r: &Refs, vr: RealRef, value: f64, current: &Values) -> Check {
+        ctrl::check_reference(r.ctrl.b, r.reference, vr, value, current)
     }
 
     tora_binding::forward_to_controller!();
@@ -202,11 +204,11 @@ impl Model for RtacCtrlFmu {
     /// The sensors read at sample k (noise and quantization in SI), mapped to the
     /// paper's x; the control law there, held until the next sample.
     fn sample(&self, s: &mut fmu_core::Sample<'_>) {
-        let mut q = self.r.meas.map(|vr| s.input(vr));
+        let mut q = self.refs.meas.map(|vr| s.input(vr));
         self.ctrl.rig.measure(s.k, &mut q);
         let mut x = [0.0; 4];
         to_paper_state(&self.p, &q, &mut x);
-        self.ctrl.hold(s.x, &x, s.input(self.r.r), s.d);
+        self.ctrl.hold(s.x, &x, s.input(self.refs.reference), s.d);
     }
 
     /// The measurements mapped to the paper's x, the controller's derivatives in t
@@ -217,10 +219,10 @@ impl Model for RtacCtrlFmu {
         let (x, r) = match &held {
             Some((x, r, _)) => (x.map(S::from), S::from(*r)),
             None => {
-                let q = self.r.meas.map(|vr| p.input(vr));
+                let q = self.refs.meas.map(|vr| p.input(vr));
                 let mut x = [S::from(0.0); 4];
                 to_paper_state(&self.p, &q, &mut x);
-                (x, p.input(self.r.r))
+                (x, p.input(self.refs.reference))
             }
         };
         if p.wants_derivatives() {
@@ -236,9 +238,9 @@ impl Model for RtacCtrlFmu {
             let s = self.ctrl.signals_of(p.x(), &x, r);
             let u = held.map_or(s.applied.u, |(_, _, h)| S::from(h.u));
             let torque = torque_of_u_with(&self.p, s.sin_cos_y, &x, u);
-            p.output(self.r.torque, self.ctrl.rig.clip_reported(torque));
-            p.output(self.r.u, u);
-            p.output(self.r.f_d_hat, s.f_d_hat * (1.0 / self.p.force_scale()));
+            p.output(self.refs.torque, self.ctrl.rig.clip_reported(torque));
+            p.output(self.refs.u, u);
+            p.output(self.refs.f_d_hat, s.f_d_hat * (1.0 / self.p.force_scale()));
         }
     }
 }

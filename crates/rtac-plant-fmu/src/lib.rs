@@ -4,7 +4,8 @@
 //! normalized model is `tora_fmu::rtac` (documentation/index.html shows it).
 
 use fmu_core::{
-    About, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable, units,
+    About, DefaultExperiment, Model, Point, RealRef, Scalar, StateBlock, Table, Values, Variable,
+    units,
 };
 use tora_binding::exo::{ExoRefs, ExoUnits};
 use tora_fmu::ParamError;
@@ -15,16 +16,16 @@ use tora_fmu::rtac::{RtacParams, physical_derivatives};
 #[derive(Debug, Clone, Copy)]
 pub struct Refs {
     /// The states q, q_dot, theta, theta_dot, also outputs.
-    pub x: [u32; 4],
+    pub x: [RealRef; 4],
     pub x_block: StateBlock<4>,
-    pub f_d: u32,
+    pub f_d: RealRef,
     /// The torque on the rotor [N.m].
-    pub torque: u32,
-    pub f_ext: u32,
+    pub torque: RealRef,
+    pub f_ext: RealRef,
     /// M, m, e, I, k.
-    pub params: [u32; 5],
+    pub params: [RealRef; 5],
     /// q0, q_dot0, theta0, theta_dot0.
-    pub x0: [u32; 4],
+    pub x0: [RealRef; 4],
     /// The disturbance exosystem.
     pub exo: ExoRefs,
 }
@@ -33,7 +34,7 @@ pub struct RtacPlantFmu {
     p: RtacParams,
     exo: Exosystem,
     x0: [f64; 4],
-    r: Refs,
+    refs: Refs,
 }
 
 const EQUATIONS: &str = include_str!("../equations.html");
@@ -79,7 +80,7 @@ impl Model for RtacPlantFmu {
     };
 
     fn declare(t: &mut Table) -> Refs {
-        let x: [u32; 4] = t.array(|i| {
+        let x: [RealRef; 4] = t.array(|i| {
             let (n, u, d) = STATES[i];
             Variable::output(n, d).unit(u)
         });
@@ -102,11 +103,11 @@ impl Model for RtacPlantFmu {
         );
         t.depends_on(f_d, &[f_ext]);
         let pp = physical_params();
-        let params: [u32; 5] = t.array(|i| {
+        let params: [RealRef; 5] = t.array(|i| {
             let (n, v, u, d) = pp[i];
             Variable::parameter(n, v, d).positive().unit(u)
         });
-        let x0: [u32; 4] = t.array(|i| {
+        let x0: [RealRef; 4] = t.array(|i| {
             let (n, u, d) = STATES[i];
             Variable::parameter(format!("{n}0"), 0.0, &format!("initial {d}")).unit(u)
         });
@@ -145,7 +146,12 @@ impl Model for RtacPlantFmu {
         }
         r.x_block.check("q..theta_dot", 0..4)?;
         r.exo.w_block.check("w", 4..4 + Exosystem::N_STATES)?;
-        Ok(RtacPlantFmu { p, exo, x0, r: *r })
+        Ok(RtacPlantFmu {
+            p,
+            exo,
+            x0,
+            refs: *r,
+        })
     }
 
     fn initial_state(&self, t: f64, _v: &Values, x: &mut [f64]) {
@@ -157,7 +163,7 @@ impl Model for RtacPlantFmu {
 
     /// The benchmark's equations solved for the accelerations; F_d = exosystem + F_ext.
     fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
-        let (torque, f_ext) = (p.input(self.r.torque), p.input(self.r.f_ext));
+        let (torque, f_ext) = (p.input(self.refs.torque), p.input(self.refs.f_ext));
         if p.wants_derivatives() {
             let (x, dx) = p.x_dx();
             let (xc, w) = x.split_at(4);
@@ -168,7 +174,7 @@ impl Model for RtacPlantFmu {
         }
         if p.wants_outputs() {
             let f = self.exo.output(&p.x()[4..]) + f_ext;
-            p.output(self.r.f_d, f);
+            p.output(self.refs.f_d, f);
         }
     }
 }

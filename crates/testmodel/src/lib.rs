@@ -2,26 +2,29 @@
 //! direct-feedthrough output y = x + k u, and a switch that makes the model panic, so that
 //! the layer can be tested without TORA.
 
-use fmu_core::{About, DefaultExperiment, Model, Point, Scalar, Table, Values, Variable, units};
+use fmu_core::{
+    About, BooleanRef, DefaultExperiment, Model, Point, RealRef, Scalar, Table, Values, Variable,
+    units,
+};
 
 /// The value references the table hands out.
 #[derive(Debug, Clone, Copy)]
 pub struct Refs {
-    pub x: u32,
-    pub v: u32,
-    pub u: u32,
-    pub y: u32,
-    pub omega: u32,
-    pub k: u32,
-    pub x0: u32,
+    pub x: RealRef,
+    pub v: RealRef,
+    pub u: RealRef,
+    pub y: RealRef,
+    pub omega: RealRef,
+    pub k: RealRef,
+    pub x0: RealRef,
     /// Boolean: panic in the derivatives (tunable).
-    pub panic: u32,
+    pub panic: BooleanRef,
 }
 
 pub struct Oscillator {
     omega: f64,
     panic: bool,
-    r: Refs,
+    refs: Refs,
 }
 
 impl Model for Oscillator {
@@ -85,12 +88,12 @@ impl Model for Oscillator {
         Ok(Oscillator {
             omega,
             panic: v.b(r.panic),
-            r: *r,
+            refs: *r,
         })
     }
 
     fn initial_state(&self, _t: f64, v: &Values, x: &mut [f64]) {
-        x[0] = v.r(self.r.x0);
+        x[0] = v.r(self.refs.x0);
         x[1] = 0.0;
     }
 
@@ -100,15 +103,15 @@ impl Model for Oscillator {
         if self.panic {
             panic!("injected panic in the test model");
         }
-        let u = p.input(self.r.u);
-        let k = p.param(self.r.k);
+        let u = p.input(self.refs.u);
+        let k = p.param(self.refs.k);
         let (x, dx) = p.x_dx();
         let (pos, vel) = (x[0], x[1]);
         // Written always: cheap, and nothing reads it when it is not wanted.
         dx[0] = vel;
         dx[1] = pos * (-self.omega * self.omega) + u;
         if p.wants_outputs() {
-            p.output(self.r.y, pos + u * k);
+            p.output(self.refs.y, pos + u * k);
         }
     }
 }

@@ -18,13 +18,13 @@ fn fail_step(i: &Instance) -> u32 {
 /// The conformance run's view of the model, from its table.
 fn spec() -> Spec {
     Spec {
-        input: R.u,
+        input: R.u.vr(),
         input_value: 0.0,
-        output: R.x,
+        output: R.x.vr(),
         n_states: <testmodel::Oscillator as fmi2_export::Model>::info()
             .states()
             .len(),
-        boolean: Some(R.panic),
+        boolean: Some(R.panic.vr()),
         fail_step,
     }
 }

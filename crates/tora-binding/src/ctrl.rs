@@ -3,27 +3,29 @@
 //! internal model, the observers' states, the rig or the functions they hand to the
 //! controller unchanged.
 
-use fmu_core::{Check, StateBlock, Table, Unit, Values, Variable, units};
+use fmu_core::{
+    BooleanRef, Check, IntegerRef, RealRef, StateBlock, Table, Unit, Values, Variable, units,
+};
 use tora_fmu::MAX_FREQ;
-use tora_fmu::controller::{self, Controller, ControllerParams, Rig, RigNames, RigRefs, b_warning};
+use tora_fmu::controller::{self, Controller, ControllerParams, Rig, RigNames, b_warning};
 
 /// The value references of the controller's gains, internal model and states.
 #[derive(Debug, Clone, Copy)]
 pub struct ControllerRefs {
-    pub a: u32,
-    pub k: [u32; 4],
-    pub l1: u32,
-    pub l2: u32,
-    pub b: u32,
-    pub omega: [u32; MAX_FREQ],
+    pub a: RealRef,
+    pub k: [RealRef; 4],
+    pub l1: RealRef,
+    pub l2: RealRef,
+    pub b: RealRef,
+    pub omega: [RealRef; MAX_FREQ],
     /// The disturbance observer's states w hat and x4 hat, the internal model's xi.
-    pub w_hat: [u32; 2 * MAX_FREQ],
-    pub x4_hat: u32,
-    pub xi: [u32; 1 + 2 * MAX_FREQ],
+    pub w_hat: [RealRef; 2 * MAX_FREQ],
+    pub x4_hat: RealRef,
+    pub xi: [RealRef; 1 + 2 * MAX_FREQ],
     /// The state blocks, checked against the controller's offsets (controller::W_HAT, ...).
     pub blocks: Blocks,
     /// Integer.
-    pub n_freq: u32,
+    pub n_freq: IntegerRef,
 }
 
 /// Where the controller's states sit in the state vector.
@@ -55,11 +57,11 @@ impl ControllerRefs {
         t: &mut Table,
         omega_scale: f64,
         omega_note: &str,
-        x_s: impl FnOnce(&mut Table) -> [u32; 4],
+        x_s: impl FnOnce(&mut Table) -> [RealRef; 4],
     ) -> ControllerRefs {
         let d = controller::ControllerParams::default();
         let a = t.add(Variable::parameter("a", d.a, "filter constant a > 0 of e_p").positive());
-        let k: [u32; 4] = t.array(|i| {
+        let k: [RealRef; 4] = t.array(|i| {
             Variable::parameter(
                 format!("K[{}]", i + 1),
                 d.k[i],
@@ -78,7 +80,7 @@ impl ControllerRefs {
             )
             .min(0.0),
         );
-        let omega: [u32; MAX_FREQ] = t.array(|i| {
+        let omega: [RealRef; MAX_FREQ] = t.array(|i| {
             Variable::parameter(
                 format!("omega[{}]", i + 1),
                 d.omega[i] * omega_scale,
@@ -87,7 +89,7 @@ impl ControllerRefs {
             .min(0.0)
             .unit(units::RAD_PER_S)
         });
-        let w_hat: [u32; 2 * MAX_FREQ] = t.array(|i| {
+        let w_hat: [RealRef; 2 * MAX_FREQ] = t.array(|i| {
             Variable::state(
                 format!("w_hat[{}]", i + 1),
                 &format!("disturbance observer state {}", i + 1),
@@ -97,7 +99,7 @@ impl ControllerRefs {
             "x4_hat",
             "disturbance observer estimate of x4",
         ));
-        let xi: [u32; 1 + 2 * MAX_FREQ] = t.array(|i| {
+        let xi: [RealRef; 1 + 2 * MAX_FREQ] = t.array(|i| {
             Variable::state(
                 format!("xi[{}]", i + 1),
                 &format!("internal model state {}", i + 1),
@@ -188,6 +190,36 @@ impl RigDecl {
     }
 }
 
+/// Where a controller FMU keeps the rig's parameters (Real but for the Boolean
+/// `anti_windup` and the Integer `noise_seed`), shared by the controller FMUs.
+#[derive(Debug, Clone, Copy)]
+pub struct RigRefs {
+    pub sample_period: RealRef,
+    /// The torque limit in the FMU's unit (u_max on v, or N_max [N.m]).
+    pub limit: RealRef,
+    pub anti_windup: BooleanRef,
+    pub noise_sigma: [RealRef; 4],
+    pub quantization: [RealRef; 4],
+    pub noise_seed: IntegerRef,
+}
+
+impl RigRefs {
+    /// The rig the values set: `limit_per_v` is the limit's unit per unit of v (1 for
+    /// u_max, the torque per unit of v for N_max); a limit of 0 is none, a negative seed 0.
+    pub fn read(&self, v: &Values, limit_per_v: f64) -> Rig {
+        let limit = v.r(self.limit);
+        Rig {
+            sample_period: v.r(self.sample_period),
+            v_max: (limit != 0.0).then(|| limit / limit_per_v),
+            limit: (limit != 0.0).then_some(limit),
+            anti_windup: v.b(self.anti_windup),
+            noise_sigma: self.noise_sigma.map(|r| v.r(r)),
+            quantization: self.quantization.map(|r| v.r(r)),
+            noise_seed: u64::try_from(v.i(self.noise_seed)).unwrap_or(0),
+        }
+    }
+}
+
 /// Declare the rig's parameters: sample_period, the limit, anti_windup, noise_sigma,
 /// quantization, noise_seed.
 pub fn declare_rig(t: &mut Table, r: &RigDecl) -> RigRefs {
@@ -218,7 +250,7 @@ pub fn declare_rig(t: &mut Table, r: &RigDecl) -> RigRefs {
             r.applied
         ),
     ));
-    let noise_sigma: [u32; 4] = t.array(|i| {
+    let noise_sigma: [RealRef; 4] = t.array(|i| {
         let (n, u) = r.sensors[i];
         Variable::parameter(
             format!("noise_sigma[{}]", i + 1),
@@ -228,7 +260,7 @@ pub fn declare_rig(t: &mut Table, r: &RigDecl) -> RigRefs {
         .min(0.0)
         .unit_if(u)
     });
-    let quantization: [u32; 4] = t.array(|i| {
+    let quantization: [RealRef; 4] = t.array(|i| {
         let (n, u) = r.sensors[i];
         Variable::parameter(
             format!("quantization[{}]", i + 1),
@@ -266,13 +298,7 @@ pub fn build_controller(
 ) -> Result<Controller, String> {
     let names = decl.names(limit_per_v);
     let (ctrl, w) = Controller::new(p, r).map_err(|e| e.to_string())?;
-    let rig = Rig::from_values(
-        rig,
-        |vr| v.r(vr),
-        |vr| v.b(vr),
-        |vr| v.i(vr),
-        names.limit_per_v,
-    );
+    let rig = rig.read(v, names.limit_per_v);
     let ctrl = ctrl.with_rig(rig, &names).map_err(|e| e.to_string())?;
     warnings.extend(w);
     Ok(ctrl)
@@ -281,7 +307,7 @@ pub fn build_controller(
 /// The rule that joins two variables (the ranges are the table's): a new reference `r`
 /// may leave an explicitly set `b` above Theorem 3's bound.
 #[inline]
-pub fn check_reference(b: u32, r: u32, vr: u32, value: f64, current: &Values) -> Check {
+pub fn check_reference(b: RealRef, r: RealRef, vr: RealRef, value: f64, current: &Values) -> Check {
     Check::warn_if(
         (vr == r)
             .then(|| b_warning(current.r(b), current.r(r), value))

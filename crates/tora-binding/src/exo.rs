@@ -2,22 +2,22 @@
 //! and build it alike, in the paper's normalized units or scaled to SI, and hand its
 //! exact flow to the layer through the same functions.
 
-use fmu_core::{StateBlock, Table, Unit, Values, Variable, units};
+use fmu_core::{IntegerRef, RealRef, StateBlock, Table, Unit, Values, Variable, units};
 use tora_fmu::MAX_FREQ;
 use tora_fmu::plant::Exosystem;
 
 /// The value references of the exosystem's parameters and states.
 #[derive(Debug, Clone, Copy)]
 pub struct ExoRefs {
-    pub bias: u32,
-    pub omega: [u32; MAX_FREQ],
-    pub amp: [u32; MAX_FREQ],
-    pub phase: [u32; MAX_FREQ],
+    pub bias: RealRef,
+    pub omega: [RealRef; MAX_FREQ],
+    pub amp: [RealRef; MAX_FREQ],
+    pub phase: [RealRef; MAX_FREQ],
     /// The states w (Assumption 2's canonical form).
-    pub w: [u32; Exosystem::N_STATES],
+    pub w: [RealRef; Exosystem::N_STATES],
     pub w_block: StateBlock<{ Exosystem::N_STATES }>,
     /// Integer.
-    pub n_freq: u32,
+    pub n_freq: IntegerRef,
 }
 
 /// The FMU's units of the exosystem: frequencies are the paper's times `omega_scale`,
@@ -41,7 +41,7 @@ impl ExoRefs {
             d.omega[i] *= u.omega_scale;
             d.amp[i] /= u.force_scale;
         }
-        let omega: [u32; MAX_FREQ] = t.array(|i| {
+        let omega: [RealRef; MAX_FREQ] = t.array(|i| {
             Variable::parameter(
                 format!("omega[{}]", i + 1),
                 d.omega[i],
@@ -50,7 +50,7 @@ impl ExoRefs {
             .min(0.0)
             .unit(units::RAD_PER_S)
         });
-        let amp: [u32; MAX_FREQ] = t.array(|i| {
+        let amp: [RealRef; MAX_FREQ] = t.array(|i| {
             Variable::parameter(
                 format!("amp[{}]", i + 1),
                 d.amp[i],
@@ -59,7 +59,7 @@ impl ExoRefs {
             .min(0.0)
             .unit_if(u.force_unit)
         });
-        let phase: [u32; MAX_FREQ] = t.array(|i| {
+        let phase: [RealRef; MAX_FREQ] = t.array(|i| {
             Variable::parameter(
                 format!("phase[{}]", i + 1),
                 d.phase[i],
@@ -71,7 +71,7 @@ impl ExoRefs {
         // amp_i, NOTES.md item 11's scales).
         let mut nominal = [1.0; Exosystem::N_STATES];
         d.nominals(&mut nominal);
-        let w: [u32; Exosystem::N_STATES] = t.array(|k| {
+        let w: [RealRef; Exosystem::N_STATES] = t.array(|k| {
             let what = if k == 0 {
                 "bias state".to_string()
             } else {

@@ -4,11 +4,12 @@
 //! from the current inputs when read.
 
 use fmu_core::{
-    About, Check, DefaultExperiment, Model, Point, Scalar, Table, Values, Variable, units,
+    About, Check, DefaultExperiment, Model, Point, RealRef, Scalar, Table, Values, Variable, units,
 };
+use tora_binding::ctrl::RigRefs;
 use tora_binding::ctrl::{self, ControllerRefs, RigDecl};
 use tora_fmu::DEFAULT_EXPERIMENT;
-use tora_fmu::controller::{Controller, ControllerParams, RigRefs, rig};
+use tora_fmu::controller::{Controller, ControllerParams, rig};
 use tora_fmu::rtac::v_of_u_with;
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
@@ -17,23 +18,24 @@ const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
 #[derive(Debug, Clone, Copy)]
 pub struct Refs {
     /// The measured plant state x1..x4 (inputs).
-    pub x: [u32; 4],
-    pub r: u32,
-    pub u: u32,
-    pub f_d_hat: u32,
-    pub e_p: u32,
-    pub y_p: u32,
+    pub x: [RealRef; 4],
+    /// The reference r for y = x3.
+    pub reference: RealRef,
+    pub u: RealRef,
+    pub f_d_hat: RealRef,
+    pub e_p: RealRef,
+    pub y_p: RealRef,
     /// x_s hat: outputs that are also states.
-    pub x_s: [u32; 4],
-    pub v_p: u32,
-    pub v_s: u32,
-    pub eps: u32,
+    pub x_s: [RealRef; 4],
+    pub v_p: RealRef,
+    pub v_s: RealRef,
+    pub eps: RealRef,
     /// The gains, the internal model and the controller's states.
     pub ctrl: ControllerRefs,
     /// The rig: sampling, torque limit, sensors.
     pub rig: RigRefs,
     /// The dimensionless torque v that u stands for (output).
-    pub v: u32,
+    pub v: RealRef,
 }
 
 /// The units of the measured x (x1, x2 are dimensionless in the paper's normalization).
@@ -59,7 +61,7 @@ const RIG: RigDecl = RigDecl {
 
 pub struct CtrlFmu {
     ctrl: Controller,
-    r: Refs,
+    refs: Refs,
 }
 
 /// The equations for documentation/index.html, kept as a file next to the crate.
@@ -87,7 +89,7 @@ impl Model for CtrlFmu {
             "measured rotor angle x3",
             "measured rotor rate x4",
         ];
-        let x: [u32; 4] =
+        let x: [RealRef; 4] =
             t.array(|i| Variable::input(format!("x{}", i + 1), 0.0, xd[i]).unit_if(X_UNITS[i]));
         let r = t.add(
             Variable::input("r", 0.5, "reference for y = x3, |r| < pi/2")
@@ -114,7 +116,7 @@ impl Model for CtrlFmu {
                 .depends_on(&[x[2]])
                 .unit(units::RAD),
         );
-        let x_s: [u32; 4] = t.array(|i| {
+        let x_s: [RealRef; 4] = t.array(|i| {
             Variable::output(
                 format!("x_s[{}]", i + 1),
                 &format!("secondary state estimate x_s hat {} (Theorem 4)", i + 1),
@@ -147,7 +149,7 @@ impl Model for CtrlFmu {
         let rig = ctrl::declare_rig(t, &RIG);
         Refs {
             x,
-            r,
+            reference: r,
             u,
             f_d_hat,
             e_p,
@@ -164,12 +166,12 @@ impl Model for CtrlFmu {
 
     fn build(r: &Refs, v: &Values, warnings: &mut Vec<String>) -> Result<Self, String> {
         let p = r.ctrl.params(v, v.r(r.eps), |_, _, w| Ok(w))?;
-        let ctrl = ctrl::build_controller(p, v.r(r.r), (&r.rig, &RIG, 1.0), v, warnings)?;
-        Ok(CtrlFmu { ctrl, r: *r })
+        let ctrl = ctrl::build_controller(p, v.r(r.reference), (&r.rig, &RIG, 1.0), v, warnings)?;
+        Ok(CtrlFmu { ctrl, refs: *r })
     }
 
-    fn check_real(r: &Refs, vr: u32, value: f64, current: &Values) -> Check {
-        ctrl::check_reference(r.ctrl.b, r.r, vr, value, current)
+    fn check_real(r: &Refs, vr: RealRef, value: f64, current: &Values) -> Check {
+        ctrl::check_reference(r.ctrl.b, r.reference, vr, value, current)
     }
 
     tora_binding::forward_to_controller!();
@@ -177,9 +179,9 @@ impl Model for CtrlFmu {
     /// The sensors read at sample k (noise, quantization), the control law evaluated
     /// there, its applied u and what it feeds the dynamics held until the next sample.
     fn sample(&self, s: &mut fmu_core::Sample<'_>) {
-        let mut x = self.r.x.map(|vr| s.input(vr));
+        let mut x = self.refs.x.map(|vr| s.input(vr));
         self.ctrl.rig.measure(s.k, &mut x);
-        let r = s.input(self.r.r);
+        let r = s.input(self.refs.reference);
         self.ctrl.hold(s.x, &x, r, s.d);
     }
 
@@ -190,7 +192,11 @@ impl Model for CtrlFmu {
     fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
         let (x, r, held) = match rig::held(p.discrete()) {
             Some((x, r, held)) => (x.map(S::from), S::from(r), Some(held)),
-            None => (self.r.x.map(|vr| p.input(vr)), p.input(self.r.r), None),
+            None => (
+                self.refs.x.map(|vr| p.input(vr)),
+                p.input(self.refs.reference),
+                None,
+            ),
         };
         if p.wants_derivatives() {
             let (z, dz) = p.x_dx();
@@ -199,14 +205,14 @@ impl Model for CtrlFmu {
         if p.wants_outputs() {
             let s = self.ctrl.signals_of(p.x(), &x, r);
             let u = held.map_or(s.applied.u, |h| S::from(h.u));
-            p.output(self.r.u, u);
+            p.output(self.refs.u, u);
             let v = v_of_u_with(self.ctrl.d.p.eps, s.sin_cos_y, &x, u);
-            p.output(self.r.v, self.ctrl.rig.clip_reported(v));
-            p.output(self.r.f_d_hat, s.f_d_hat);
-            p.output(self.r.e_p, s.e_p);
-            p.output(self.r.y_p, s.x_p[2]);
-            p.output(self.r.v_p, s.v_p);
-            p.output(self.r.v_s, s.v_s);
+            p.output(self.refs.v, self.ctrl.rig.clip_reported(v));
+            p.output(self.refs.f_d_hat, s.f_d_hat);
+            p.output(self.refs.e_p, s.e_p);
+            p.output(self.refs.y_p, s.x_p[2]);
+            p.output(self.refs.v_p, s.v_p);
+            p.output(self.refs.v_s, s.v_s);
         }
     }
 }

@@ -11,6 +11,7 @@ use fmi2_host::{Fmu, Instance, Kind, OK};
 use fmi2_testkit::derivatives::{
     Vrs, at_random_point, central_differences, jacobian, max_rel_diff,
 };
+use fmu_core::RealRef;
 use tora_ctrl::CtrlFmu;
 
 /// The value references, as the table hands them out.
@@ -26,17 +27,18 @@ fn the_dual_numbers_see_inputs_and_outputs_in_table_order() {
     let info = CtrlFmu::info();
     assert_eq!(
         info.real_inputs(),
-        vec![V.x[0], V.x[1], V.x[2], V.x[3], V.r]
+        RealRef::numbers(&[V.x[0], V.x[1], V.x[2], V.x[3], V.reference])
     );
-    let xs: Vec<u32> = V.x_s.to_vec();
     assert_eq!(
         info.real_outputs(),
-        [
-            vec![V.u, V.f_d_hat, V.e_p, V.y_p],
-            xs,
-            vec![V.v_p, V.v_s, V.v]
-        ]
-        .concat()
+        RealRef::numbers(
+            &[
+                vec![V.u, V.f_d_hat, V.e_p, V.y_p],
+                V.x_s.to_vec(),
+                vec![V.v_p, V.v_s, V.v]
+            ]
+            .concat()
+        )
     );
 }
 
@@ -97,8 +99,13 @@ fn u_after(fmu: &Fmu, warm: &[u8], x0: [f64; 4], x1: [f64; 4], dt: f64) -> f64 {
         assert_eq!(i.set_real(&V.x, &x0), OK);
         // SAFETY: valid handle and arrays of 4.
         let st = unsafe {
-            fmu.lib
-                .fmi2SetRealInputDerivatives(i.c, V.x.as_ptr(), 4, [1; 4].as_ptr(), x1.as_ptr())
+            fmu.lib.fmi2SetRealInputDerivatives(
+                i.c,
+                RealRef::numbers(&V.x).as_ptr(),
+                4,
+                [1; 4].as_ptr(),
+                x1.as_ptr(),
+            )
         };
         assert_eq!(st, OK);
         assert_eq!(i.do_step(t0, dt.abs()), OK);
@@ -124,15 +131,20 @@ fn du_dt_follows_the_controller_state_and_the_input_derivatives() {
     // SAFETY: valid handle and arrays of 4 and 1.
     let d = unsafe {
         assert_eq!(
-            fmu.lib
-                .fmi2SetRealInputDerivatives(i.c, V.x.as_ptr(), 4, [1; 4].as_ptr(), x1.as_ptr()),
+            fmu.lib.fmi2SetRealInputDerivatives(
+                i.c,
+                RealRef::numbers(&V.x).as_ptr(),
+                4,
+                [1; 4].as_ptr(),
+                x1.as_ptr()
+            ),
             OK
         );
         let mut d = [0.0];
         assert_eq!(
             fmu.lib.fmi2GetRealOutputDerivatives(
                 i.c,
-                [V.u].as_ptr(),
+                RealRef::numbers(&[V.u]).as_ptr(),
                 1,
                 [1].as_ptr(),
                 d.as_mut_ptr()
@@ -163,17 +175,17 @@ fn du_dt_follows_the_controller_state_and_the_input_derivatives() {
 fn initialization_mode_differentiates_u_with_respect_to_design_parameters() {
     let fmu = load("init_params");
     let x = [0.1, -0.05, 0.2, 0.03];
-    let start = |set: &[(u32, f64)]| {
+    let start = |set: &[(RealRef, f64)]| {
         let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
         assert_eq!(i.set_real(&V.x, &x), OK);
-        assert_eq!(i.set_real(&[V.r], &[0.5]), OK);
+        assert_eq!(i.set_real(&[V.reference], &[0.5]), OK);
         for (vr, v) in set {
             assert_eq!(i.set_real(&[*vr], &[*v]), OK);
         }
         assert_eq!(i.setup(None, 0.0, None).max(i.enter_init()), OK);
         i
     };
-    let u_at = |set: &[(u32, f64)]| {
+    let u_at = |set: &[(RealRef, f64)]| {
         let i = start(set);
         let mut u = [0.0];
         assert_eq!(i.get_real(&[V.u], &mut u), OK);
@@ -191,7 +203,7 @@ fn initialization_mode_differentiates_u_with_respect_to_design_parameters() {
         let want = (u_at(&[(vr, p + d)]) - u_at(&[(vr, p - d)])) / (2.0 * d);
         assert!(
             (got - want).abs() <= 1e-6 * want.abs().max(1e-3),
-            "du/d(vr {vr}) = {got}, differences of instances {want}"
+            "du/d(vr {vr:?}) = {got}, differences of instances {want}"
         );
     }
     assert_eq!(i.exit_init(), OK, "{:?}", i.log.take());

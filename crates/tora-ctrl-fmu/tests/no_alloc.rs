@@ -25,7 +25,7 @@ fn ten_thousand_steps_allocate_nothing() {
     let counts = fmi2_testkit::alloc::per_step_allocations(
         &fmi2_testkit::linked_exports!(),
         &guid,
-        &[V.x[0], V.x[1], V.x[2], V.x[3], V.r],
+        &[V.x[0], V.x[1], V.x[2], V.x[3], V.reference],
         input,
         &[V.u, V.f_d_hat, V.e_p, V.v_p, V.v_s],
         0.01,

@@ -24,9 +24,9 @@ fn fail_step(i: &Instance) -> u32 {
 /// The conformance run's view of the model, from its table.
 fn spec() -> Spec {
     Spec {
-        input: V.x[0],
+        input: V.x[0].vr(),
         input_value: 0.01,
-        output: V.u,
+        output: V.u.vr(),
         n_states: <CtrlFmu as fmi2_export::Model>::info().states().len(),
         boolean: None,
         fail_step,
@@ -70,7 +70,7 @@ fn messages(i: &Instance) -> String {
 }
 
 /// Set Reals before initialization and return the status of initialization and its log.
-fn init_with(fmu: &Fmu, set: &[(u32, f64)]) -> (u32, String) {
+fn init_with(fmu: &Fmu, set: &[(fmu_core::RealRef, f64)]) -> (u32, String) {
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
     for (vr, v) in set {
         assert_eq!(i.set_real(&[*vr], &[*v]), OK, "{}", messages(&i));
@@ -101,7 +101,7 @@ fn design_checks_fail_initialization_with_their_reason() {
     }
     // An internal-model frequency may be 0 where it is unused (omega[2] of case 1): an
     // active one is checked when the design is built.
-    let cases: [(&[(u32, f64)], &str); 5] = [
+    let cases: [(&[(fmu_core::RealRef, f64)], &str); 5] = [
         (
             &[(V.ctrl.omega[0], 1.0)],
             "omega[1] = 1 is not allowed: any frequency but 1",
@@ -141,11 +141,11 @@ fn a_new_reference_that_breaks_the_bound_of_an_explicit_b_warns() {
     assert_eq!(i.set_real(&[V.ctrl.b], &[0.9]), OK);
     assert_eq!(i.init(None, None), OK);
     // The bound at r = 0.5 is 1; at r = 0.8 it is 2(1 - 1.6/pi) = 0.98..., at r = 1.0 0.727.
-    assert_eq!(i.set_real(&[V.r], &[0.8]), OK);
-    assert_eq!(i.set_real(&[V.r], &[1.0]), WARNING);
+    assert_eq!(i.set_real(&[V.reference], &[0.8]), OK);
+    assert_eq!(i.set_real(&[V.reference], &[1.0]), WARNING);
     assert!(messages(&i).contains("bound 2(1 - 2|r|/pi) = 0.72"));
     // Setting the same r again does not repeat the warning.
-    assert_eq!(i.set_real(&[V.r], &[1.0]), OK);
+    assert_eq!(i.set_real(&[V.reference], &[1.0]), OK);
     assert_eq!(i.do_step(0.0, 0.1), OK);
 }
 
@@ -154,11 +154,14 @@ fn reference_and_inputs_are_checked_when_set() {
     let fmu = load("inputs");
     let i = fmu.instantiate("c", Kind::CoSimulation, false).unwrap();
     assert_eq!(i.init(None, None), OK);
-    assert_eq!(i.set_real(&[V.r], &[core::f64::consts::FRAC_PI_2]), DISCARD);
+    assert_eq!(
+        i.set_real(&[V.reference], &[core::f64::consts::FRAC_PI_2]),
+        DISCARD
+    );
     assert!(messages(&i).contains("r = 1.5707963267948966 refused: outside its range (-1.5707963267948966, 1.5707963267948966)"));
     assert_eq!(i.set_real(&[V.x[2]], &[f64::NAN]), DISCARD);
     assert!(messages(&i).contains("x3 = NaN refused"));
-    assert_eq!(i.set_real(&[V.r], &[-0.3]), OK);
+    assert_eq!(i.set_real(&[V.reference], &[-0.3]), OK);
     assert_eq!(i.do_step(0.0, 0.1), OK);
     assert!(i.real("u").is_finite());
 }
@@ -236,7 +239,7 @@ fn the_rule_for_b_is_recomputed_when_r_changes() {
             assert_eq!(i.fmu.lib.fmi2SetContinuousStates(i.c, z.as_ptr(), n), OK);
         }
         // An explicit b above the new bound (the rule's value at 0.5) warns; the rule does not.
-        let s = i.set_real(&[V.r], &[1.2]);
+        let s = i.set_real(&[V.reference], &[1.2]);
         assert_eq!(s, if b > rule(1.2) { WARNING } else { OK });
         let mut out = [0.0; 2];
         assert_eq!(i.get_real(&[V.u, V.v_s], &mut out), OK);

@@ -199,7 +199,7 @@ fn bits(v: &[f64]) -> Vec<u64> {
 #[test]
 fn rig_parameters_out_of_range_are_refused_with_the_culprit_named() {
     let fmu = load("sampled-bad");
-    let cases: [(&[u32], f64, &str); 2] = [
+    let cases: [(&[fmu_core::RealRef], f64, &str); 2] = [
         // Noise without samples: the sensors are read at the samples.
         (&V.rig.noise_sigma[..1], 0.01, "noise_sigma[1]"),
         (&V.rig.quantization[2..3], 0.001, "quantization[3]"),

@@ -3,7 +3,8 @@
 //! connect by name: the names below are the interface.
 
 use fmu_core::{
-    About, DefaultExperiment, Model, Point, Scalar, StateBlock, Table, Values, Variable, units,
+    About, DefaultExperiment, Model, Point, RealRef, Scalar, StateBlock, Table, Values, Variable,
+    units,
 };
 use tora_binding::exo::{ExoRefs, ExoUnits};
 use tora_fmu::DEFAULT_EXPERIMENT;
@@ -13,22 +14,22 @@ use tora_fmu::plant::{Plant, PlantParams};
 #[derive(Debug, Clone, Copy)]
 pub struct Refs {
     /// The states x1..x4, also outputs.
-    pub x: [u32; 4],
+    pub x: [RealRef; 4],
     /// x1..x4 and w in the state vector, checked against the plant's offsets.
     pub x_block: StateBlock<4>,
-    pub y: u32,
-    pub f_d: u32,
-    pub u: u32,
-    pub f_ext: u32,
-    pub eps: u32,
-    pub x0: [u32; 4],
+    pub y: RealRef,
+    pub f_d: RealRef,
+    pub u: RealRef,
+    pub f_ext: RealRef,
+    pub eps: RealRef,
+    pub x0: [RealRef; 4],
     /// The disturbance exosystem.
     pub exo: ExoRefs,
 }
 
 pub struct PlantFmu {
     plant: Plant,
-    r: Refs,
+    refs: Refs,
 }
 
 /// The equations for documentation/index.html, kept as a file next to the crate.
@@ -59,7 +60,7 @@ impl Model for PlantFmu {
             "rotor angle",
             "rotor angular velocity",
         ];
-        let x: [u32; 4] =
+        let x: [RealRef; 4] =
             t.array(|i| Variable::output(format!("x{}", i + 1), xd[i]).unit_if(X_UNITS[i]));
         let x_block = t.states(x);
         let y = t.add(Variable::output("y", "measured output y = x3").unit(units::RAD));
@@ -80,7 +81,7 @@ impl Model for PlantFmu {
             Variable::parameter("eps", 0.2, "coupling 0 < eps < 1 between cart and rotor")
                 .open_range(0.0, 1.0),
         );
-        let x0: [u32; 4] = t.array(|i| {
+        let x0: [RealRef; 4] = t.array(|i| {
             Variable::parameter(
                 format!("x0[{}]", i + 1),
                 0.0,
@@ -119,7 +120,7 @@ impl Model for PlantFmu {
         .map_err(|e| e.to_string())?;
         r.x_block.check("x1..x4", 0..4)?;
         r.exo.w_block.check("w", plant.exosystem_states())?;
-        Ok(PlantFmu { plant, r: *r })
+        Ok(PlantFmu { plant, refs: *r })
     }
 
     fn initial_state(&self, t: f64, _v: &Values, x: &mut [f64]) {
@@ -135,15 +136,15 @@ impl Model for PlantFmu {
     /// Eqs. RTACmodel1-4 and the exosystem; y = x3 and F_d = C_d^T w + F_ext.
     #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     fn eval<S: Scalar>(&self, p: &mut Point<'_, S>) {
-        let (torque, f_ext) = (p.input(self.r.u), p.input(self.r.f_ext));
+        let (torque, f_ext) = (p.input(self.refs.u), p.input(self.refs.f_ext));
         if p.wants_derivatives() {
             let (x, dx) = p.x_dx();
             self.plant.derivatives(x, torque, f_ext, dx);
         }
         if p.wants_outputs() {
             let (x3, f_d) = (p.x()[2], self.plant.disturbance(p.x(), f_ext));
-            p.output(self.r.y, x3);
-            p.output(self.r.f_d, f_d);
+            p.output(self.refs.y, x3);
+            p.output(self.refs.f_d, f_d);
         }
     }
 }

@@ -10,6 +10,7 @@ use fmi2_host::{Fmu, Instance, Kind, OK};
 use fmi2_testkit::derivatives::{
     Vrs, at_random_point, central_differences, directional, jacobian, max_rel_diff,
 };
+use fmu_core::RealRef;
 use tora_plant::PlantFmu;
 
 /// The value references, as the table hands them out.
@@ -23,10 +24,10 @@ fn load(tag: &str) -> Fmu {
 #[test]
 fn the_dual_numbers_see_inputs_and_outputs_in_table_order() {
     let info = PlantFmu::info();
-    assert_eq!(info.real_inputs(), vec![R.u, R.f_ext]);
+    assert_eq!(info.real_inputs(), RealRef::numbers(&[R.u, R.f_ext]));
     assert_eq!(
         info.real_outputs(),
-        vec![R.x[0], R.x[1], R.x[2], R.x[3], R.y, R.f_d]
+        RealRef::numbers(&[R.x[0], R.x[1], R.x[2], R.x[3], R.y, R.f_d])
     );
 }
 
@@ -151,8 +152,13 @@ fn output_derivatives_are_the_state_derivatives_and_the_disturbance_rate() {
     let mut d = [0.0; 6];
     // SAFETY: valid handle and arrays of 6.
     let s = unsafe {
-        fmu.lib
-            .fmi2GetRealOutputDerivatives(i.c, outs.as_ptr(), 6, [1; 6].as_ptr(), d.as_mut_ptr())
+        fmu.lib.fmi2GetRealOutputDerivatives(
+            i.c,
+            RealRef::numbers(&outs).as_ptr(),
+            6,
+            [1; 6].as_ptr(),
+            d.as_mut_ptr(),
+        )
     };
     assert_eq!(s, OK);
     let mut x = [0.0; 4];
@@ -207,8 +213,13 @@ fn an_input_with_its_derivative_is_interpolated_over_the_step() {
         assert_eq!(i.set_real(&[R.u], &[u0 + u1 * t]), OK);
         // SAFETY: valid handle and arrays of 1.
         let s = unsafe {
-            fmu.lib
-                .fmi2SetRealInputDerivatives(i.c, [R.u].as_ptr(), 1, [1].as_ptr(), [u1].as_ptr())
+            fmu.lib.fmi2SetRealInputDerivatives(
+                i.c,
+                RealRef::numbers(&[R.u]).as_ptr(),
+                1,
+                [1].as_ptr(),
+                [u1].as_ptr(),
+            )
         };
         assert_eq!(s, OK);
         assert_eq!(i.do_step(t, h), OK);
@@ -235,8 +246,13 @@ fn an_input_with_its_derivative_is_interpolated_over_the_step() {
     // Only order 1, only inputs.
     // SAFETY: valid handle and arrays of 1.
     let s = unsafe {
-        fmu.lib
-            .fmi2SetRealInputDerivatives(j.c, [R.u].as_ptr(), 1, [2].as_ptr(), [1.0].as_ptr())
+        fmu.lib.fmi2SetRealInputDerivatives(
+            j.c,
+            RealRef::numbers(&[R.u]).as_ptr(),
+            1,
+            [2].as_ptr(),
+            [1.0].as_ptr(),
+        )
     };
     assert_eq!(s, fmi2_host::ERROR);
 }

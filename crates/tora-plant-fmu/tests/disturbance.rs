@@ -104,7 +104,7 @@ fn a_bias_acts_at_its_full_value_against_an_independent_solution() {
 fn a_large_bias_takes_few_internal_steps() {
     let info = PlantFmu::info();
     let mut values = fmi2_export::Values::start(&info);
-    values.set_r(R.exo.bias, 1.0);
+    values.set_real_at(R.exo.bias.vr(), 1.0);
     let model = PlantFmu::build(&PlantFmu::refs(), &values, &mut Vec::new()).unwrap();
     let n = info.states().len();
     let mut x = vec![0.0; n];

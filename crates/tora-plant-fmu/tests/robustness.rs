@@ -24,9 +24,9 @@ fn fail_step(i: &Instance) -> u32 {
 /// The conformance run's view of the model, from its table.
 fn spec() -> Spec {
     Spec {
-        input: R.u,
+        input: R.u.vr(),
         input_value: 0.1,
-        output: R.x[0],
+        output: R.x[0].vr(),
         n_states: <PlantFmu as fmi2_export::Model>::info().states().len(),
         boolean: None,
         fail_step,

@@ -263,7 +263,7 @@ impl Instance {
             if let Some(j) = self.input_index(*vr) {
                 // The ramp starts now, from the input's value now (continuous).
                 let now = self.input_now(j);
-                self.live.values.set_r(*vr, now);
+                self.live.values.set_real_at(*vr, now);
                 set(&mut self.live.input_since, j, self.live.t);
                 set(&mut self.live.input_slopes, j, *v);
             }

@@ -37,18 +37,18 @@ impl Instance {
         let saved = self.live.clone();
         let scale = dir
             .iter()
-            .map(|(vr, _)| saved.values.r(*vr).abs())
+            .map(|(vr, _)| saved.values.real_at(*vr).abs())
             .fold(1.0, f64::max);
         // cbrt(eps) balances the O(h^2) truncation against the O(eps/h) rounding.
         let h = f64::EPSILON.cbrt() * scale / size;
         let at = |this: &mut Self, k: f64| -> Option<Vec<f64>> {
             this.live.clone_from(&saved);
             for (vr, s) in dir {
-                let value = saved.values.r(*vr) + k * h * s;
+                let value = saved.values.real_at(*vr) + k * h * s;
                 if !this.admissible(*vr, value) {
                     return None;
                 }
-                this.live.values.set_r(*vr, value);
+                this.live.values.set_real_at(*vr, value);
             }
             this.build_model(true).ok()?;
             let mut y = vec![0.0; unknowns.len()];

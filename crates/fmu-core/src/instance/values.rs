@@ -32,7 +32,7 @@ impl Instance {
     /// has an input derivative.
     pub(super) fn input_now(&self, j: usize) -> f64 {
         let vr = self.layout.real_inputs.get(j).copied().unwrap_or(u32::MAX);
-        let base = self.live.values.r(vr);
+        let base = self.live.values.real_at(vr);
         match (self.live.input_slopes.get(j), self.live.input_since.get(j)) {
             (Some(s), Some(since)) if *s != 0.0 => base + s * (self.live.t - since),
             _ => base,
@@ -50,7 +50,7 @@ impl Instance {
             let ramps = live.input_slopes.iter().zip(&live.input_since);
             let inputs = self.cache.u.iter_mut().zip(&self.layout.real_inputs);
             for ((u, vr), (s, since)) in inputs.zip(ramps) {
-                *u = live.values.r(*vr) + s * (live.t - since);
+                *u = live.values.real_at(*vr) + s * (live.t - since);
             }
         }
         let Some(m) = self.built.model.as_deref() else {
@@ -88,7 +88,7 @@ impl Instance {
         if need != Need::Derivatives {
             for (j, vr) in &self.layout.stored_outputs {
                 if let Some(y) = self.cache.y.get(*j) {
-                    self.live.values.set_r(*vr, *y);
+                    self.live.values.set_real_at(*vr, *y);
                 }
             }
             self.cache.outputs_valid = true;
@@ -133,7 +133,7 @@ impl Instance {
                 Some(Slot::State(k)) => self.live.x.get(*k).copied().unwrap_or(f64::NAN),
                 Some(Slot::Derivative(k)) => self.cache.dx.get(*k).copied().unwrap_or(f64::NAN),
                 Some(Slot::Input(j)) => self.input_now(*j),
-                _ => self.live.values.r(*vr),
+                _ => self.live.values.real_at(*vr),
             };
             finite &= o.is_finite();
         }
@@ -199,7 +199,7 @@ impl Instance {
                 );
                 return self.report(Status::Error, &msg);
             }
-            *o = self.live.values.r(*vr);
+            *o = self.live.values.real_at(*vr);
         }
         Status::Ok
     }

@@ -2,6 +2,7 @@
 //! shell's modelDescription.xml kept once per process.
 
 use super::{Check, DynModel, Model, Values};
+use crate::table::RealRef;
 use crate::variables::ModelInfo;
 use std::marker::PhantomData;
 use std::sync::OnceLock;
@@ -105,7 +106,12 @@ impl<M: Model> Factory for Bind<M> {
     }
     #[cfg_attr(target_os = "linux", unsafe(link_section = ".text.hot"))]
     fn check_real(&self, vr: u32, value: f64, current: &Values) -> Check {
-        M::check_real(self.refs.get_or_init(M::refs), vr, value, current)
+        M::check_real(
+            self.refs.get_or_init(M::refs),
+            RealRef::of(vr),
+            value,
+            current,
+        )
     }
 }
 

@@ -2,6 +2,7 @@
 //! inputs and outputs sit, one evaluation point (generic over the scalar) and one sample of
 //! a sampled model.
 
+use crate::table::{BooleanRef, IntegerRef, RealRef};
 use crate::variables::ModelInfo;
 
 /// The current values of all variables, indexed by value reference (one array per type;
@@ -29,24 +30,30 @@ impl Clone for Values {
 }
 
 impl Values {
-    /// The Real with value reference `vr` (NaN if there is none).
+    /// The Real `r` (NaN if the table has no such Real).
     #[inline]
-    pub fn r(&self, vr: u32) -> f64 {
+    pub fn r(&self, r: RealRef) -> f64 {
+        self.real_at(r.vr())
+    }
+    /// The Integer `i` (0 if the table has no such Integer).
+    #[inline]
+    pub fn i(&self, i: IntegerRef) -> i32 {
+        self.integer.get(i.vr() as usize).copied().unwrap_or(0)
+    }
+    /// The Boolean `b` (false if the table has no such Boolean).
+    #[inline]
+    pub fn b(&self, b: BooleanRef) -> bool {
+        self.boolean.get(b.vr() as usize).copied().unwrap_or(false)
+    }
+    /// The Real numbered `vr` (NaN if there is none): for the layer, which reads by the
+    /// numbers an importer passes.
+    #[inline]
+    pub fn real_at(&self, vr: u32) -> f64 {
         self.real.get(vr as usize).copied().unwrap_or(f64::NAN)
     }
-    /// The Integer with value reference `vr` (0 if there is none).
+    /// Set the Real numbered `vr` (ignored if there is none).
     #[inline]
-    pub fn i(&self, vr: u32) -> i32 {
-        self.integer.get(vr as usize).copied().unwrap_or(0)
-    }
-    /// The Boolean with value reference `vr` (false if there is none).
-    #[inline]
-    pub fn b(&self, vr: u32) -> bool {
-        self.boolean.get(vr as usize).copied().unwrap_or(false)
-    }
-    /// Set the Real `vr` (ignored if there is none).
-    #[inline]
-    pub fn set_r(&mut self, vr: u32, v: f64) {
+    pub fn set_real_at(&mut self, vr: u32, v: f64) {
         if let Some(slot) = self.real.get_mut(vr as usize) {
             *slot = v;
         }
@@ -213,11 +220,12 @@ impl<'a, S: Scalar> Point<'a, S> {
     pub fn x_dx(&mut self) -> (&[S], &mut [S]) {
         (self.x, self.dx)
     }
-    /// The Real input `vr` (NaN if `vr` is not a Real input).
+    /// The Real input `r` (NaN if `r` is not an input).
     #[inline(always)]
-    pub fn input(&self, vr: u32) -> S {
+    pub fn input(&self, r: RealRef) -> S {
+        let vr = r.vr();
         let Some(u) = self.u else {
-            return S::from(self.values.r(vr));
+            return S::from(self.values.real_at(vr));
         };
         // One load and one bounds check: NONE is past the end of u.
         let j = self.io.input_of.get(vr as usize).copied().unwrap_or(NONE);
@@ -226,10 +234,10 @@ impl<'a, S: Scalar> Point<'a, S> {
             None => S::from(f64::NAN),
         }
     }
-    /// The parameter (or any stored Real) `vr`: a constant of the evaluation.
+    /// The parameter (or any stored Real) `r`: a constant of the evaluation.
     #[inline]
-    pub fn param(&self, vr: u32) -> f64 {
-        self.values.r(vr)
+    pub fn param(&self, r: RealRef) -> f64 {
+        self.values.real_at(r.vr())
     }
     /// Whether the outputs are wanted.
     #[inline]
@@ -244,10 +252,11 @@ impl<'a, S: Scalar> Point<'a, S> {
     /// Set the Real output `vr` (ignored when outputs are not wanted). Outputs that are
     /// continuous states are the layer's to fill.
     #[inline]
-    pub fn output(&mut self, vr: u32, v: S) {
+    pub fn output(&mut self, r: RealRef, v: S) {
+        let vr = r.vr();
         if let Vals::Exclusive(store) = &mut self.values {
             // An f64 point that stores its outputs by reference (v.re() is v).
-            store.set_r(vr, v.re());
+            store.set_real_at(vr, v.re());
             return;
         }
         if let Some(y) = self.io.output(vr).and_then(|j| self.y.get_mut(j)) {
@@ -289,10 +298,10 @@ enum Vals<'a> {
 
 impl Vals<'_> {
     #[inline(always)]
-    fn r(&self, vr: u32) -> f64 {
+    fn real_at(&self, vr: u32) -> f64 {
         match self {
-            Vals::Shared(v) => v.r(vr),
-            Vals::Exclusive(v) => v.r(vr),
+            Vals::Shared(v) => v.real_at(vr),
+            Vals::Exclusive(v) => v.real_at(vr),
         }
     }
 }
@@ -331,14 +340,14 @@ impl<'a> Sample<'a> {
             io,
         }
     }
-    /// The Real input `vr` at the sample (NaN if `vr` is not a Real input).
-    pub fn input(&self, vr: u32) -> f64 {
-        (self.io.input(vr).and_then(|j| self.u.get(j)))
+    /// The Real input `r` at the sample (NaN if `r` is not an input).
+    pub fn input(&self, r: RealRef) -> f64 {
+        (self.io.input(r.vr()).and_then(|j| self.u.get(j)))
             .copied()
             .unwrap_or(f64::NAN)
     }
     /// A parameter.
-    pub fn param(&self, vr: u32) -> f64 {
-        self.values.r(vr)
+    pub fn param(&self, r: RealRef) -> f64 {
+        self.values.r(r)
     }
 }

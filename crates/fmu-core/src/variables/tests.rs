@@ -36,7 +36,7 @@ fn inconsistent_tables_are_refused_with_the_reason() {
     let ok = || {
         vec![
             at(Variable::output("x", ""), 0),
-            at(Variable::derivative("der(x)", 0, ""), 1),
+            at(Variable::derivative("der(x)", crate::RealRef::of(0), ""), 1),
         ]
     };
     assert!(info(ok()).validate().is_ok());
@@ -79,7 +79,10 @@ fn inconsistent_tables_are_refused_with_the_reason() {
         (
             {
                 let mut v = ok();
-                v.push(at(Variable::derivative("der(q)", 9, ""), 2));
+                v.push(at(
+                    Variable::derivative("der(q)", crate::RealRef::of(9), ""),
+                    2,
+                ));
                 v
             },
             "unknown Real 9",
@@ -87,7 +90,10 @@ fn inconsistent_tables_are_refused_with_the_reason() {
         (
             {
                 let mut v = ok();
-                v.push(at(Variable::output("y", "").depends_on(&[0]), 2));
+                v.push(at(
+                    Variable::output("y", "").depends_on(&[crate::RealRef::of(0)]),
+                    2,
+                ));
                 v
             },
             "not a Real input",
