@@ -83,6 +83,19 @@ impl<const N: usize> StateBlock<N> {
 /// type: [`crate::Values`] and [`crate::Point`] read a Real only by a `RealRef`, and a
 /// bare number cannot reach the wrong type's reader. The C boundary takes raw numbers
 /// and checks them.
+///
+/// ```compile_fail
+/// // An Integer's reference does not read a Real.
+/// let mut t = fmu_core::Table::new();
+/// let n = t.add(fmu_core::Variable::int_parameter("n", 1, 0, 3, ""));
+/// fmu_core::Values::default().r(n);
+/// ```
+///
+/// ```
+/// let mut t = fmu_core::Table::new();
+/// let n = t.add(fmu_core::Variable::int_parameter("n", 1, 0, 3, ""));
+/// assert_eq!(fmu_core::Values::default().i(n), 0);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 #[repr(transparent)]
 pub struct RealRef(u32);
@@ -301,5 +314,20 @@ mod tests {
             vars.iter().map(|v| v.vr).collect::<Vec<_>>(),
             [0, 0, 1, 2, 3, 0, 4]
         );
+    }
+
+    #[test]
+    fn a_variable_of_another_kind_than_its_reference_is_refused_by_name() {
+        let mut t = Table::new();
+        let mut v = Variable::output("x", "");
+        v.kind = VarKind::Integer {
+            start: None,
+            min: None,
+            max: None,
+        };
+        let _: RealRef = t.add(v);
+        let (variables, _) = t.finish();
+        let e = crate::variables::tests::info(variables).validate().unwrap_err();
+        assert!(e.starts_with("x has no value reference: it was declared as a Integer"), "{e}");
     }
 }

@@ -646,4 +646,4 @@ impl ModelInfo {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
