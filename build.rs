@@ -1,5 +1,5 @@
 //! Generates the C header of the exported fmi2* functions (include/fmi2_exports.h) with
-//! cbindgen into OUT_DIR, as crates/fmi2-export/cbindgen.toml specifies, from the export
+//! cbindgen into OUT_DIR, as crates/fmi/fmi2-export/cbindgen.toml specifies, from the export
 //! layer's src/exports.rs and every file of src/exports/ (a new capability's file is
 //! picked up without an edit here); tests/generated.rs checks the committed copy. Only with
 //! the feature "header" (this package's default; see Cargo.toml).
@@ -13,7 +13,7 @@ fn main() {
 #[cfg(feature = "header")]
 fn header() {
     use std::path::PathBuf;
-    let krate = PathBuf::from("crates/fmi2-export");
+    let krate = PathBuf::from("crates/fmi/fmi2-export");
     let dir = krate.join("src/exports");
     let mut parts: Vec<PathBuf> = std::fs::read_dir(&dir)
         .map(|d| {
@@ -33,7 +33,7 @@ fn header() {
         std::process::exit(1);
     };
     let config = cbindgen::Config::from_file(krate.join("cbindgen.toml"))
-        .unwrap_or_else(|e| fail(format!("crates/fmi2-export/cbindgen.toml: {e}")));
+        .unwrap_or_else(|e| fail(format!("crates/fmi/fmi2-export/cbindgen.toml: {e}")));
     let out = PathBuf::from(std::env::var_os("OUT_DIR").unwrap_or_default()).join("fmi2_exports.h");
     let mut builder = cbindgen::Builder::new().with_config(config);
     for src in &srcs {

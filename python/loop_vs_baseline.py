@@ -8,7 +8,7 @@ one core; the best of each side's runs, and the instructions per step under call
     python python/loop_vs_baseline.py [--base 941af5b] [--runs 10] [--stop 10000] [--calls 2]
 
 Then the per-call paths (fmi2SetReal + fmi2GetReal per step, fmi2GetDirectionalDerivative,
-the FMU state) by one harness, crates/tora-cosim/benches/loop.rs, on each side's FMUs.
+the FMU state) by one harness, crates/tools/tora-cosim/benches/loop.rs, on each side's FMUs.
 
 The baseline tree comes from `git archive` (the repository is not touched) and is built
 once into target/baseline-<commit>/.
@@ -113,7 +113,7 @@ CALLS = "set_get_per_step|directional_derivative|fmu_state"
 
 
 def calls_ns(fmus: Path) -> dict:
-    """The per-call benches of crates/tora-cosim/benches/loop.rs (one harness, this tree's)
+    """The per-call benches of crates/tools/tora-cosim/benches/loop.rs (one harness, this tree's)
     on the FMUs in `fmus`: ns per call by bench name."""
     env = {**_env(), "TORA_DIST": str(fmus)}
     p = subprocess.run(["cargo", "bench", "--quiet", "-p", "tora-cosim", "--bench", "loop", "--",

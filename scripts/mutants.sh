@@ -22,6 +22,6 @@ fi
 # The baseline: the controller's math (src/controller) with the tests of its package, and
 # the core's sampling with the tests that drive it (the core's and the sampled controller's).
 cargo mutants --no-shuffle -o "$OUT/controller" --timeout 300 -p tora-fmu -f 'src/controller/*.rs' || true
-cargo mutants --no-shuffle -o "$OUT/sampling" --timeout 300 -p fmu-core -f crates/fmu-core/src/instance/sampling.rs \
+cargo mutants --no-shuffle -o "$OUT/sampling" --timeout 300 -p fmu-core -f crates/fmi/fmu-core/src/instance/sampling.rs \
   --test-package fmu-core,tora-ctrl-fmu || true
 echo "results: $OUT/*/mutants.out (caught.txt, missed.txt, unviable.txt, timeout.txt)"

@@ -3,7 +3,7 @@
 //! TORA Benchmark" (`../shared/paper/`), as plain Rust: no FFI, no unsafe.
 //!
 //! Where the paper has misprints, the code follows `shared/paper/NOTES.md` and says which
-//! item it applies. The FMI layer (`crates/fmi2-export`) and the FMU crates bind these
+//! item it applies. The FMI layer (`crates/fmi/fmi2-export`) and the FMU crates bind these
 //! models; nothing here knows about FMI.
 
 // `!(x < bound)` on purpose: a NaN parameter must fail every check.

@@ -44,7 +44,7 @@ def test_a_scaffolded_model_crate_is_packaged_and_checked_with_no_other_edit(tmp
     assert f"wrote {fmu}" in out, out
 
     status = run(["git", "status", "--porcelain", "--untracked-files=normal"], repo).splitlines()
-    assert sorted(status) == sorted([" M Cargo.lock", f"?? crates/{NEW}/", f"?? modelDescription/{NEW_ID}.xml",
+    assert sorted(status) == sorted([" M Cargo.lock", f"?? crates/models/{NEW}/", f"?? modelDescription/{NEW_ID}.xml",
                                      f"?? modelDescription/fmi3/{NEW_ID}.xml"]), status
 
     tests = [str(repo / "tests" / t) for t in

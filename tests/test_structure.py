@@ -60,7 +60,7 @@ def test_no_parameter_left_out_of_a_declaration_moves_the_unknown(all_fmus, mode
     """Away from the defaults (random inputs, every frequency slot in use with its own
     amplitude and phase, each Real parameter moved by 1e-3 relative in turn, each Integer by
     one): an initial unknown whose declaration leaves a parameter out is bitwise unmoved
-    by it. The plants declare exactly (crates/tora-plant-fmu/tests/initial_dependencies.rs
+    by it. The plants declare exactly (crates/models/tora-plant-fmu/tests/initial_dependencies.rs
     checks against the equations); the controllers, whose parameters gate each other,
     declare them all."""
     md = read_model_description(all_fmus[model])

@@ -3,7 +3,7 @@
     python -m tora.sweep --grid GRID.toml --out DIR [--workers N | --scheduler tcp://HOST:PORT]
 
 Each point runs the two FMUs' closed loop natively through the C ABI (the `tora-batch`
-runner of crates/tora-cosim, points in batches), with every parameter set by name. See
+runner of crates/tools/tora-cosim, points in batches), with every parameter set by name. See
 README.md, section "Robustness maps".
 """
 

@@ -1,0 +1,366 @@
+//! The layer through its C ABI: stepping accuracy, lazy feedthrough, instantiation
+//! checks, parameter rules, panics, reset.
+
+mod common;
+
+use fmi2_host::{DISCARD, ERROR, Kind, OK, WARNING};
+
+/// The value references, as the table hands them out.
+static R: std::sync::LazyLock<testmodel::Refs> =
+    std::sync::LazyLock::new(<testmodel::Oscillator as fmi2_export::Model>::refs);
+
+#[test]
+fn co_simulation_follows_the_closed_form_and_lands_on_every_point() {
+    let fmu = common::load("cs");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(Some(1e-10), None), OK);
+    let h = 1e-3;
+    let mut t = 0.0;
+    for _ in 0..10_000 {
+        assert_eq!(i.do_step(t, h), OK);
+        t += h;
+    }
+    // x0 = 1, omega = 1, u = 0: x = cos t.
+    let x = i.real("x");
+    assert!((x - t.cos()).abs() < 1e-8, "x {x} vs {}", t.cos());
+    let (s, lst) = i.last_successful_time();
+    assert_eq!(s, OK);
+    assert_eq!(lst, t);
+}
+
+#[test]
+fn feedthrough_output_sees_the_input_at_once() {
+    let fmu = common::load("ft");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.set_real(&[R.u], &[2.0]), OK);
+    let mut v = [0.0; 2];
+    assert_eq!(i.get_real(&[R.x, R.y], &mut v), OK);
+    assert_eq!(v[1], v[0] + 0.5 * 2.0);
+    // A tunable parameter changes the output at once too.
+    assert_eq!(i.set_real(&[R.k], &[3.0]), OK);
+    assert_eq!(i.get_real(&[R.x, R.y], &mut v), OK);
+    assert_eq!(v[1], v[0] + 3.0 * 2.0);
+}
+
+#[test]
+fn a_wrong_guid_and_an_empty_instance_name_are_refused_with_a_message() {
+    let fmu = common::load("inst");
+    let uri = fmu.resource_uri();
+    let (e, m) = fmu
+        .instantiate_with("a", Kind::CoSimulation, "{bad}", Some(&uri), false)
+        .err()
+        .unwrap();
+    assert!(
+        m.iter()
+            .any(|m| m.text.contains("fmuGUID") && m.status == ERROR),
+        "{e}"
+    );
+    let (_, m) = fmu
+        .instantiate_with("", Kind::CoSimulation, &fmu.desc.guid, Some(&uri), false)
+        .err()
+        .unwrap();
+    assert!(m.iter().any(|m| m.text.contains("instanceName")), "{m:?}");
+}
+
+#[test]
+fn out_of_range_and_non_finite_values_are_discarded_with_the_name() {
+    let fmu = common::load("range");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.set_real(&[R.omega], &[-1.0]), DISCARD);
+    let m = i.log.take();
+    assert!(
+        m.iter()
+            .any(|m| m.text.contains("omega = -1") && m.text.contains("[0, 1000]")),
+        "{m:?}"
+    );
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
+    assert!(i.log.take().iter().any(|m| m.text.contains("u = NaN")));
+    // The model's own check runs when initialization ends.
+    assert_eq!(i.set_real(&[R.omega], &[0.0]), OK);
+    assert_eq!(i.init(None, None), ERROR);
+    assert!(
+        i.log
+            .take()
+            .iter()
+            .any(|m| m.text.contains("omega = 0 is not allowed"))
+    );
+    // Reset returns to the start values; the instance is usable again.
+    assert_eq!(i.reset(), OK);
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.real("omega"), 1.0);
+}
+
+#[test]
+fn fixed_parameters_are_refused_after_initialization() {
+    let fmu = common::load("fixed");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.set_real(&[R.x0], &[2.0]), ERROR);
+    assert!(
+        i.log
+            .take()
+            .iter()
+            .any(|m| m.text.contains("x0 is a fixed parameter"))
+    );
+    // After fmi2Error only getters, reset and free are allowed.
+    assert_eq!(i.do_step(0.0, 0.1), ERROR);
+    assert!(
+        i.log
+            .take()
+            .iter()
+            .any(|m| m.text.contains("not allowed in state Error"))
+    );
+    assert!(i.real("x").is_finite());
+}
+
+/// README: a currentCommunicationPoint within 1e-9 max(|t|, 1) of the FMU's time is
+/// accepted, one just outside is refused, at both scales of the window.
+#[test]
+fn the_communication_point_window_has_its_documented_edge() {
+    let fmu = common::load("window");
+    for (start, edge) in [(0.0, 1e-9), (1000.0, 1e-6)] {
+        for (k, (offset, want)) in [(0.99 * edge, OK), (1.01 * edge, ERROR)]
+            .into_iter()
+            .enumerate()
+        {
+            let i = fmu
+                .instantiate(&format!("w{start}-{k}"), Kind::CoSimulation, false)
+                .unwrap();
+            assert_eq!(i.setup(None, start, None), OK);
+            assert_eq!(i.enter_init(), OK);
+            assert_eq!(i.exit_init(), OK);
+            assert_eq!(
+                i.do_step(start + offset, 0.5),
+                want,
+                "start {start}, offset {offset:e}"
+            );
+            if want == ERROR {
+                assert!(
+                    i.log
+                        .take()
+                        .iter()
+                        .any(|m| m.text.contains("is not the FMU's time"))
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn step_rules_are_enforced() {
+    let fmu = common::load("steps");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, Some(1.0)), OK);
+    assert_eq!(i.do_step(0.0, 0.5), OK);
+    // Variable step sizes are fine; a step past stopTime is not.
+    assert_eq!(i.do_step(0.5, 0.25), OK);
+    assert_eq!(i.do_step(0.75, 0.5), ERROR);
+    assert!(
+        i.log
+            .take()
+            .iter()
+            .any(|m| m.text.contains("past stopTime"))
+    );
+    let i = fmu.instantiate("osc2", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.do_step(0.3, 0.1), ERROR);
+    assert!(
+        i.log
+            .take()
+            .iter()
+            .any(|m| m.text.contains("is not the FMU's time"))
+    );
+    let i = fmu.instantiate("osc3", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.do_step(0.0, 0.0), ERROR);
+    assert!(
+        i.log
+            .take()
+            .iter()
+            .any(|m| m.text.contains("communicationStepSize = 0"))
+    );
+}
+
+#[test]
+fn a_diverging_step_is_discarded_with_the_last_successful_time() {
+    let fmu = common::load("diverge");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.do_step(0.0, 1.0), OK);
+    assert_eq!(i.set_real(&[R.u], &[1e308]), OK);
+    assert_eq!(i.do_step(1.0, 1e6), DISCARD);
+    let (s, t) = i.last_successful_time();
+    assert_eq!(s, OK);
+    assert!((1.0..1e6).contains(&t), "{t}");
+    assert!(i.real("x").is_finite());
+    assert!(
+        i.log
+            .take()
+            .iter()
+            .any(|m| m.status == DISCARD && m.text.contains("fmi2LastSuccessfulTime"))
+    );
+    // Step failed: no more steps, but terminate and reset are fine.
+    assert_eq!(i.do_step(t, 1.0), ERROR);
+}
+
+#[test]
+fn an_injected_panic_is_an_error_and_the_host_survives() {
+    let fmu = common::load("panic");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.set_boolean(&[R.panic], &[true]), OK);
+    assert_eq!(i.do_step(0.0, 0.1), ERROR);
+    let m = i.log.take();
+    assert!(
+        m.iter()
+            .any(|m| m.status == ERROR && m.text.contains("injected panic")),
+        "{m:?}"
+    );
+    assert_eq!(i.do_step(0.0, 0.1), ERROR);
+    assert_eq!(i.reset(), OK);
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.do_step(0.0, 0.1), OK);
+}
+
+#[test]
+fn model_exchange_gives_states_and_derivatives() {
+    let fmu = common::load("me");
+    let i = fmu.instantiate("osc", Kind::ModelExchange, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    let l = &fmu.lib;
+    let mut x = [0.0; 2];
+    let mut dx = [0.0; 2];
+    // SAFETY: valid handle and arrays.
+    unsafe {
+        assert_eq!(l.fmi2EnterContinuousTimeMode(i.c), OK);
+        assert_eq!(l.fmi2GetContinuousStates(i.c, x.as_mut_ptr(), 2), OK);
+        assert_eq!(x, [1.0, 0.0]);
+        assert_eq!(l.fmi2SetContinuousStates(i.c, [0.5, 2.0].as_ptr(), 2), OK);
+        assert_eq!(l.fmi2GetDerivatives(i.c, dx.as_mut_ptr(), 2), OK);
+        assert_eq!(dx, [2.0, -0.5]);
+        assert_eq!(l.fmi2GetDerivatives(i.c, dx.as_mut_ptr(), 3), ERROR);
+    }
+    assert!(i.log.take().iter().any(|m| m.text.contains("nx = 3")));
+    let _ = WARNING;
+}
+
+#[test]
+fn null_handles_and_null_arrays_are_refused_without_a_crash() {
+    let fmu = common::load("null");
+    let l = &fmu.lib;
+    // SAFETY: deliberately bad arguments; the FMU must refuse them.
+    unsafe {
+        assert_eq!(l.fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, 1), ERROR);
+        let mut junk = [0u64; 64];
+        assert_eq!(l.fmi2Terminate(junk.as_mut_ptr().cast()), ERROR);
+        let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+        assert_eq!(i.init(None, None), OK);
+        assert_eq!(
+            l.fmi2GetReal(i.c, std::ptr::null(), 0, std::ptr::null_mut()),
+            OK
+        );
+        assert_eq!(
+            l.fmi2GetReal(i.c, std::ptr::null(), 2, std::ptr::null_mut()),
+            ERROR
+        );
+        assert!(i.log.take().iter().any(|m| m.text.contains("NULL")));
+    }
+}
+
+#[test]
+fn the_logger_is_called_only_for_enabled_categories() {
+    let fmu = common::load("logcat");
+    // loggingOn = false: no event messages, but the status categories stay enabled.
+    let i = fmu
+        .instantiate("osc%s%n", Kind::CoSimulation, false)
+        .unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert!(i.log.take().is_empty());
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
+    let m = i.log.take();
+    assert_eq!(m.len(), 1);
+    assert_eq!(m[0].category, "logStatusDiscard");
+    // Switch the discard category off: the same refusal is silent.
+    let cat = [c"logStatusDiscard".as_ptr()];
+    // SAFETY: valid handle and category array.
+    unsafe { assert_eq!(fmu.lib.fmi2SetDebugLogging(i.c, 0, 1, cat.as_ptr()), OK) };
+    assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
+    assert!(i.log.take().is_empty());
+    // logAll on: events are logged too.
+    let all = [c"logAll".as_ptr()];
+    // SAFETY: as above.
+    unsafe { assert_eq!(fmu.lib.fmi2SetDebugLogging(i.c, 1, 1, all.as_ptr()), OK) };
+    assert_eq!(i.terminate(), OK);
+    assert!(
+        i.log
+            .take()
+            .iter()
+            .any(|m| m.category == "logEvents" && m.text.contains("terminated"))
+    );
+    // An unknown category is a warning that names it.
+    let bad = [c"logNonsense".as_ptr()];
+    // SAFETY: as above.
+    unsafe {
+        assert_eq!(
+            fmu.lib.fmi2SetDebugLogging(i.c, 1, 1, bad.as_ptr()),
+            WARNING
+        )
+    };
+    assert!(i.log.take().iter().any(|m| m.text.contains("logNonsense")));
+}
+
+#[test]
+fn a_million_steps_land_on_the_master_s_grid_without_drift() {
+    let fmu = common::load("drift");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(Some(1e-6), None), OK);
+    let h = 1e-4;
+    for k in 0..1_000_000u32 {
+        // The master's communication points are k h: the FMU must accept each one.
+        assert_eq!(i.do_step(f64::from(k) * h, h), OK, "step {k}");
+    }
+    let (_, t) = i.last_successful_time();
+    assert_eq!(t, 999_999.0 * h + h);
+    assert!(
+        (i.real("x") - t.cos()).abs() < 1e-5,
+        "{} vs {}",
+        i.real("x"),
+        t.cos()
+    );
+}
+
+#[test]
+fn the_tolerance_of_fmi2setupexperiment_is_honoured() {
+    let fmu = common::load("tol");
+    let err = |tol: Option<f64>| {
+        let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+        assert_eq!(i.init(tol, None), OK);
+        for k in 0..20 {
+            assert_eq!(i.do_step(f64::from(k), 1.0), OK);
+        }
+        (i.real("x") - 20f64.cos()).abs()
+    };
+    let (loose, tight, default) = (err(Some(1e-3)), err(Some(1e-11)), err(None));
+    assert!(tight < loose / 1e4, "loose {loose:e} tight {tight:e}");
+    // Without a tolerance, DefaultExperiment's applies, as the committed XML (what an
+    // importer reads) declares it: bitwise the run at that tolerance, and not the run at
+    // a tenth or ten times of it.
+    let xml = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../modelDescription/testmodel.xml"
+    ))
+    .unwrap();
+    let declared: f64 = xml
+        .split("<DefaultExperiment")
+        .nth(1)
+        .and_then(|e| e.split("tolerance=\"").nth(1))
+        .and_then(|v| v.split('"').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(default.to_bits(), err(Some(declared)).to_bits());
+    for other in [declared / 10.0, declared * 10.0] {
+        assert_ne!(default.to_bits(), err(Some(other)).to_bits(), "{other:e}");
+    }
+}
