@@ -360,8 +360,8 @@ impl Controller {
             v_s_observed: T::from(h.v_s_observed),
             back_calculation: T::from(h.back_calculation),
         });
-        // The signals are not returned: an integrator stage needs only dz, and a returned
-        // 136-byte struct was copied out at every stage (outputs: `signals_of`).
+        // The signals are not returned: an integrator stage needs only dz, and returning
+        // the 136-byte struct would copy it out at every stage (outputs: `signals_of`).
         let _ = self.derivatives_fed(z, x, r, &self.measured_cached(x, r), held, dz);
     }
 

@@ -10,7 +10,7 @@ use fmi2_host::{DISCARD, ERROR, Kind, OK};
 static R: std::sync::LazyLock<testmodel::Refs> =
     std::sync::LazyLock::new(<testmodel::Oscillator as fmi2_export::Model>::refs);
 
-/// Item 7: the GUID is the consistency check; tools edit the XML and must still load it.
+/// The GUID is the consistency check; tools edit the XML and must still load it.
 #[test]
 fn an_edited_model_description_with_the_same_guid_is_accepted() {
     type Edit = fn(&str) -> String;
@@ -37,7 +37,7 @@ fn an_edited_model_description_with_the_same_guid_is_accepted() {
     }
 }
 
-/// Item 8: NULL, "", a plain path, a Windows path or another scheme: the test model needs
+/// NULL, "", a plain path, a Windows path or another scheme: the test model needs
 /// no resources, so every one of them gives a working instance.
 #[test]
 fn any_resource_location_is_accepted_by_a_model_that_needs_no_resources() {
@@ -61,7 +61,7 @@ fn any_resource_location_is_accepted_by_a_model_that_needs_no_resources() {
     }
 }
 
-/// Item 9: a non-finite derivative in Model Exchange is fmi2Discard, and the instance
+/// A non-finite derivative in Model Exchange is fmi2Discard, and the instance
 /// stays in Continuous-Time Mode so that the solver can retry with a smaller step.
 #[test]
 fn a_non_finite_derivative_is_discarded_and_the_solver_may_retry() {
@@ -91,7 +91,7 @@ fn a_non_finite_derivative_is_discarded_and_the_solver_may_retry() {
     }
 }
 
-/// Item 10: reading an output during initialization with an invalid parameter is
+/// Reading an output during initialization with an invalid parameter is
 /// fmi2Discard and leaves the instance usable; the corrected value is then accepted.
 #[test]
 fn an_invalid_parameter_read_during_initialization_is_not_fatal() {
@@ -129,7 +129,7 @@ fn set_logging(i: &fmi2_host::Instance<'_>, on: bool, cats: &[&core::ffi::CStr])
     }
 }
 
-/// Item 11: fmi2SetDebugLogging(true, n > 0, list) logs exactly the listed categories.
+/// Fmi2SetDebugLogging(true, n > 0, list) logs exactly the listed categories.
 #[test]
 fn a_category_list_restricts_logging_to_the_listed_categories() {
     let fmu = common::load("logrestrict");
@@ -162,7 +162,7 @@ fn a_category_list_restricts_logging_to_the_listed_categories() {
     assert!(m.len() == 1 && m[0].category == "logEvents", "{m:?}");
 }
 
-/// Item 12: a panic inside the FMU is reported through the logger only. The check runs
+/// A panic inside the FMU is reported through the logger only. The check runs
 /// in a child process (this test binary again) whose stderr is read whole.
 #[test]
 fn a_caught_panic_reaches_the_logger_and_not_the_host_stderr() {
@@ -217,7 +217,7 @@ fn a_caught_panic_reaches_the_logger_and_not_the_host_stderr() {
     );
 }
 
-/// Item 13: the GUID (a SHA-256 of the XML) is computed once per process and kept, not
+/// The GUID (a SHA-256 of the XML) is computed once per process and kept, not
 /// on every fmi2Instantiate.
 #[test]
 fn the_guid_is_computed_once_and_kept() {

@@ -72,8 +72,8 @@ fn rk4(d: &Dist, t_end: f64, dt: f64) -> [f64; 4] {
     fmi2_testkit::derivatives::rk4(|t, x| rhs(d, t, x), [0.0; 4], t_end, n)
 }
 
-/// Item 1: a nonzero bias acts at its full value (it acted as about 0.909 of itself when
-/// the frozen bias state read as 0 in the last stage).
+/// A nonzero bias acts at its full value (a frozen bias state read as 0 in the last
+/// stage would make it act as about 0.909 of itself).
 #[test]
 fn a_bias_acts_at_its_full_value_against_an_independent_solution() {
     let d = Dist {
@@ -98,8 +98,8 @@ fn a_bias_acts_at_its_full_value_against_an_independent_solution() {
     }
 }
 
-/// Item 1: with bias 1 a long step is cheap (it returned fmi2Discard after millions of
-/// internal steps): the integrator's step count stays small.
+/// With bias 1 a long step is cheap: the integrator's step count stays small (a
+/// constant disturbance must not cost millions of internal steps and a discard).
 #[test]
 fn a_large_bias_takes_few_internal_steps() {
     let info = PlantFmu::info();
@@ -125,7 +125,7 @@ fn a_large_bias_takes_few_internal_steps() {
     assert_eq!(i.do_step(0.0, 10.0), OK);
 }
 
-/// Item 2: in Co-Simulation F_d is the closed form to 1e-12 at any communication step,
+/// In Co-Simulation F_d is the closed form to 1e-12 at any communication step,
 /// tolerance and horizon (the exosystem is advanced by its exact flow, not integrated).
 #[test]
 fn the_disturbance_is_exact_at_a_large_step_a_loose_tolerance_and_a_long_horizon() {
@@ -148,7 +148,7 @@ fn the_disturbance_is_exact_at_a_large_step_a_loose_tolerance_and_a_long_horizon
     assert!(worst < 1e-12, "{worst:e}");
 }
 
-/// Item 3: the documented formula holds in absolute time from any start time, in both
+/// The documented formula holds in absolute time from any start time, in both
 /// interfaces.
 #[test]
 fn the_disturbance_follows_absolute_time_from_any_start_time() {
@@ -176,7 +176,7 @@ fn the_disturbance_follows_absolute_time_from_any_start_time() {
     }
 }
 
-/// Item 4: time never runs backwards; a step that would end before the FMU's time is
+/// Time never runs backwards; a step that would end before the FMU's time is
 /// refused, one within rounding of the FMU's time ends on the master's clock.
 #[test]
 fn time_never_runs_backwards_on_an_accepted_step() {
@@ -206,7 +206,7 @@ fn time_never_runs_backwards_on_an_accepted_step() {
     assert!(t > 1000.0);
 }
 
-/// Item 6: the nominals of the exosystem states are their amplitudes (and |bias|), so
+/// The nominals of the exosystem states are their amplitudes (and |bias|), so
 /// that an importer's absolute tolerance (rtol x nominal) fits them.
 #[test]
 fn state_nominals_follow_the_disturbance_scale() {
