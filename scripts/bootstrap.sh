@@ -50,12 +50,23 @@ apt_need() {
   fi
 }
 
-# win64 binaries: the MinGW-w64 cross compiler and Rust's target for it.
-[ "$DEMO_ONLY" = 1 ] || apt_need x86_64-w64-mingw32-gcc gcc-mingw-w64-x86-64-win32
-if [ "$DEMO_ONLY" != 1 ] && ! rustup target list --installed 2>/dev/null | grep -qx x86_64-pc-windows-gnu; then
-  command -v rustup >/dev/null || die "rustup is missing: the win64 build needs 'rustup target add x86_64-pc-windows-gnu'"
-  echo "adding the Rust target x86_64-pc-windows-gnu" >&2
-  rustup target add x86_64-pc-windows-gnu >/dev/null || die "rustup target add x86_64-pc-windows-gnu failed"
+# rust_target <target>: add a Rust target the packager builds for.
+rust_target() {
+  rustup target list --installed 2>/dev/null | grep -qx "$1" && return 0
+  command -v rustup >/dev/null || die "rustup is missing: the cross builds need 'rustup target add $1'"
+  echo "adding the Rust target $1" >&2
+  rustup target add "$1" >/dev/null || die "rustup target add $1 failed"
+}
+
+if [ "$DEMO_ONLY" != 1 ]; then
+  # win64 binaries: the MinGW-w64 cross compiler and Rust's target for it.
+  apt_need x86_64-w64-mingw32-gcc gcc-mingw-w64-x86-64-win32
+  rust_target x86_64-pc-windows-gnu
+  # aarch64-linux binaries (cargo-zigbuild links them); the tests run them under qemu-user
+  # with a C importer cross-compiled against Debian's arm64 libc (tests/test_aarch64.py).
+  rust_target aarch64-unknown-linux-gnu
+  apt_need qemu-aarch64 qemu-user
+  apt_need aarch64-linux-gnu-gcc gcc-aarch64-linux-gnu libc6-dev-arm64-cross
 fi
 
 PY="${PYTHON:-python3}"

@@ -66,7 +66,7 @@ pub fn index_html(info: &ModelInfo) -> String {
             "description",
         ],
         rows: &rows,
-        binary_folder: |p| p.fmi_name,
+        binary_folder: |p| p.folder(false),
     };
     fmu_core::doc::index_html(info, &page)
 }

@@ -59,7 +59,7 @@ pub fn index_html(info: &ModelInfo, view: &View) -> String {
             "description (of the first element)",
         ],
         rows: &rows,
-        binary_folder: |p| p.fmi3_name,
+        binary_folder: |p| p.folder(true),
     };
     fmu_core::doc::index_html(info, &page)
 }

@@ -23,16 +23,18 @@ pub struct Page<'a> {
     pub columns: &'a [&'a str],
     pub rows: &'a str,
     /// The folder of a platform's binary in this version's layout.
-    pub binary_folder: fn(&Platform) -> &'static str,
+    pub binary_folder: fn(&Platform) -> Option<&'static str>,
 }
 
 /// The documentation page of `info` with the version's part `p`.
 pub fn index_html(info: &ModelInfo, p: &Page<'_>) -> String {
     let mut platforms = String::new();
-    for pl in PLATFORMS {
+    for (pl, folder) in PLATFORMS
+        .iter()
+        .filter_map(|pl| Some((pl, (p.binary_folder)(pl)?)))
+    {
         platforms.push_str(&format!(
-            "<li><code>binaries/{}</code>: {}</li>\n",
-            (p.binary_folder)(pl),
+            "<li><code>binaries/{folder}</code>: {}</li>\n",
             esc(pl.runs_on)
         ));
     }

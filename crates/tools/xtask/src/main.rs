@@ -184,7 +184,7 @@ fn main() {
 }
 
 const USAGE: &str = "usage: cargo xtask dist [--quick [--fmi3]] | new-model NAME [--dist-dir DIR]
-  dist          every FMU for every platform (linux64 for glibc 2.17, win64) and both FMI
+  dist          every FMU for every platform (linux64, aarch64-linux for glibc 2.17, win64) and both FMI
                 versions, the SSPs and the compatibility folder
   dist --quick  the FMI 2.0 FMUs for this machine only (linux64, release build) and their
                 SSPs: what ./scripts/demo.sh needs, in a fraction of the time
@@ -291,8 +291,9 @@ fn build_platform(
         run(&mut c)?;
         return Ok(target_dir().join("release"));
     }
-    let mut cmd = match p.fmi_name {
-        "linux64" => {
+    use fmu_core::platforms::Toolchain;
+    let mut cmd = match p.toolchain {
+        Toolchain::Zig { glibc } => {
             // An old glibc: zig's linker against the manylinux2014 baseline.
             let zb = tool(
                 "cargo-zigbuild",
@@ -310,14 +311,10 @@ fn build_platform(
                 .arg("zigbuild")
                 .arg("--manifest-path")
                 .arg(root.join("Cargo.toml"));
-            c.arg("--target").arg(format!(
-                "{}.{}",
-                p.rust_target,
-                fmu_core::platforms::GLIBC_BASELINE
-            ));
+            c.arg("--target").arg(format!("{}.{glibc}", p.rust_target));
             c
         }
-        "win64" => {
+        Toolchain::MinGw => {
             tool(
                 "x86_64-w64-mingw32-gcc",
                 "apt-get install gcc-mingw-w64-x86-64-win32 (scripts/bootstrap.sh does)",
@@ -341,9 +338,8 @@ fn build_platform(
             }
             c
         }
-        other => return Err(format!("no build recipe for platform {other}")),
     };
-    if p.fmi_name != "linux64" {
+    if !matches!(p.toolchain, Toolchain::Zig { .. }) {
         cmd.current_dir(&root);
     }
     cmd.env("PATH", path_with_venv())
@@ -414,7 +410,7 @@ fn dist(mode: Mode) -> Result<()> {
         Mode::Quick { fmi3: true } => &VERSIONS[1..],
     };
     let platforms: Vec<&fmu_core::platforms::Platform> = (fmu_core::platforms::PLATFORMS.iter())
-        .filter(|p| !quick || p.fmi_name == "linux64")
+        .filter(|p| !quick || p.rust_target == "x86_64-unknown-linux-gnu")
         .collect();
     if quick {
         let v = versions.first().map_or("", |v| v.fmi_version);
@@ -438,14 +434,13 @@ fn dist(mode: Mode) -> Result<()> {
             std::fs::create_dir_all(stage).map_err(|e| e.to_string())?;
         }
         for p in &platforms {
+            // A platform this version names no folder for is not built for it.
+            let Some(folder) = p.folder(v.feature == "fmi3") else {
+                continue;
+            };
             let dir = build_platform(&cargo, p, &fmus, v, quick)?;
             for (f, stage) in fmus.iter().zip(&stages) {
                 let id = &f.model_identifier;
-                let folder = if v.feature == "fmi3" {
-                    p.fmi3_name
-                } else {
-                    p.fmi_name
-                };
                 let bin_dir = stage.join("binaries").join(folder);
                 std::fs::create_dir_all(&bin_dir).map_err(|e| e.to_string())?;
                 let from = dir.join(format!("{}{id}.{}", p.lib_prefix, p.lib_ext));
