@@ -14,7 +14,7 @@ rm -f "$log"
 echo
 echo "== work-precision (results/work_precision.csv, results/work_precision.png)"
 cargo build --release --quiet -p tora-cosim --bin work-precision
-"$VPY" python/work_precision.py
+"$VPY" -m tora.tools.work_precision
 
 echo
 echo "== native runner: 10^6 closed-loop steps of paper case 1, h = 0.01, one core"
@@ -23,16 +23,16 @@ taskset -c 0 ./target/release/tora-cosim --stop 10000 --step 0.01 2>/dev/null ||
 
 echo
 echo "== native runner against 941af5b (the layer before the per-step work): both trees built the same way, run alternately"
-"$VPY" python/loop_vs_baseline.py --base 941af5b
+"$VPY" -m tora.tools.loop_vs_baseline --base 941af5b
 
 echo
 echo "== robustness-map sweep: 10^3 points, 1 vs 2 LocalCluster workers (cluster start included)"
 cargo build --release --quiet -p tora-cosim --bin tora-batch
-"$VPY" python/sweep_bench.py
+"$VPY" -m tora.tools.sweep_bench
 
 echo
 echo "== a sweep's coupling, step and tolerance against a fine reference (README, Robustness maps)"
-"$VPY" python/sweep_accuracy.py --points 40
+"$VPY" -m tora.tools.sweep_accuracy --points 40
 
 echo
 echo "== the 10^4-point x 300 sweep (examples/grid_10k.toml; goal: under 5 minutes on 2 cores)"

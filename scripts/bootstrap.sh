@@ -88,9 +88,15 @@ if [ ! -x "$VENV/bin/python" ] || ! cmp -s "$REQ" "$VENV/.requirements"; then
   cp "$REQ" "$VENV/.requirements"
 fi
 VPY="$VENV/bin/python"
-# python/ on the venv's path, so that the package `tora` (`.venv/bin/python -m tora.sweep`) imports from anywhere
-# (and on Dask workers started from this venv).
-SITE="$("$VPY" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
-[ -f "$SITE/tora.pth" ] && [ "$(cat "$SITE/tora.pth")" = "$ROOT/python" ] || echo "$ROOT/python" > "$SITE/tora.pth"
+# The package `tora` (python/pyproject.toml), editable: `.venv/bin/python -m tora.sweep` and
+# the console scripts (.venv/bin/tora-loop, ...) import this checkout's python/ from anywhere,
+# Dask workers started from this venv too. Its dependencies are the pins above.
+if ! "$VPY" -c 'import importlib.metadata as m, sys; sys.exit(m.version("tora") != "0.1.0")' 2>/dev/null \
+    || [ "$("$VPY" -c 'import tora, os; print(os.path.dirname(os.path.dirname(os.path.abspath(tora.__file__))))')" != "$ROOT/python" ]; then
+  SITE="$("$VPY" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
+  rm -f "$SITE/tora.pth"
+  "$VENV/bin/pip" install -q --disable-pip-version-check --no-deps --no-build-isolation -e "$ROOT/python" \
+    || die "pip install -e python failed"
+fi
 # cargo-zigbuild (the linux64 build for glibc 2.17) and its zig come from the venv.
 export PATH="$VENV/bin:$PATH"

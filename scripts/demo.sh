@@ -12,5 +12,5 @@ set -a; source "$(dirname "$0")/demo-profile.env"; set +a
 step "cargo xtask dist --quick (the FMUs for this machine)"
 cargo xtask dist --quick
 step "the paper's cases through the FMUs"
-"$VPY" python/demo.py
+"$VPY" -m tora.tools.demo
 step "done"

@@ -97,6 +97,11 @@ def run_loop(plant_fmu, ctrl_fmu, stop: float, step: float, case: int = 1, rtol:
         c.close()
 
 
-if __name__ == "__main__":
+def main():
+    """Case 1 to t = 30 in Model Exchange: the tracking error and the evaluations it took."""
     r = run_loop(paths.PLANT, paths.CTRL, 30.0, 0.01)
     print(f"|y - r| at 30: {abs(r['y'][-1] - 0.5):.3e}, {r['nfev']} evaluations")
+
+
+if __name__ == "__main__":
+    main()

@@ -195,5 +195,10 @@ def main(argv):
           f"{abs(rows[-1][3] - o.r):.3e}")
 
 
+def cli():
+    """The console script tora-reference."""
+    main(sys.argv)
+
+
 if __name__ == "__main__":
     main(sys.argv)

@@ -19,7 +19,7 @@ const H: f64 = 0.01;
 const HORIZON: f64 = 10.0;
 
 fn main() {
-    // TORA_DIST: another build's FMUs (python/loop_vs_baseline.py, run by scripts/bench.sh,
+    // TORA_DIST: another build's FMUs (python/tora/tools/loop_vs_baseline.py, run by scripts/bench.sh,
     // compares a baseline this way).
     let dist = std::env::var_os("TORA_DIST")
         .map(std::path::PathBuf::from)

@@ -24,7 +24,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
+from tora.paths import ROOT  # noqa: E402
 EPS, OMEGA, AMP, H, N = 0.2, 2.0, 0.02, 1.0, 100
 
 

@@ -9,7 +9,7 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from tora.paths import ROOT  # noqa: E402
 GRID = """step = 0.01
 settle_tol = 1e-3
 [[cases]]

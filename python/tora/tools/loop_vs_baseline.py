@@ -5,7 +5,7 @@ FMU cdylibs, packaged with that tree's committed modelDescription.xml), run alte
 one core; the best of each side's runs, and the instructions per step under callgrind
 (deterministic where the clock of a shared machine is not).
 
-    python python/loop_vs_baseline.py [--base 941af5b] [--runs 10] [--stop 10000] [--calls 2]
+    python -m tora.tools.loop_vs_baseline [--base 941af5b] [--runs 10] [--stop 10000] [--calls 2]
 
 Then the per-call paths (fmi2SetReal + fmi2GetReal per step, fmi2GetDirectionalDerivative,
 the FMU state) by one harness, crates/tools/tora-cosim/benches/loop.rs, on each side's FMUs.
@@ -25,7 +25,7 @@ import tempfile
 import zipfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from tora.paths import ROOT  # noqa: E402
 MODELS = ("tora_plant", "tora_ctrl")
 
 

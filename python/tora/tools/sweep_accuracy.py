@@ -4,7 +4,7 @@ with the sequential coupling at step 0.01 (the default) and with input derivativ
 coarser steps and tolerances, each against a reference run with input derivatives at step
 0.002 and tolerance 1e-10.
 
-    python python/sweep_accuracy.py [--points 100] [--seed 1]
+    python -m tora.tools.sweep_accuracy [--points 100] [--seed 1]
 
 Prints, per setting: statuses that differ from the reference, the median and largest
 |t_settle - t_ref| over points both call settled, the largest |peak |u| - ref|, and the

@@ -15,7 +15,7 @@ import numpy as np  # noqa: E402
 from tora import cosim as tc  # noqa: E402
 from tora import paths  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
+from tora.paths import ROOT  # noqa: E402
 CASES = {1: 300.0, 2: 400.0}
 
 
