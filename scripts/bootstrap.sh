@@ -67,6 +67,12 @@ if [ "$DEMO_ONLY" != 1 ]; then
   rust_target aarch64-unknown-linux-gnu
   apt_need qemu-aarch64 qemu-user
   apt_need aarch64-linux-gnu-gcc gcc-aarch64-linux-gnu libc6-dev-arm64-cross
+  # macOS binaries (rust-lld links them; tests/test_macos.py reads them with LLVM's tools,
+  # llvm-lipo makes FMI 2.0's universal darwin64 file).
+  rust_target x86_64-apple-darwin
+  rust_target aarch64-apple-darwin
+  apt_need llvm-nm llvm
+  command -v llvm-lipo >/dev/null || ls /usr/bin/llvm-lipo-* >/dev/null 2>&1 || apt_need llvm-lipo-14 llvm-14
 fi
 
 PY="${PYTHON:-python3}"

@@ -29,13 +29,21 @@ pub struct Page<'a> {
 /// The documentation page of `info` with the version's part `p`.
 pub fn index_html(info: &ModelInfo, p: &Page<'_>) -> String {
     let mut platforms = String::new();
+    // Platforms sharing a folder (FMI 2.0's darwin64: one universal file) are one line.
+    let mut listed: Vec<(&str, Vec<&str>)> = Vec::new();
     for (pl, folder) in PLATFORMS
         .iter()
         .filter_map(|pl| Some((pl, (p.binary_folder)(pl)?)))
     {
+        match listed.iter_mut().find(|(f, _)| *f == folder) {
+            Some((_, runs_on)) => runs_on.push(pl.runs_on),
+            None => listed.push((folder, vec![pl.runs_on])),
+        }
+    }
+    for (folder, runs_on) in listed {
         platforms.push_str(&format!(
             "<li><code>binaries/{folder}</code>: {}</li>\n",
-            esc(pl.runs_on)
+            esc(&runs_on.join("; "))
         ));
     }
     let head: String = p.columns.iter().map(|c| format!("<th>{c}</th>")).collect();

@@ -10,6 +10,9 @@ pub enum Toolchain {
     /// MinGW-w64's gcc through `link-win64.sh`, which cuts the DLL's export list to the FMI
     /// functions (Windows).
     MinGw,
+    /// cargo-zigbuild compiling, rust-lld (ld64 flavour) linking through `link-macos.sh`
+    /// against libSystem only, for this minimum macOS (MACOSX_DEPLOYMENT_TARGET).
+    MacOs { min_os: &'static str },
 }
 
 /// One platform: its folder under `binaries/` in each FMI version, and how it is built.
@@ -17,7 +20,8 @@ pub enum Toolchain {
 pub struct Platform {
     /// The FMI 2.0 folder name (FMI 2.0 section 2.3), or None where FMI 2.0 names none
     /// that importers load from (64-bit ARM Linux: fmpy and the FMI Library look in
-    /// `linux64` on any 64-bit Linux).
+    /// `linux64` on any 64-bit Linux). Platforms that share a folder (`darwin64`: Intel and
+    /// Apple silicon) ship one universal file of their binaries there.
     pub fmi_name: Option<&'static str>,
     /// The FMI 3.0 platform tuple (FMI 3.0 section 2.5.1.1).
     pub fmi3_name: &'static str,
@@ -86,5 +90,25 @@ pub const PLATFORMS: &[Platform] = &[
             glibc: GLIBC_BASELINE,
         },
         tested_by: "qemu-user",
+    },
+    Platform {
+        fmi_name: Some("darwin64"),
+        fmi3_name: "x86_64-darwin",
+        rust_target: "x86_64-apple-darwin",
+        lib_prefix: "lib",
+        lib_ext: "dylib",
+        runs_on: "macOS 10.13 or newer on Intel; links only libSystem",
+        toolchain: Toolchain::MacOs { min_os: "10.13" },
+        tested_by: "its structure only (no Mac here)",
+    },
+    Platform {
+        fmi_name: Some("darwin64"),
+        fmi3_name: "aarch64-darwin",
+        rust_target: "aarch64-apple-darwin",
+        lib_prefix: "lib",
+        lib_ext: "dylib",
+        runs_on: "macOS 11 or newer on Apple silicon (ad-hoc signed); links only libSystem",
+        toolchain: Toolchain::MacOs { min_os: "11.0" },
+        tested_by: "its structure only (no Mac here)",
     },
 ];

@@ -338,12 +338,41 @@ fn build_platform(
             }
             c
         }
+        Toolchain::MacOs { min_os } => {
+            // zig compiles the C parts and serves bindgen; rust-lld links (link-macos.sh).
+            let zb = tool(
+                "cargo-zigbuild",
+                "pip install cargo-zigbuild ziglang (scripts/bootstrap.sh installs them into .venv)",
+            )?;
+            let mut c = Command::new(zb);
+            let cwd = target_dir().join("zigbuild-cwd");
+            std::fs::create_dir_all(&cwd).map_err(|e| format!("{}: {e}", cwd.display()))?;
+            c.current_dir(cwd)
+                .arg("zigbuild")
+                .arg("--manifest-path")
+                .arg(root.join("Cargo.toml"))
+                .args(["--target", p.rust_target]);
+            let key = p.rust_target.to_uppercase().replace('-', "_");
+            c.env(
+                format!("CARGO_TARGET_{key}_LINKER"),
+                Path::new(env!("CARGO_MANIFEST_DIR")).join("link-macos.sh"),
+            )
+            .env("RUST_LLD", rust_lld()?)
+            .env("MACOS_TBD_DIR", macos_tbd_dir()?)
+            .env("MACOSX_DEPLOYMENT_TARGET", min_os);
+            c
+        }
     };
-    if !matches!(p.toolchain, Toolchain::Zig { .. }) {
+    if !matches!(p.toolchain, Toolchain::Zig { .. } | Toolchain::MacOs { .. }) {
         cmd.current_dir(&root);
     }
+    let mut rustflags = remap_flags();
+    if matches!(p.toolchain, Toolchain::MacOs { .. }) {
+        // rustc passes ld64 arguments; the linker strips (before lld signs the arm64 slice).
+        rustflags.push_str("\u{1f}-Clinker-flavor=ld64.lld\u{1f}-Cstrip=none");
+    }
     cmd.env("PATH", path_with_venv())
-        .env("CARGO_ENCODED_RUSTFLAGS", remap_flags())
+        .env("CARGO_ENCODED_RUSTFLAGS", rustflags)
         .args(["--profile", PROFILE, "--lib"]);
     // One FMI version's C ABI per binary: the crate feature of that version only.
     cmd.args(["--no-default-features", "--features", v.feature]);
@@ -445,7 +474,21 @@ fn dist(mode: Mode) -> Result<()> {
                 std::fs::create_dir_all(&bin_dir).map_err(|e| e.to_string())?;
                 let from = dir.join(format!("{}{id}.{}", p.lib_prefix, p.lib_ext));
                 let to = bin_dir.join(format!("{id}.{}", p.lib_ext));
-                std::fs::copy(&from, &to).map_err(|e| format!("{}: {e}", from.display()))?;
+                if to.exists() && p.lib_ext == "dylib" {
+                    // A second architecture for the same folder (FMI 2.0's darwin64): one
+                    // universal file of both slices (their code signatures survive).
+                    let slice = stage.join(format!("{id}.{}.{}", p.rust_target, p.lib_ext));
+                    std::fs::rename(&to, &slice).map_err(|e| e.to_string())?;
+                    run(Command::new(lipo()?)
+                        .arg("-create")
+                        .arg(&slice)
+                        .arg(&from)
+                        .arg("-output")
+                        .arg(&to))?;
+                    std::fs::remove_file(&slice).map_err(|e| e.to_string())?;
+                } else {
+                    std::fs::copy(&from, &to).map_err(|e| format!("{}: {e}", from.display()))?;
+                }
                 check_exports(&to, v, quick)?;
             }
         }
@@ -497,9 +540,97 @@ fn dist(mode: Mode) -> Result<()> {
     Ok(())
 }
 
+/// rust-lld of the toolchain that builds (rustup ships it with every toolchain).
+fn rust_lld() -> Result<PathBuf> {
+    let out = Command::new("rustc")
+        .args(["--print", "sysroot"])
+        .output()
+        .map_err(|e| format!("rustc --print sysroot: {e}"))?;
+    let sysroot = PathBuf::from(String::from_utf8_lossy(&out.stdout).trim());
+    let host = if cfg!(target_arch = "aarch64") {
+        "aarch64-unknown-linux-gnu"
+    } else {
+        "x86_64-unknown-linux-gnu"
+    };
+    let lld = sysroot.join("lib/rustlib").join(host).join("bin/rust-lld");
+    if lld.is_file() {
+        Ok(lld)
+    } else {
+        Err(format!(
+            "{} is missing (rustup component llvm-tools? it ships with rustc)",
+            lld.display()
+        ))
+    }
+}
+
+/// A directory holding libSystem.tbd for both macOS architectures: zig's (in .venv), with
+/// the `arm64e.x1-*` targets LLD does not know removed and `arm64e-` read as `arm64-` (zig's
+/// file names no plain arm64; the FMU binaries are arm64).
+fn macos_tbd_dir() -> Result<PathBuf> {
+    let venv_lib = root().join(".venv").join("lib");
+    let zig_tbd = std::fs::read_dir(&venv_lib)
+        .map_err(|e| format!("{}: {e}", venv_lib.display()))?
+        .filter_map(|e| e.ok())
+        .map(|e| {
+            e.path()
+                .join("site-packages/ziglang/lib/libc/darwin/libSystem.tbd")
+        })
+        .find(|p| p.is_file())
+        .ok_or("zig's libSystem.tbd is missing: pip install ziglang (scripts/bootstrap.sh does)")?;
+    let text =
+        std::fs::read_to_string(&zig_tbd).map_err(|e| format!("{}: {e}", zig_tbd.display()))?;
+    let edited = edit_tbd(&text);
+    let dir = target_dir().join("macos-tbd");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    std::fs::write(dir.join("libSystem.tbd"), edited).map_err(|e| e.to_string())?;
+    Ok(dir)
+}
+
+/// zig's libSystem.tbd as LLD reads it for x86_64 and arm64: every `arm64e.x1-*` target
+/// taken out of its list (with the comma that separated it), `arm64e-` read as `arm64-`.
+fn edit_tbd(text: &str) -> String {
+    let mut out = text.to_string();
+    for token in ["arm64e.x1-macos", "arm64e.x1-maccatalyst"] {
+        while let Some(i) = out.find(token) {
+            let after = i + token.len();
+            let rest = &out[after..];
+            let skip = rest.len() - rest.trim_start().len();
+            if rest.trim_start().starts_with(',') {
+                // "token, next": drop the token, its comma and the spaces after it.
+                let comma = after + skip + 1;
+                let spaces = out[comma..].len() - out[comma..].trim_start_matches(' ').len();
+                out.replace_range(i..comma + spaces, "");
+            } else {
+                // "prev, token ]": drop the comma before it too.
+                let before = out[..i].trim_end();
+                let start = before.strip_suffix(',').map_or(before.len(), str::len);
+                out.replace_range(start..after, "");
+            }
+        }
+    }
+    out.replace("arm64e-", "arm64-")
+}
+
+/// llvm-lipo (Debian's llvm package names it with its version).
+fn lipo() -> Result<PathBuf> {
+    for name in [
+        "llvm-lipo",
+        "llvm-lipo-19",
+        "llvm-lipo-16",
+        "llvm-lipo-15",
+        "llvm-lipo-14",
+    ] {
+        if let Ok(p) = tool(name, "") {
+            return Ok(p);
+        }
+    }
+    Err("llvm-lipo is missing: apt-get install llvm (scripts/bootstrap.sh does)".into())
+}
+
 /// Only the version's fmi2* or fmi3* symbols may be exported (FMI 2.0 section 2.1, FMI 3.0
 /// section 2.5.1.1; avoids clashes between FMUs):
-/// nm -D for an ELF, the PE export table (objdump -p) for a DLL.
+/// nm -D for an ELF, llvm-nm for each slice of a Mach-O, the PE export table (objdump -p)
+/// for a DLL.
 ///
 /// A quick build links with the system's GNU ld, which keeps the model binding
 /// (`bound_*`) exported: rustc lists it by name, and an exact name outranks the version
@@ -507,9 +638,16 @@ fn dist(mode: Mode) -> Result<()> {
 /// quick build is allowed it, and says so.
 fn check_exports(lib: &Path, v: &Version, quick: bool) -> Result<()> {
     let is_dll = lib.extension().is_some_and(|e| e == "dll");
+    let is_dylib = lib.extension().is_some_and(|e| e == "dylib");
     let out = if is_dll {
         Command::new("x86_64-w64-mingw32-objdump")
             .arg("-p")
+            .arg(lib)
+            .output()
+    } else if is_dylib {
+        // Every slice's external defined symbols (Mach-O names carry a leading '_').
+        Command::new("llvm-nm")
+            .args(["-gU", "--arch=all"])
             .arg(lib)
             .output()
     } else {
@@ -531,8 +669,16 @@ fn check_exports(lib: &Path, v: &Version, quick: bool) -> Result<()> {
             .filter_map(|l| l.split(']').nth(1).map(str::trim))
             .collect()
     } else {
+        // "address T name" lines (nm's per-slice headers have another shape).
         text.lines()
-            .filter_map(|l| l.split_whitespace().nth(2))
+            .filter_map(|l| match l.split_whitespace().collect::<Vec<_>>()[..] {
+                [_, kind, name] if kind.len() == 1 => Some(if is_dylib {
+                    name.strip_prefix('_').unwrap_or(name)
+                } else {
+                    name
+                }),
+                _ => None,
+            })
             .collect()
     };
     let binding = |s: &str| quick && s.starts_with("bound_");
@@ -618,6 +764,15 @@ mod tests {
     #![allow(clippy::unwrap_used, clippy::expect_used)]
     use super::*;
     use std::io::Read;
+
+    #[test]
+    fn the_tbd_loses_the_arm64e_x1_targets_and_reads_arm64e_as_arm64() {
+        let zig = "targets:         [ x86_64-macos, x86_64-maccatalyst, arm64e-macos, arm64e-maccatalyst, \n                   arm64e.x1-macos, arm64e.x1-maccatalyst ]\nx: [ arm64e.x1-macos, x86_64-macos ]\n";
+        assert_eq!(
+            edit_tbd(zig),
+            "targets:         [ x86_64-macos, x86_64-maccatalyst, arm64-macos, arm64-maccatalyst ]\nx: [ x86_64-macos ]\n"
+        );
+    }
 
     /// A scratch folder of its own below the target directory, removed first.
     fn scratch(name: &str) -> PathBuf {
