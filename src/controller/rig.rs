@@ -238,7 +238,7 @@ mod tests {
         for k in 1..=(t_end / 0.01) as usize {
             lp.advance(k as f64 * 0.01).unwrap();
             let s = ClosedLoop::rhs(&lp.plant, &lp.ctrl, 0.5, &lp.state.clone(), &mut ds);
-            peak = peak.max(v_of_u(0.2, &lp.x(), s.applied.u).abs());
+            peak = fmi2_testkit::compare::max_nan(peak, v_of_u(0.2, &lp.x(), s.applied.u).abs());
         }
         (lp, peak)
     }

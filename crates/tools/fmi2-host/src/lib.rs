@@ -31,23 +31,17 @@ impl<T> VrOf<T> for u32 {
     }
 }
 
-impl VrOf<Real> for fmu_core::RealRef {
-    fn numbers(refs: &[Self]) -> &[u32] {
-        fmu_core::RealRef::numbers(refs)
-    }
+// A table's typed reference is an element of its own type's arrays only.
+macro_rules! typed_vr {
+    ($($ty:ident => $r:ident),*) => {$(
+        impl VrOf<$ty> for fmu_core::$r {
+            fn numbers(refs: &[Self]) -> &[u32] {
+                fmu_core::$r::numbers(refs)
+            }
+        }
+    )*};
 }
-
-impl VrOf<Integer> for fmu_core::IntegerRef {
-    fn numbers(refs: &[Self]) -> &[u32] {
-        fmu_core::IntegerRef::numbers(refs)
-    }
-}
-
-impl VrOf<Boolean> for fmu_core::BooleanRef {
-    fn numbers(refs: &[Self]) -> &[u32] {
-        fmu_core::BooleanRef::numbers(refs)
-    }
-}
+typed_vr!(Real => RealRef, Integer => IntegerRef, Boolean => BooleanRef);
 
 impl<T, E: VrOf<T>> Vrs<T> for [E] {
     fn numbers(&self) -> &[u32] {
