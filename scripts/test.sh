@@ -3,6 +3,8 @@
 source "$(dirname "$0")/bootstrap.sh"
 # The win64 binaries are tested under wine (tests/test_win64.py).
 apt_need wine wine64 wine
+# A one-shot build gains nothing from incremental caches (0.8 GB of disk).
+if [ -n "${CI:-}" ]; then export CARGO_INCREMENTAL=0; fi
 step() { echo; echo "== $*"; }
 step "cargo fmt --check";   cargo fmt --all -- --check
 step "cargo clippy";        cargo clippy --workspace --all-targets --all-features --quiet -- -D warnings
