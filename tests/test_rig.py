@@ -228,3 +228,35 @@ def test_fmi3_event_mode_with_a_sampled_controller_is_the_same_sampled_loop():
     d = np.max(np.abs(ev["x3"] - two["x3"]))
     print(f"FMI 3.0 Event Mode vs FMI 2.0, sampled controller: max |dx3| {d:.2e}")
     assert d < 1e-12
+
+
+def test_the_rig_maps_claims_hold(tmp_path):
+    """README's rig map (examples/grid_rig.toml's settings, h = 0.01, band 1e-2 over 300):
+    continuous and T_s = 0.1 and 0.2 settle at the times the map shows, T_s = 0.3 diverges;
+    with plain clipping u_max = 0.15 settles and 0.1 does not; with anti-windup u_max = 0.02
+    settles at T_s = 0.1."""
+    grid = tmp_path / "claims.toml"
+    head = "[[cases]]\ncase = 1\nhorizon = 300\nr = [0.5]\neps = [0.2]\n"
+    grid.write_text("step = 0.01\nsettle_tol = 1e-2\n"
+                    + head + "sample_period = [0.0, 0.1, 0.2, 0.3]\nu_max = [0.0]\n"
+                    + head + "sample_period = [0.0]\nu_max = [0.15, 0.1]\nanti_windup = [false]\n"
+                    + head + "sample_period = [0.1]\nu_max = [0.02]\nanti_windup = [true]\n")
+    out = tmp_path / "claims"
+    r = subprocess.run([sys.executable, "-m", "tora.sweep", "--grid", str(grid), "--out", str(out), "--quiet",
+                        "--workers", "1"], capture_output=True, text=True, timeout=600, cwd=ROOT)
+    assert r.returncode == 0, r.stdout + r.stderr
+    import csv
+
+    with open(out / "sweep.csv", newline="") as f:
+        rows = [(float(x["sample_period"]), float(x["u_max"]), x["anti_windup"], x["status"], x["t_settle"])
+                for x in csv.DictReader(f)]
+    got = {(ts, um, aw): (status, t) for ts, um, aw, status, t in rows}
+    # The map's settling times, to the communication step.
+    for ts, t_map in ((0.0, 17.5), (0.1, 21.4), (0.2, 53.9)):
+        status, t = got[(ts, 0.0, "1")]
+        assert status == "ok" and abs(float(t) - t_map) < 0.06, (ts, status, t)
+    assert got[(0.3, 0.0, "1")][0] == "diverged", got[(0.3, 0.0, "1")]
+    assert got[(0.0, 0.15, "0")][0] == "ok", got[(0.0, 0.15, "0")]
+    assert got[(0.0, 0.1, "0")][0] == "not_settled", got[(0.0, 0.1, "0")]
+    status, t = got[(0.1, 0.02, "1")]
+    assert status == "ok" and 16.3 <= float(t) <= 21.4, (status, t)  # the map's range
