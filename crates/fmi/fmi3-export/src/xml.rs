@@ -1,84 +1,17 @@
-//! The FMI 3.0 modelDescription.xml, written from the variable table through the
-//! [`View`](crate::vars::View) (arrays, one value reference space, `time`).
+//! The FMI 3.0 modelDescription.xml, built from the variable table through the
+//! [`View`](crate::vars::View) (arrays, one value reference space, `time`) as the typed
+//! schema of fmi3-schema, which writes it.
 //!
 //! The instantiation token is a hash of the document written with an empty token: any
 //! change of the table changes it, so fmi3Instantiate* catches a stale binary.
 
 use crate::vars::{Ty, Var3, View};
+use fmi3_schema as x;
 use fmu_core::logging::CATEGORIES;
-use fmu_core::{Causality, Initial, ModelInfo, VarKind, Variability, Variable};
-use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use fmu_core::{Causality, Initial, ModelInfo, VarKind, Variable};
 
 /// The generationTool attribute: this shell and its version.
 pub const GENERATION_TOOL: &str = concat!("fmi3-export ", env!("CARGO_PKG_VERSION"));
-
-type W = Writer<Vec<u8>>;
-
-fn num(v: f64) -> String {
-    format!("{v:?}")
-}
-
-fn io(e: std::io::Error) -> String {
-    format!("writing modelDescription.xml: {e}")
-}
-
-/// An element with attributes (those with `None` values are left out), empty or opened.
-fn el(w: &mut W, name: &str, attrs: &[(&str, Option<String>)], empty: bool) -> Result<(), String> {
-    let mut e = BytesStart::new(name);
-    for (k, v) in attrs {
-        if let Some(v) = v {
-            e.push_attribute((*k, v.as_str()));
-        }
-    }
-    let ev = if empty {
-        Event::Empty(e)
-    } else {
-        Event::Start(e)
-    };
-    w.write_event(ev).map_err(io)
-}
-
-fn end(w: &mut W, name: &str) -> Result<(), String> {
-    w.write_event(Event::End(BytesEnd::new(name))).map_err(io)
-}
-
-fn s(v: impl ToString) -> Option<String> {
-    Some(v.to_string())
-}
-
-fn flag(b: bool) -> Option<String> {
-    s(if b { "true" } else { "false" })
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
-}
 
 /// The one value of an attribute shared by all elements, or None when they differ.
 fn common<T: PartialEq + Clone>(vals: impl Iterator<Item = Option<T>>) -> Option<T> {
@@ -90,17 +23,39 @@ fn common<T: PartialEq + Clone>(vals: impl Iterator<Item = Option<T>>) -> Option
 /// The capability flags: what the shell and the core implement for every model
 /// (FMU state with serialization, Event Mode in Co-Simulation), and the exact derivatives
 /// when the model provides its equations in dual numbers.
-fn capabilities(info: &ModelInfo) -> Vec<(&'static str, Option<String>)> {
+fn model_exchange(info: &ModelInfo) -> x::ModelExchange {
     let d = info.exact_derivatives;
-    vec![
-        ("modelIdentifier", s(info.model_identifier)),
-        ("canBeInstantiatedOnlyOncePerProcess", flag(false)),
-        ("canGetAndSetFMUState", flag(true)),
-        ("canSerializeFMUState", flag(true)),
-        ("providesDirectionalDerivatives", flag(d)),
-        ("providesAdjointDerivatives", flag(d)),
-        ("providesPerElementDependencies", flag(false)),
-    ]
+    x::ModelExchange {
+        model_identifier: info.model_identifier.to_string(),
+        can_be_instantiated_only_once_per_process: false,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivatives: d,
+        provides_adjoint_derivatives: d,
+        provides_per_element_dependencies: false,
+        needs_completed_integrator_step: false,
+        provides_evaluate_discrete_states: false,
+    }
+}
+
+fn co_simulation(info: &ModelInfo) -> x::CoSimulation {
+    let me = model_exchange(info);
+    x::CoSimulation {
+        model_identifier: me.model_identifier,
+        can_be_instantiated_only_once_per_process: me.can_be_instantiated_only_once_per_process,
+        can_get_and_set_fmu_state: me.can_get_and_set_fmu_state,
+        can_serialize_fmu_state: me.can_serialize_fmu_state,
+        provides_directional_derivatives: me.provides_directional_derivatives,
+        provides_adjoint_derivatives: me.provides_adjoint_derivatives,
+        provides_per_element_dependencies: me.provides_per_element_dependencies,
+        can_handle_variable_communication_step_size: true,
+        max_output_derivative_order: u32::from(info.exact_derivatives),
+        provides_intermediate_update: true,
+        might_return_early_from_do_step: false,
+        can_return_early_after_intermediate_update: false,
+        has_event_mode: true,
+        provides_evaluate_discrete_states: false,
+    }
 }
 
 struct Doc<'a> {
@@ -115,21 +70,16 @@ impl Doc<'_> {
             .filter_map(|e| self.info.variables.get(*e))
     }
 
-    fn variable(&self, w: &mut W, var: &Var3) -> Result<(), String> {
+    fn variable(&self, var: &Var3) -> x::Variable {
         let Some(first) = self.elements(var).next() else {
-            // time
-            return el(
-                w,
-                "Float64",
-                &[
-                    ("name", s("time")),
-                    ("valueReference", s(0)),
-                    ("description", s("Simulation time")),
-                    ("causality", s("independent")),
-                    ("variability", s("continuous")),
-                ],
-                true,
-            );
+            return x::Variable::Float64(x::Float64 {
+                name: "time".into(),
+                value_reference: 0,
+                description: Some("Simulation time".into()),
+                causality: Causality::Independent,
+                variability: fmu_core::Variability::Continuous,
+                ..Default::default()
+            });
         };
         let unit_of = |v: &Variable| match v.kind {
             VarKind::Real { unit, .. } => unit.map(|u| u.name),
@@ -147,28 +97,16 @@ impl Doc<'_> {
                     .collect::<Vec<_>>()
                     .join("; ")
             });
-        let mut attrs = vec![
-            ("name", s(&var.name)),
-            ("valueReference", s(var.vr)),
-            (
-                "description",
-                (!description.is_empty()).then_some(description),
-            ),
-            ("causality", s(causality(first.causality))),
-            ("variability", s(variability(first.variability))),
-            ("initial", first.initial.map(|i| initial(i).to_string())),
-            // Every continuous Float64 input may be set from the importer's
-            // intermediateUpdate callback during fmi3DoStep (section 4.2.2).
-            (
-                "intermediateUpdate",
-                (first.causality == Causality::Input && var.ty == Ty::Float64)
-                    .then(|| "true".into()),
-            ),
-        ];
-        let starts = |f: &dyn Fn(&Variable) -> Option<String>| -> Option<String> {
-            let v: Option<Vec<String>> = self.elements(var).map(f).collect();
-            v.map(|v| v.join(" "))
+        let description = (!description.is_empty()).then_some(description);
+        let dimensions = if var.array {
+            vec![x::Dimension {
+                start: var.elements.len() as u64,
+            }]
+        } else {
+            Vec::new()
         };
+        let (name, value_reference) = (var.name.clone(), var.vr);
+        let (causality, variability, initial) = (first.causality, first.variability, first.initial);
         match &first.kind {
             VarKind::Real { derivative_of, .. } => {
                 let (min, max) = first.kind.declared_range();
@@ -176,50 +114,67 @@ impl Doc<'_> {
                     VarKind::Real { nominal, .. } => nominal.map(f64::to_bits),
                     _ => None,
                 }));
-                let derivative = derivative_of
-                    .and_then(|d| self.view.of_core(Ty::Float64, d))
-                    .map(|d| d.vr.to_string());
-                attrs.extend([
-                    ("unit", unit.flatten().map(str::to_string)),
-                    ("min", min.map(num)),
-                    ("max", max.map(num)),
-                    ("nominal", nominal.map(|n| num(f64::from_bits(n)))),
-                    (
-                        "start",
-                        starts(&|v| match v.kind {
-                            VarKind::Real { start, .. } => start.map(num),
-                            _ => None,
-                        }),
-                    ),
-                    ("derivative", derivative),
-                ]);
-            }
-            VarKind::Integer { min, max, .. } => attrs.extend([
-                ("min", min.map(|m| m.to_string())),
-                ("max", max.map(|m| m.to_string())),
-                (
-                    "start",
-                    starts(&|v| match v.kind {
-                        VarKind::Integer { start, .. } => start.map(|s| s.to_string()),
+                let start = (self.elements(var))
+                    .map(|v| match v.kind {
+                        VarKind::Real { start, .. } => start,
                         _ => None,
-                    }),
-                ),
-            ]),
-            VarKind::Boolean { .. } => attrs.push((
-                "start",
-                starts(&|v| match v.kind {
-                    VarKind::Boolean { start } => start.map(|b| b.to_string()),
-                    _ => None,
-                }),
-            )),
-        }
-        let tag = var.ty.name();
-        if var.array {
-            el(w, tag, &attrs, false)?;
-            el(w, "Dimension", &[("start", s(var.elements.len()))], true)?;
-            end(w, tag)
-        } else {
-            el(w, tag, &attrs, true)
+                    })
+                    .collect();
+                x::Variable::Float64(x::Float64 {
+                    name,
+                    value_reference,
+                    description,
+                    causality,
+                    variability,
+                    initial,
+                    // Every continuous Float64 input may be set from the importer's
+                    // intermediateUpdate callback during fmi3DoStep (section 4.2.2).
+                    intermediate_update: (causality == Causality::Input).then_some(true),
+                    unit: unit.flatten().map(str::to_string),
+                    min,
+                    max,
+                    nominal: nominal.map(f64::from_bits),
+                    start,
+                    derivative: derivative_of
+                        .and_then(|d| self.view.of_core(Ty::Float64, d))
+                        .map(|d| d.vr),
+                    dimensions,
+                })
+            }
+            VarKind::Integer { min, max, .. } => x::Variable::Int32(x::Int32 {
+                name,
+                value_reference,
+                description,
+                causality,
+                variability,
+                initial,
+                intermediate_update: None,
+                min: *min,
+                max: *max,
+                start: (self.elements(var))
+                    .map(|v| match v.kind {
+                        VarKind::Integer { start, .. } => start,
+                        _ => None,
+                    })
+                    .collect(),
+                dimensions,
+            }),
+            VarKind::Boolean { .. } => x::Variable::Boolean(x::Boolean {
+                name,
+                value_reference,
+                description,
+                causality,
+                variability,
+                initial,
+                intermediate_update: None,
+                start: (self.elements(var))
+                    .map(|v| match v.kind {
+                        VarKind::Boolean { start } => start,
+                        _ => None,
+                    })
+                    .collect(),
+                dimensions,
+            }),
         }
     }
 
@@ -228,7 +183,7 @@ impl Doc<'_> {
     /// derivatives (dependencies omitted: on all knowns), and the initial unknowns
     /// (outputs and states with initial calculated or approx, all derivatives) with
     /// their dependencies on the knowns of initialization.
-    fn structure(&self, w: &mut W) -> Result<(), String> {
+    fn structure(&self) -> x::ModelStructure {
         let info = self.info;
         let states: Vec<u32> = {
             let mut s: Vec<u32> = (info.states().iter())
@@ -238,184 +193,128 @@ impl Doc<'_> {
             s.dedup();
             s
         };
-        el(w, "ModelStructure", &[], false)?;
-        let is =
-            |var: &Var3, c: Causality| self.elements(var).next().is_some_and(|v| v.causality == c);
-        for var in self.view.model_vars().filter(|v| is(v, Causality::Output)) {
-            let mut deps: Vec<u32> = (self.elements(var))
-                .flat_map(|v| v.depends_on_inputs.iter())
-                .filter_map(|i| self.view.of_core(Ty::Float64, *i).map(|x| x.vr))
-                .collect();
-            if self.elements(var).any(|v| v.depends_on_states) {
-                deps.extend(&states);
-            }
+        let unknown = |vr: u32, mut deps: Vec<u32>| {
             deps.sort_unstable();
             deps.dedup();
-            let list = deps.iter().map(u32::to_string).collect::<Vec<_>>();
-            let kinds = deps.iter().map(|_| "dependent").collect::<Vec<_>>();
-            el(
-                w,
-                "Output",
-                &[
-                    ("valueReference", s(var.vr)),
-                    ("dependencies", s(list.join(" "))),
-                    ("dependenciesKind", s(kinds.join(" "))),
-                ],
-                true,
-            )?;
-        }
+            x::Unknown {
+                value_reference: vr,
+                dependencies_kind: Some(vec![x::DependencyKind::Dependent; deps.len()]),
+                dependencies: Some(deps),
+            }
+        };
+        let is =
+            |var: &Var3, c: Causality| self.elements(var).next().is_some_and(|v| v.causality == c);
+        let outputs = (self.view.model_vars().filter(|v| is(v, Causality::Output)))
+            .map(|var| {
+                let mut deps: Vec<u32> = (self.elements(var))
+                    .flat_map(|v| v.depends_on_inputs.iter())
+                    .filter_map(|i| self.view.of_core(Ty::Float64, *i).map(|x| x.vr))
+                    .collect();
+                if self.elements(var).any(|v| v.depends_on_states) {
+                    deps.extend(&states);
+                }
+                unknown(var.vr, deps)
+            })
+            .collect();
         let is_der = |var: &Var3| self.elements(var).any(|v| v.derivative_of().is_some());
-        for var in self.view.model_vars().filter(|v| is_der(v)) {
-            el(
-                w,
-                "ContinuousStateDerivative",
-                &[("valueReference", s(var.vr))],
-                true,
-            )?;
-        }
-        for var in self.view.model_vars() {
-            let Some(v) = self.elements(var).next() else {
-                continue;
-            };
-            let calc = matches!(v.initial, Some(Initial::Calculated) | Some(Initial::Approx));
-            let unknown = (v.causality == Causality::Output && calc)
-                || v.causality == Causality::CalculatedParameter
-                || (states.contains(&var.vr) && calc)
-                || is_der(var);
-            if unknown {
+        let continuous_state_derivatives = (self.view.model_vars().filter(|v| is_der(v)))
+            .map(|var| x::Unknown {
+                value_reference: var.vr,
+                ..Default::default()
+            })
+            .collect();
+        let initial_unknowns = (self.view.model_vars())
+            .filter(|var| {
+                self.elements(var).next().is_some_and(|v| {
+                    let calc =
+                        matches!(v.initial, Some(Initial::Calculated) | Some(Initial::Approx));
+                    (v.causality == Causality::Output && calc)
+                        || v.causality == Causality::CalculatedParameter
+                        || (states.contains(&var.vr) && calc)
+                        || is_der(var)
+                })
+            })
+            .map(|var| {
                 // The knowns of every element, as FMI 3.0 variables (an array once).
-                let mut deps: Vec<u32> = (var.elements.iter())
+                let deps = (var.elements.iter())
                     .flat_map(|i| info.initial_dependencies(*i))
                     .filter_map(|k| info.variables.get(k))
                     .filter_map(|k| self.view.of_core(Ty::of(k), k.vr).map(|x| x.vr))
                     .collect();
-                deps.sort_unstable();
-                deps.dedup();
-                let list = deps.iter().map(u32::to_string).collect::<Vec<_>>();
-                let kinds = deps.iter().map(|_| "dependent").collect::<Vec<_>>();
-                el(
-                    w,
-                    "InitialUnknown",
-                    &[
-                        ("valueReference", s(var.vr)),
-                        ("dependencies", s(list.join(" "))),
-                        ("dependenciesKind", s(kinds.join(" "))),
-                    ],
-                    true,
-                )?;
-            }
+                unknown(var.vr, deps)
+            })
+            .collect();
+        x::ModelStructure {
+            outputs,
+            continuous_state_derivatives,
+            initial_unknowns,
         }
-        end(w, "ModelStructure")
     }
 
-    fn write(&self, token: &str) -> Result<String, String> {
+    fn document(&self, token: &str) -> x::ModelDescription {
         let info = self.info;
-        let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
-            .map_err(io)?;
-        el(
-            &mut w,
-            "fmiModelDescription",
-            &[
-                ("fmiVersion", s("3.0")),
-                ("modelName", s(info.model_name)),
-                ("instantiationToken", s(token)),
-                ("description", s(info.description)),
-                ("version", s(info.version)),
-                ("generationTool", s(GENERATION_TOOL)),
-                ("variableNamingConvention", s("structured")),
-            ],
-            false,
-        )?;
-        let mut me = capabilities(info);
-        me.extend([
-            ("needsCompletedIntegratorStep", flag(false)),
-            ("providesEvaluateDiscreteStates", flag(false)),
-        ]);
-        el(&mut w, "ModelExchange", &me, true)?;
-        let mut cs = capabilities(info);
-        cs.extend([
-            ("canHandleVariableCommunicationStepSize", flag(true)),
-            (
-                "maxOutputDerivativeOrder",
-                s(u32::from(info.exact_derivatives)),
-            ),
-            ("providesIntermediateUpdate", flag(true)),
-            ("mightReturnEarlyFromDoStep", flag(false)),
-            ("canReturnEarlyAfterIntermediateUpdate", flag(false)),
-            ("hasEventMode", flag(true)),
-            ("providesEvaluateDiscreteStates", flag(false)),
-        ]);
-        el(&mut w, "CoSimulation", &cs, true)?;
-        if !info.units.is_empty() {
-            el(&mut w, "UnitDefinitions", &[], false)?;
-            for u in &info.units {
-                el(&mut w, "Unit", &[("name", s(u.name))], false)?;
-                let b = &u.base;
-                let e = |x: i32| (x != 0).then(|| x.to_string());
-                el(
-                    &mut w,
-                    "BaseUnit",
-                    &[
-                        ("kg", e(b.kg)),
-                        ("m", e(b.m)),
-                        ("s", e(b.s)),
-                        ("A", e(b.a)),
-                        ("K", e(b.k)),
-                        ("mol", e(b.mol)),
-                        ("cd", e(b.cd)),
-                        ("rad", e(b.rad)),
-                        ("factor", (b.factor != 1.0).then(|| num(b.factor))),
-                        ("offset", (b.offset != 0.0).then(|| num(b.offset))),
-                    ],
-                    true,
-                )?;
-                end(&mut w, "Unit")?;
-            }
-            end(&mut w, "UnitDefinitions")?;
+        let unit_definitions = (!info.units.is_empty()).then(|| x::UnitDefinitions {
+            unit: (info.units.iter())
+                .map(|u| {
+                    let b = &u.base;
+                    let e = |v: i32| (v != 0).then_some(v);
+                    x::Unit {
+                        name: u.name.to_string(),
+                        base_unit: Some(x::BaseUnit {
+                            kg: e(b.kg),
+                            m: e(b.m),
+                            s: e(b.s),
+                            a: e(b.a),
+                            k: e(b.k),
+                            mol: e(b.mol),
+                            cd: e(b.cd),
+                            rad: e(b.rad),
+                            factor: (b.factor != 1.0).then_some(b.factor),
+                            offset: (b.offset != 0.0).then_some(b.offset),
+                        }),
+                    }
+                })
+                .collect(),
+        });
+        let category = (CATEGORIES.iter())
+            .map(|(n, d)| x::Category {
+                name: n.to_string(),
+                description: Some(match n.strip_prefix("logStatus") {
+                    Some(status) => format!("Calls that returned fmi3{status}"),
+                    None => d.to_string(),
+                }),
+            })
+            .collect();
+        let e = &info.experiment;
+        x::ModelDescription {
+            fmi_version: "3.0".into(),
+            model_name: info.model_name.to_string(),
+            instantiation_token: token.to_string(),
+            description: info.description.to_string(),
+            version: info.version.to_string(),
+            generation_tool: GENERATION_TOOL.into(),
+            variable_naming_convention: "structured".into(),
+            model_exchange: Some(model_exchange(info)),
+            co_simulation: Some(co_simulation(info)),
+            unit_definitions,
+            log_categories: Some(x::LogCategories { category }),
+            default_experiment: Some(x::DefaultExperiment {
+                start_time: Some(e.start),
+                stop_time: Some(e.stop),
+                tolerance: Some(e.tolerance),
+                step_size: Some(e.step),
+            }),
+            model_variables: x::ModelVariables {
+                variables: self.view.vars.iter().map(|v| self.variable(v)).collect(),
+            },
+            model_structure: self.structure(),
         }
-        el(&mut w, "LogCategories", &[], false)?;
-        for (n, d) in CATEGORIES {
-            let d = match n.strip_prefix("logStatus") {
-                Some(status) => format!("Calls that returned fmi3{status}"),
-                None => d.to_string(),
-            };
-            el(
-                &mut w,
-                "Category",
-                &[("name", s(n)), ("description", s(d))],
-                true,
-            )?;
-        }
-        end(&mut w, "LogCategories")?;
-        let x = &info.experiment;
-        el(
-            &mut w,
-            "DefaultExperiment",
-            &[
-                ("startTime", s(num(x.start))),
-                ("stopTime", s(num(x.stop))),
-                ("tolerance", s(num(x.tolerance))),
-                ("stepSize", s(num(x.step))),
-            ],
-            true,
-        )?;
-        el(&mut w, "ModelVariables", &[], false)?;
-        for var in &self.view.vars {
-            self.variable(&mut w, var)?;
-        }
-        end(&mut w, "ModelVariables")?;
-        self.structure(&mut w)?;
-        end(&mut w, "fmiModelDescription")?;
-        let mut text = String::from_utf8(w.into_inner()).map_err(|e| e.to_string())?;
-        text.push('\n');
-        Ok(text)
     }
 }
 
 fn document(info: &ModelInfo, token: &str) -> Result<String, String> {
     let view = View::new(info)?;
-    Doc { info, view: &view }.write(token)
+    x::to_xml(&Doc { info, view: &view }.document(token))
 }
 
 /// The instantiation token of a model: the content id of its modelDescription.xml written
