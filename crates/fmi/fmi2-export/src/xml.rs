@@ -6,7 +6,7 @@
 //! a tool edited keeps its GUID and still loads).
 
 use fmi2_schema as schema;
-use fmu_core::logging::CATEGORIES;
+use fmu_core::logging::{CATEGORIES, category_description};
 use fmu_core::{Causality, ModelInfo, VarKind};
 use schema::{Unknown, Unknowns};
 
@@ -193,21 +193,14 @@ fn document(info: &ModelInfo, guid: &str) -> Result<String, String> {
             provides_directional_derivative: caps.directional,
         }),
         unit_definitions: (!info.units.is_empty()).then(|| schema::UnitDefinitions {
-            unit: info
-                .units
-                .iter()
-                .map(|u| schema::Unit {
-                    name: u.name.into(),
-                    base_unit: Some(base_unit(&u.base)),
-                })
-                .collect(),
+            unit: info.units.iter().map(schema::Unit::from).collect(),
         }),
         log_categories: Some(schema::LogCategories {
             category: CATEGORIES
                 .iter()
-                .map(|(n, d)| schema::Category {
+                .map(|(n, _)| schema::Category {
                     name: (*n).into(),
-                    description: Some(category_description(n, d)),
+                    description: category_description(n, "fmi2"),
                 })
                 .collect(),
         }),
@@ -235,31 +228,6 @@ pub fn guid(info: &ModelInfo) -> Result<String, String> {
 pub fn model_description(info: &ModelInfo) -> Result<String, String> {
     info.validate()?;
     document(info, &guid(info)?)
-}
-
-/// The core's category descriptions in FMI 2.0's words (the status names).
-fn category_description(name: &str, core: &str) -> String {
-    match name.strip_prefix("logStatus") {
-        Some(status) => format!("Calls that returned fmi2{status}"),
-        None => core.into(),
-    }
-}
-
-/// Each exponent written only when not 0, factor when not 1, offset when not 0.
-fn base_unit(b: &fmu_core::variables::BaseUnit) -> schema::BaseUnit {
-    let e = |x: i32| (x != 0).then_some(x);
-    schema::BaseUnit {
-        kg: e(b.kg),
-        m: e(b.m),
-        s: e(b.s),
-        a: e(b.a),
-        k: e(b.k),
-        mol: e(b.mol),
-        cd: e(b.cd),
-        rad: e(b.rad),
-        factor: (b.factor != 1.0).then_some(b.factor),
-        offset: (b.offset != 0.0).then_some(b.offset),
-    }
 }
 
 #[cfg(test)]

@@ -156,6 +156,35 @@ pub struct BaseUnit {
     pub offset: Option<f64>,
 }
 
+impl From<&fmu_core::variables::Unit> for Unit {
+    /// The core's unit with its base unit (both versions write units alike).
+    fn from(u: &fmu_core::variables::Unit) -> Unit {
+        Unit {
+            name: u.name.to_string(),
+            base_unit: Some(BaseUnit::from(&u.base)),
+        }
+    }
+}
+
+impl From<&fmu_core::variables::BaseUnit> for BaseUnit {
+    /// Each exponent written only when not 0, factor when not 1, offset when not 0.
+    fn from(b: &fmu_core::variables::BaseUnit) -> BaseUnit {
+        let e = |x: i32| (x != 0).then_some(x);
+        BaseUnit {
+            kg: e(b.kg),
+            m: e(b.m),
+            s: e(b.s),
+            a: e(b.a),
+            k: e(b.k),
+            mol: e(b.mol),
+            cd: e(b.cd),
+            rad: e(b.rad),
+            factor: (b.factor != 1.0).then_some(b.factor),
+            offset: (b.offset != 0.0).then_some(b.offset),
+        }
+    }
+}
+
 /// `<LogCategories>`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct LogCategories {

@@ -7,7 +7,7 @@
 
 use crate::vars::{Ty, Var3, View};
 use fmi3_schema as x;
-use fmu_core::logging::CATEGORIES;
+use fmu_core::logging::{CATEGORIES, category_description};
 use fmu_core::{Causality, Initial, ModelInfo, VarKind, Variable};
 
 /// The generationTool attribute: this shell and its version.
@@ -254,35 +254,12 @@ impl Doc<'_> {
     fn document(&self, token: &str) -> x::ModelDescription {
         let info = self.info;
         let unit_definitions = (!info.units.is_empty()).then(|| x::UnitDefinitions {
-            unit: (info.units.iter())
-                .map(|u| {
-                    let b = &u.base;
-                    let e = |v: i32| (v != 0).then_some(v);
-                    x::Unit {
-                        name: u.name.to_string(),
-                        base_unit: Some(x::BaseUnit {
-                            kg: e(b.kg),
-                            m: e(b.m),
-                            s: e(b.s),
-                            a: e(b.a),
-                            k: e(b.k),
-                            mol: e(b.mol),
-                            cd: e(b.cd),
-                            rad: e(b.rad),
-                            factor: (b.factor != 1.0).then_some(b.factor),
-                            offset: (b.offset != 0.0).then_some(b.offset),
-                        }),
-                    }
-                })
-                .collect(),
+            unit: info.units.iter().map(x::Unit::from).collect(),
         });
         let category = (CATEGORIES.iter())
-            .map(|(n, d)| x::Category {
+            .map(|(n, _)| x::Category {
                 name: n.to_string(),
-                description: Some(match n.strip_prefix("logStatus") {
-                    Some(status) => format!("Calls that returned fmi3{status}"),
-                    None => d.to_string(),
-                }),
+                description: category_description(n, "fmi3"),
             })
             .collect();
         let e = &info.experiment;

@@ -16,6 +16,16 @@ pub const CATEGORIES: [(&str, &str); 6] = [
     ("logAll", "Every message"),
 ];
 
+/// The description of category `name` in a version's words: the status categories name
+/// the version's status type (`prefix` "fmi2" or "fmi3": "Calls that returned fmi2Discard").
+pub fn category_description(name: &str, prefix: &str) -> Option<String> {
+    let (_, core) = CATEGORIES.iter().find(|(n, _)| *n == name)?;
+    Some(match name.strip_prefix("logStatus") {
+        Some(status) => format!("Calls that returned {prefix}{status}"),
+        None => core.to_string(),
+    })
+}
+
 /// Index into [`CATEGORIES`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Category {
