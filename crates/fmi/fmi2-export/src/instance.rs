@@ -70,24 +70,10 @@ impl Instance {
         guid: &str,
         log: Logger,
     ) -> Result<Box<Instance>, Refusal> {
-        let own_guid = match bound.id() {
-            Ok(g) => g,
-            Err(e) => {
-                let msg = format!("the model's variable table is invalid: {e}");
-                return Err(Box::new((log, msg)));
-            }
+        let own_guid = match bound.checked_id(guid, "fmuGUID", "FMI 2.0 section 2.1.6") {
+            Ok(id) => id,
+            Err(msg) => return Err(Box::new((log, msg))),
         };
-        if guid != own_guid {
-            let msg = format!(
-                "fmuGUID {guid:?} does not match this binary's {own_guid:?}: modelDescription.xml and \
-                 binaries/ come from different builds (FMI 2.0 section 2.1.6)"
-            );
-            return Err(Box::new((log, msg)));
-        }
-        // The GUID is the whole consistency check: tools edit modelDescription.xml
-        // (line ends, descriptions, start values, renamed variables) and must still load.
-        // fmuResourceLocation is not parsed: importers pass NULL, "", plain paths or other
-        // schemes, and no model of this layer reads resources.
         Ok(Box::new(Instance {
             magic: MAGIC,
             core: fmu_core::Instance::new(bound.factory(), fmu_type, own_guid, &DIALECT, log),

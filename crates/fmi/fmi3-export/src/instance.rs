@@ -66,20 +66,10 @@ impl Instance {
         event_mode_used: bool,
         callback: Option<Callback>,
     ) -> Result<Instance, Refusal> {
-        let own = match bound.id() {
-            Ok(g) => g,
-            Err(e) => {
-                let msg = format!("the model's variable table is invalid: {e}");
-                return Err(Box::new((log, msg)));
-            }
+        let own = match bound.checked_id(token, "instantiationToken", "FMI 3.0 section 2.3.1") {
+            Ok(id) => id,
+            Err(msg) => return Err(Box::new((log, msg))),
         };
-        if token != own {
-            let msg = format!(
-                "instantiationToken {token:?} does not match this binary's {own:?}: \
-                 modelDescription.xml and binaries/ come from different builds (FMI 3.0 section 2.3.1)"
-            );
-            return Err(Box::new((log, msg)));
-        }
         let factory = bound.factory();
         let view = match View::new(&factory.info()) {
             Ok(v) => v,

@@ -20,6 +20,30 @@ pub trait Exported: Sync {
     fn factory(&'static self) -> &'static dyn Factory;
     /// The GUID or instantiation token, or why the variable table is invalid.
     fn id(&'static self) -> Result<&'static str, String>;
+
+    /// Instantiation's consistency check between modelDescription.xml and the binary: the
+    /// importer's `given` id (named `attribute` in the XML, checked by the standard's
+    /// `rule`) against this binary's, or the message of the refusal. The id is the whole
+    /// check: tools edit modelDescription.xml (line ends, descriptions, start values) and
+    /// the FMU must still load; the resource location is not parsed (importers pass NULL,
+    /// "", plain paths or other schemes, and no model of this layer reads resources).
+    fn checked_id(
+        &'static self,
+        given: &str,
+        attribute: &str,
+        rule: &str,
+    ) -> Result<&'static str, String> {
+        let own = self
+            .id()
+            .map_err(|e| format!("the model's variable table is invalid: {e}"))?;
+        if given != own {
+            return Err(format!(
+                "{attribute} {given:?} does not match this binary's {own:?}: modelDescription.xml \
+                 and binaries/ come from different builds ({rule})"
+            ));
+        }
+        Ok(own)
+    }
 }
 
 /// The binding of model type `M` for one shell: the factory and how that shell computes
