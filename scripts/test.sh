@@ -11,6 +11,6 @@ step "cargo clippy";        cargo clippy --workspace --all-targets --all-feature
 step "cargo test";          cargo test --workspace --quiet
 step "FMI 3.0 C ABI";     cargo test --quiet -p testmodel --features fmi3 --test fmi3
 step "cargo xtask dist";    cargo xtask dist
-step "release tools";       cargo build --release --quiet -p tora-fmu -p fmi2-host -p tora-cosim --bin tora-closed-loop --bin fmi2-cycles --bin tora-cosim --bin tora-batch --bin tora-linearize
+step "release tools";       cargo build --release --quiet -p tora-fmu -p fmi2-host -p tora-cosim --bin tora-closed-loop --bin fmi2-cycles --bin tora-cosim --bin tora-batch --bin tora-linearize --bin work-precision
 step "pytest";              "$VPY" -m pytest -q tests
 echo; echo "all tests passed"

@@ -96,3 +96,35 @@ def test_the_coupling_table_row_for_h_0_05_is_what_the_loops_measure(fmus):
         assert abs(m - c) <= 0.006 * c, (k, c, m)
     seq, der, jac, ev, iu, me = measured
     assert seq < ev < jac and abs(iu - der) < 0.01 * der and me < der
+
+
+def test_the_work_precision_comparison_holds(tmp_path):
+    """README's work-precision claim (python -m tora.tools.work_precision): at every accuracy
+    the plant FMU's DOPRI5 reaches, scipy's RK45 needs at least as many right-hand-side
+    evaluations for the same accuracy. The error of both is measured against the Rust tool's
+    RK4 reference, itself checked here against scipy's DOP853 on the equations written in
+    Python (tora.tools.work_precision.rhs)."""
+    import math
+
+    import numpy as np
+    from scipy.integrate import solve_ivp
+
+    from tora.tools import work_precision as wp
+
+    rows, xref = wp.measure(tmp_path, methods=("RK45",))
+    # The reference: the same held-input problem, integrated here to 1e-13.
+    s, tight = [0.0, 0.0, 0.0, 0.0, 0.0, wp.AMP], []
+    for k in range(wp.N):
+        u = 0.1 * math.sin(0.7 * k * wp.H)
+        r = solve_ivp(wp.rhs, (k * wp.H, (k + 1) * wp.H), s, method="DOP853", rtol=1e-13, atol=1e-15, args=(u,))
+        s = list(r.y[:, -1])
+        tight.append(s[:4])
+    d_ref = float(np.max(np.abs(xref - np.array(tight))))
+    fmu = [(float(r[1]), float(r[2]), int(r[3])) for r in rows if r[0].startswith("tora")]
+    rk45 = [(float(r[1]), float(r[2]), int(r[3])) for r in rows if r[0] == "scipy RK45"]
+    print(f"|RK4 reference - DOP853| {d_ref:.2e}\nFMU (tol, error, evals): {fmu}\nRK45: {rk45}")
+    assert d_ref < 5e-12  # measured 6.9e-13
+    # The errors measured are those of the tolerances: far above the reference's own.
+    assert len(fmu) == 8 and all(e > 100 * d_ref for _, e, _ in fmu)
+    assert fmu[-1][1] < 1e-6 < fmu[0][1]
+    assert wp.costlier_than_rk45(rows) == []

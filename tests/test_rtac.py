@@ -19,10 +19,12 @@ def start(md, name):
     return float(str(v.start).split()[0]) if v.start is not None else None
 
 
-def reference(md, t_end, x0, torque):
-    """q, q', theta, theta' from the equations, with the FMU's own default parameters."""
-    M, m, e, I, k = (start(md, n) for n in ("M", "m", "e", "I", "k"))
-    omega, amp, phase = start(md, "omega[1]"), start(md, "amp[1]"), start(md, "phase[1]")
+def reference(md, t_end, x0, torque, **params):
+    """q, q', theta, theta' from the equations, with the FMU's own default parameters, or
+    those of `params` (M, m, e, I, k, omega, amp, phase) where given."""
+    names = ("M", "m", "e", "I", "k", "omega[1]", "amp[1]", "phase[1]")
+    value = {n: params.get(n.split("[")[0], start(md, n)) for n in names}
+    M, m, e, I, k, omega, amp, phase = (value[n] for n in names)
 
     def force(t):
         return amp * np.sin(omega * t + phase)
@@ -73,6 +75,34 @@ def test_the_plant_follows_the_benchmarks_equations_to_1e_8(md, fmu):
         assert err < 1e-8 * scale, (n, err)
     # The rotor turned and the cart moved: the test is not of a plant at rest.
     assert np.ptp(r["theta"]) > 0.1 and np.ptp(r["q"]) > 1e-3
+
+
+def test_the_plant_follows_the_equations_away_from_the_benchmarks_parameters(md):
+    """Another rig: every physical parameter and the disturbance away from the defaults
+    (a heavier cart, a lighter rotor further out, a softer spring, another frequency and
+    phase), so that a parameter read in the wrong place or a term weighted by the wrong
+    mass cannot hide behind the benchmark's values."""
+    params = dict(M=2.3, m=0.15, e=0.09, I=3.1e-4, k=120.0, omega=5.5, amp=0.3, phase=0.4)
+    defaults = {n: start(md, n) for n in ("M", "m", "e", "I", "k", "omega[1]", "amp[1]", "phase[1]")}
+    assert all(params[n.split("[")[0]] != v for n, v in defaults.items()), defaults
+    x0, torque = [-0.02, 0.05, -0.4, 0.3], -0.004
+    sets = {"q0": x0[0], "q_dot0": x0[1], "theta0": x0[2], "theta_dot0": x0[3],
+            **{n: v for n, v in params.items() if n not in ("omega", "amp", "phase")},
+            "omega[1]": params["omega"], "amp[1]": params["amp"], "phase[1]": params["phase"]}
+    inp = np.array([(0.0, torque), (3.0, torque)], dtype=[("time", float), ("N", float)])
+    r = simulate_fmu(str(FMU), fmi_type="CoSimulation", start_values=sets, input=inp, stop_time=3.0,
+                     output_interval=0.001, relative_tolerance=1e-12, output=["q", "q_dot", "theta", "theta_dot"])
+    ref = reference(md, 3.0, x0, torque, **params)(r["time"])
+    worst = 0.0
+    for i, n in enumerate(("q", "q_dot", "theta", "theta_dot")):
+        scale = max(1.0, float(np.max(np.abs(ref[i]))))
+        err = float(np.max(np.abs(r[n] - ref[i])))
+        print(f"away from the defaults, {n}: max error {err:.2e} (scale {scale:.2g})")
+        worst = float(np.fmax(worst, err / scale)) if np.isfinite(err) else np.inf
+    assert worst < 5e-12, worst  # measured 1.3e-12 (theta_dot) at the FMU's tolerance 1e-12
+    # The same run with the defaults' equations is another trajectory.
+    other = reference(md, 3.0, x0, torque)(r["time"])
+    assert float(np.max(np.abs(other[2] - ref[2]))) > 1e-2
 
 
 def test_fmi3_build_is_bitwise_the_fmi2_one():

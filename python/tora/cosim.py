@@ -22,48 +22,29 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
-import shutil
 import sys
-import tempfile
 import time
-from dataclasses import dataclass, field
+from ctypes import byref
+from dataclasses import dataclass
 
 import numpy as np
-from fmpy import extract, read_model_description
-from ctypes import byref
 
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 from tora import paths
 
-STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
-
-# The loop's connections and the paper's cases, as the Rust side declares them
-# (tora_cosim::system(); a Rust test keeps this committed copy current).
-SYSTEM = json.loads(paths.SYSTEM_JSON.read_text())
-# (output, input) pairs: plant outputs to controller inputs, controller outputs to plant inputs.
-P2C = [(c["output"], c["input"]) for c in SYSTEM["connections"] if (c["from"], c["to"]) == ("plant", "ctrl")]
-C2P = [(c["output"], c["input"]) for c in SYSTEM["connections"] if (c["from"], c["to"]) == ("ctrl", "plant")]
-
-
-def paper_case(n: int) -> tuple[dict, dict]:
-    """Parameters (plant, controller) of the paper's simulation case 1 or 2 (Section 4)."""
-    for case in SYSTEM["cases"]:
-        if case["name"] == str(n):
-            sets: dict[str, dict] = {"plant": {}, "ctrl": {}}
-            for s in case["settings"]:
-                sets[s["component"]][s["variable"]] = s["value"]
-            return sets["plant"], sets["ctrl"]
-    raise ValueError(f"the paper has cases {', '.join(c['name'] for c in SYSTEM['cases'])}, not {n}")
-
+# What both masters share lives in tora.loop; these names are kept importable from here.
+from tora.loop import (  # noqa: F401
+    C2P, P2C, SYSTEM, CosimError, ReferenceSteps, SlaveBase, as_bool, communication_points, paper_case, result,
+    status_name,
+)
 
 _LOGS: dict[str, list] = {}
 _CB = None
 
 
 def _log(_env, name, status, category, message):
-    entry = (STATUS[status] if status < len(STATUS) else str(status), category.decode(), message.decode(errors="replace"))
+    entry = (status_name(status), category.decode(), message.decode(errors="replace"))
     _LOGS.setdefault(name.decode(errors="replace"), []).append(entry)
 
 
@@ -82,93 +63,14 @@ def _callbacks():
     return _CB
 
 
-class CosimError(RuntimeError):
-    """A call returned a status worse than fmi2Warning; carries the FMU's log."""
-
-
-@dataclass
-class SlaveBase:
-    """One FMU instance of either FMI version: its variables by name, the FMI calls it was
-    given and the messages it logged. A version's subclass instantiates it (`open`) and
-    names its setters (`SETTERS`)."""
-
-    label: str
-    path: str
-    md: object = None
-    fmu: object = None
-    vr: dict = field(default_factory=dict)
-    types: dict = field(default_factory=dict)
-    # The FMU's outputs in the order of its modelDescription.xml (what a run records).
-    outputs: list = field(default_factory=list)
-    log: list = field(default_factory=list)
-    calls: list = field(default_factory=list)
-    tmpdir: str = ""
-
-    # Variable type -> (the FMI function's name, fmpy's method, the value's conversion).
-    SETTERS = {}
-
-    def _unpack(self, prefix: str, version: str) -> str:
-        """Read the model description (of FMI `version`, or refused) and extract the FMU;
-        returns the unzipped folder."""
-        paths.built(self.path)  # this checkout's dist/ FMUs: packaged on first use
-        self.md = read_model_description(self.path)
-        if self.md.fmiVersion != version:
-            raise CosimError(f"{self.label}: {self.path} is FMI {self.md.fmiVersion}, not {version}")
-        self.tmpdir = tempfile.mkdtemp(prefix=f"{prefix}-{self.label}-")
-        unzipdir = extract(self.path, self.tmpdir)
-        for v in self.md.modelVariables:
-            self.vr[v.name] = v.valueReference
-            self.types[v.name] = v.type
-        self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output"]
-        return unzipdir
-
-    def call(self, what, fn, *args, **kw):
-        # The FMI call's name, in order, for the call-sequence checks of the tests.
-        self.calls.append(what.split("(")[0].split(" ")[0])
-        try:
-            return fn(*args, **kw)
-        except Exception as e:  # fmpy raises on a status worse than Warning
-            msgs = "\n  ".join(f"[{s}] {m}" for s, _, m in self.log[-5:]) or "(no message logged)"
-            raise CosimError(f"{self.label}: {what} failed: {e}\n  {msgs}") from None
-
-    def set(self, name: str, value):
-        if name not in self.vr:
-            raise CosimError(f"{self.label}: no variable named {name!r}")
-        t = self.types[name]
-        if t not in self.SETTERS:
-            raise CosimError(f"{self.label}: {name} has unsupported type {t}")
-        fname, method, conv = self.SETTERS[t]
-        self.call(f"{fname}({name} = {value})", getattr(self.fmu, method), [self.vr[name]], [conv(value)])
-
-    def refs(self, names):
-        return [self.vr[n] for n in names]
-
-    def close(self):
-        if self.fmu is not None:
-            for f in (self.fmu.terminate, self.fmu.freeInstance):
-                try:
-                    f()
-                except Exception:
-                    pass
-        shutil.rmtree(self.tmpdir, ignore_errors=True)
-
-
-def as_bool(value) -> bool:
-    return value in (True, 1, "1", "true")
-
-
 @dataclass
 class Slave(SlaveBase):
     """One FMI 2.0 Co-Simulation instance."""
 
-    SETTERS = {
-        "Real": ("fmi2SetReal", "setReal", float),
-        "Integer": ("fmi2SetInteger", "setInteger", int),
-        "Boolean": ("fmi2SetBoolean", "setBoolean", as_bool),
-    }
+    VERSION = "2.0"
 
     def open(self, logging_on: bool = False):
-        unzipdir = self._unpack("tora", "2.0")
+        unzipdir = self._unpack("tora")
         self.fmu = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=unzipdir,
@@ -226,9 +128,9 @@ def run_loop(
                 s.set(k, v)
             s.call("fmi2EnterInitializationMode", s.fmu.enterInitializationMode)
         # Initial exchange, so that the controller's design sees the first reference.
-        pending = sorted(r_steps or [])
-        if pending and pending[0][0] <= 0.0:
-            ctrl.set("r", pending.pop(0)[1])
+        refs = ReferenceSteps(r_steps)
+        if (r0 := refs.initial()) is not None:
+            ctrl.set("r", r0)
         p_names, c_names = plant.outputs, ctrl.outputs
         p_out, c_out = plant.refs(p_names), ctrl.refs(c_names)
         # The connections by name (modelDescription/tora_loop.json), as positions in the
@@ -251,9 +153,7 @@ def run_loop(
             s.call("fmi2ExitInitializationMode", s.fmu.exitInitializationMode)
         if sequential and derivatives:
             du = ctrl.call("fmi2GetRealOutputDerivatives", ctrl.fmu.getRealOutputDerivatives, c_u, ones_u)
-        n = int(round(stop / step))
-        if abs(n * step - stop) > 1e-9 * max(1.0, stop):
-            raise ValueError(f"stop {stop} is not a multiple of step {step}")
+        n = communication_points(stop, step)
         rows = []
         r = ctrl.call("fmi2GetReal", ctrl.fmu.getReal, c_r)[0]
         t0 = time.time()
@@ -263,8 +163,7 @@ def run_loop(
 
             def reference_changes():
                 nonlocal r
-                while pending and pending[0][0] <= t + 1e-12:
-                    r = pending.pop(0)[1]
+                for r in refs.due(t):
                     ctrl.call(f"fmi2SetReal(r = {r})", ctrl.fmu.setReal, c_r, [r])
 
             if order != "jacobi":
@@ -312,17 +211,12 @@ def run_loop(
                 last_report = time.time()
                 print(f"  t = {t:8.2f} / {stop} ({100 * k / n:5.1f} %), |y - r| = {abs(y[at_y] - r):.2e}", file=sys.stderr)
         names = ["time", "r", *p_names, *c_names]
-        data = np.array(rows)
         if out_csv:
             with open(out_csv, "w", newline="") as f:
                 w = csv.writer(f)
                 w.writerow(names)
-                w.writerows(data.tolist())
-        res = {nm: data[:, i] for i, nm in enumerate(names)}
-        res["wall_time"] = time.time() - t0
-        res["warnings"] = [m for s in (plant, ctrl) for m in s.log if m[0] != "OK"]
-        res["calls"] = {"plant": plant.calls, "ctrl": ctrl.calls}
-        return res
+                w.writerows(np.array(rows).tolist())
+        return result(names, rows, t0, (plant, ctrl))
     finally:
         plant.close()
         ctrl.close()

@@ -20,13 +20,10 @@ import time
 from ctypes import byref
 from dataclasses import dataclass, field
 
-import numpy as np
 from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64
 
 from tora import paths
-from tora.cosim import C2P, P2C, CosimError, SlaveBase, as_bool
-
-STATUS = ["OK", "Warning", "Discard", "Error", "Fatal"]
+from tora.loop import C2P, P2C, CosimError, ReferenceSteps, SlaveBase, communication_points, result, status_name
 
 PLANT = paths.DIST / "fmi3" / "tora_plant.fmu"
 CTRL = paths.DIST / "fmi3" / "tora_ctrl.fmu"
@@ -39,16 +36,12 @@ class Slave3(SlaveBase):
     arrays: dict = field(default_factory=dict)
     on_intermediate: object = None
 
-    SETTERS = {
-        "Float64": ("fmi3SetFloat64", "setFloat64", float),
-        "Int32": ("fmi3SetInt32", "setInt32", int),
-        "Boolean": ("fmi3SetBoolean", "setBoolean", as_bool),
-    }
+    VERSION = "3.0"
 
     def open(self, event_mode: bool, intermediate_inputs: list | None = None):
         """intermediate_inputs: the inputs the master sets in Intermediate Update Mode, by
         name (then the FMU calls `self.on_intermediate(t)` at each of its evaluation times)."""
-        unzipdir = self._unpack("tora3", "3.0")
+        unzipdir = self._unpack("tora3")
         self.fmu = FMU3Slave(
             guid=self.md.instantiationToken,
             unzipDirectory=unzipdir,
@@ -57,8 +50,7 @@ class Slave3(SlaveBase):
         )
 
         def log(_env, status, category, message):
-            self.log.append((STATUS[status] if status < len(STATUS) else str(status), category.decode(),
-                             message.decode(errors="replace")))
+            self.log.append((status_name(status), category.decode(), message.decode(errors="replace")))
 
         kw = {}
         if intermediate_inputs:
@@ -142,9 +134,9 @@ def run_loop(
                 s.set(k, v)
             s.call("fmi3EnterInitializationMode", s.fmu.enterInitializationMode, tolerance=tolerance,
                    startTime=0.0, stopTime=stop)
-        pending = sorted(r_steps or [])
-        if pending and pending[0][0] <= 0.0:
-            ctrl.set("r", pending.pop(0)[1])
+        refs = ReferenceSteps(r_steps)
+        if (r0 := refs.initial()) is not None:
+            ctrl.set("r", r0)
         for s in (plant, ctrl):
             s.call("fmi3ExitInitializationMode", s.fmu.exitInitializationMode)
         # With eventModeUsed both are in Event Mode now: the plant (no feedthrough) goes to
@@ -163,9 +155,7 @@ def run_loop(
         at_p = [p_cols.index(o) for o, _ in P2C]
         at_c = [c_cols.index(o) for o, _ in C2P]
         c_r = ctrl.refs(["r"])
-        n = int(round(stop / step))
-        if abs(n * step - stop) > 1e-9 * max(1.0, stop):
-            raise ValueError(f"stop {stop} is not a multiple of step {step}")
+        n = communication_points(stop, step)
         rows = []
         r = ctrl.call("fmi3GetFloat64(r)", ctrl.fmu.getFloat64, c_r)[0]
         in_event = event_mode  # the controller is in Event Mode after initialization
@@ -189,8 +179,7 @@ def run_loop(
             if event_mode:
                 if not in_event:
                     ctrl.call("fmi3EnterEventMode", ctrl.fmu.enterEventMode)
-                while pending and pending[0][0] <= t + 1e-12:
-                    r = pending.pop(0)[1]
+                for r in refs.due(t):
                     ctrl.call("fmi3SetFloat64", ctrl.fmu.setFloat64, c_r, [r])
                 ctrl.call("fmi3SetFloat64", ctrl.fmu.setFloat64, c_in, [y[i] for i in at_p])
                 ctrl.update_discrete_states()
@@ -208,8 +197,7 @@ def run_loop(
                                 du=[a + b for a, b in zip(du, fd)])
             else:
                 c = ctrl.call("fmi3GetFloat64", ctrl.fmu.getFloat64, c_out, n_c)
-                while pending and pending[0][0] <= t + 1e-12:
-                    r = pending.pop(0)[1]
+                for r in refs.due(t):
                     ctrl.call("fmi3SetFloat64", ctrl.fmu.setFloat64, c_r, [r])
                 ctrl.call("fmi3SetFloat64", ctrl.fmu.setFloat64, c_in, [y[i] for i in at_p])
             plant.call("fmi3SetFloat64", plant.fmu.setFloat64, p_u, [c[i] for i in at_c])
@@ -219,13 +207,7 @@ def run_loop(
                 break
             for s in (plant, ctrl):
                 s.call("fmi3DoStep", s.fmu.doStep, t, step)
-        names = ["time", "r", *p_cols, *c_cols]
-        data = np.array(rows)
-        res = {nm: data[:, i] for i, nm in enumerate(names)}
-        res["wall_time"] = time.time() - t0
-        res["calls"] = {"plant": plant.calls, "ctrl": ctrl.calls}
-        res["warnings"] = [m for s in (plant, ctrl) for m in s.log if m[0] != "OK"]
-        return res
+        return result(["time", "r", *p_cols, *c_cols], rows, t0, (plant, ctrl))
     finally:
         plant.close()
         ctrl.close()

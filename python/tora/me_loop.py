@@ -19,7 +19,7 @@ from tora import paths
 paths.complete_venv("scipy")  # the demo's venv has no scipy
 from scipy.integrate import solve_ivp  # noqa: E402
 
-from tora.cosim import C2P, P2C, paper_case
+from tora.loop import C2P, P2C, SETTERS, CosimError, paper_case  # noqa: E402
 
 
 class _Me:
@@ -31,9 +31,12 @@ class _Me:
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        types = {v.name: v.type for v in self.md.modelVariables}
         for k, v in params.items():
-            t = next(x.type for x in self.md.modelVariables if x.name == k)
-            {"Real": self.fmu.setReal, "Integer": self.fmu.setInteger}[t]([self.vr[k]], [v])
+            if k not in types or types[k] not in SETTERS["2.0"]:
+                raise CosimError(f"{label}: no variable named {k!r} of a type this loop sets")
+            _, method, conv = SETTERS["2.0"][types[k]]
+            getattr(self.fmu, method)([self.vr[k]], [conv(v)])
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
         self.fmu.newDiscreteStates()

@@ -57,7 +57,7 @@ def _build_env() -> dict:
 # The package (and its flags) that builds each release tool the Python side runs. The root
 # package's tool needs no C header: without its default feature "header" (cbindgen).
 TOOL_PACKAGE = {"tora-batch": ["-p", "tora-cosim"], "tora-cosim": ["-p", "tora-cosim"],
-                "tora-linearize": ["-p", "tora-cosim"],
+                "tora-linearize": ["-p", "tora-cosim"], "work-precision": ["-p", "tora-cosim"],
                 "tora-closed-loop": ["-p", "tora-fmu", "--no-default-features"]}
 
 

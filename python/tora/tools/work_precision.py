@@ -24,7 +24,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-from tora.paths import ROOT  # noqa: E402
+from tora.paths import DIST, ROOT, tool  # noqa: E402
+
 EPS, OMEGA, AMP, H, N = 0.2, 2.0, 0.02, 1.0, 100
 
 
@@ -52,20 +53,40 @@ def scipy_run(method, tol, xref):
     return err, nfev, time.process_time() - t0
 
 
-def main():
-    out = ROOT / "results"
-    out.mkdir(exist_ok=True)
+def measure(out, methods=("RK45", "DOP853")):
+    """Rows (method, tol, max_error, rhs_evals, cpu_s): the FMU's through the Rust tool
+    (which writes the reference it measures against to out/work_precision_reference.csv),
+    then scipy's `methods` against the same reference. Returns (rows, reference x1..x4)."""
     ref = out / "work_precision_reference.csv"
-    tool = ROOT / "target" / "release" / "work-precision"
-    fmu_rows = subprocess.run([str(tool), str(ROOT / "dist" / "tora_plant.fmu"), str(ref)],
+    fmu_rows = subprocess.run([str(tool("work-precision")), str(DIST / "tora_plant.fmu"), str(ref)],
                               capture_output=True, text=True, check=True).stdout.splitlines()
     xref = np.genfromtxt(ref, delimiter=",", skip_header=1)[:, 1:5]
     rows = [r.split(",") for r in fmu_rows[1:]]
-    for method in ("RK45", "DOP853"):
+    for method in methods:
         for e in range(3, 11):
             tol = 10.0 ** -e
             err, nfev, cpu = scipy_run(method, tol, xref)
             rows.append([f"scipy {method}", f"{tol:e}", f"{err:e}", str(nfev), f"{cpu:.3e}"])
+    return rows, xref
+
+
+def costlier_than_rk45(rows):
+    """The FMU's points (error, evaluations, RK45's fewest evaluations at that error or
+    better) where scipy's RK45 reached the same accuracy or better with fewer evaluations."""
+    fmu = sorted((float(r[2]), int(r[3])) for r in rows if r[0].startswith("tora"))
+    rk45 = sorted((float(r[2]), int(r[3])) for r in rows if r[0] == "scipy RK45")
+    worse = []
+    for err, ev in fmu:
+        as_accurate = [e2 for er2, e2 in rk45 if er2 <= err]
+        if as_accurate and min(as_accurate) < ev:
+            worse.append((err, ev, min(as_accurate)))
+    return worse
+
+
+def main():
+    out = ROOT / "results"
+    out.mkdir(exist_ok=True)
+    rows, _ = measure(out)
     with open(out / "work_precision.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["method", "tol", "max_error", "rhs_evals", "cpu_s"])
@@ -89,14 +110,8 @@ def main():
     for r in rows:
         print(f"{r[0]:26s} {float(r[1]):8.0e} {float(r[2]):11.3e} {int(r[3]):10d} {float(r[4]):10.3e}")
     # At equal accuracy the FMU's integrator must be at least as cheap (in evaluations) as
-    # scipy's RK45: compare evaluations at the error each FMU tolerance reached.
-    fmu = sorted((float(r[2]), int(r[3])) for r in rows if r[0].startswith("tora"))
-    rk45 = sorted((float(r[2]), int(r[3])) for r in rows if r[0] == "scipy RK45")
-    worse = []
-    for err, ev in fmu:
-        cheaper_or_equal = [e2 for er2, e2 in rk45 if er2 <= err]
-        if cheaper_or_equal and min(cheaper_or_equal) < ev:
-            worse.append((err, ev, min(cheaper_or_equal)))
+    # scipy's RK45 (tests/test_claims.py checks it too).
+    worse = costlier_than_rk45(rows)
     print("FMU at least as cheap as scipy RK45 at every accuracy reached:", "yes" if not worse else f"no: {worse}")
     return 0
 
