@@ -4,6 +4,16 @@
 pub mod linearize;
 pub mod point;
 
+/// The larger of two values, NaN if either is (f64::max drops a NaN, so a fold with it
+/// would report a failed run's peak or error as finite).
+pub fn max_nan(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
+}
+
 use core::ops::ControlFlow;
 use fmi2_host::system::{Case, Component, Connection, Setting, System};
 use fmi2_host::{Fmu, Instance, Kind, WARNING};

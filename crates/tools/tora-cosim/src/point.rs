@@ -180,7 +180,7 @@ pub fn run(plant: &Fmu, ctrl: &Fmu, p: &Point) -> Outcome {
         let (x, u) = (lp.sent(Role::Plant), lp.sent(Role::Ctrl));
         let y = x.get(y_at).copied().unwrap_or(f64::NAN);
         err = (y - p.r).abs();
-        peak = peak.max(u.get(u_at).copied().unwrap_or(f64::NAN).abs());
+        peak = crate::max_nan(peak, u.get(u_at).copied().unwrap_or(f64::NAN).abs());
         if err.is_nan() || err >= p.settle_tol {
             last_bad = Some(k);
         }

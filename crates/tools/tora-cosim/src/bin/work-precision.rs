@@ -115,7 +115,7 @@ fn run() -> Result<(), String> {
                     return Err(format!("step {k} failed: {:?}", i.log.take()));
                 }
                 for j in 0..4 {
-                    err = err.max((x[j] - want[j]).abs());
+                    err = tora_cosim::max_nan(err, (x[j] - want[j]).abs());
                 }
             }
             stepping += w0.elapsed().as_secs_f64();
