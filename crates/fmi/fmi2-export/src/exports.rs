@@ -10,7 +10,9 @@ use crate::sys::*;
 use core::ffi::c_char;
 use fmu_core::Exported;
 use fmu_core::Instance as Core;
-use fmu_core::boundary::{arr, arr_mut, contained, install_quiet_panic_hook, opt_str, panic_text};
+use fmu_core::boundary::{
+    arr, arr_mut, c_strings, contained, install_quiet_panic_hook, null_arg_message, opt_str,
+};
 use fmu_core::{Category, FmuType, Logger, Status};
 
 unsafe extern "Rust" {
@@ -20,43 +22,18 @@ unsafe extern "Rust" {
 
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-/// The guard every instance function goes through.
+/// The guard every instance function goes through (fmu_core::boundary::guarded with
+/// this version's call table).
 fn guarded(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
     // SAFETY: from_handle only dereferences handles that carry our magic number.
     let Some(inst) = (unsafe { Instance::from_handle(c) }) else {
         return ERROR;
     };
-    let ptr: *mut Instance = inst;
-    match contained(|| match inst.enter(call) {
-        // The state the call leads to comes from the call table (state_machine::RULES).
-        Ok(()) => {
-            let s = f(inst);
-            inst.finish(call, s)
-        }
-        Err(s) => {
-            inst.fail();
-            s
-        }
-    }) {
-        Ok(s) => s.raw(),
-        Err(p) => {
-            // SAFETY: the instance outlives the call; the closure that held the borrow is gone.
-            let inst = unsafe { &mut *ptr };
-            let s = inst.panicked(call, &panic_text(p.as_ref()));
-            inst.fail();
-            s.raw()
-        }
-    }
+    fmu_core::boundary::guarded(inst, call, f).raw()
 }
 
 fn null_arg(inst: &mut Instance, call: Call, what: &str, n: usize) -> Status {
-    inst.report(
-        Status::Error,
-        &format!(
-            "{}: argument {what} is NULL (or misaligned) with length {n}",
-            call.name()
-        ),
-    )
+    inst.report(Status::Error, &null_arg_message(call.name(), what, n))
 }
 
 // ---- functions without an instance ------------------------------------------------------
@@ -163,18 +140,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> fmi2Status {
     guarded(c, Call::SetDebugLogging, |inst| {
         // SAFETY: importer-provided array of strings.
-        let Some(cats) = (unsafe { arr(categories, nCategories) }) else {
-            return null_arg(inst, Call::SetDebugLogging, "categories", nCategories);
-        };
-        let mut names = Vec::with_capacity(cats.len());
-        for p in cats {
-            // SAFETY: each entry is a NUL-terminated string or NULL.
-            match unsafe { opt_str(*p) } {
-                Some(s) => names.push(s),
-                None => return null_arg(inst, Call::SetDebugLogging, "categories[i]", 1),
-            }
+        match unsafe { c_strings(categories, nCategories) } {
+            Ok(names) => inst.set_debug_logging(loggingOn != 0, &names),
+            Err((what, n)) => null_arg(inst, Call::SetDebugLogging, what, n),
         }
-        inst.set_debug_logging(loggingOn != 0, &names)
     })
 }
 

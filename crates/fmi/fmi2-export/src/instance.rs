@@ -95,18 +95,6 @@ impl Instance {
         self.magic = 0;
     }
 
-    /// The state-machine guard: is `call` legal now? If not, log which rule it breaks.
-    /// From here on the core prefixes the call's messages with its name.
-    pub fn enter(&mut self, call: Call) -> Result<(), Status> {
-        self.core.enter_call(call.name());
-        let me = self.is_model_exchange();
-        let state = self.state();
-        if state_machine::allowed(call, state, me) {
-            return Ok(());
-        }
-        Err(self.refuse_call(call, state, me))
-    }
-
     /// The refusal of a call the state machine does not allow now (out of line: the
     /// per-step calls keep only the table lookup on their path).
     #[cold]
@@ -130,33 +118,6 @@ impl Instance {
         } else {
             self.report(Status::Error, &why)
         }
-    }
-
-    /// The end of an fmi2* call: the state the call table gives for `call` and `status`.
-    pub fn finish(&mut self, call: Call, status: Status) -> Status {
-        if let Some(rule) = state_machine::rule(call) {
-            let next = rule.after(self.state(), status, self.is_model_exchange());
-            self.core.set_state(next);
-        }
-        status
-    }
-
-    /// An illegal call or a panic: the error state (unless already fatal), whatever the row.
-    pub fn fail(&mut self) {
-        if self.state() != State::Fatal {
-            self.core.set_state(State::Error);
-        }
-    }
-
-    /// A panic inside the model or the layer, caught at the C boundary.
-    pub fn panicked(&mut self, call: Call, what: &str) -> Status {
-        self.report(
-            Status::Error,
-            &format!(
-                "{}: internal error: {what}; the instance is now in the error state",
-                call.name()
-            ),
-        )
     }
 
     // ---- Co-Simulation status queries -------------------------------------------------
@@ -185,5 +146,48 @@ impl Instance {
     pub fn get_other_status(&mut self, kind: StatusKind) -> Status {
         let msg = format!("no status of kind {kind:?}: fmi2DoStep never returns fmi2Pending");
         self.report(Status::Discard, &msg)
+    }
+}
+
+impl fmu_core::boundary::Guard for Instance {
+    type Call = Call;
+
+    /// The state-machine guard: is `call` legal now? If not, log which rule it breaks.
+    /// From here on the core prefixes the call's messages with its name.
+    fn enter(&mut self, call: Call) -> Result<(), Status> {
+        self.core.enter_call(call.name());
+        let me = self.is_model_exchange();
+        let state = self.state();
+        if state_machine::allowed(call, state, me) {
+            return Ok(());
+        }
+        Err(self.refuse_call(call, state, me))
+    }
+
+    /// The end of an fmi2* call: the state the call table gives for `call` and `status`.
+    fn finish(&mut self, call: Call, status: Status) -> Status {
+        if let Some(rule) = state_machine::rule(call) {
+            let next = rule.after(self.state(), status, self.is_model_exchange());
+            self.core.set_state(next);
+        }
+        status
+    }
+
+    /// An illegal call or a panic: the error state (unless already fatal), whatever the row.
+    fn fail(&mut self) {
+        if self.state() != State::Fatal {
+            self.core.set_state(State::Error);
+        }
+    }
+
+    /// A panic inside the model or the layer, caught at the C boundary.
+    fn panicked(&mut self, call: Call, what: &str) -> Status {
+        self.report(
+            Status::Error,
+            &format!(
+                "{}: internal error: {what}; the instance is now in the error state",
+                call.name()
+            ),
+        )
     }
 }

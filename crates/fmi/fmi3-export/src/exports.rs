@@ -11,7 +11,9 @@ use crate::state_machine::{Call, Kind};
 use crate::sys::*;
 use core::ffi::c_char;
 use fmu_core::Exported;
-use fmu_core::boundary::{arr, arr_mut, contained, install_quiet_panic_hook, opt_str, panic_text};
+use fmu_core::boundary::{
+    arr, arr_mut, c_strings, contained, install_quiet_panic_hook, null_arg_message, opt_str,
+};
 use fmu_core::{Category, FmuType, Logger, Status};
 
 unsafe extern "Rust" {
@@ -42,35 +44,13 @@ fn guarded_with(
         return raw(h.intermediate.refuse_reentrant(call.name));
     };
     let inst = busy.instance();
-    let ptr: *mut Instance = inst;
-    match contained(|| match inst.enter(call) {
-        // The state the call leads to comes from the call table (state_machine::RULES).
-        Ok(()) => {
-            let s = f(inst, &h.intermediate);
-            inst.finish(call, s)
-        }
-        Err(s) => {
-            inst.fail();
-            s
-        }
-    }) {
-        Ok(s) => raw(s),
-        Err(p) => {
-            // SAFETY: the instance outlives the call; the closure that held the borrow is gone.
-            let inst = unsafe { &mut *ptr };
-            let s = inst.panicked(call, &panic_text(p.as_ref()));
-            inst.fail();
-            raw(s)
-        }
-    }
+    raw(fmu_core::boundary::guarded(inst, call, |inst| {
+        f(inst, &h.intermediate)
+    }))
 }
 
 fn null_arg(inst: &mut Instance, call: Call, what: &str, n: usize) -> Status {
-    let msg = format!(
-        "{}: argument {what} is NULL (or misaligned) with length {n}",
-        call.name
-    );
-    inst.report(Status::Error, &msg)
+    inst.report(Status::Error, &null_arg_message(call.name, what, n))
 }
 
 /// Write `v` through an output pointer the importer passed, if it is not NULL.
@@ -239,18 +219,10 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     const CALL: Call = Call::new("fmi3SetDebugLogging", Kind::SetDebugLogging);
     guarded(c, CALL, |inst| {
         // SAFETY: importer-provided array of strings.
-        let Some(cats) = (unsafe { arr(categories, nCategories) }) else {
-            return null_arg(inst, CALL, "categories", nCategories);
-        };
-        let mut names = Vec::with_capacity(cats.len());
-        for p in cats {
-            // SAFETY: each entry is a NUL-terminated string or NULL.
-            match unsafe { opt_str(*p) } {
-                Some(s) => names.push(s),
-                None => return null_arg(inst, CALL, "categories[i]", 1),
-            }
+        match unsafe { c_strings(categories, nCategories) } {
+            Ok(names) => inst.set_debug_logging(loggingOn, &names),
+            Err((what, n)) => null_arg(inst, CALL, what, n),
         }
-        inst.set_debug_logging(loggingOn, &names)
     })
 }
 

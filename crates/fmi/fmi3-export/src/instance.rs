@@ -96,72 +96,6 @@ impl Instance {
         &self.view
     }
 
-    /// The state-machine guard: is `call` legal now? If not, log which rule it breaks.
-    pub fn enter(&mut self, call: Call) -> Result<(), Status> {
-        self.core.enter_call(call.name);
-        let me = self.is_model_exchange();
-        let state = self.state();
-        if state_machine::allowed(call.kind, state, me) {
-            return Ok(());
-        }
-        if state == State::Fatal {
-            return Err(Status::Fatal);
-        }
-        let (section, iface) = if me {
-            ("3.2", "Model Exchange")
-        } else {
-            ("4.2", "Co-Simulation")
-        };
-        let part_of =
-            state_machine::rule_of(call.kind).is_some_and(|r| (if me { r.me } else { r.cs }) != 0);
-        let why = if part_of && self.errored && state == State::Terminated {
-            "not allowed after an earlier error (the instance is Terminated, FMI 3.0 section \
-             2.3.1: fmi3Error leads to Terminated; fmi3Reset or fmi3FreeInstance are what is left)"
-                .to_string()
-        } else if part_of {
-            format!("not allowed in state {state:?} (FMI 3.0 sections 2.3 and {section})")
-        } else {
-            format!("not part of the {iface} interface this instance was created for")
-        };
-        Err(self.report(Status::Error, &why))
-    }
-
-    /// The end of a call: the state the call table gives for `call` and `status`.
-    pub fn finish(&mut self, call: Call, status: Status) -> Status {
-        if let Some(rule) = state_machine::rule_of(call.kind) {
-            let next = rule.after(
-                self.state(),
-                status,
-                self.is_model_exchange(),
-                self.event_mode_used,
-            );
-            self.core.set_state(next);
-            if status == Status::Error {
-                self.errored = true;
-            } else if next == State::Instantiated {
-                self.errored = false;
-            }
-        }
-        status
-    }
-
-    /// An illegal call or a panic: fmi3Error, so Terminated (FMI 3.0 section 2.3.1).
-    pub fn fail(&mut self) {
-        if self.state() != State::Fatal {
-            self.core.set_state(State::Terminated);
-            self.errored = true;
-        }
-    }
-
-    /// A panic inside the model or the layer, caught at the C boundary.
-    pub fn panicked(&mut self, call: Call, what: &str) -> Status {
-        let msg = format!(
-            "{}: internal error: {what}; the instance is now terminated",
-            call.name
-        );
-        self.report(Status::Error, &msg)
-    }
-
     // ---- the array view ---------------------------------------------------------------
 
     /// Fill `flat` (or `flat2` with `second`) with the core's value references of every
@@ -421,5 +355,75 @@ impl Instance {
         let s = self.core.get_real_output_derivatives(&flat, &ord, out);
         (self.flat, self.orders) = (flat, ord);
         s
+    }
+}
+
+impl fmu_core::boundary::Guard for Instance {
+    type Call = Call;
+
+    /// The state-machine guard: is `call` legal now? If not, log which rule it breaks.
+    fn enter(&mut self, call: Call) -> Result<(), Status> {
+        self.core.enter_call(call.name);
+        let me = self.is_model_exchange();
+        let state = self.state();
+        if state_machine::allowed(call.kind, state, me) {
+            return Ok(());
+        }
+        if state == State::Fatal {
+            return Err(Status::Fatal);
+        }
+        let (section, iface) = if me {
+            ("3.2", "Model Exchange")
+        } else {
+            ("4.2", "Co-Simulation")
+        };
+        let part_of =
+            state_machine::rule_of(call.kind).is_some_and(|r| (if me { r.me } else { r.cs }) != 0);
+        let why = if part_of && self.errored && state == State::Terminated {
+            "not allowed after an earlier error (the instance is Terminated, FMI 3.0 section \
+             2.3.1: fmi3Error leads to Terminated; fmi3Reset or fmi3FreeInstance are what is left)"
+                .to_string()
+        } else if part_of {
+            format!("not allowed in state {state:?} (FMI 3.0 sections 2.3 and {section})")
+        } else {
+            format!("not part of the {iface} interface this instance was created for")
+        };
+        Err(self.report(Status::Error, &why))
+    }
+
+    /// The end of a call: the state the call table gives for `call` and `status`.
+    fn finish(&mut self, call: Call, status: Status) -> Status {
+        if let Some(rule) = state_machine::rule_of(call.kind) {
+            let next = rule.after(
+                self.state(),
+                status,
+                self.is_model_exchange(),
+                self.event_mode_used,
+            );
+            self.core.set_state(next);
+            if status == Status::Error {
+                self.errored = true;
+            } else if next == State::Instantiated {
+                self.errored = false;
+            }
+        }
+        status
+    }
+
+    /// An illegal call or a panic: fmi3Error, so Terminated (FMI 3.0 section 2.3.1).
+    fn fail(&mut self) {
+        if self.state() != State::Fatal {
+            self.core.set_state(State::Terminated);
+            self.errored = true;
+        }
+    }
+
+    /// A panic inside the model or the layer, caught at the C boundary.
+    fn panicked(&mut self, call: Call, what: &str) -> Status {
+        let msg = format!(
+            "{}: internal error: {what}; the instance is now terminated",
+            call.name
+        );
+        self.report(Status::Error, &msg)
     }
 }

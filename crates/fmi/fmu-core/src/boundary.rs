@@ -66,6 +66,82 @@ pub fn contained<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
     r
 }
 
+/// What a shell's instance does around every call of its version's table: the guard
+/// (is the call legal in this state? if not, the refusal is logged), the state the call
+/// leads to, the state after a refusal, and the message of a panic.
+pub trait Guard {
+    type Call: Copy;
+    /// Ok if `call` is legal now; otherwise the refusal's status, already logged.
+    fn enter(&mut self, call: Self::Call) -> Result<(), crate::Status>;
+    /// The state the call table gives for `call` ending with `status`; returns `status`.
+    fn finish(&mut self, call: Self::Call, status: crate::Status) -> crate::Status;
+    /// After a refused call or a panic: the state the version prescribes for an error.
+    fn fail(&mut self);
+    /// Log a panic caught inside `call`; its status.
+    fn panicked(&mut self, call: Self::Call, what: &str) -> crate::Status;
+}
+
+/// The body `f` of one FMI call on `inst`, between the guard and the state transition,
+/// with a panic contained and reported as the error it is. One implementation for every
+/// version: the shells differ only in their [`Guard`].
+pub fn guarded<I: Guard>(
+    inst: &mut I,
+    call: I::Call,
+    f: impl FnOnce(&mut I) -> crate::Status,
+) -> crate::Status {
+    let ptr: *mut I = inst;
+    match contained(|| match inst.enter(call) {
+        Ok(()) => {
+            let s = f(inst);
+            inst.finish(call, s)
+        }
+        Err(s) => {
+            inst.fail();
+            s
+        }
+    }) {
+        Ok(s) => s,
+        Err(p) => {
+            // SAFETY: the instance outlives the call; the closure that held the borrow is
+            // gone (unwinding dropped it).
+            let inst = unsafe { &mut *ptr };
+            let s = inst.panicked(call, &panic_text(p.as_ref()));
+            inst.fail();
+            s
+        }
+    }
+}
+
+/// The message of a NULL (or misaligned) array argument of `call`.
+pub fn null_arg_message(call: &str, what: &str, n: usize) -> String {
+    format!("{call}: argument {what} is NULL (or misaligned) with length {n}")
+}
+
+/// The importer's array of `n` category names (fmi2/fmi3SetDebugLogging), or the argument
+/// that is NULL (with its length).
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` pointers, each NULL or to a NUL-terminated string,
+/// that outlive the result.
+pub unsafe fn c_strings<'a>(
+    p: *const *const c_char,
+    n: usize,
+) -> Result<Vec<&'a str>, (&'static str, usize)> {
+    // SAFETY: per the contract above.
+    let Some(ptrs) = (unsafe { arr(p, n) }) else {
+        return Err(("categories", n));
+    };
+    let mut names = Vec::with_capacity(ptrs.len());
+    for q in ptrs {
+        // SAFETY: each entry is a NUL-terminated string or NULL.
+        match unsafe { opt_str(*q) } {
+            Some(s) => names.push(s),
+            None => return Err(("categories[i]", 1)),
+        }
+    }
+    Ok(names)
+}
+
 pub fn panic_text(p: &(dyn core::any::Any + Send)) -> String {
     let what = if let Some(s) = p.downcast_ref::<&str>() {
         format!("panic: {s}")
