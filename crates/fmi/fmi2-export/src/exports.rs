@@ -11,9 +11,10 @@ use core::ffi::c_char;
 use fmu_core::Exported;
 use fmu_core::Instance as Core;
 use fmu_core::boundary::{
-    arr, arr_mut, c_strings, contained, install_quiet_panic_hook, null_arg_message, opt_str,
+    arr, arr_mut, c_strings, contained, instance_name_and_id, instantiating, null_arg_message,
+    opt_str, refuse_instantiation,
 };
-use fmu_core::{Category, FmuType, Logger, Status};
+use fmu_core::{FmuType, Status};
 
 unsafe extern "Rust" {
     /// Defined by the FMU crate with `fmi2_export::bind_model!`.
@@ -58,8 +59,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    install_quiet_panic_hook();
-    let r = contained(|| {
+    instantiating(|| {
         // Without callbacks there is no channel to report on (FMI 2.0 section 2.1.5
         // requires a logger): NULL, and nothing written to the host's stderr.
         if functions.is_null()
@@ -76,32 +76,21 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: NUL-terminated strings from the importer, or NULL.
         let name = unsafe { opt_str(instanceName) };
         let log = crate::logging::logger(callbacks, name.unwrap_or("?"), loggingOn != 0);
-        let fail = |log: Logger, msg: &str| {
-            log.log(
-                Status::Error,
-                Category::Error,
-                &format!("fmi2Instantiate: {msg}"),
-            );
-            core::ptr::null_mut()
-        };
-        let Some(_name) = name.filter(|n| !n.is_empty()) else {
-            return fail(log, "instanceName is NULL, empty or not UTF-8");
+        const CALL: &str = "fmi2Instantiate";
+        // SAFETY: as above.
+        let guid = match unsafe { instance_name_and_id(instanceName, fmuGUID, "fmuGUID") } {
+            Ok(g) => g,
+            Err(msg) => return refuse_instantiation(log, CALL, &msg),
         };
         let ty = match fmuType {
             fmi2Type_fmi2ModelExchange => FmuType::ModelExchange,
             fmi2Type_fmi2CoSimulation => FmuType::CoSimulation,
             t => {
-                return fail(
-                    log,
-                    &format!(
-                        "fmuType {t} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
-                    ),
+                let msg = format!(
+                    "fmuType {t} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
                 );
+                return refuse_instantiation(log, CALL, &msg);
             }
-        };
-        // SAFETY: as above.
-        let Some(guid) = (unsafe { opt_str(fmuGUID) }) else {
-            return fail(log, "fmuGUID is NULL");
         };
         // fmuResourceLocation and visible are not used: no model of this layer reads
         // resources or has a window.
@@ -110,12 +99,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(inst) => Box::into_raw(inst) as fmi2Component,
             Err(r) => {
                 let (log, msg) = *r;
-                fail(log, &msg)
+                refuse_instantiation(log, CALL, &msg)
             }
         }
-    });
-    // A panic before a logger exists has no channel to report on.
-    r.unwrap_or(core::ptr::null_mut())
+    })
 }
 
 #[unsafe(no_mangle)]

@@ -12,9 +12,10 @@ use crate::sys::*;
 use core::ffi::c_char;
 use fmu_core::Exported;
 use fmu_core::boundary::{
-    arr, arr_mut, c_strings, contained, install_quiet_panic_hook, null_arg_message, opt_str,
+    arr, arr_mut, c_strings, contained, instance_name_and_id, instantiating, null_arg_message,
+    refuse_instantiation,
 };
-use fmu_core::{Category, FmuType, Logger, Status};
+use fmu_core::{Category, FmuType, Status};
 
 unsafe extern "Rust" {
     /// Defined by the FMU crate with `fmi3_export::bind_model!`.
@@ -83,20 +84,12 @@ fn instantiate(
     callback: Option<(fmi3IntermediateUpdateCallback, &[u32])>,
     call: &str,
 ) -> fmi3Instance {
-    install_quiet_panic_hook();
-    let r = contained(|| {
+    instantiating(|| {
         let log = crate::logging::logger(log, env, logging_on);
-        let fail = |log: Logger, msg: &str| {
-            log.log(Status::Error, Category::Error, &format!("{call}: {msg}"));
-            core::ptr::null_mut()
-        };
         // SAFETY: NUL-terminated strings from the importer, or NULL.
-        let Some(_name) = (unsafe { opt_str(name) }).filter(|n| !n.is_empty()) else {
-            return fail(log, "instanceName is NULL, empty or not UTF-8");
-        };
-        // SAFETY: as above.
-        let Some(token) = (unsafe { opt_str(token) }) else {
-            return fail(log, "instantiationToken is NULL");
+        let token = match unsafe { instance_name_and_id(name, token, "instantiationToken") } {
+            Ok(t) => t,
+            Err(msg) => return refuse_instantiation(log, call, &msg),
         };
         // resourcePath and visible are not used: no model of this layer reads resources
         // or has a window.
@@ -120,12 +113,10 @@ fn instantiate(
             Ok(inst) => Box::into_raw(Handle::new(inst)) as fmi3Instance,
             Err(r) => {
                 let (log, msg) = *r;
-                fail(log, &msg)
+                refuse_instantiation(log, call, &msg)
             }
         }
-    });
-    // A panic before a logger exists has no channel to report on.
-    r.unwrap_or(core::ptr::null_mut())
+    })
 }
 
 #[unsafe(no_mangle)]

@@ -112,6 +112,43 @@ pub fn guarded<I: Guard>(
     }
 }
 
+/// The body of an instantiate function (`call`, its name): the quiet panic hook installed,
+/// a panic contained, and NULL for no instance. A panic before a logger exists has no
+/// channel to report on, so it gives NULL too.
+pub fn instantiating<T>(f: impl FnOnce() -> *mut T) -> *mut T {
+    install_quiet_panic_hook();
+    contained(f).unwrap_or(core::ptr::null_mut())
+}
+
+/// A refused instantiation: the message logged as `call`'s error, and NULL.
+pub fn refuse_instantiation<T>(log: crate::Logger, call: &str, msg: &str) -> *mut T {
+    log.log(
+        crate::Status::Error,
+        crate::Category::Error,
+        &format!("{call}: {msg}"),
+    );
+    core::ptr::null_mut()
+}
+
+/// Instantiation's string arguments, checked: the instance name (not NULL, not empty, UTF-8)
+/// and the id (`id_attribute`: fmuGUID, instantiationToken; not NULL). Returns the id, or
+/// the refusal's message.
+///
+/// # Safety
+/// Each pointer is NULL or points to a NUL-terminated string that outlives the result.
+pub unsafe fn instance_name_and_id<'a>(
+    name: *const c_char,
+    id: *const c_char,
+    id_attribute: &str,
+) -> Result<&'a str, String> {
+    // SAFETY: per the contract above.
+    if unsafe { opt_str(name) }.is_none_or(str::is_empty) {
+        return Err("instanceName is NULL, empty or not UTF-8".into());
+    }
+    // SAFETY: per the contract above.
+    unsafe { opt_str(id) }.ok_or_else(|| format!("{id_attribute} is NULL"))
+}
+
 /// The message of a NULL (or misaligned) array argument of `call`.
 pub fn null_arg_message(call: &str, what: &str, n: usize) -> String {
     format!("{call}: argument {what} is NULL (or misaligned) with length {n}")
