@@ -21,7 +21,11 @@ LINUX_ALLOWED = {"libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2", "lib
 # Windows system DLLs only: no libgcc_s, libwinpthread or libstdc++ from MinGW.
 WINDOWS_ALLOWED = {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "userenv.dll", "ws2_32.dll", "advapi32.dll",
                    "bcryptprimitives.dll", "api-ms-win-core-synch-l1-2-0.dll"}
-MAX_BYTES = 2 * 1024 * 1024
+# Stripped, without debug info: 0.7-0.9 MB (.so, .dylib), 1.6-2.2 MB (.dll, the FMI 3.0 ones
+# the largest: they write their modelDescription.xml through the typed schema at
+# instantiation, for the token). Debug info or an unstripped build is several times that;
+# the sections are checked separately below.
+MAX_BYTES = 5 * 1024 * 1024 // 2
 
 
 def _tool(name):
