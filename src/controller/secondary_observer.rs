@@ -31,3 +31,61 @@ pub fn derivatives<T: Scalar>(d: &Design, s: &[T; 4], v_s: T, phi_diff: T, ds: &
     ds[1] += phi_diff;
     ds[3] += v_s;
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::controller::ControllerParams;
+
+    // Away from a = 1, where L2 = 0 hides x_p hat's first two components and a ydot = ydot.
+    const A: [f64; 3] = [0.3, 0.5, 2.0];
+
+    #[test]
+    fn the_primary_estimate_is_x_minus_the_secondary_estimate() {
+        let (x, s) = ([0.4, -0.7, 1.1, 0.25], [0.1, 0.3, -0.2, 0.05]);
+        let want = [0.4 - 0.1, -0.7 - 0.3, 1.1 + 0.2, 0.25 - 0.05];
+        assert_eq!(primary_estimate(&x, &s), want);
+    }
+
+    #[test]
+    fn phi_is_eps_sin_y_minus_eps_y_plus_a_ydot() {
+        let (eps, y, yd): (f64, f64, f64) = (0.2, 0.6, -0.35);
+        for a in A {
+            let want = eps * y.sin() - eps * (y + a * yd);
+            let got = phi2(eps, a, (y, y.sin()), yd);
+            assert!((got - want).abs() < 1e-16, "a = {a}: {got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn s2_dot_is_row_2_of_the_observer_through_the_design_matrix() {
+        // NOTES.md item 3's closed form against A = A0 + B K^T + eps D (C + aB)^T as the
+        // design builds it (row 2: -s1 + eps (s3 + a s4)), with the same phi difference.
+        let s = [0.12, -0.4, 0.33, 0.9];
+        let mut checked = 0;
+        for a in A {
+            let p = ControllerParams {
+                a,
+                ..Default::default()
+            };
+            let Ok((d, _)) = Design::new(p, 0.5) else {
+                continue; // a design this test does not need to stabilise
+            };
+            let mut ds = [0.0; 4];
+            derivatives(&d, &s, 0.0, 0.07, &mut ds);
+            let closed: f64 = s2_dot(d.p.eps, a, &s, 0.07);
+            assert!(
+                (closed - ds[1]).abs() < 1e-15,
+                "a = {a}: {closed} vs {}",
+                ds[1]
+            );
+            let by_hand = -s[0] + d.p.eps * (s[2] + a * s[3]) + 0.07;
+            assert!((closed - by_hand).abs() < 1e-15, "a = {a}");
+            checked += 1;
+        }
+        assert!(
+            checked >= 2,
+            "only {checked} of the values of a gave a design"
+        );
+    }
+}
