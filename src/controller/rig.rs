@@ -418,4 +418,29 @@ mod tests {
             assert_eq!(e.name, name);
         }
     }
+
+    #[test]
+    fn a_limit_is_refused_unless_finite_and_positive_and_named_in_the_fmus_unit() {
+        // The FMU's limit is 2.5 units of v (rtac_ctrl: N.m per unit of v): the message
+        // gives the value as the user set it.
+        let names = RigNames {
+            limit: "N_max",
+            limit_per_v: 2.5,
+            ..NAMES
+        };
+        for v in [0.0, -0.1, f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            let rig = Rig {
+                v_max: Some(v),
+                ..Rig::default()
+            };
+            let e = rig.validate(&names).unwrap_err();
+            assert_eq!(e.name, "N_max", "v_max {v}");
+            assert_eq!(e.value, format!("{}", v * 2.5), "v_max {v}");
+        }
+        let ok = Rig {
+            v_max: Some(0.4),
+            ..Rig::default()
+        };
+        assert!(ok.validate(&names).is_ok());
+    }
 }
