@@ -443,4 +443,47 @@ mod tests {
         };
         assert!(ok.validate(&names).is_ok());
     }
+
+    #[test]
+    fn a_reported_torque_within_the_limit_is_unchanged_and_one_beyond_is_the_limit() {
+        let c = ctrl(Rig {
+            v_max: Some(0.02),
+            limit: Some(0.02),
+            ..Rig::default()
+        });
+        for (t, want) in [
+            (0.0125, 0.0125),
+            (-0.019, -0.019),
+            (0.02, 0.02),
+            (0.03, 0.02),
+            (-0.5, -0.02),
+        ] {
+            assert_eq!(c.rig.clip_reported(t), want, "torque {t}");
+        }
+        let free = ctrl(Rig::default());
+        assert_eq!(free.rig.clip_reported(7.5), 7.5);
+    }
+
+    #[test]
+    fn a_held_sample_gives_back_what_was_held() {
+        let c = ctrl(Rig {
+            sample_period: 0.05,
+            v_max: Some(0.1),
+            ..Rig::default()
+        });
+        assert_eq!(c.discrete_len(), HELD_LEN);
+        let z: Vec<f64> = (0..crate::controller::N_STATES)
+            .map(|i| 0.01 * i as f64 - 0.05)
+            .collect();
+        let (x, r) = ([0.3, -0.2, 0.45, 0.1], 0.4);
+        let mut d = vec![f64::NAN; HELD_LEN];
+        c.hold(&z, &x, r, &mut d);
+        let Some((hx, hr, ha)) = held(&d) else {
+            panic!("no sample held in {d:?}");
+        };
+        assert_eq!((hx, hr), (x, r));
+        assert_eq!(ha, c.signals(&z, &x, r).applied);
+        assert!(held(&d[..HELD_LEN - 1]).is_none());
+        assert_eq!(ctrl(Rig::default()).discrete_len(), 0);
+    }
 }
