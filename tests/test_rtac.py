@@ -235,9 +235,11 @@ def test_the_physical_controller_tracks_r_on_a_plant_written_here(md):
             c.fmu.setReal(meas, list(x))
             c.fmu.doStep(t, h)
             torque = c.fmu.getReal(c.refs(["N"]))[0]
-            peak = max(peak, abs(torque))
+            peak = max(peak, abs(torque)) if np.isfinite(torque) and not np.isnan(peak) else np.nan
         print(f"physical plant written here: theta(300 / omega_n) = {x[2]:.6f}, peak |N| = {peak:.3e} N.m")
         assert abs(x[2] - 0.5) < 1e-3 and np.all(np.abs(x) < 10)
+        # README: peak torque 16.9 mN.m (measured 1.690e-02; a NaN torque fails here too).
+        assert 0.0168 < peak < 0.0170, peak
     finally:
         c.close()
 
