@@ -265,6 +265,8 @@ mod tests {
             (-0.0099980, -1.0101010),
             (-0.0099980, 1.0101010),
         ];
+        // A is 4x4: four eigenvalues (a zip over a shorter list would check nothing).
+        assert_eq!(e.len(), want.len(), "{e:?}");
         for (g, w) in e.iter().zip(want) {
             assert!(
                 (g.0 - w.0).abs() < 1e-6 && (g.1 - w.1).abs() < 1e-6,
@@ -384,5 +386,29 @@ mod tests {
         assert!(w[0].contains("2(1 - 2|r|/pi) = 1"), "{}", w[0]);
         // The paper's own choice is 0.75 times the bound.
         assert!((0.75 * b_bound(0.5) - 1.5 * (1.0 - 1.0 / core::f64::consts::PI)).abs() < 1e-15);
+    }
+
+    /// b_warning: only an explicit b (not 0), only for a changed r, only at or above the
+    /// bound 2(1 - 2|r|/pi) of the new r, and the message names b, the bound and r.
+    #[test]
+    fn a_new_r_warns_only_when_it_puts_an_explicit_b_at_or_above_the_bound() {
+        // r = 0.25: bound 2(1 - 0.5/pi) = 1.681690...
+        let bound = b_bound(0.25);
+        assert!((bound - 2.0 * (1.0 - 0.5 / core::f64::consts::PI)).abs() < 1e-15);
+        let w = b_warning(1.7, 0.5, 0.25).unwrap();
+        assert!(w.starts_with("b = 1.7 is not below the bound"), "{w}");
+        assert!(
+            w.contains(&format!("= {bound} for the new r = 0.25")),
+            "{w}"
+        );
+        // Exactly at the bound warns (Theorem 3 needs b strictly below it).
+        assert!(b_warning(bound, 0.5, 0.25).is_some());
+        // Just below the bound, b = 0 (the paper's rule, recomputed) and an unchanged r: none.
+        assert_eq!(b_warning(1.68, 0.5, 0.25), None);
+        assert_eq!(b_warning(0.0, 0.5, 1.5), None);
+        assert_eq!(b_warning(1.7, 0.25, 0.25), None);
+        // The bound uses |r|: a negative r is the same.
+        assert!(b_warning(1.7, 0.5, -0.25).is_some());
+        assert_eq!(b_warning(1.68, 0.5, -0.25), None);
     }
 }
