@@ -37,7 +37,6 @@ impl Exosystem {
     /// Number of exosystem states: the bias and two per frequency slot.
     pub const N_STATES: usize = 1 + 2 * MAX_FREQ;
 
-    /// The paper's case 2: omega = (2, 1.5), amplitudes 0.02 (NOTES.md item 11).
     /// The exosystem of the given parameters (the FMUs' bias, n_freq, omega, amp, phase),
     /// validated; the error names the culprit.
     pub fn from_parts(
@@ -61,6 +60,7 @@ impl Exosystem {
         Ok(e)
     }
 
+    /// The paper's case 2: omega = (2, 1.5), amplitudes 0.02 (NOTES.md item 11).
     pub fn paper_case2() -> Self {
         let mut e = Exosystem {
             n_freq: 2,
@@ -400,5 +400,75 @@ mod tests {
         let mut p = PlantParams::default();
         p.exo.amp[0] = -1.0;
         assert_eq!(Plant::new(p).unwrap_err().name, "amp[1]");
+    }
+
+    #[test]
+    fn from_parts_keeps_the_parameters_and_accepts_a_zero_amplitude() {
+        let (mut omega, mut amp, mut phase) = ([0.0; MAX_FREQ], [0.0; MAX_FREQ], [0.0; MAX_FREQ]);
+        omega[..2].copy_from_slice(&[0.7, 3.1]);
+        amp[..2].copy_from_slice(&[0.0, 0.4]);
+        phase[..2].copy_from_slice(&[0.2, -1.1]);
+        let e = Exosystem::from_parts(-0.05, 2, omega, amp, phase).unwrap();
+        assert_eq!((e.bias, e.n_freq), (-0.05, 2));
+        assert_eq!((e.omega, e.amp, e.phase), (omega, amp, phase));
+        // F_d(t) = -0.05 + 0 sin(0.7 t + 0.2) + 0.4 sin(3.1 t - 1.1).
+        let t = 1.9f64;
+        assert!((e.closed_form(t) - (-0.05 + 0.4 * (3.1 * t - 1.1).sin())).abs() < 1e-16);
+        let err = Exosystem::from_parts(0.0, -1, omega, amp, phase).unwrap_err();
+        assert_eq!(err.name, "n_freq");
+        amp[1] = -1e-300;
+        assert_eq!(
+            Exosystem::from_parts(0.0, 2, omega, amp, phase)
+                .unwrap_err()
+                .name,
+            "amp[2]"
+        );
+    }
+
+    #[test]
+    fn case_2_is_two_sines_of_amplitude_0_02_at_2_and_1_5() {
+        let e = Exosystem::paper_case2();
+        for t in [0.3, 7.0, 41.5f64] {
+            let want = 0.02 * (2.0 * t).sin() + 0.02 * (1.5 * t).sin();
+            assert!((e.closed_form(t) - want).abs() < 1e-17, "t = {t}");
+        }
+    }
+
+    #[test]
+    fn at_max_freq_every_state_slot_is_used() {
+        // The bias and MAX_FREQ = 8 sine/cosine pairs.
+        assert_eq!(Exosystem::N_STATES, 17);
+        assert_eq!(Plant::N_STATES, 21);
+        let mut e = Exosystem {
+            n_freq: MAX_FREQ,
+            ..Default::default()
+        };
+        for i in 0..MAX_FREQ {
+            (e.omega[i], e.amp[i], e.phase[i]) = (0.5 + i as f64, 0.01 * (i + 1) as f64, 0.1);
+        }
+        let mut w = vec![0.0; Exosystem::N_STATES];
+        e.state_at(2.5, &mut w);
+        assert!((e.output(&w) - e.closed_form(2.5)).abs() < 1e-15);
+        // The last pair is frequency 8's: 0.08 (sin, cos)(7.5 * 2.5 + 0.1).
+        let th = 7.5f64 * 2.5 + 0.1;
+        assert!((w[15] - 0.08 * th.sin()).abs() < 1e-15 && (w[16] - 0.08 * th.cos()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_nominals_are_the_bias_and_amplitude_magnitudes_or_1() {
+        let mut e = Exosystem {
+            bias: -0.3,
+            n_freq: 3,
+            ..Default::default()
+        };
+        e.amp[..3].copy_from_slice(&[0.02, 0.0, 1.3]);
+        let mut nominal = [7.0; Exosystem::N_STATES];
+        e.nominals(&mut nominal);
+        let mut want = [1.0; Exosystem::N_STATES];
+        want[..7].copy_from_slice(&[0.3, 0.02, 0.02, 1.0, 1.0, 1.3, 1.3]);
+        assert_eq!(nominal, want);
+        e.bias = 0.0;
+        e.nominals(&mut nominal);
+        assert_eq!(nominal[0], 1.0);
     }
 }

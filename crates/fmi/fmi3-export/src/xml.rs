@@ -107,6 +107,21 @@ impl Doc<'_> {
         };
         let (name, value_reference) = (var.name.clone(), var.vr);
         let (causality, variability, initial) = (first.causality, first.variability, first.initial);
+        // The attributes every type's element has, then the type's own.
+        macro_rules! element {
+            ($ty:ident { $($field:ident: $value:expr),* $(,)? }) => {
+                x::Variable::$ty(x::$ty {
+                    name,
+                    value_reference,
+                    description,
+                    causality,
+                    variability,
+                    initial,
+                    dimensions,
+                    $($field: $value),*
+                })
+            };
+        }
         match &first.kind {
             VarKind::Real { derivative_of, .. } => {
                 let (min, max) = first.kind.declared_range();
@@ -114,68 +129,45 @@ impl Doc<'_> {
                     VarKind::Real { nominal, .. } => nominal.map(f64::to_bits),
                     _ => None,
                 }));
-                let start = (self.elements(var))
-                    .map(|v| match v.kind {
-                        VarKind::Real { start, .. } => start,
-                        _ => None,
-                    })
-                    .collect();
-                x::Variable::Float64(x::Float64 {
-                    name,
-                    value_reference,
-                    description,
-                    causality,
-                    variability,
-                    initial,
+                element!(Float64 {
                     // Every continuous Float64 input may be set from the importer's
                     // intermediateUpdate callback during fmi3DoStep (section 4.2.2).
                     intermediate_update: (causality == Causality::Input).then_some(true),
                     unit: unit.flatten().map(str::to_string),
-                    min,
-                    max,
+                    min: min,
+                    max: max,
                     nominal: nominal.map(f64::from_bits),
-                    start,
+                    start: self.starts(var, |k| match k {
+                        VarKind::Real { start, .. } => *start,
+                        _ => None,
+                    }),
                     derivative: derivative_of
                         .and_then(|d| self.view.of_core(Ty::Float64, d))
                         .map(|d| d.vr),
-                    dimensions,
                 })
             }
-            VarKind::Integer { min, max, .. } => x::Variable::Int32(x::Int32 {
-                name,
-                value_reference,
-                description,
-                causality,
-                variability,
-                initial,
+            VarKind::Integer { min, max, .. } => element!(Int32 {
                 intermediate_update: None,
                 min: *min,
                 max: *max,
-                start: (self.elements(var))
-                    .map(|v| match v.kind {
-                        VarKind::Integer { start, .. } => start,
-                        _ => None,
-                    })
-                    .collect(),
-                dimensions,
+                start: self.starts(var, |k| match k {
+                    VarKind::Integer { start, .. } => *start,
+                    _ => None,
+                }),
             }),
-            VarKind::Boolean { .. } => x::Variable::Boolean(x::Boolean {
-                name,
-                value_reference,
-                description,
-                causality,
-                variability,
-                initial,
+            VarKind::Boolean { .. } => element!(Boolean {
                 intermediate_update: None,
-                start: (self.elements(var))
-                    .map(|v| match v.kind {
-                        VarKind::Boolean { start } => start,
-                        _ => None,
-                    })
-                    .collect(),
-                dimensions,
+                start: self.starts(var, |k| match k {
+                    VarKind::Boolean { start } => *start,
+                    _ => None,
+                }),
             }),
         }
+    }
+
+    /// The start attribute: every element's start value, or none when one has none.
+    fn starts<T>(&self, var: &Var3, start: impl Fn(&VarKind) -> Option<T>) -> Option<Vec<T>> {
+        self.elements(var).map(|v| start(&v.kind)).collect()
     }
 
     /// ModelStructure (FMI 3.0 section 2.4.8): the outputs with their direct dependencies

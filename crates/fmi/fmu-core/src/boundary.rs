@@ -112,7 +112,7 @@ pub fn guarded<I: Guard>(
     }
 }
 
-/// The body of an instantiate function (`call`, its name): the quiet panic hook installed,
+/// The body `f` of an instantiate function, run with the quiet panic hook installed and
 /// a panic contained, and NULL for no instance. A panic before a logger exists has no
 /// channel to report on, so it gives NULL too.
 pub fn instantiating<T>(f: impl FnOnce() -> *mut T) -> *mut T {
