@@ -471,4 +471,48 @@ mod tests {
         e.nominals(&mut nominal);
         assert_eq!(nominal[0], 1.0);
     }
+
+    #[test]
+    fn active_states_are_the_cart_and_the_used_frequency_pairs() {
+        let mut p = PlantParams {
+            exo: Exosystem::paper_case2(),
+            ..Default::default()
+        };
+        (p.exo.n_freq, p.exo.omega[2], p.exo.amp[2]) = (3, 0.5, 0.01);
+        let plant = Plant::new(p).unwrap();
+        let mut active = [true; Plant::N_STATES];
+        plant.active_states(&mut active);
+        // x1..x4, not the bias, the three pairs of omega = 2, 1.5, 0.5, none of the rest.
+        let mut want = [false; Plant::N_STATES];
+        for i in [0, 1, 2, 3, 5, 6, 7, 8, 9, 10] {
+            want[i] = true;
+        }
+        assert_eq!(active, want);
+    }
+
+    #[test]
+    fn the_disturbance_is_the_exosystem_output_plus_the_external_force() {
+        let plant = Plant::new(PlantParams::default()).unwrap();
+        let mut x = [0.0; Plant::N_STATES];
+        plant.initial_state_at(0.4, &mut x);
+        // F_d = 0.02 sin(0.8) + f_ext; it enters x2' = -x1 + eps sin x3 + F_d.
+        let f = plant.disturbance(&x, 0.125);
+        assert!((f - (0.02 * 0.8f64.sin() + 0.125)).abs() < 1e-16, "{f}");
+        let mut dx = [0.0; Plant::N_STATES];
+        plant.derivatives(&x, 0.0, 0.125, &mut dx);
+        assert_eq!(dx[1], f);
+    }
+
+    #[test]
+    fn small_cos_rounds_as_the_library_does_nearly_everywhere() {
+        // The cosine series' last term, d^10/10!, is below a quarter of an ulp: it decides
+        // the rounding. Of 20 001 points in [-0.1, 0.1], measured: 30 cosines differ from
+        // libm's by an ulp (with that term's sign flipped: 912).
+        let mut off = 0;
+        for k in -10_000..=10_000 {
+            let d = k as f64 * 1e-5 + 1e-8;
+            off += usize::from(small_sin_cos(d).1 != libm::cos(d));
+        }
+        assert!(off <= 100, "{off} of 20 001 differ");
+    }
 }
