@@ -294,4 +294,30 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn from_array_reads_m_cart_m_rotor_e_inertia_k_in_that_order() {
+        let p = RtacParams::from_array([1.0, 2.0, 3.0, 4.0, 5.0]);
+        assert_eq!(
+            (p.m_cart, p.m_rotor, p.e, p.inertia, p.k),
+            (1.0, 2.0, 3.0, 4.0, 5.0)
+        );
+    }
+
+    #[test]
+    fn a_parameter_that_is_not_finite_and_positive_is_refused_by_name() {
+        assert_eq!(p().validate("plant."), Ok(()));
+        // The smallest positive double is accepted: the rule is > 0, not a range.
+        let tiny = RtacParams::from_array([f64::MIN_POSITIVE; 5]);
+        assert_eq!(tiny.validate(""), Ok(()));
+        for (i, name) in ["M", "m", "e", "I", "k"].into_iter().enumerate() {
+            for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+                let mut a = [1.3608, 0.096, 0.0592, 0.0002175, 186.3];
+                a[i] = bad;
+                let e = RtacParams::from_array(a).validate("plant.").unwrap_err();
+                assert_eq!(e.name, format!("plant.{name}"), "{bad}");
+                assert!(e.to_string().contains("a finite number > 0"), "{e}");
+            }
+        }
+    }
 }
