@@ -406,3 +406,138 @@ impl Controller {
 fn b_bound_of<T: Scalar>(r: T) -> T {
     (-(r.abs() * 2.0 / core::f64::consts::PI) + 1.0) * 2.0
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_dual::Dual64;
+
+    const NAMES: RigNames = RigNames {
+        limit: "u_max",
+        limit_per_v: 1.0,
+        sensors: ["x1", "x2", "x3", "x4"],
+    };
+
+    /// A controller state away from 0 in every slot, alternating in sign.
+    fn some_state() -> Vec<f64> {
+        (0..N_STATES)
+            .map(|i| 0.01 * (i + 1) as f64 * if i % 2 == 0 { 1.0 } else { -1.0 })
+            .collect()
+    }
+
+    #[test]
+    fn the_state_is_w_hat_x4_hat_xi_and_x_s_hat_and_starts_at_0() {
+        // w_hat: two per frequency slot (MAX_FREQ = 8); x4_hat: one; xi: one plus two per
+        // slot; x_s hat: four.
+        assert_eq!((W_HAT, X4_HAT, XI, XS_HAT, N_STATES), (0, 16, 17, 34, 38));
+        let (ctrl, _) = Controller::new(ControllerParams::default(), 0.5).unwrap();
+        let mut z = [7.0; N_STATES];
+        ctrl.initial_state(&mut z);
+        assert_eq!(z, [0.0; N_STATES]);
+    }
+
+    #[test]
+    fn active_states_are_the_used_slots_of_w_hat_and_xi() {
+        // Three frequencies: at two, 2 + n = 2 n would hide a wrong slot count.
+        let mut p = ControllerParams::paper_case2();
+        (p.n_freq, p.omega[2]) = (3, 0.5);
+        let (ctrl, _) = Controller::new(p, 0.5).unwrap();
+        let mut active = [false; N_STATES];
+        ctrl.active_states(&mut active);
+        // w_hat's 6, x4_hat, xi's 1 + 6, x_s hat's 4.
+        let want: Vec<bool> = (0..N_STATES)
+            .map(|i| i < 6 || i == 16 || (17..24).contains(&i) || i >= 34)
+            .collect();
+        assert_eq!(active.to_vec(), want);
+    }
+
+    /// The f64 path (with the (x, r) cache) and the dual-number path (without) give the
+    /// same values, and the duals' derivative parts are the central differences of the f64
+    /// path, for the control and for every state derivative (a = 0.5, case 2).
+    #[test]
+    fn in_dual_numbers_the_control_law_is_the_f64_one_with_its_derivative() {
+        let p = ControllerParams {
+            a: 0.5,
+            ..ControllerParams::paper_case2()
+        };
+        let (ctrl, _) = Controller::new(p, 0.3).unwrap();
+        let (z, r) = (some_state(), 0.3);
+        let x = [0.05, -0.02, 0.4, 0.1];
+        let s = ctrl.signals(&z, &x, r);
+        let zd: Vec<Dual64> = z.iter().map(|v| Dual64::from(*v)).collect();
+        // The derivative with respect to x3, where gamma, phi and sin x3 all act.
+        let xd = [
+            Dual64::from(x[0]),
+            Dual64::from(x[1]),
+            Dual64::new(x[2], 1.0),
+            Dual64::from(x[3]),
+        ];
+        let sd = ctrl.signals_of(&zd, &xd, Dual64::from(r));
+        assert!(s.u.abs() > 1e-3, "{}", s.u);
+        assert!(
+            (sd.u.re - s.u).abs() <= 1e-15 * s.u.abs(),
+            "{} {}",
+            sd.u.re,
+            s.u
+        );
+        let h = 1e-6;
+        let (xp, xm) = ([x[0], x[1], x[2] + h, x[3]], [x[0], x[1], x[2] - h, x[3]]);
+        let du = (ctrl.signals(&z, &xp, r).u - ctrl.signals(&z, &xm, r).u) / (2.0 * h);
+        // Central differences of step 1e-6: error about h^2 |u'''| + 1e-16 / h.
+        assert!(
+            (sd.u.eps - du).abs() < 1e-8 * du.abs().max(1.0),
+            "{} {du}",
+            sd.u.eps
+        );
+        let mut dzd = vec![Dual64::from(0.0); N_STATES];
+        ctrl.derivatives_of(&zd, &xd, Dual64::from(r), None, &mut dzd);
+        let (mut d0, mut dp, mut dm) = ([0.0; N_STATES], [0.0; N_STATES], [0.0; N_STATES]);
+        ctrl.derivatives(&z, &x, r, &mut d0);
+        ctrl.derivatives(&z, &xp, r, &mut dp);
+        ctrl.derivatives(&z, &xm, r, &mut dm);
+        assert!(d0.iter().any(|v| v.abs() > 1e-3));
+        for i in 0..N_STATES {
+            let scale = d0[i].abs().max(1.0);
+            assert!((dzd[i].re - d0[i]).abs() <= 1e-15 * scale, "dz[{i}]");
+            let fd = (dp[i] - dm[i]) / (2.0 * h);
+            assert!(
+                (dzd[i].eps - fd).abs() < 1e-8 * scale,
+                "dz[{i}]: {} {fd}",
+                dzd[i].eps
+            );
+        }
+    }
+
+    /// Back-calculation adds (u_sat - u) / (T_t L3[0]) to xi[0]' and nothing else to it:
+    /// with L3[0] = -1/a at a = 0.5, -0.5 (u_sat - u); at a = 1 the gain is its own inverse.
+    #[test]
+    fn back_calculation_adds_the_cut_over_t_t_l3_to_the_integrator_away_from_a_1() {
+        let p = ControllerParams {
+            a: 0.5,
+            ..Default::default()
+        };
+        let on_rig = |anti_windup| {
+            let (c, _) = Controller::new(p.clone(), 0.5).unwrap();
+            let rig = Rig {
+                v_max: Some(0.01),
+                limit: Some(0.01),
+                anti_windup,
+                ..Default::default()
+            };
+            c.with_rig(rig, &NAMES).unwrap()
+        };
+        let (aw, clip) = (on_rig(true), on_rig(false));
+        let (z, x, r) = (some_state(), [0.3, 0.2, 1.0, 0.3], 0.5);
+        let s = aw.signals(&z, &x, r);
+        let cut = s.applied.u - s.u;
+        assert!(cut.abs() > 0.1, "the limit must act: {cut}");
+        assert_eq!(s.applied.back_calculation, cut);
+        let (mut dz_aw, mut dz_clip) = ([0.0; N_STATES], [0.0; N_STATES]);
+        aw.derivatives(&z, &x, r, &mut dz_aw);
+        clip.derivatives(&z, &x, r, &mut dz_clip);
+        let want = -0.5 * cut / TRACKING_TIME;
+        let got = dz_aw[XI] - dz_clip[XI];
+        assert!((got - want).abs() < 1e-14 * want.abs(), "{got} vs {want}");
+        assert_eq!(dz_aw[XI + 1..XS_HAT], dz_clip[XI + 1..XS_HAT]);
+    }
+}
