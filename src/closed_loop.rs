@@ -104,7 +104,20 @@ mod tests {
 
     #[test]
     fn case1_tracks_reference_by_300s() {
+        // The plant's 4 + 17 states, then the controller's 38.
+        assert_eq!(N_STATES, 59);
         let (cl, max_abs) = run(Exosystem::default(), ControllerParams::default(), 300.0);
+        // The solver's work is reported (tora-closed-loop and the benchmarks print it):
+        // a DOPRI5 step costs six evaluations (FSAL), each of the 300 calls one more to
+        // start, the first call one more for its initial step (measured: 3704 steps,
+        // 22 525 evaluations).
+        let st = cl.stats();
+        assert!(st.accepted > 1000, "{st:?}");
+        assert_eq!(
+            st.rhs_evals,
+            6 * (st.accepted + st.rejected) + 300 + 1,
+            "{st:?}"
+        );
         let e = (cl.x()[2] - 0.5).abs();
         // The independent reference (python/tora/reference.py, scipy DOP853 at rtol 1e-12):
         // its last row is t = 300. |y - r| there is 5.07e-5 (README); NOTES.md's misprints
