@@ -364,3 +364,58 @@ fn the_tolerance_of_fmi2setupexperiment_is_honoured() {
         assert_ne!(default.to_bits(), err(Some(other)).to_bits(), "{other:e}");
     }
 }
+
+/// fmi2SetupExperiment's arguments are checked, each refusal naming the argument: the
+/// tolerance in the open interval (0, 1), a finite startTime, a finite stopTime not before
+/// it; the edges (the smallest positive tolerance, stopTime = startTime) are accepted.
+#[test]
+fn the_experiment_setup_refuses_what_it_names_and_accepts_its_edges() {
+    let fmu = common::load("setup");
+    let setup = |tol: Option<f64>, start: f64, stop: Option<f64>| {
+        let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+        let s = i.setup(tol, start, stop);
+        let text: Vec<String> = i.log.take().into_iter().map(|m| m.text).collect();
+        (s, text.join("\n"))
+    };
+    for tol in [0.0, 1.0, -1e-8, f64::NAN, f64::INFINITY] {
+        let (s, log) = setup(Some(tol), 0.0, None);
+        assert_eq!(s, ERROR, "tolerance {tol}");
+        assert!(
+            log.contains("tolerance") && log.contains("is not in (0, 1)"),
+            "{log}"
+        );
+    }
+    for tol in [f64::MIN_POSITIVE, 0.999] {
+        assert_eq!(setup(Some(tol), 0.0, None).0, OK, "tolerance {tol}");
+    }
+    let (s, log) = setup(None, f64::NAN, None);
+    assert_eq!(s, ERROR);
+    assert!(log.contains("startTime NaN is not finite"), "{log}");
+    for stop in [0.5, f64::NAN, f64::INFINITY] {
+        let (s, log) = setup(None, 1.0, Some(stop));
+        assert_eq!(s, ERROR, "stopTime {stop}");
+        assert!(log.contains("is not a finite time >= startTime 1"), "{log}");
+    }
+    assert_eq!(setup(None, 1.0, Some(1.0)).0, OK);
+}
+
+/// After initialization a tunable parameter changes the equations from then on, and
+/// nothing else: the state goes on where it was (before, in Initialization Mode, the
+/// states follow the parameters).
+#[test]
+fn a_tunable_parameter_set_between_steps_keeps_the_state() {
+    let fmu = common::load("tunable");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(Some(1e-10), None), OK);
+    for k in 0..20 {
+        assert_eq!(i.do_step(f64::from(k) * 0.1, 0.1), OK);
+    }
+    let x2 = i.real("x");
+    assert!((x2 - 2f64.cos()).abs() < 1e-8, "{x2}");
+    assert_eq!(i.set_real(&[R.k], &[3.0]), OK);
+    assert_eq!(i.real("x"), x2);
+    assert_eq!(i.real("y"), x2 + 3.0 * 0.0);
+    assert_eq!(i.do_step(2.0, 1.0), OK);
+    // u = 0: k does not enter x, which goes on along cos t.
+    assert!((i.real("x") - 3f64.cos()).abs() < 1e-8, "{}", i.real("x"));
+}
