@@ -893,3 +893,42 @@ fn instances_on_threads_are_independent() {
     assert_eq!(alone, together);
     assert!(alone.windows(2).all(|w| w[0] != w[1]));
 }
+
+/// fmi3DoStep's Discard (here: one call's work bound, h = 1e300) leaves the FMU as it was
+/// (README; the standard lets the importer retry with a smaller step): the same step as a
+/// fresh instance's then gives bitwise the same states, time and integrator memory.
+#[test]
+fn a_discarded_step_leaves_the_fmu_as_it_was() {
+    let (i, fresh) = (Inst::to(false, "S"), Inst::to(false, "S"));
+    let step = |c: fmi3Instance, t: f64, h: f64| {
+        let (mut a, mut b, mut cc, mut last) = (false, false, false, 0.0);
+        unsafe { fmi3DoStep(c, t, h, true, &mut a, &mut b, &mut cc, &mut last) }
+    };
+    // x and v (value references 1 and 3 of the committed XML).
+    let states = |c: fmi3Instance| {
+        let mut x = [0.0; 2];
+        let s = unsafe { fmi3GetFloat64(c, [1, 3].as_ptr(), 2, x.as_mut_ptr(), 2) };
+        assert_eq!(s, fmi3Status_fmi3OK);
+        x
+    };
+    // Some ordinary steps first, so that the integrator has a memory to keep.
+    for k in 0..3 {
+        assert_eq!(step(i.c, 0.25 * f64::from(k), 0.25), fmi3Status_fmi3OK);
+        assert_eq!(step(fresh.c, 0.25 * f64::from(k), 0.25), fmi3Status_fmi3OK);
+    }
+    let before = states(i.c);
+    assert_eq!(
+        step(i.c, 0.75, 1e300),
+        fmi3Status_fmi3Discard,
+        "{:?}",
+        i.log
+    );
+    assert_eq!(states(i.c), before);
+    for k in 3..6 {
+        let t = 0.25 * f64::from(k);
+        assert_eq!(step(i.c, t, 0.25), fmi3Status_fmi3OK, "{:?}", i.log);
+        assert_eq!(step(fresh.c, t, 0.25), fmi3Status_fmi3OK);
+    }
+    let (a, b) = (states(i.c), states(fresh.c));
+    assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{a:?} {b:?}");
+}
