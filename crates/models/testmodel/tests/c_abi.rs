@@ -120,8 +120,11 @@ fn fixed_parameters_are_refused_after_initialization() {
 fn the_communication_point_window_has_its_documented_edge() {
     let fmu = common::load("window");
     for (start, edge) in [(0.0, 1e-9), (1000.0, 1e-6)] {
+        // At t = 0 the edge itself is representable: "within" includes it.
+        let exact = (start == 0.0).then_some((edge, OK));
         for (k, (offset, want)) in [(0.99 * edge, OK), (1.01 * edge, ERROR)]
             .into_iter()
+            .chain(exact)
             .enumerate()
         {
             let i = fmu
@@ -143,6 +146,31 @@ fn the_communication_point_window_has_its_documented_edge() {
                         .any(|m| m.text.contains("is not the FMU's time"))
                 );
             }
+        }
+    }
+}
+
+/// A step may end past stopTime by 1e-9 max(|stopTime|, 1) (the master's rounding), the
+/// edge included, and not further.
+#[test]
+fn the_stop_time_window_has_its_edge() {
+    let fmu = common::load("stop");
+    for (stop, h, want) in [
+        (1.0, 1.0 + 1e-9, OK),
+        (1.0, 1.0 + 3e-9, ERROR),
+        (10.0, 10.0 + 5e-9, OK),
+        (10.0, 10.0 + 2e-8, ERROR),
+        (10.0, 10.0, OK),
+    ] {
+        let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+        assert_eq!(i.init(None, Some(stop)), OK);
+        assert_eq!(i.do_step(0.0, h), want, "stop {stop}, step to {h}");
+        if want == ERROR {
+            let log = i.log.take();
+            assert!(
+                log.iter().any(|m| m.text.contains("past stopTime")),
+                "{log:?}"
+            );
         }
     }
 }
