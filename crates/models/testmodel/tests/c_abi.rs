@@ -447,3 +447,18 @@ fn a_tunable_parameter_set_between_steps_keeps_the_state() {
     // u = 0: k does not enter x, which goes on along cos t.
     assert!((i.real("x") - 3f64.cos()).abs() < 1e-8, "{}", i.real("x"));
 }
+
+/// An input derivative set with fmi2SetRealInputDerivatives makes the input a ramp over
+/// the step (canInterpolateInputs): u = t from t = 0 gives x'' = -x + t, x(0) = 1,
+/// x'(0) = 0, so x = cos t + t - sin t.
+#[test]
+fn an_input_ramp_is_followed_over_the_step() {
+    let fmu = common::load("ramp");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(Some(1e-10), None), OK);
+    assert_eq!(i.set_input_derivatives(&[R.u], &[1.0]), OK);
+    assert_eq!(i.do_step(0.0, 2.0), OK);
+    let want = 2f64.cos() + 2.0 - 2f64.sin();
+    let x = i.real("x");
+    assert!((x - want).abs() < 1e-8, "x {x} vs {want}");
+}
