@@ -92,4 +92,10 @@ def test_bad_blobs_are_refused_and_the_instance_is_unchanged(loop):
     c.fmu.setFMUstate(cst)
     assert after.tobytes() == steps(p, c, 1.0, 10, H).tobytes()
     p.fmu.freeFMUstate(st)
+    # The controller's state object handed to the plant: refused as another FMU's (an
+    # fmi2Error; the plant is not used after it).
+    p.log.clear()
+    with pytest.raises(FMICallException, match="fmi2SetFMUstate failed with status 3"):
+        p.fmu.setFMUstate(cst)
+    assert any(s == "Error" and "taken from another FMU, not from tora_plant" in m for s, _, m in p.log), p.log
     c.fmu.freeFMUstate(cst)

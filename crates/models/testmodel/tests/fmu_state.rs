@@ -196,9 +196,13 @@ fn bad_blobs_are_refused_with_the_failed_check_and_change_nothing() {
     let id_at = 8 + 4 + 2; // magic, version, id length
     let guid_at = id_at + "testmodel".len() + 2;
     let payload_at = guid_at + 38 + 8;
+    // The header names the model and its GUID, the one of the XML (a build's identity).
+    assert_eq!(&blob[id_at..id_at + 9], b"testmodel");
+    assert_eq!(&blob[guid_at..guid_at + 38], fmu.desc.guid.as_bytes());
     let mut flipped = blob.clone();
     flipped[payload_at + 20] ^= 0x40;
     let newer = format!("format version {} is newer", STATE_FORMAT_VERSION + 1);
+    let older = format!("format version {} is older", STATE_FORMAT_VERSION - 1);
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         ("empty", Vec::new(), "is empty"),
         (
@@ -222,6 +226,11 @@ fn bad_blobs_are_refused_with_the_failed_check_and_change_nothing() {
             "newer",
             patched(&blob, 8, &(STATE_FORMAT_VERSION + 1).to_le_bytes()),
             &newer,
+        ),
+        (
+            "older",
+            patched(&blob, 8, &(STATE_FORMAT_VERSION - 1).to_le_bytes()),
+            &older,
         ),
         (
             "model",
@@ -254,4 +263,55 @@ fn bad_blobs_are_refused_with_the_failed_check_and_change_nothing() {
             .fmi2DeSerializeFMUstate(i.c, std::ptr::null(), 10, &mut s)
     };
     assert_eq!(st, ERROR);
+}
+
+/// A state whose parameters differ from the instance's brings its own model back: taken
+/// at t = 1 with omega = 1, set into the instance after a reset and an initialization
+/// with omega = 2, it goes on along cos t (x0 = 1, u = 0), not along the omega = 2 flow.
+#[test]
+fn a_state_with_other_parameters_brings_its_model_back() {
+    let fmu = common::load("params");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(Some(1e-10), None), OK);
+    for k in 0..20 {
+        assert_eq!(i.do_step(f64::from(k) * 0.05, 0.05), OK);
+    }
+    let mut s = null();
+    assert_eq!(i.get_state(&mut s), OK);
+    assert_eq!(i.reset(), OK);
+    assert_eq!(i.set_real(&[R.omega], &[2.0]), OK);
+    assert_eq!(i.init(Some(1e-10), None), OK);
+    assert_eq!(i.set_state(s), OK);
+    assert_eq!(i.real("omega"), 1.0);
+    for k in 20..40 {
+        assert_eq!(i.do_step(f64::from(k) * 0.05, 0.05), OK);
+    }
+    let x = i.real("x");
+    assert!(
+        (x - 2f64.cos()).abs() < 1e-8,
+        "x {x} vs cos 2 = {}",
+        2f64.cos()
+    );
+    assert_eq!(i.free_state(&mut s), OK);
+}
+
+/// A state taken before the model was built (Instantiated, omega = 2) brings back its
+/// parameters for the model built next, even after a model of other parameters was built
+/// in between (omega = 3): in Initialization Mode der(v) = -omega^2 x0 = -4.
+#[test]
+fn a_state_taken_before_the_model_existed_gets_its_own_model() {
+    let fmu = common::load("unbuilt");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.set_real(&[R.omega], &[2.0]), OK);
+    let mut s = null();
+    assert_eq!(i.get_state(&mut s), OK);
+    assert_eq!(i.set_real(&[R.omega], &[3.0]), OK);
+    assert_eq!(i.setup(None, 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.real("der(v)"), -9.0);
+    assert_eq!(i.set_state(s), OK);
+    assert_eq!(i.setup(None, 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.real("der(v)"), -4.0);
+    assert_eq!(i.free_state(&mut s), OK);
 }
