@@ -105,11 +105,15 @@ impl Model for Oscillator {
         }
         let u = p.input(self.refs.u);
         let k = p.param(self.refs.k);
+        let wants_derivatives = p.wants_derivatives();
         let (x, dx) = p.x_dx();
         let (pos, vel) = (x[0], x[1]);
-        // Written always: cheap, and nothing reads it when it is not wanted.
-        dx[0] = vel;
-        dx[1] = pos * (-self.omega * self.omega) + u;
+        // Each part only when asked for, as the controllers do: so that the layer's
+        // bookkeeping of what an evaluation must compute is tested here too.
+        if wants_derivatives {
+            dx[0] = vel;
+            dx[1] = pos * (-self.omega * self.omega) + u;
+        }
         if p.wants_outputs() {
             p.output(self.refs.y, pos + u * k);
         }

@@ -462,3 +462,65 @@ fn an_input_ramp_is_followed_over_the_step() {
     let x = i.real("x");
     assert!((x - want).abs() < 1e-8, "x {x} vs {want}");
 }
+
+/// fmi2GetDirectionalDerivative of the layer's own model against its closed-form Jacobian
+/// (x' = v, v' = -omega^2 x + u, y = x + k u), away from the defaults (omega = 1.5,
+/// k = 0.25): in Model Exchange with respect to the states and the input, outputs and
+/// state derivatives asked together, apart and in any order; in Co-Simulation with
+/// respect to the input.
+#[test]
+fn directional_derivatives_are_the_closed_form_jacobian() {
+    let fmu = common::load("jacobian");
+    let vr = |n: &str| fmu.desc.vr(n).unwrap();
+    let (x, v, u, y, dx, dv) = (
+        vr("x"),
+        vr("v"),
+        vr("u"),
+        vr("y"),
+        vr("der(x)"),
+        vr("der(v)"),
+    );
+    let (w2, k) = (1.5f64 * 1.5, 0.25);
+    let dd = |i: &fmi2_host::Instance<'_>, unknowns: &[u32], knowns: &[u32], seed: &[f64]| {
+        let mut out = vec![f64::NAN; unknowns.len()];
+        // SAFETY: valid handle and arrays of the given lengths.
+        let s = unsafe {
+            fmu.lib.fmi2GetDirectionalDerivative(
+                i.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        assert_eq!(s, OK, "{:?}", i.log.take());
+        out
+    };
+    for kind in [Kind::ModelExchange, Kind::CoSimulation] {
+        let i = fmu.instantiate("osc", kind, false).unwrap();
+        assert_eq!(i.set_real(&[R.omega, R.k], &[1.5, k]), OK);
+        assert_eq!(i.init(None, None), OK);
+        if kind == Kind::CoSimulation {
+            // The knowns are the inputs only (FMI 2.0 section 2.1.9).
+            assert_eq!(dd(&i, &[y, dv, dx], &[u], &[2.0]), [k * 2.0, 2.0, 0.0]);
+            continue;
+        }
+        let (seed, knowns) = ([0.3, -0.7, 2.0], [x, v, u]);
+        let want_dx = -0.7;
+        let want_dv = -w2 * 0.3 + 2.0;
+        let want_y = 0.3 + k * 2.0;
+        // Each first in a fresh instance's work arrays, so that no earlier evaluation
+        // left the value asked for: state derivatives alone, outputs alone (x is a state
+        // and an output), both.
+        assert_eq!(dd(&i, &[dv], &knowns, &seed), [want_dv]);
+        assert_eq!(dd(&i, &[x, y], &knowns, &seed), [0.3, want_y]);
+        assert_eq!(
+            dd(&i, &[dx, dv, y], &knowns, &seed),
+            [want_dx, want_dv, want_y]
+        );
+        assert_eq!(dd(&i, &[y], &knowns, &[0.0, 0.0, 1.0]), [k]);
+        assert_eq!(dd(&i, &[y, dx], &knowns, &seed), [want_y, want_dx]);
+    }
+}
