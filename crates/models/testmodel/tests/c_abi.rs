@@ -524,3 +524,151 @@ fn directional_derivatives_are_the_closed_form_jacobian() {
         assert_eq!(dd(&i, &[y, dx], &knowns, &seed), [want_y, want_dx]);
     }
 }
+
+/// The directional derivative in fmi2GetDirectionalDerivative's call, asserted OK.
+fn directional(
+    fmu: &fmi2_host::Fmu,
+    i: &fmi2_host::Instance<'_>,
+    unknowns: &[u32],
+    knowns: &[u32],
+    seed: &[f64],
+) -> Vec<f64> {
+    let mut out = vec![f64::NAN; unknowns.len()];
+    // SAFETY: valid handle and arrays of the given lengths.
+    let s = unsafe {
+        fmu.lib.fmi2GetDirectionalDerivative(
+            i.c,
+            unknowns.as_ptr(),
+            unknowns.len(),
+            knowns.as_ptr(),
+            knowns.len(),
+            seed.as_ptr(),
+            out.as_mut_ptr(),
+        )
+    };
+    assert_eq!(s, OK, "{:?}", i.log.take());
+    out
+}
+
+/// In Initialization Mode the knowns are the inputs and the exact parameters, and the
+/// states are unknowns (InitialUnknowns, FMI 2.0 section 2.2.8): x = x0,
+/// y = x0 + k u, der(v) = -omega^2 x0 + u, so with seeds (a, b, c) on (x0, omega, u):
+/// dx = a, dy = a + k c, d der(v) = -2 omega x0 b - omega^2 a + c.
+#[test]
+fn in_initialization_mode_the_exact_parameters_are_knowns() {
+    let fmu = common::load("initjac");
+    let vr = |n: &str| fmu.desc.vr(n).unwrap();
+    let i = fmu.instantiate("osc", Kind::ModelExchange, false).unwrap();
+    let (omega, k, x0) = (1.5, 0.25, 0.8);
+    assert_eq!(i.set_real(&[R.omega, R.k, R.x0], &[omega, k, x0]), OK);
+    assert_eq!(i.setup(None, 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    let (a, b, c) = (0.3, -0.7, 2.0);
+    let got = directional(
+        &fmu,
+        &i,
+        &[vr("x"), vr("y"), vr("der(v)")],
+        &[vr("x0"), vr("omega"), vr("u")],
+        &[a, b, c],
+    );
+    let want = [a, a + k * c, -2.0 * omega * x0 * b - omega * omega * a + c];
+    // The parameter columns are differences of the rebuilt model: their documented error
+    // is 1e-10 relative (init_derivatives.rs; measured here 8.6e-12 at most).
+    for (g, w) in got.iter().zip(want) {
+        assert!((g - w).abs() < 1e-10 * w.abs(), "{got:?} vs {want:?}");
+    }
+}
+
+/// fmi2GetRealOutputDerivatives: the outputs' exact time derivatives along the dynamics
+/// and the inputs' ramps: x' = v, v' = -omega^2 x + u, y' = v + k u'.
+#[test]
+fn output_derivatives_follow_the_dynamics_and_the_input_ramp() {
+    let fmu = common::load("outder");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    let (omega, k) = (1.5, 0.25);
+    assert_eq!(i.set_real(&[R.omega, R.k], &[omega, k]), OK);
+    assert_eq!(i.init(Some(1e-10), None), OK);
+    assert_eq!(i.set_real(&[R.u], &[0.4]), OK);
+    assert_eq!(i.do_step(0.0, 1.0), OK);
+    assert_eq!(i.set_input_derivatives(&[R.u], &[-3.0]), OK);
+    let (x, v) = (i.real("x"), i.real("v"));
+    let mut d = [0.0; 3];
+    assert_eq!(i.get_output_derivatives(&[R.x, R.v, R.y], &mut d), OK);
+    let want = [v, -omega * omega * x + 0.4, v + k * -3.0];
+    for (g, w) in d.iter().zip(want) {
+        assert!((g - w).abs() < 1e-14, "{d:?} vs {want:?}");
+    }
+}
+
+/// fmi2SetRealInputDerivatives names the input it refuses: an order other than 1 (an
+/// error), a derivative that is not finite (discarded).
+#[test]
+fn input_derivatives_that_are_refused_name_the_input() {
+    let fmu = common::load("inder");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(
+        i.set_input_derivatives(&[R.u], &[f64::NAN]),
+        fmi2_host::DISCARD
+    );
+    let log = i.log.take();
+    assert!(
+        log.iter().any(|m| m.text.contains("der(u) = NaN refused")),
+        "{log:?}"
+    );
+    let u = [fmu.desc.vr("u").unwrap()];
+    // SAFETY: valid handle and arrays of length 1.
+    let s = unsafe {
+        fmu.lib
+            .fmi2SetRealInputDerivatives(i.c, u.as_ptr(), 1, [2].as_ptr(), [1.0].as_ptr())
+    };
+    assert_eq!(s, ERROR);
+    let log = i.log.take();
+    assert!(
+        log.iter().any(|m| m.text.contains("order 2 for u")),
+        "{log:?}"
+    );
+}
+
+/// What is not a known is refused by name: a state in Co-Simulation (its states are held,
+/// not known), a parameter after initialization (it is a known only in Initialization
+/// Mode).
+#[test]
+fn knowns_that_are_not_knowns_are_refused() {
+    let fmu = common::load("badknown");
+    let vr = |n: &str| fmu.desc.vr(n).unwrap();
+    for (kind, known, want) in [
+        (Kind::CoSimulation, "x", "is not a Real input"),
+        (
+            Kind::ModelExchange,
+            "omega",
+            "is not a Real input or a continuous state",
+        ),
+    ] {
+        let i = fmu.instantiate("osc", kind, false).unwrap();
+        assert_eq!(i.init(None, None), OK);
+        let mut out = [f64::NAN];
+        // SAFETY: valid handle and arrays of length 1.
+        let s = unsafe {
+            fmu.lib.fmi2GetDirectionalDerivative(
+                i.c,
+                [vr("y")].as_ptr(),
+                1,
+                [vr(known)].as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        assert_eq!(s, ERROR, "{known}");
+        let log = i.log.take();
+        let text = format!("vKnown_ref {} {want}", vr(known));
+        assert!(log.iter().any(|m| m.text.contains(&text)), "{log:?}");
+        if kind == Kind::CoSimulation {
+            assert!(
+                !log.iter().any(|m| m.text.contains("continuous state")),
+                "{log:?}"
+            );
+        }
+    }
+}

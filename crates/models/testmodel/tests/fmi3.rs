@@ -932,3 +932,54 @@ fn a_discarded_step_leaves_the_fmu_as_it_was() {
     let (a, b) = (states(i.c), states(fresh.c));
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{a:?} {b:?}");
 }
+
+/// fmi3GetAdjointDerivative is J^T times the seed, with J the closed-form Jacobian
+/// (y = x + k u, v' = -omega^2 x + u): in Co-Simulation (knowns: the input u, value
+/// reference 5) and in Model Exchange (knowns: x, v and u; unknowns y (6), der(x) (2),
+/// der(v) (4)), at k = 0.25, omega = 1.5.
+#[test]
+fn the_adjoint_derivative_is_the_transposed_jacobian_times_the_seed() {
+    let (k, w2) = (0.25, 2.25);
+    for me in [false, true] {
+        let i = Inst::new(me, false);
+        unsafe {
+            assert_eq!(
+                fmi3SetFloat64(i.c, [7, 8].as_ptr(), 2, [1.5, k].as_ptr(), 2),
+                fmi3Status_fmi3OK
+            );
+            assert_eq!(
+                fmi3EnterInitializationMode(i.c, false, 0.0, 0.0, false, 0.0),
+                fmi3Status_fmi3OK
+            );
+            assert_eq!(fmi3ExitInitializationMode(i.c), fmi3Status_fmi3OK);
+        }
+        let (unknowns, knowns): (Vec<u32>, Vec<u32>) = if me {
+            (vec![6, 2, 4], vec![1, 3, 5])
+        } else {
+            (vec![6, 4], vec![5])
+        };
+        let seed = [0.5, -2.0, 3.0];
+        let mut out = vec![f64::NAN; knowns.len()];
+        let s = unsafe {
+            fmi3GetAdjointDerivative(
+                i.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                unknowns.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
+        };
+        assert_eq!(s, fmi3Status_fmi3OK, "{:?}", i.log);
+        // Rows y, der(x), der(v); columns x, v, u: [1, 0, k], [0, 1, 0], [-w2, 0, 1].
+        let want = if me {
+            vec![0.5 - w2 * 3.0, -2.0, k * 0.5 + 3.0]
+        } else {
+            vec![k * 0.5 + -2.0]
+        };
+        assert_eq!(out, want, "me {me}");
+    }
+}
