@@ -19,9 +19,16 @@ mkdir -p "$OUT"
 if [ $# -gt 0 ]; then
   exec cargo mutants --no-shuffle -o "$OUT" --timeout 300 "$@"
 fi
-# The baseline: the controller's math (src/controller) with the tests of its package, and
-# the core's sampling with the tests that drive it (the core's and the sampled controller's).
-cargo mutants --no-shuffle -o "$OUT/controller" --timeout 300 -p tora-fmu -f 'src/controller/*.rs' || true
-cargo mutants --no-shuffle -o "$OUT/sampling" --timeout 300 -p fmu-core -f crates/fmi/fmu-core/src/instance/sampling.rs \
-  --test-package fmu-core,tora-ctrl-fmu || true
+# The baseline of docs/mutants.md, one output folder per part (about 2 hours on 2 cores):
+# the math crate (src/) with its own tests; the core's instance code with the test
+# model's and the FMU crates' tests (the FMUs' inactive and exactly-advanced states, the
+# controllers' separate outputs and derivatives are only there); the binding with the
+# four FMUs' tests.
+FMUS=tora-plant-fmu,tora-ctrl-fmu,rtac-plant-fmu,rtac-ctrl-fmu
+cargo mutants --no-shuffle -o "$OUT/src" --timeout 60 -p tora-fmu -f 'src/*.rs' -f 'src/controller/*.rs' || true
+for part in lifecycle cosim modex fmu_state derivatives sampling; do
+  cargo mutants --no-shuffle -o "$OUT/core_$part" --timeout 120 -p fmu-core \
+    -f "crates/fmi/fmu-core/src/instance/$part.rs" --test-package "fmu-core,testmodel,$FMUS" || true
+done
+cargo mutants --no-shuffle -o "$OUT/binding" --timeout 120 -p tora-binding --test-package "$FMUS" || true
 echo "results: $OUT/*/mutants.out (caught.txt, missed.txt, unviable.txt, timeout.txt)"
