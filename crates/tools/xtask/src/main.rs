@@ -270,6 +270,28 @@ fn remap_flags() -> String {
     .join("\u{1f}")
 }
 
+/// `cargo zigbuild --target <target>` of the workspace (cargo-zigbuild from the venv),
+/// run from target/zigbuild-cwd: cargo-zigbuild hands zig's include flags to bindgen
+/// (fmi-sys), and zig writes them relative to the working directory when its lib dir (in
+/// .venv) lies below it, while the build script runs elsewhere. From a directory that does
+/// not contain the venv they are absolute.
+fn zigbuild_command(root: &Path, target: &str) -> Result<Command> {
+    let zb = tool(
+        "cargo-zigbuild",
+        "pip install cargo-zigbuild ziglang (pinned in python/requirements.txt; \
+         scripts/bootstrap.sh installs them into .venv)",
+    )?;
+    let cwd = target_dir().join("zigbuild-cwd");
+    std::fs::create_dir_all(&cwd).map_err(|e| format!("{}: {e}", cwd.display()))?;
+    let mut c = Command::new(zb);
+    c.current_dir(cwd)
+        .arg("zigbuild")
+        .arg("--manifest-path")
+        .arg(root.join("Cargo.toml"))
+        .args(["--target", target]);
+    Ok(c)
+}
+
 /// Build the FMU cdylibs for one platform; returns the directory that holds them.
 fn build_platform(
     cargo: &str,
@@ -295,24 +317,7 @@ fn build_platform(
     let mut cmd = match p.toolchain {
         Toolchain::Zig { glibc } => {
             // An old glibc: zig's linker against the manylinux2014 baseline.
-            let zb = tool(
-                "cargo-zigbuild",
-                "pip install cargo-zigbuild ziglang (pinned in python/requirements.txt; \
-                 scripts/bootstrap.sh installs them into .venv)",
-            )?;
-            let mut c = Command::new(zb);
-            // cargo-zigbuild hands zig's include flags to bindgen (fmi-sys); zig writes
-            // them relative to the working directory when its lib dir (in .venv) lies
-            // below it, and the build script runs elsewhere. From a directory that does
-            // not contain the venv they are absolute.
-            let cwd = target_dir().join("zigbuild-cwd");
-            std::fs::create_dir_all(&cwd).map_err(|e| format!("{}: {e}", cwd.display()))?;
-            c.current_dir(cwd)
-                .arg("zigbuild")
-                .arg("--manifest-path")
-                .arg(root.join("Cargo.toml"));
-            c.arg("--target").arg(format!("{}.{glibc}", p.rust_target));
-            c
+            zigbuild_command(&root, &format!("{}.{glibc}", p.rust_target))?
         }
         Toolchain::MinGw => {
             tool(
@@ -340,18 +345,7 @@ fn build_platform(
         }
         Toolchain::MacOs { min_os } => {
             // zig compiles the C parts and serves bindgen; rust-lld links (link-macos.sh).
-            let zb = tool(
-                "cargo-zigbuild",
-                "pip install cargo-zigbuild ziglang (scripts/bootstrap.sh installs them into .venv)",
-            )?;
-            let mut c = Command::new(zb);
-            let cwd = target_dir().join("zigbuild-cwd");
-            std::fs::create_dir_all(&cwd).map_err(|e| format!("{}: {e}", cwd.display()))?;
-            c.current_dir(cwd)
-                .arg("zigbuild")
-                .arg("--manifest-path")
-                .arg(root.join("Cargo.toml"))
-                .args(["--target", p.rust_target]);
+            let mut c = zigbuild_command(&root, p.rust_target)?;
             let key = p.rust_target.to_uppercase().replace('-', "_");
             c.env(
                 format!("CARGO_TARGET_{key}_LINKER"),
