@@ -265,3 +265,48 @@ fn f_ext_acts_over_the_step_from_x0() {
     let err = fmi2_testkit::compare::worst(x.iter().zip(&want).map(|(a, b)| (a - b).abs()));
     assert!(err < 1e-9, "x(2) = {x:?}, closed form {want:?}: {err:e}");
 }
+
+/// An FMU state taken with two disturbance frequencies and set into the instance after it
+/// was reset and initialized with one brings its second frequency back: the model is
+/// rebuilt from the state's parameters, with the integrator's memory (its active states
+/// among it), so the run goes on bitwise as one that had two frequencies throughout.
+#[test]
+fn a_state_with_more_frequencies_brings_them_back() {
+    let fmu = load("unfreeze");
+    let two = Dist {
+        bias: 0.0,
+        freqs: vec![(2.0, 0.02, 0.0), (1.5, 0.05, 0.3)],
+    };
+    let one = Dist {
+        bias: 0.0,
+        freqs: vec![(2.0, 0.02, 0.0)],
+    };
+    let run = |i: &Instance, from: u32, to: u32| {
+        for k in from..to {
+            assert_eq!(i.do_step(f64::from(k) * 0.1, 0.1), OK);
+        }
+        ["x1", "x2", "x3", "x4"].map(|n| i.real(n).to_bits())
+    };
+    let straight = fmu
+        .instantiate("straight", Kind::CoSimulation, false)
+        .unwrap();
+    two.set(&straight);
+    assert_eq!(straight.init(None, None), OK);
+    run(&straight, 0, 50);
+    let want = run(&straight, 50, 100);
+
+    let i = fmu
+        .instantiate("restored", Kind::CoSimulation, false)
+        .unwrap();
+    two.set(&i);
+    assert_eq!(i.init(None, None), OK);
+    run(&i, 0, 50);
+    let mut s = std::ptr::null_mut();
+    assert_eq!(i.get_state(&mut s), OK);
+    assert_eq!(i.reset(), OK);
+    one.set(&i);
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.set_state(s), OK);
+    assert_eq!(run(&i, 50, 100), want);
+    assert_eq!(i.free_state(&mut s), OK);
+}
