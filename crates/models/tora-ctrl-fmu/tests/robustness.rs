@@ -252,3 +252,61 @@ fn the_rule_for_b_is_recomputed_when_r_changes() {
         "{by_rule:?} {explicit_old:?}"
     );
 }
+
+/// An FMU state taken with a two-frequency internal model and set into the instance after
+/// it was reset and initialized with one: the model is rebuilt from the state's
+/// parameters and the integrator's inactive states recomputed for it (the second
+/// frequency's slots of w hat and xi move again), so the run goes on bitwise as one that
+/// had two frequencies throughout.
+#[test]
+fn a_state_with_more_frequencies_brings_their_states_back() {
+    let fmu = load("unfreeze");
+    let set_freqs = |i: &Instance, n: i32| {
+        assert_eq!(i.set_integer(&[V.ctrl.n_freq], &[n]), OK);
+        assert_eq!(i.set_real(&[V.ctrl.omega[1]], &[1.5]), OK);
+    };
+    let run = |i: &Instance, from: u32, to: u32| {
+        for k in from..to {
+            let t = f64::from(k) * 0.1;
+            // A measurement that excites every mode of the observers.
+            let x = [0.1 * t.sin(), 0.05 * t.cos(), 0.3 + 0.01 * t, 0.02];
+            assert_eq!(i.set_real(&V.x, &x), OK);
+            assert_eq!(i.do_step(t, 0.1), OK);
+        }
+        let mut z = vec![0.0; 8];
+        let vrs = [
+            V.ctrl.w_hat[2],
+            V.ctrl.w_hat[3],
+            V.ctrl.xi[3],
+            V.ctrl.xi[4],
+            V.u,
+            V.f_d_hat,
+            V.e_p,
+            V.v,
+        ];
+        assert_eq!(i.get_real(&vrs, &mut z), OK);
+        z.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    let straight = fmu
+        .instantiate("straight", Kind::CoSimulation, false)
+        .unwrap();
+    set_freqs(&straight, 2);
+    assert_eq!(straight.init(None, None), OK);
+    run(&straight, 0, 30);
+    let want = run(&straight, 30, 60);
+
+    let i = fmu
+        .instantiate("restored", Kind::CoSimulation, false)
+        .unwrap();
+    set_freqs(&i, 2);
+    assert_eq!(i.init(None, None), OK);
+    run(&i, 0, 30);
+    let mut s = std::ptr::null_mut();
+    assert_eq!(i.get_state(&mut s), OK);
+    assert_eq!(i.reset(), OK);
+    set_freqs(&i, 1);
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.set_state(s), OK);
+    assert_eq!(run(&i, 30, 60), want);
+    assert_eq!(i.free_state(&mut s), OK);
+}
