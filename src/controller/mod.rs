@@ -483,12 +483,10 @@ mod tests {
         let h = 1e-6;
         let (xp, xm) = ([x[0], x[1], x[2] + h, x[3]], [x[0], x[1], x[2] - h, x[3]]);
         let du = (ctrl.signals(&z, &xp, r).u - ctrl.signals(&z, &xm, r).u) / (2.0 * h);
-        // Central differences of step 1e-6: error about h^2 |u'''| + 1e-16 / h.
-        assert!(
-            (sd.u.eps - du).abs() < 1e-8 * du.abs().max(1.0),
-            "{} {du}",
-            sd.u.eps
-        );
+        // Central differences of step 1e-6: error about h^2 |u'''| + 1e-16 / h
+        // (measured 1.8e-11).
+        let err_u = (sd.u.eps - du).abs() / du.abs().max(1.0);
+        assert!(err_u < 2e-10, "{} {du}: {err_u:e}", sd.u.eps);
         let mut dzd = vec![Dual64::from(0.0); N_STATES];
         ctrl.derivatives_of(&zd, &xd, Dual64::from(r), None, &mut dzd);
         let (mut d0, mut dp, mut dm) = ([0.0; N_STATES], [0.0; N_STATES], [0.0; N_STATES]);
@@ -500,8 +498,9 @@ mod tests {
             let scale = d0[i].abs().max(1.0);
             assert!((dzd[i].re - d0[i]).abs() <= 1e-15 * scale, "dz[{i}]");
             let fd = (dp[i] - dm[i]) / (2.0 * h);
+            // Measured: 2.7e-11 at most (relative to max(|dz|, 1)).
             assert!(
-                (dzd[i].eps - fd).abs() < 1e-8 * scale,
+                (dzd[i].eps - fd).abs() < 2e-10 * scale,
                 "dz[{i}]: {} {fd}",
                 dzd[i].eps
             );

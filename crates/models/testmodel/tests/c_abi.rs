@@ -439,13 +439,14 @@ fn a_tunable_parameter_set_between_steps_keeps_the_state() {
         assert_eq!(i.do_step(f64::from(k) * 0.1, 0.1), OK);
     }
     let x2 = i.real("x");
-    assert!((x2 - 2f64.cos()).abs() < 1e-8, "{x2}");
+    // At tolerance 1e-10: measured 1.6e-11 here, 7.8e-11 at t = 3.
+    assert!((x2 - 2f64.cos()).abs() < 5e-10, "{x2}");
     assert_eq!(i.set_real(&[R.k], &[3.0]), OK);
     assert_eq!(i.real("x"), x2);
     assert_eq!(i.real("y"), x2 + 3.0 * 0.0);
     assert_eq!(i.do_step(2.0, 1.0), OK);
     // u = 0: k does not enter x, which goes on along cos t.
-    assert!((i.real("x") - 3f64.cos()).abs() < 1e-8, "{}", i.real("x"));
+    assert!((i.real("x") - 3f64.cos()).abs() < 5e-10, "{}", i.real("x"));
 }
 
 /// An input derivative set with fmi2SetRealInputDerivatives makes the input a ramp over
@@ -460,7 +461,8 @@ fn an_input_ramp_is_followed_over_the_step() {
     assert_eq!(i.do_step(0.0, 2.0), OK);
     let want = 2f64.cos() + 2.0 - 2f64.sin();
     let x = i.real("x");
-    assert!((x - want).abs() < 1e-8, "x {x} vs {want}");
+    // At tolerance 1e-10: measured 5.9e-11.
+    assert!((x - want).abs() < 5e-10, "x {x} vs {want}");
 }
 
 /// fmi2GetDirectionalDerivative of the layer's own model against its closed-form Jacobian

@@ -287,8 +287,9 @@ fn a_state_with_other_parameters_brings_its_model_back() {
         assert_eq!(i.do_step(f64::from(k) * 0.05, 0.05), OK);
     }
     let x = i.real("x");
+    // At tolerance 1e-10: measured 1.6e-11.
     assert!(
-        (x - 2f64.cos()).abs() < 1e-8,
+        (x - 2f64.cos()).abs() < 1e-10,
         "x {x} vs cos 2 = {}",
         2f64.cos()
     );
