@@ -393,3 +393,41 @@ fn a_state_is_not_a_known_in_initialization_mode() {
         "{log:?}"
     );
 }
+
+/// A state is an unknown only in Initialization Mode (InitialUnknowns): after it, asking
+/// for the derivative of an exosystem state (w[2], a state that is not an output) is
+/// refused naming what the unknowns are; in Initialization Mode it is 0 with respect to
+/// an input (the states follow the parameters).
+#[test]
+fn a_state_is_an_unknown_only_in_initialization_mode() {
+    let fmu = load("state_unknown");
+    let w2 = fmu.desc.vr("w[2]").unwrap();
+    let u = fmu.desc.vr("u").unwrap();
+    let ask = |i: &Instance| {
+        let mut out = [f64::NAN];
+        // SAFETY: valid handle and arrays of length 1.
+        let s = unsafe {
+            i.fmu.lib.fmi2GetDirectionalDerivative(
+                i.c,
+                [w2].as_ptr(),
+                1,
+                [u].as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out[0])
+    };
+    let i = fmu
+        .instantiate("plant", Kind::ModelExchange, false)
+        .unwrap();
+    assert_eq!(i.setup(None, 0.0, None).max(i.enter_init()), OK);
+    assert_eq!(ask(&i), (OK, 0.0));
+    assert_eq!(i.exit_init(), OK);
+    let (s, _) = ask(&i);
+    assert_eq!(s, fmi2_host::ERROR);
+    let log: Vec<String> = i.log.take().iter().map(|m| m.text.clone()).collect();
+    let want = format!("vUnknown_ref {w2} is not a Real output or a state derivative");
+    assert!(log.iter().any(|m| m.contains(&want)), "{log:?}");
+}
