@@ -145,3 +145,29 @@ def test_fmpy_event_mode_simulation_is_the_sampled_data_loop(fmi_type, path):
     print(f"{fmi_type} {path.parent.name}: max |u - u_ref| at {len(t_k)} samples {d:.2e}")
     # Measured 2.4e-11 (CS: the FMU's own integrator at 1e-10) and 4.9e-8 (ME: fmpy's CVode).
     assert d < (1e-10 if fmi_type == "CoSimulation" else 2e-7)
+
+
+def test_a_step_over_a_sample_instant_with_event_mode_warns_naming_the_rule(tmp_path):
+    """With eventModeUsed the importer should end its steps at nextEventTime: a step that
+    passes sample instants takes them inside the step with the inputs held from its start
+    (the FMI 2.0 rule), and says so with a warning that names the sample and the rule; a
+    step that ends at the instant does not warn."""
+    f, vr = _slave(CTRL3, tmp_path, "over")
+    log = []
+    f.instantiate(eventModeUsed=True, loggingOn=True,
+                  logMessage=lambda _e, status, _c, m: log.append((status, m.decode())))
+    f.enterInitializationMode(tolerance=1e-10, startTime=0.0)
+    f.setFloat64([vr["sample_period"]], [T_S])
+    f.exitInitializationMode()
+    f.setFloat64([vr[n] for n in X], measurement(0.0))
+    f.updateDiscreteStates()
+    f.enterStepMode()
+    log.clear()
+    f.doStep(0.0, T_S)  # ends at sample 1: no warning
+    assert not [m for s, m in log if s == 1], log
+    f.doStep(T_S, 2.5 * T_S)  # passes sample 2 (0.1) and sample 3 (0.15)
+    warned = [m for s, m in log if s == 1]
+    assert any("sample 2 at t = 0.1 lies inside the step" in m and "with eventModeUsed, end the step at "
+               "nextEventTime" in m and "FMI 3.0 section 2.3.5" in m for m in warned), log
+    f.terminate()
+    f.freeInstance()
