@@ -310,3 +310,24 @@ fn a_state_with_more_frequencies_brings_their_states_back() {
     assert_eq!(run(&i, 30, 60), want);
     assert_eq!(i.free_state(&mut s), OK);
 }
+
+/// The declared state blocks sit where the controller's equations read them, and a block
+/// declared elsewhere is caught by name (the check a reordered declaration would fail).
+#[test]
+fn the_state_blocks_are_where_the_equations_read_them() {
+    assert_eq!(V.ctrl.blocks.check(), Ok(()));
+    for (what, shift) in [("w_hat", 0), ("x4_hat", 1), ("xi", 2), ("x_s", 3)] {
+        let mut b = V.ctrl.blocks;
+        match shift {
+            0 => b.w_hat.start += 1,
+            1 => b.x4_hat.start += 1,
+            2 => b.xi.start -= 1,
+            _ => b.x_s.start += 1,
+        }
+        let e = b.check().unwrap_err();
+        assert!(
+            e.contains(&format!("the states {what} are declared at")),
+            "{e}"
+        );
+    }
+}
