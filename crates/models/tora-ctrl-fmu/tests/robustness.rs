@@ -331,3 +331,19 @@ fn the_state_blocks_are_where_the_equations_read_them() {
         );
     }
 }
+
+/// The start values are the paper's Section 4 design (case 1): the internal model's one
+/// frequency 2, the other slots 0, eps 0.2, a 1, K = (0, -eps, -1, -2), l1 = l2 = 10.
+#[test]
+fn the_start_values_are_the_papers_design() {
+    let fmu = load("defaults");
+    let i = fmu.instantiate("ctrl", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.setup(None, 0.0, None).max(i.enter_init()), OK);
+    let names = [
+        "omega[1]", "omega[2]", "omega[8]", "eps", "a", "K[1]", "K[2]", "K[3]", "K[4]", "l1", "l2",
+    ];
+    let want = [2.0, 0.0, 0.0, 0.2, 1.0, 0.0, -0.2, -1.0, -2.0, 10.0, 10.0];
+    for (n, w) in names.iter().zip(want) {
+        assert_eq!(i.real(n), w, "{n}");
+    }
+}
