@@ -86,3 +86,30 @@ fn the_physical_controller_is_the_papers_in_physical_time_and_units() {
         sig.f_d_hat / force_scale
     );
 }
+
+/// A sampled physical controller's first sample is the continuous controller's control at
+/// the same measurement (the sensors clean, at t = 0), and it is held: after a step with
+/// the measurement changed, the sampled controller still reports it until the next sample.
+#[test]
+fn the_sampled_controller_holds_the_control_of_its_sample() {
+    let fmu = fmi2_testkit::load::<RtacCtrlFmu>("sampled").unwrap();
+    let vr = |n: &str| fmu.desc.vr(n).unwrap();
+    let meas = ["q", "q_dot", "theta", "theta_dot"].map(vr);
+    let q: [f64; 4] = [0.012, -0.08, 0.4, 1.5];
+    let open = |period: f64| {
+        let i = fmu.instantiate("ctrl", Kind::CoSimulation, false).unwrap();
+        assert_eq!(i.set_real(&[vr("sample_period")], &[period]), OK);
+        assert_eq!(i.set_real(&meas, &q), OK);
+        assert_eq!(i.init(None, None), OK);
+        i
+    };
+    let (sampled, continuous) = (open(0.05), open(0.0));
+    let n0 = continuous.real("N");
+    assert!(n0.abs() > 1e-4, "{n0}");
+    assert_eq!(sampled.real("N"), n0);
+    // Within the first sample interval the output is the sample's, whatever is measured.
+    let moved = q.map(|v| v * 0.5);
+    assert_eq!(sampled.set_real(&meas, &moved), OK);
+    assert_eq!(sampled.do_step(0.0, 0.02), OK);
+    assert_eq!(sampled.real("N"), n0);
+}
