@@ -23,7 +23,7 @@ fi
 # the math crate (src/) with its own tests; the core's instance code with the test
 # model's and the FMU crates' tests (the FMUs' inactive and exactly-advanced states, the
 # controllers' separate outputs and derivatives are only there); the binding with the
-# four FMUs' tests.
+# four FMUs' tests; each model crate with its own.
 FMUS=tora-plant-fmu,tora-ctrl-fmu,rtac-plant-fmu,rtac-ctrl-fmu
 cargo mutants --no-shuffle -o "$OUT/src" --timeout 60 -p tora-fmu -f 'src/*.rs' -f 'src/controller/*.rs' || true
 for part in lifecycle cosim modex fmu_state derivatives sampling; do
@@ -31,4 +31,7 @@ for part in lifecycle cosim modex fmu_state derivatives sampling; do
     -f "crates/fmi/fmu-core/src/instance/$part.rs" --test-package "fmu-core,testmodel,$FMUS" || true
 done
 cargo mutants --no-shuffle -o "$OUT/binding" --timeout 120 -p tora-binding --test-package "$FMUS" || true
+for model in tora-plant-fmu tora-ctrl-fmu rtac-plant-fmu rtac-ctrl-fmu testmodel; do
+  cargo mutants --no-shuffle -o "$OUT/model_$model" --timeout 120 -p "$model" || true
+done
 echo "results: $OUT/*/mutants.out (caught.txt, missed.txt, unviable.txt, timeout.txt)"
