@@ -674,3 +674,45 @@ fn knowns_that_are_not_knowns_are_refused() {
         }
     }
 }
+
+/// After a step along an input ramp the input has moved on: u = 0.4 - 3 * 1 a step of 1
+/// after a ramp of slope -3 was set at t = 0.5, and every value read then uses it: the
+/// output y = x + k u, the state derivative der(v) = -omega^2 x + u and the output
+/// derivatives v' = -omega^2 x + u, y' = v + k u'. A new slope starts from there.
+#[test]
+fn values_read_after_a_ramped_step_use_the_input_where_the_ramp_has_taken_it() {
+    let fmu = common::load("ramped");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    let (omega, k) = (1.5, 0.25);
+    assert_eq!(i.set_real(&[R.omega, R.k], &[omega, k]), OK);
+    assert_eq!(i.init(Some(1e-10), None), OK);
+    assert_eq!(i.do_step(0.0, 0.5), OK);
+    assert_eq!(i.set_real(&[R.u], &[0.4]), OK);
+    assert_eq!(i.set_input_derivatives(&[R.u], &[-3.0]), OK);
+    assert_eq!(i.do_step(0.5, 1.0), OK);
+    let u1 = 0.4 - 3.0;
+    let (x, v) = (i.real("x"), i.real("v"));
+    // Outputs alone first (the getter's own path), then with the state derivatives.
+    let y = i.real("y");
+    assert!((y - (x + k * u1)).abs() < 1e-15, "y {y} vs {}", x + k * u1);
+    let dv = i.real("der(v)");
+    assert!(
+        (dv - (-omega * omega * x + u1)).abs() < 1e-15,
+        "der(v) {dv}"
+    );
+    let mut d = [0.0; 2];
+    assert_eq!(i.get_output_derivatives(&[R.v, R.y], &mut d), OK);
+    let want = [-omega * omega * x + u1, v + k * -3.0];
+    for (g, w) in d.iter().zip(want) {
+        assert!((g - w).abs() < 1e-15, "{d:?} vs {want:?}");
+    }
+    // A new slope starts from where the ramp has taken the input: u = u1 + 2 * 1.
+    assert_eq!(i.set_input_derivatives(&[R.u], &[2.0]), OK);
+    assert_eq!(i.do_step(1.5, 1.0), OK);
+    let (x, y) = (i.real("x"), i.real("y"));
+    assert!(
+        (y - (x + k * (u1 + 2.0))).abs() < 1e-15,
+        "y {y} vs {}",
+        x + k * (u1 + 2.0)
+    );
+}
