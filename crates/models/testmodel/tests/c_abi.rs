@@ -692,7 +692,9 @@ fn values_read_after_a_ramped_step_use_the_input_where_the_ramp_has_taken_it() {
     assert_eq!(i.do_step(0.5, 1.0), OK);
     let u1 = 0.4 - 3.0;
     let (x, v) = (i.real("x"), i.real("v"));
-    // Outputs alone first (the getter's own path), then with the state derivatives.
+    // The input itself reads where the ramp is; outputs alone first (the getter's own
+    // path), then with the state derivatives.
+    assert!((i.real("u") - u1).abs() < 1e-15, "u {}", i.real("u"));
     let y = i.real("y");
     assert!((y - (x + k * u1)).abs() < 1e-15, "y {y} vs {}", x + k * u1);
     let dv = i.real("der(v)");
@@ -714,5 +716,24 @@ fn values_read_after_a_ramped_step_use_the_input_where_the_ramp_has_taken_it() {
         (y - (x + k * (u1 + 2.0))).abs() < 1e-15,
         "y {y} vs {}",
         x + k * (u1 + 2.0)
+    );
+}
+
+/// A value reference the table does not hold is refused by fmi2GetReal naming it and its
+/// type, whether or not it comes with valid ones (nothing is read past the table).
+#[test]
+fn an_unknown_value_reference_is_refused_by_the_getter() {
+    let fmu = common::load("unknownvr");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    let x: u32 = fmu.desc.vr("x").unwrap();
+    let mut out = [0.0; 2];
+    assert_eq!(i.get_real(&[x, 999][..], &mut out), ERROR);
+    let log = i.log.take();
+    assert!(
+        log.iter().any(|m| m
+            .text
+            .contains("unknown value reference 999 for a variable of type Real")),
+        "{log:?}"
     );
 }
