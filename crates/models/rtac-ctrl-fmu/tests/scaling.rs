@@ -66,7 +66,7 @@ fn the_physical_controller_is_the_papers_in_physical_time_and_units() {
         .zip(&dz_paper)
         .filter(|(_, p)| **p != 0.0)
         .map(|(d, p)| rel(*d, wn * p))
-        .fold(0.0, f64::max);
+        .fold(0.0, fmi2_testkit::compare::max_nan);
     // One frequency: w hat's 2, x4 hat, xi's 3 and x_s hat's 4 move.
     assert_eq!(dz_paper.iter().filter(|p| **p != 0.0).count(), 10);
     // The same operations up to the map's rounding: measured 8.8e-16 (u 5.0e-16, F_d hat 0).

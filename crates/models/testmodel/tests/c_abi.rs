@@ -4,6 +4,7 @@
 mod common;
 
 use fmi2_host::{DISCARD, ERROR, Kind, OK, WARNING};
+use fmi2_testkit::derivatives::directional;
 
 /// The value references, as the table hands them out.
 static R: std::sync::LazyLock<testmodel::Refs> =
@@ -483,30 +484,16 @@ fn directional_derivatives_are_the_closed_form_jacobian() {
         vr("der(v)"),
     );
     let (w2, k) = (1.5f64 * 1.5, 0.25);
-    let dd = |i: &fmi2_host::Instance<'_>, unknowns: &[u32], knowns: &[u32], seed: &[f64]| {
-        let mut out = vec![f64::NAN; unknowns.len()];
-        // SAFETY: valid handle and arrays of the given lengths.
-        let s = unsafe {
-            fmu.lib.fmi2GetDirectionalDerivative(
-                i.c,
-                unknowns.as_ptr(),
-                unknowns.len(),
-                knowns.as_ptr(),
-                knowns.len(),
-                seed.as_ptr(),
-                out.as_mut_ptr(),
-            )
-        };
-        assert_eq!(s, OK, "{:?}", i.log.take());
-        out
-    };
     for kind in [Kind::ModelExchange, Kind::CoSimulation] {
         let i = fmu.instantiate("osc", kind, false).unwrap();
         assert_eq!(i.set_real(&[R.omega, R.k], &[1.5, k]), OK);
         assert_eq!(i.init(None, None), OK);
         if kind == Kind::CoSimulation {
             // The knowns are the inputs only (FMI 2.0 section 2.1.9).
-            assert_eq!(dd(&i, &[y, dv, dx], &[u], &[2.0]), [k * 2.0, 2.0, 0.0]);
+            assert_eq!(
+                directional(&i, &[y, dv, dx], &[u], &[2.0]),
+                [k * 2.0, 2.0, 0.0]
+            );
             continue;
         }
         let (seed, knowns) = ([0.3, -0.7, 2.0], [x, v, u]);
@@ -516,40 +503,15 @@ fn directional_derivatives_are_the_closed_form_jacobian() {
         // Each first in a fresh instance's work arrays, so that no earlier evaluation
         // left the value asked for: state derivatives alone, outputs alone (x is a state
         // and an output), both.
-        assert_eq!(dd(&i, &[dv], &knowns, &seed), [want_dv]);
-        assert_eq!(dd(&i, &[x, y], &knowns, &seed), [0.3, want_y]);
+        assert_eq!(directional(&i, &[dv], &knowns, &seed), [want_dv]);
+        assert_eq!(directional(&i, &[x, y], &knowns, &seed), [0.3, want_y]);
         assert_eq!(
-            dd(&i, &[dx, dv, y], &knowns, &seed),
+            directional(&i, &[dx, dv, y], &knowns, &seed),
             [want_dx, want_dv, want_y]
         );
-        assert_eq!(dd(&i, &[y], &knowns, &[0.0, 0.0, 1.0]), [k]);
-        assert_eq!(dd(&i, &[y, dx], &knowns, &seed), [want_y, want_dx]);
+        assert_eq!(directional(&i, &[y], &knowns, &[0.0, 0.0, 1.0]), [k]);
+        assert_eq!(directional(&i, &[y, dx], &knowns, &seed), [want_y, want_dx]);
     }
-}
-
-/// The directional derivative in fmi2GetDirectionalDerivative's call, asserted OK.
-fn directional(
-    fmu: &fmi2_host::Fmu,
-    i: &fmi2_host::Instance<'_>,
-    unknowns: &[u32],
-    knowns: &[u32],
-    seed: &[f64],
-) -> Vec<f64> {
-    let mut out = vec![f64::NAN; unknowns.len()];
-    // SAFETY: valid handle and arrays of the given lengths.
-    let s = unsafe {
-        fmu.lib.fmi2GetDirectionalDerivative(
-            i.c,
-            unknowns.as_ptr(),
-            unknowns.len(),
-            knowns.as_ptr(),
-            knowns.len(),
-            seed.as_ptr(),
-            out.as_mut_ptr(),
-        )
-    };
-    assert_eq!(s, OK, "{:?}", i.log.take());
-    out
 }
 
 /// In Initialization Mode the knowns are the inputs and the exact parameters, and the
@@ -567,7 +529,6 @@ fn in_initialization_mode_the_exact_parameters_are_knowns() {
     assert_eq!(i.enter_init(), OK);
     let (a, b, c) = (0.3, -0.7, 2.0);
     let got = directional(
-        &fmu,
         &i,
         &[vr("x"), vr("y"), vr("der(v)")],
         &[vr("x0"), vr("omega"), vr("u")],
