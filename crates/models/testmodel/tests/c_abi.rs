@@ -698,3 +698,69 @@ fn an_unknown_value_reference_is_refused_by_the_getter() {
         "{log:?}"
     );
 }
+
+/// fmi2Boolean crosses the C ABI as an int (fmi2True = 1, fmi2False = 0, FMI 2.0 section
+/// 2.1.2): what is set is read back as such, and the model sees it (panic = true makes
+/// the next step an fmi2Error). A Boolean or Integer value reference the table does not
+/// hold is refused naming its type (the test model has no Integer variable).
+#[test]
+fn a_boolean_is_set_and_read_as_an_fmi2_int() {
+    let fmu = common::load("boolean");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    let mut b = [7];
+    // Its start value, in Initialization Mode (FMI 2.0 has no getter in Instantiated).
+    assert_eq!(i.setup(None, 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.get_boolean(&[R.panic], &mut b), OK);
+    assert_eq!(b, [0]);
+    assert_eq!(i.exit_init(), OK);
+    for (set, read) in [(true, 1), (false, 0), (true, 1), (false, 0)] {
+        assert_eq!(i.set_boolean(&[R.panic], &[set]), OK);
+        assert_eq!(i.get_boolean(&[R.panic], &mut b), OK);
+        assert_eq!(b, [read], "set {set}");
+    }
+    assert_eq!(i.do_step(0.0, 0.1), OK);
+    let unknown: [u32; 1] = [99];
+    assert_eq!(i.get_boolean(&unknown, &mut b), ERROR);
+    assert_eq!(i.get_integer(&unknown, &mut [0]), ERROR);
+    let log = i.log.take();
+    for ty in ["Boolean", "Integer"] {
+        let want = format!("unknown value reference 99 for a variable of type {ty}");
+        assert!(
+            log.iter().any(|m| m.text.contains(&want)),
+            "{want}: {log:?}"
+        );
+    }
+    let j = fmu.instantiate("osc2", Kind::CoSimulation, false).unwrap();
+    assert_eq!(j.init(None, None), OK);
+    assert_eq!(j.do_step(0.0, 0.1), OK);
+    assert_eq!(j.set_boolean(&[R.panic], &[true]), OK);
+    assert_eq!(j.do_step(0.1, 0.1), ERROR);
+}
+
+/// A value the equations make non-finite is never returned with fmi2OK: y = x + k u
+/// overflows at k = u = 1e308, and fmi2GetReal is fmi2Discard naming y and the input
+/// largest in magnitude; finite values read alone stay OK, and an ordinary input brings
+/// y back.
+#[test]
+fn a_non_finite_output_is_discarded_naming_it_and_the_largest_input() {
+    let fmu = common::load("nonfinite");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.set_real(&[R.k, R.u], &[1e308, 1e308]), OK);
+    let mut out = [0.0; 2];
+    assert_eq!(i.get_real(&[R.x, R.y], &mut out), DISCARD);
+    let log = i.log.take();
+    assert!(
+        log.iter().any(
+            |m| m.text.contains("y is inf at t = 0, not a finite number")
+                && m.text.contains("the largest input is u = 1e308:")
+        ),
+        "{log:?}"
+    );
+    assert_eq!(i.get_real(&[R.x], &mut out[..1]), OK);
+    assert_eq!(out[0], 1.0);
+    assert_eq!(i.set_real(&[R.u], &[1.0]), OK);
+    assert_eq!(i.get_real(&[R.x, R.y], &mut out), OK);
+    assert_eq!(out, [1.0, 1.0 + 1e308]);
+}

@@ -511,6 +511,27 @@ impl Instance<'_> {
                 .fmi2GetReal(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
         }
     }
+    pub fn get_integer(&self, vr: &(impl Vrs<Integer> + ?Sized), out: &mut [i32]) -> u32 {
+        let vr = vr.numbers();
+        self.note("fmi2GetInteger");
+        assert_eq!(vr.len(), out.len());
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.l()
+                .fmi2GetInteger(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        }
+    }
+    /// Booleans as the C ABI passes them (fmi2Boolean: an int, fmi2True = 1).
+    pub fn get_boolean(&self, vr: &(impl Vrs<Boolean> + ?Sized), out: &mut [i32]) -> u32 {
+        let vr = vr.numbers();
+        self.note("fmi2GetBoolean");
+        assert_eq!(vr.len(), out.len());
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.l()
+                .fmi2GetBoolean(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        }
+    }
     /// One Real by name (panics in tests if unknown).
     pub fn real(&self, name: &str) -> f64 {
         let vr = self.fmu.desc.vr(name).unwrap_or(u32::MAX);
