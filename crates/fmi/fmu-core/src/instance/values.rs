@@ -509,3 +509,108 @@ pub(super) fn settable_in(v: &Variable, dialect: &Dialect) -> u16 {
         .filter(|s| set_rule(v, **s, dialect).is_ok())
         .fold(0, |m, s| m | state_bit(*s))
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::{set_rule, settable_in, state_bit};
+    use crate::state::{Dialect, State};
+    use crate::variables::{Causality, Initial, Variability, Variable};
+
+    static D: Dialect = Dialect {
+        standard: "FMI 2.0",
+        last_successful_time: "fmi2LastSuccessfulTime",
+        exit_initialization: "fmi2ExitInitializationMode",
+        directional_flag: "providesDirectionalDerivative",
+        discard_restores: false,
+    };
+
+    /// The rule of FMI 2.0 sections 3.2.3 and 4.2.4 (and FMI 3.0's for Step Mode), written
+    /// out per state in the order of `State::ALL`: Instantiated, Initialization Mode, Event
+    /// Mode, Continuous-Time Mode, Step Complete, Step In Progress, Step Failed, Step
+    /// Canceled, Terminated, Error, Fatal, Step Mode. (A parameter has initial = exact in
+    /// FMI 2.0's table of allowed combinations, so approx is not a row.)
+    #[test]
+    fn each_kind_of_variable_is_settable_in_the_states_the_standard_lists() {
+        let continuous_input = Variable::input("u", 0.0, "");
+        let mut discrete_input = Variable::input("ud", 0.0, "");
+        discrete_input.variability = Variability::Discrete;
+        let fixed = Variable::parameter("p", 1.0, "");
+        let tunable = Variable::parameter("q", 1.0, "").tunable();
+        let mut calculated = Variable::parameter("c", 1.0, "");
+        calculated.causality = Causality::CalculatedParameter;
+        calculated.initial = Some(Initial::Calculated);
+        let mut no_start = Variable::parameter("n", 1.0, "");
+        no_start.initial = Some(Initial::Calculated);
+        let mut constant = Variable::parameter("k", 1.0, "");
+        constant.variability = Variability::Constant;
+        let output = Variable::output("y", "");
+        let local = Variable::state("x", "");
+        let (t, f) = (true, false);
+        #[rustfmt::skip]
+        let table: [(&Variable, [bool; 12]); 9] = [
+            (&continuous_input, [t, t, t, t, t, f, f, f, f, f, f, t]),
+            (&discrete_input,   [t, t, t, f, t, f, f, f, f, f, f, t]),
+            (&fixed,            [t, t, f, f, f, f, f, f, f, f, f, f]),
+            (&tunable,          [t, t, t, f, t, f, f, f, f, f, f, t]),
+            (&calculated,       [f; 12]),
+            (&no_start,         [f; 12]),
+            (&constant,         [f; 12]),
+            (&output,           [f; 12]),
+            (&local,            [f; 12]),
+        ];
+        for (v, row) in table {
+            let mask = settable_in(v, &D);
+            for (s, want) in State::ALL.iter().zip(row) {
+                let got = set_rule(v, *s, &D);
+                assert_eq!(got.is_ok(), want, "{} in {s:?}: {got:?}", v.name);
+                // The precomputed mask says the same.
+                assert_eq!(
+                    mask & state_bit(*s) != 0,
+                    want,
+                    "{} in {s:?}: mask {mask:#x}",
+                    v.name
+                );
+                if let Err(e) = got {
+                    assert!(e.contains(&v.name) || e.contains("no variable"), "{e}");
+                }
+            }
+        }
+    }
+
+    /// Each refusal says why, in the terms of the dialect.
+    #[test]
+    fn a_refused_set_says_why() {
+        let fixed = Variable::parameter("p", 1.0, "");
+        let e = set_rule(&fixed, State::StepComplete, &D).unwrap_err();
+        assert!(
+            e.contains("p is a fixed parameter")
+                && e.contains("before fmi2ExitInitializationMode (FMI 2.0)"),
+            "{e}"
+        );
+        let mut constant = Variable::parameter("k", 1.0, "");
+        constant.variability = Variability::Constant;
+        let e = set_rule(&constant, State::Instantiated, &D).unwrap_err();
+        assert!(e.contains("k is a constant"), "{e}");
+        let e = set_rule(&Variable::output("y", ""), State::Instantiated, &D).unwrap_err();
+        assert!(e.contains("y has causality Output"), "{e}");
+        let tunable = Variable::parameter("q", 1.0, "").tunable();
+        let e = set_rule(&tunable, State::ContinuousTimeMode, &D).unwrap_err();
+        assert!(e.contains("only continuous inputs"), "{e}");
+        let e = set_rule(&tunable, State::Terminated, &D).unwrap_err();
+        assert!(
+            e.contains("no variable can be set in state Terminated"),
+            "{e}"
+        );
+    }
+
+    /// Every state has its own bit of a mask.
+    #[test]
+    fn each_state_has_its_own_bit() {
+        let bits: Vec<u16> = State::ALL.iter().map(|s| state_bit(*s)).collect();
+        for (n, b) in bits.iter().enumerate() {
+            assert_eq!(b.count_ones(), 1, "{:?}", State::ALL[n]);
+            assert_eq!(bits.iter().filter(|c| *c == b).count(), 1);
+        }
+    }
+}
