@@ -98,14 +98,24 @@ fn bad_parameters_and_inputs_are_named_and_the_instance_reusable() {
     assert!(message(&i).contains("n_freq = 9 refused: outside its range [0, 8]"));
     // A NaN start never got in: the instance initializes with the defaults.
     assert_eq!(i.init(None, None), OK);
+    // Nor the refused 9: n_freq reads its start, 1.
+    let mut n = [-1];
+    assert_eq!(i.get_integer(&[R.exo.n_freq], &mut n), OK);
+    assert_eq!(n, [1]);
     assert_eq!(i.do_step(0.0, 0.1), OK);
     assert!(i.real("x1").is_finite());
     // A non-finite input while stepping is refused; the state stays finite.
     assert_eq!(i.set_real(&[R.u], &[f64::NAN]), DISCARD);
     assert_eq!(i.do_step(0.1, 0.1), OK);
     assert!(i.real("x4").is_finite());
+    // After a reset an Integer set in Initialization Mode is read back as set.
     assert_eq!(i.reset(), OK);
-    assert_eq!(i.init(None, None), OK);
+    assert_eq!(i.setup(None, 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.set_integer(&[R.exo.n_freq], &[3]), OK);
+    assert_eq!(i.get_integer(&[R.exo.n_freq], &mut n), OK);
+    assert_eq!(n, [3]);
+    assert_eq!(i.exit_init(), OK);
 }
 
 #[test]
