@@ -760,7 +760,35 @@ fn a_non_finite_output_is_discarded_naming_it_and_the_largest_input() {
     );
     assert_eq!(i.get_real(&[R.x], &mut out[..1]), OK);
     assert_eq!(out[0], 1.0);
+    // Alone too (the first value read decides nothing by itself).
+    assert_eq!(i.get_real(&[R.y], &mut out[..1]), DISCARD);
     assert_eq!(i.set_real(&[R.u], &[1.0]), OK);
     assert_eq!(i.get_real(&[R.x, R.y], &mut out), OK);
     assert_eq!(out, [1.0, 1.0 + 1e308]);
+}
+
+/// One set call that changes two parameters applies both, as two calls do: omega and x0
+/// set together in Initialization Mode give x = x0 cos(omega t); panic set twice in one
+/// call after initialization is set, and the model, rebuilt, panics in the next step
+/// (fmi2Error; an even count of parameters must not cancel the rebuild).
+#[test]
+fn a_call_that_sets_two_parameters_applies_both() {
+    let fmu = common::load("twoparams");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    assert_eq!(i.setup(Some(1e-10), 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.real("x"), 1.0);
+    assert_eq!(i.set_real(&[R.omega, R.x0], &[2.0, 0.5]), OK);
+    assert_eq!(i.exit_init(), OK);
+    assert_eq!(i.do_step(0.0, 1.0), OK);
+    let want = 0.5 * 2.0f64.cos();
+    // Measured: 1.4e-11 at tolerance 1e-10.
+    assert!(
+        (i.real("x") - want).abs() < 1e-10,
+        "x {} vs {want}",
+        i.real("x")
+    );
+    let panic = fmu.desc.vr("panic").unwrap();
+    assert_eq!(i.set_boolean(&[panic, panic], &[true, true]), OK);
+    assert_eq!(i.do_step(1.0, 0.1), ERROR);
 }
