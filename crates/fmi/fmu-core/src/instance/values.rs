@@ -215,7 +215,7 @@ impl Instance {
 
     /// The stored values of type `T` (Reals have their own path: states, derivatives and
     /// lazily computed outputs).
-    fn get_values<T: ValueType, C: Repr<T>>(&mut self, vrs: &[u32], out: &mut [C]) -> Status {
+    fn get_values<T: StoredType, C: Repr<T>>(&mut self, vrs: &[u32], out: &mut [C]) -> Status {
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             match T::stored(&self.live.values).get(*vr as usize) {
                 Some(v) => *o = C::from_value(*v),
@@ -385,7 +385,6 @@ impl Repr<bool> for i32 {
 /// must check beyond the per-variable rule.
 trait ValueType: Copy + core::fmt::Display {
     const NAME: &'static str;
-    fn stored(v: &Values) -> &[Self];
     fn stored_mut(v: &mut Values) -> &mut [Self];
     /// The table index of each value reference of this type.
     fn variables(i: &Instance) -> &[usize];
@@ -401,9 +400,6 @@ trait ValueType: Copy + core::fmt::Display {
 
 impl ValueType for f64 {
     const NAME: &'static str = "Real";
-    fn stored(v: &Values) -> &[f64] {
-        &v.real
-    }
     fn stored_mut(v: &mut Values) -> &mut [f64] {
         &mut v.real
     }
@@ -425,9 +421,6 @@ impl ValueType for f64 {
 
 impl ValueType for i32 {
     const NAME: &'static str = "Integer";
-    fn stored(v: &Values) -> &[i32] {
-        &v.integer
-    }
     fn stored_mut(v: &mut Values) -> &mut [i32] {
         &mut v.integer
     }
@@ -442,14 +435,29 @@ impl ValueType for i32 {
 
 impl ValueType for bool {
     const NAME: &'static str = "Boolean";
-    fn stored(v: &Values) -> &[bool] {
-        &v.boolean
-    }
     fn stored_mut(v: &mut Values) -> &mut [bool] {
         &mut v.boolean
     }
     fn variables(i: &Instance) -> &[usize] {
         &i.layout.bool_var
+    }
+}
+
+/// A type whose get reads the stored values alone (a Real has its own path in get_real:
+/// states, derivatives, inputs along their ramps, lazily computed outputs).
+trait StoredType: ValueType {
+    fn stored(v: &Values) -> &[Self];
+}
+
+impl StoredType for i32 {
+    fn stored(v: &Values) -> &[i32] {
+        &v.integer
+    }
+}
+
+impl StoredType for bool {
+    fn stored(v: &Values) -> &[bool] {
+        &v.boolean
     }
 }
 
