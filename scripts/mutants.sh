@@ -19,16 +19,18 @@ mkdir -p "$OUT"
 if [ $# -gt 0 ]; then
   exec cargo mutants --no-shuffle -o "$OUT" --timeout 300 "$@"
 fi
-# The baseline of docs/mutants.md, one output folder per part (about 2 hours on 2 cores):
+# The baseline of docs/mutants.md, one output folder per part (about 3 hours on 2 cores):
 # the math crate (src/) with its own tests; the core's instance code with the test
 # model's and the FMU crates' tests (the FMUs' inactive and exactly-advanced states, the
 # controllers' separate outputs and derivatives are only there); the binding with the
 # four FMUs' tests; each model crate with its own.
 FMUS=tora-plant-fmu,tora-ctrl-fmu,rtac-plant-fmu,rtac-ctrl-fmu
 cargo mutants --no-shuffle -o "$OUT/src" --timeout 60 -p tora-fmu -f 'src/*.rs' -f 'src/controller/*.rs' || true
-for part in lifecycle cosim modex fmu_state derivatives sampling; do
+CORE=crates/fmi/fmu-core/src
+for file in $CORE/instance.rs $CORE/instance/{lifecycle,cosim,modex,fmu_state,derivatives,sampling,values,probe,persist,init_derivatives,parts,state_handles}.rs; do
+  part=$(basename "$file" .rs)
   cargo mutants --no-shuffle -o "$OUT/core_$part" --timeout 120 -p fmu-core \
-    -f "crates/fmi/fmu-core/src/instance/$part.rs" --test-package "fmu-core,testmodel,$FMUS" || true
+    -f "$file" --test-package "fmu-core,testmodel,$FMUS" || true
 done
 cargo mutants --no-shuffle -o "$OUT/binding" --timeout 120 -p tora-binding --test-package "$FMUS" || true
 for model in tora-plant-fmu tora-ctrl-fmu rtac-plant-fmu rtac-ctrl-fmu testmodel; do
