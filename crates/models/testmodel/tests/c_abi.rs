@@ -792,3 +792,26 @@ fn a_call_that_sets_two_parameters_applies_both() {
     assert_eq!(i.set_boolean(&[panic, panic], &[true, true]), OK);
     assert_eq!(i.do_step(1.0, 0.1), ERROR);
 }
+
+/// At the edges of a parameter's admissible values the difference is one-sided: omega at
+/// its largest, 1000 (a step up leaves its range), and just above 0 (a step down makes
+/// the build refuse it); d der(v)/d omega = -2 omega x0 either way (x0 = 1).
+#[test]
+fn a_parameter_column_at_the_edge_of_its_range_is_one_sided() {
+    let fmu = common::load("initjac-edge");
+    let vr = |n: &str| fmu.desc.vr(n).unwrap();
+    for omega in [1000.0, 1e-6] {
+        let i = fmu.instantiate("osc", Kind::ModelExchange, false).unwrap();
+        assert_eq!(i.set_real(&[R.omega], &[omega]), OK);
+        assert_eq!(i.setup(None, 0.0, None), OK);
+        assert_eq!(i.enter_init(), OK);
+        let got = directional(&i, &[vr("der(v)")], &[vr("omega")], &[1.0])[0];
+        let want = -2.0 * omega;
+        // Measured: 6.8e-12 relative at 1000, 2.3e-15 at 1e-6 (a quadratic's second-order
+        // difference is exact but for rounding); the documented error is 1e-10 relative.
+        assert!(
+            (got - want).abs() < 1e-10 * want.abs(),
+            "omega {omega}: {got} vs {want}"
+        );
+    }
+}
