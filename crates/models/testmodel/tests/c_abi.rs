@@ -815,3 +815,26 @@ fn a_parameter_column_at_the_edge_of_its_range_is_one_sided() {
         );
     }
 }
+
+/// fmi2Reset forgets the model built from the parameters: after a run at omega = 2 and a
+/// reset, the start value omega = 1 is what Initialization Mode's values use
+/// (der(v) = -omega^2 x0 = -1, not -4) and what moves x (x = cos t, not cos 2t).
+#[test]
+fn after_a_reset_the_model_is_built_from_the_start_values() {
+    let fmu = common::load("resetbuild");
+    let i = fmu.instantiate("osc", Kind::CoSimulation, false).unwrap();
+    for (omega, set) in [(2.0f64, true), (1.0, false)] {
+        if set {
+            assert_eq!(i.set_real(&[R.omega], &[omega]), OK);
+        }
+        assert_eq!(i.setup(Some(1e-10), 0.0, None), OK);
+        assert_eq!(i.enter_init(), OK);
+        assert_eq!(i.real("der(v)"), -omega * omega);
+        assert_eq!(i.exit_init(), OK);
+        assert_eq!(i.do_step(0.0, 1.0), OK);
+        let (x, want) = (i.real("x"), omega.cos());
+        // Measured: 1.7e-11 at tolerance 1e-10.
+        assert!((x - want).abs() < 1e-10, "omega {omega}: x {x} vs {want}");
+        assert_eq!(i.reset(), OK);
+    }
+}
