@@ -293,7 +293,14 @@ fn null_handles_and_null_arrays_are_refused_without_a_crash() {
             l.fmi2GetReal(i.c, std::ptr::null(), 2, std::ptr::null_mut()),
             ERROR
         );
-        assert!(i.log.take().iter().any(|m| m.text.contains("NULL")));
+        // The message names the call once (a message that starts with it gets no prefix).
+        let log = i.log.take();
+        assert!(
+            log.iter().any(|m| m.text.starts_with(
+                "fmi2GetReal: argument vr or value is NULL (or misaligned) with length 2"
+            ) && m.text.matches("fmi2GetReal").count() == 1),
+            "{log:?}"
+        );
     }
 }
 
