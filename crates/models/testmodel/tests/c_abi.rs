@@ -641,6 +641,31 @@ fn knowns_that_are_not_knowns_are_refused() {
             );
         }
     }
+    // In Initialization Mode the knowns are the inputs and the exact parameters: the
+    // state x (initial calculated) is neither.
+    let i = fmu.instantiate("osc", Kind::ModelExchange, false).unwrap();
+    assert_eq!(i.setup(None, 0.0, None), OK);
+    assert_eq!(i.enter_init(), OK);
+    let mut out = [f64::NAN];
+    // SAFETY: valid handle and arrays of length 1.
+    let s = unsafe {
+        fmu.lib.fmi2GetDirectionalDerivative(
+            i.c,
+            [vr("y")].as_ptr(),
+            1,
+            [vr("x")].as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            out.as_mut_ptr(),
+        )
+    };
+    assert_eq!(s, ERROR);
+    let log = i.log.take();
+    let text = format!(
+        "vKnown_ref {} is not a known of Initialization Mode",
+        vr("x")
+    );
+    assert!(log.iter().any(|m| m.text.contains(&text)), "{log:?}");
 }
 
 /// After a step along an input ramp the input has moved on: u = 0.4 - 3 * 1 a step of 1
