@@ -699,6 +699,7 @@ unsafe extern "C" fn on_update(
             }
             2 => fmi3SetFloat64(c, [5].as_ptr(), 1, [f64::NAN].as_ptr(), 1),
             3 => fmi3SetFloat64(c, [7].as_ptr(), 1, [1.0].as_ptr(), 1), // omega, a parameter
+            5 => fmi3Status_fmi3OK,                                     // sets nothing
             _ => {
                 fmi3FreeInstance(c); // ignored while the step runs
                 fmi3Status_fmi3OK
@@ -739,6 +740,9 @@ fn step_with_callback(mode: u8) -> (Box<Ctx>, fmi3Status, [f64; 2]) {
     ctx.inst = c;
     let mut out = [0.0; 2];
     let s = unsafe {
+        if mode == 5 {
+            fmi3SetFloat64(c, [5].as_ptr(), 1, [0.7].as_ptr(), 1); // u = 0.7 before the step
+        }
         fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0);
         fmi3ExitInitializationMode(c);
         let (mut a, mut b, mut e, mut l) = (false, false, false, 0.0);
@@ -769,6 +773,40 @@ fn intermediate_update_sets_the_inputs_at_every_evaluation() {
         fmi3GetFloat64(i.c, [1].as_ptr(), 1, held.as_mut_ptr(), 1);
     }
     assert_eq!(x, held[0]);
+}
+
+/// A callback that sets nothing leaves the inputs as they were before the step: the step
+/// equals one with u = 0.7 held, and the time reads where the step ended.
+#[test]
+fn intermediate_update_that_sets_nothing_keeps_the_inputs() {
+    let (ctx, s, [x, u]) = step_with_callback(5);
+    assert_eq!(s, fmi3Status_fmi3OK, "{:?}", ctx.log);
+    assert!(ctx.calls >= 6, "{} callbacks", ctx.calls);
+    assert_eq!(u, 0.7);
+    let i = Inst::new(false, false);
+    let mut held = [0.0; 2];
+    unsafe {
+        fmi3SetFloat64(i.c, [5].as_ptr(), 1, [0.7].as_ptr(), 1);
+        fmi3EnterInitializationMode(i.c, false, 0.0, 0.0, false, 0.0);
+        fmi3ExitInitializationMode(i.c);
+        let (mut a, mut b, mut e, mut l) = (false, false, false, 0.0);
+        fmi3DoStep(i.c, 0.0, 0.1, true, &mut a, &mut b, &mut e, &mut l);
+        fmi3GetFloat64(i.c, [1, 0].as_ptr(), 2, held.as_mut_ptr(), 2); // x, time
+    }
+    assert_eq!(x, held[0]);
+    assert_eq!(held[1], 0.1);
+}
+
+/// Model Exchange counts the test model's two continuous states (x, v).
+#[test]
+fn model_exchange_counts_the_continuous_states() {
+    let i = Inst::to(true, "C");
+    let mut n = 0usize;
+    assert_eq!(
+        unsafe { fmi3GetNumberOfContinuousStates(i.c, &mut n) },
+        fmi3Status_fmi3OK
+    );
+    assert_eq!(n, 2);
 }
 
 #[test]
