@@ -327,6 +327,16 @@ fn initialization_mode_differentiates_with_respect_to_exact_parameters() {
                 );
             }
         }
+        // A large seed is a direction, not a step: the step shrinks with it (d der / d eps
+        // times 1e3; measured 5.5e-11 relative, a step 1e3 times too long is 6e-5 off).
+        let big = directional(&i, &der, &[R.eps], &[1e3]);
+        for (got, w) in big.iter().zip([want[0][0], want[1][0]]) {
+            assert!(
+                (got - 1e3 * w).abs() < 2e-10 * (1e3 * w).abs(),
+                "{kind:?} seed 1e3: {got} want {}",
+                1e3 * w
+            );
+        }
         // One call mixing an input (exact) and two parameters (differences): linear.
         let mixed = directional(&i, &der, &[R.u, R.eps, R.exo.bias], &[2.0, 1.0, -0.5]);
         let want_mixed = [want[0][0] - 0.5, 2.0 - bias * dg + 0.5 * g];
