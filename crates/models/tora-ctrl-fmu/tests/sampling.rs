@@ -370,3 +370,47 @@ fn the_samples_inside_one_step_count_towards_its_work_bound() {
     eprintln!("work bound reached at t = {reached}");
     assert!((reached - 0.26).abs() < 1e-3, "{reached}");
 }
+
+/// FMU states restored across the sample period: a sampled controller's state (samples
+/// held) restored into a continuous-time one (sample_period = 0, none held) makes it the
+/// sampled one, holding the same samples, and the other way round; each then runs as the
+/// original does, bit for bit.
+#[test]
+fn a_state_restored_across_the_sample_period_runs_as_the_original() {
+    // The measurement set and u read every 0.025, 20 steps from t = 0.
+    let steps = |i: &Instance, from: usize| -> Vec<u64> {
+        let mut us = Vec::new();
+        let mut u = [0.0];
+        for k in from..from + 20 {
+            let t = k as f64 * 0.025;
+            assert_eq!(i.set_real(&V.x, &measurement(t)), OK);
+            assert_eq!(i.get_real(&[V.u], &mut u), OK);
+            us.push(u[0].to_bits());
+            assert_eq!(i.do_step(t, 0.025), OK);
+        }
+        us
+    };
+    let fmu = load("across-sample-period");
+    let continuous = |name: &str| {
+        let c = fmu.instantiate(name, Kind::CoSimulation, false).unwrap();
+        assert_eq!(c.init(Some(1e-10), None), OK);
+        c
+    };
+    // Sampled into continuous, after 20 steps (samples held).
+    let a = sampled(&fmu, "sampled", 0.0);
+    steps(&a, 0);
+    let mut s = std::ptr::null_mut();
+    assert_eq!(a.get_state(&mut s), OK);
+    let c = continuous("into-continuous");
+    assert_eq!(c.set_state(s), OK, "{:?}", c.log.take());
+    assert_eq!(steps(&c, 20), steps(&a, 20));
+    assert_eq!(a.free_state(&mut s), OK);
+    // Continuous into sampled.
+    let b = continuous("continuous");
+    assert_eq!(b.get_state(&mut s), OK);
+    let d = sampled(&fmu, "into-sampled", 0.0);
+    steps(&d, 0);
+    assert_eq!(d.set_state(s), OK, "{:?}", d.log.take());
+    assert_eq!(steps(&d, 0), steps(&b, 0));
+    assert_eq!(b.free_state(&mut s), OK);
+}
