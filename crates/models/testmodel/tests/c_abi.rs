@@ -792,7 +792,7 @@ fn a_non_finite_output_is_discarded_naming_it_and_the_largest_input() {
     );
     assert_eq!(i.get_real(&[R.x], &mut out[..1]), OK);
     assert_eq!(out[0], 1.0);
-    // Alone too (the first value read decides nothing by itself).
+    // Read alone, the non-finite value is refused as well.
     assert_eq!(i.get_real(&[R.y], &mut out[..1]), DISCARD);
     assert_eq!(i.set_real(&[R.u], &[1.0]), OK);
     assert_eq!(i.get_real(&[R.x, R.y], &mut out), OK);
@@ -826,8 +826,8 @@ fn a_call_that_sets_two_parameters_applies_both() {
 }
 
 /// At the edges of a parameter's admissible values the difference is one-sided: omega at
-/// its largest, 1000 (a step up leaves its range), and just above 0 (a step down makes
-/// the build refuse it); d der(v)/d omega = -2 omega x0 either way (x0 = 1).
+/// its largest, 1000 (a step up leaves its range [0, 1000]), and at 1e-6 (a step down
+/// leaves it too); d der(v)/d omega = -2 omega x0 either way (x0 = 1).
 #[test]
 fn a_parameter_column_at_the_edge_of_its_range_is_one_sided() {
     let fmu = common::load("initjac-edge");
