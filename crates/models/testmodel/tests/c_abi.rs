@@ -820,8 +820,7 @@ fn a_call_that_sets_two_parameters_applies_both() {
         "x {} vs {want}",
         i.real("x")
     );
-    let panic = fmu.desc.vr("panic").unwrap();
-    assert_eq!(i.set_boolean(&[panic, panic], &[true, true]), OK);
+    assert_eq!(i.set_boolean(&[R.panic, R.panic], &[true, true]), OK);
     assert_eq!(i.do_step(1.0, 0.1), ERROR);
 }
 

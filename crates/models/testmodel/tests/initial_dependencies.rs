@@ -3,20 +3,13 @@
 //! layer's probe finds them by asking the model (instance/probe.rs).
 #![allow(clippy::unwrap_used)]
 
-use std::collections::BTreeSet;
-
-fn set(names: &[&str]) -> BTreeSet<String> {
-    names.iter().map(|s| s.to_string()).collect()
-}
+use fmi2_testkit::dependencies::{names as set, of};
 
 #[test]
 fn each_initial_unknown_depends_on_what_the_equations_say() {
     let info = fmu_core::described_model::<testmodel::Oscillator>();
     let name = |i: usize| info.variables[i].name.clone();
-    let deps = |u: &str| -> BTreeSet<String> {
-        let i = info.variables.iter().position(|v| v.name == u).unwrap();
-        info.initial_dependencies(i).into_iter().map(name).collect()
-    };
+    let deps = |u: &str| of(&info, u);
     let unknowns: Vec<String> = info.initial_unknowns().into_iter().map(name).collect();
     assert_eq!(unknowns, ["x", "der(x)", "v", "der(v)", "y"]);
     // panic enters every unknown: an evaluation that panics changes them all (the probe

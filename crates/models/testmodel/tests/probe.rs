@@ -5,11 +5,11 @@
 //! whenever both are moved. The expected dependencies are read off the equations here.
 #![allow(clippy::unwrap_used)]
 
+use fmi2_testkit::dependencies::{names as set, of as deps};
 use fmu_core::{
     About, BooleanRef, DefaultExperiment, IntegerRef, Model, Point, RealRef, Scalar, Table, Values,
     Variable,
 };
-use std::collections::BTreeSet;
 
 const fn about(name: &'static str) -> About {
     About {
@@ -115,21 +115,6 @@ impl Model for Gains {
             p.output(y, S::from(v));
         }
     }
-}
-
-fn deps(info: &fmu_core::ModelInfo, unknown: &str) -> BTreeSet<String> {
-    let i = info
-        .variables
-        .iter()
-        .position(|v| v.name == unknown)
-        .unwrap();
-    (info.initial_dependencies(i).into_iter())
-        .map(|k| info.variables[k].name.clone())
-        .collect()
-}
-
-fn set(names: &[&str]) -> BTreeSet<String> {
-    names.iter().map(|s| s.to_string()).collect()
 }
 
 #[test]

@@ -3,20 +3,13 @@
 //! out here, not read from the code): x' = (x2, -x1 + eps sin x3 + F_d, x4,
 //! u - gamma(eps, x3) F_d), F_d = bias + sum_{i <= n_freq} w_sin_i + F_ext.
 
+use fmi2_testkit::dependencies::{names as set, of};
 use std::collections::BTreeSet;
-
-fn set(names: &[&str]) -> BTreeSet<String> {
-    names.iter().map(|s| s.to_string()).collect()
-}
 
 #[test]
 fn each_initial_unknown_depends_on_what_the_equations_say() {
     let info = fmu_core::described_model::<tora_plant::PlantFmu>();
-    let name = |i: usize| info.variables[i].name.clone();
-    let deps = |u: &str| -> BTreeSet<String> {
-        let i = info.variables.iter().position(|v| v.name == u).unwrap();
-        info.initial_dependencies(i).into_iter().map(name).collect()
-    };
+    let deps = |u: &str| of(&info, u);
     let mut disturbance = set(&["F_ext", "bias", "n_freq"]);
     for i in 1..=8 {
         disturbance.insert(format!("amp[{i}]"));

@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod compare;
 pub mod conformance;
+pub mod dependencies;
 pub mod derivatives;
 pub mod random;
 pub mod standard;
